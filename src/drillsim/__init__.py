@@ -1,0 +1,21 @@
+"""drillsim: the coupled axial-torsional drill-bit model of Germay, van de Wouw,
+Nijmeijer and Sepulchre, "Nonlinear Drillstring Dynamics Analysis", SIAM J.
+Applied Dynamical Systems 8(2), 2009.
+
+The public entry points:
+
+- :class:`Params` -- the six dimensionless groups, their derived quantities,
+  presets of the paper's figures and the conversion from field units;
+- :func:`simulate` -- the full model (2.10)-(2.12) with its Filippov stick
+  phases and bit bouncing, on an event-driven fixed-step integrator;
+- :class:`SimulationResult` -- arrays, events, status and :meth:`summary`.
+"""
+
+from .params import Params, PhysicalScales, PRESETS
+from .model import simulate, default_dt
+from .result import SimulationResult
+from ._jit import NUMBA_ENABLED
+
+__all__ = ["Params", "PhysicalScales", "PRESETS", "simulate", "default_dt",
+           "SimulationResult", "NUMBA_ENABLED"]
+__version__ = "0.1.0"

@@ -1,0 +1,298 @@
+"""The full coupled axial-torsional model (2.10)-(2.12): :func:`simulate`.
+
+Builds the initial history, validates every argument before any work is done,
+runs the integrator core (:mod:`drillsim.kernel`) and wraps what it returns in a
+:class:`~drillsim.result.SimulationResult`.
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+
+import numpy as np
+
+from . import history as hb
+from . import kernel as K
+from .params import Params
+from .result import SimulationResult
+
+__all__ = ["simulate", "default_dt", "STRETCHED_STEP"]
+
+#: Default step in the stretched time of the axial dynamics, ``dt sqrt(n psi)``.
+#: Chosen by the convergence study of ``docs/numerics.md``.
+STRETCHED_STEP = 0.02
+
+_STATUS = {
+    K.FINISHED: "finished",
+    K.BOUNCED: "bounced",
+    K.STOPPED: "stopped",
+    K.FAIL_HISTORY: "failed",
+    K.FAIL_ZENO: "failed",
+    K.FAIL_NONFINITE: "failed",
+}
+
+
+def default_dt(params: Params) -> float:
+    """The default step: ``STRETCHED_STEP / sqrt(n psi)``, at most ``tau_n0 / 20``.
+
+    The axial dynamics is the fastest part of the model and evolves on the
+    stretched time ``tau sqrt(n psi)`` (section 4), so the step is fixed there;
+    the cap keeps at least 20 steps per nominal delay.
+    """
+    return min(STRETCHED_STEP / params.sqrt_npsi, params.tau_n0 / 20.0)
+
+
+def _real(name, value, ok, valid):
+    if isinstance(value, bool) or not isinstance(value, numbers.Real) or not math.isfinite(value):
+        raise ValueError(f"{name} must be a finite real number, got {value!r}")
+    if not ok(float(value)):
+        raise ValueError(f"{name} = {value!r} is out of range; valid range: {valid}")
+    return float(value)
+
+
+def _state_tuple(state0):
+    try:
+        values = [float(v) for v in state0]
+    except (TypeError, ValueError):
+        raise ValueError("state0 must be a sequence (u, du, phi, dphi) of 4 finite numbers")
+    if len(values) != 4 or not all(math.isfinite(v) for v in values):
+        raise ValueError(
+            f"state0 must be a sequence (u, du, phi, dphi) of 4 finite numbers, got {state0!r}")
+    return values
+
+
+def _sampled_history(history, params, state, dt):
+    """Anchors of a callable history ``history(tau) -> (u, du, phi, dphi)`` on tau <= 0."""
+    u0, du0, phi0, dphi0 = state
+    omega0 = params.omega0
+    theta_needed = phi0 - 2.0 * math.pi / params.n   # Theta(0) - 2 pi / n
+    span = 2.0 * params.tau_n0
+    max_span = 1e4 * params.tau_n0
+    while True:
+        m = int(math.ceil(span / dt)) + 1
+        taus = np.linspace(-span, 0.0, m)
+        try:
+            vals = np.asarray(history(taus), dtype=float)
+        except Exception:
+            vals = np.array([np.asarray(history(tau), dtype=float) for tau in taus]).T
+        if vals.shape != (4, m):
+            raise ValueError("history(tau) must return (u, du, phi, dphi) for an array of tau "
+                             f"(shape (4, m)); got shape {vals.shape}")
+        if not np.all(np.isfinite(vals)):
+            raise ValueError("history(tau) returned non-finite values on tau <= 0")
+        theta = omega0 * taus + vals[2]
+        if theta[0] <= theta_needed:
+            break
+        if span >= max_span:
+            raise ValueError("history: the angle Theta = omega0 tau + phi does not go back by one "
+                             "blade spacing 2 pi / n within 1e4 nominal delays")
+        span *= 2.0
+    if np.any(omega0 + vals[3] < 0.0):
+        raise ValueError("history: omega0 + dphi must be >= 0 (the bit never turns backwards)")
+    if np.any(np.diff(theta) < 0.0):
+        raise ValueError("history: Theta = omega0 tau + phi must be non-decreasing")
+    if abs(vals[0, -1] - u0) > 1e-12 * (1 + abs(u0)) or abs(vals[2, -1] - phi0) > 1e-12 * (1 + abs(phi0)):
+        raise ValueError("history(0) must match state0 in position: u and phi are continuous "
+                         f"(history(0) gives u={vals[0, -1]!r}, phi={vals[2, -1]!r}; "
+                         f"state0 has u={u0!r}, phi={phi0!r})")
+    return np.column_stack([taus, theta, vals[0], vals[1], vals[2], vals[3]])
+
+
+def _initial_mode(params, p, state, H, hidx):
+    """The Filippov mode of the initial state (MODEL.md)."""
+    u0, du0, phi0, dphi0 = state
+    nD, s = K.delayed(H, hidx, p, u0, phi0, phi0)
+    if s != s:
+        raise RuntimeError("internal error: the initial history does not cover one blade spacing")
+    v0, omega0, lam = params.v0, params.omega0, params.lam
+    if du0 > -v0:
+        mode = K.SLIP_DOWN
+    elif du0 < -v0:
+        mode = K.SLIP_UP
+    else:
+        mode = K.axial_mode_at_rest(nD, lam)
+    texit = math.inf
+    if omega0 + dphi0 == 0.0:
+        g = K.friction_g(mode, nD, lam)
+        if -phi0 - nD + params.beta * lam * g <= 0.0:
+            g = K.friction_g(K.AXIAL_STICK, nD, lam)
+            wait = (phi0 + nD - params.beta * lam * g) / omega0
+            mode = K.TORSIONAL_STICK
+            texit = max(wait, 0.0)
+    return mode, nD, texit
+
+
+def simulate(params: Params, t_end=None, dt=None, dphi0=None, state0=None, history=None,
+             record_every=1, revolutions=None, stop_on=()):
+    """Simulate the full model (2.10)-(2.12) with its stick phases and bit bouncing.
+
+    Parameters
+    ----------
+    params : Params
+        The dimensionless groups.
+    t_end : float, optional
+        End time (dimensionless ``tau``).  Required unless ``revolutions`` is given.
+    dt : float, optional
+        Nominal step of the fixed grid; :func:`default_dt` when omitted.  Must be
+        below ``tau_n0 / 4``.
+    dphi0 : float, optional
+        Initial rotary kick ``phi'(0)``; default ``1e-3 omega0`` (MODEL.md).
+        Ignored when ``state0`` is given.
+    state0 : sequence of 4 floats, optional
+        Initial ``(u, u', phi, phi')``.  ``(0, 0, 0, 0)`` is the exact, unstable
+        nominal equilibrium, and a run from it stays there.
+    history : callable or None
+        ``history(tau) -> (u, du, phi, dphi)`` for an array ``tau <= 0``.  Default:
+        nominal drilling through the initial position, ``u = u(0)``, ``phi = phi(0)``
+        and zero rates for all ``tau < 0`` (for the default state this is MODEL.md's
+        ``u = phi = 0``).
+    record_every : int
+        Keep one sample every this many grid steps (0: only the first and the last).
+    revolutions : float, optional
+        Stop when the bit has turned by ``2 pi revolutions`` (MODEL.md's "N bit
+        revolutions"), located as an event.
+    stop_on : iterable of str
+        Event kinds that end the run (``status == "stopped"``), e.g. ``("axial_stick",)``.
+
+    Returns
+    -------
+    SimulationResult
+    """
+    if not isinstance(params, Params):
+        raise ValueError(f"params must be a drillsim.Params, got {type(params).__name__}")
+    if t_end is None and revolutions is None:
+        raise ValueError("give t_end (dimensionless end time) or revolutions")
+    t_end = math.inf if t_end is None else _real("t_end", t_end, lambda v: v > 0, "t_end > 0")
+    if revolutions is not None:
+        revolutions = _real("revolutions", revolutions, lambda v: v > 0, "revolutions > 0")
+    if dt is None:
+        dt = default_dt(params)
+    dt = _real("dt", dt, lambda v: 0 < v < params.tau_n0 / 4,
+               f"0 < dt < tau_n0/4 = {params.tau_n0 / 4:.6g}")
+    if isinstance(record_every, bool) or not isinstance(record_every, numbers.Integral) \
+            or record_every < 0:
+        raise ValueError(f"record_every must be an integer >= 0, got {record_every!r}")
+    stop_mask = _stop_mask(stop_on)
+    if state0 is None:
+        if dphi0 is None:
+            dphi0 = 1e-3 * params.omega0
+        dphi0 = _real("dphi0", dphi0, lambda v: v >= -params.omega0,
+                      f"dphi0 >= -omega0 = {-params.omega0:g}")
+        state = [0.0, 0.0, 0.0, dphi0]
+    else:
+        state = _state_tuple(state0)
+    if params.omega0 + state[3] < 0.0:
+        raise ValueError(f"state0: dphi = {state[3]!r} < -omega0 would turn the bit backwards; "
+                         f"valid range: dphi >= {-params.omega0:g}")
+
+    if not params.drilling:
+        return _not_drilling(params, dt, state)
+
+    u0, du0, phi0, dphi0 = state
+    if history is None:
+        span = 2.0 * params.tau_n0
+        anchors = [[-span, -params.omega0 * span + phi0, u0, 0.0, phi0, 0.0],
+                   [0.0, phi0, u0, 0.0, phi0, 0.0]]
+    elif callable(history):
+        anchors = list(_sampled_history(history, params, state, dt))
+    else:
+        raise ValueError("history must be a callable history(tau) -> (u, du, phi, dphi) or None "
+                         "(to continue a result use result.continue_to)")
+    last = anchors[-1]
+    if last[3] != du0 or last[5] != dphi0:
+        anchors.append([0.0, phi0, u0, du0, phi0, dphi0])
+    H, hidx = hb.new_buffer(np.array(anchors))
+    hidx[hb.CURSOR] = hidx[hb.COUNT] - 2
+
+    p = K.parameter_vector(params)
+    mode, nD, texit = _initial_mode(params, p, state, H, hidx)
+    if mode == K.TORSIONAL_STICK:
+        state[1] = -params.v0
+    y = np.array(state + [0.0, 0.0])
+    fs = np.zeros(K.NF)
+    fs[K.F_T] = 0.0
+    fs[K.F_GRID0] = 0.0
+    fs[K.F_DT] = dt
+    fs[K.F_TEND] = t_end
+    fs[K.F_THETA_STOP] = np.inf if revolutions is None else phi0 + 2.0 * math.pi * revolutions
+    fs[K.F_TEXIT] = texit
+    fs[K.F_ND_FROZEN] = nD
+    fs[K.F_TBOUNCE] = np.nan
+    iss = np.zeros(K.NI, dtype=np.int64)
+    iss[K.I_MODE] = mode
+    iss[K.I_RECORD_EVERY] = record_every
+    iss[K.I_STOP_MASK] = stop_mask
+    BP = np.zeros(16)
+    bidx = np.zeros(2, dtype=np.int64)
+    BP = K.bp_push(BP, bidx, phi0)   # the junction history -> solution at tau = 0
+    state_ = dict(y=y, fs=fs, iss=iss, H=H, hidx=hidx, BP=BP, bidx=bidx)
+    return _run(params, dt, state_, record_every)
+
+
+def _stop_mask(stop_on):
+    if isinstance(stop_on, str):
+        stop_on = (stop_on,)
+    names = {v: k for k, v in K.EVENT_NAMES.items() if k not in (K.EV_BREAKPOINT, K.EV_ANGLE_STOP)}
+    mask = 0
+    for name in stop_on:
+        if name not in names:
+            raise ValueError(f"stop_on: unknown event kind {name!r}; valid kinds: "
+                             f"{', '.join(sorted(names))}")
+        mask |= 1 << names[name]
+    return mask
+
+
+def _run(params, dt, st, record_every, model="full"):
+    """Run the kernel on the kernel state ``st`` (modified in place) and wrap the result."""
+    fs, iss, y = st["fs"], st["iss"], st["y"]
+    t_start = float(fs[K.F_T])
+    st["q0"] = (float(y[4]), float(y[5]))
+    st["stick0"] = (float(fs[K.F_T_AXIAL_STICK]), float(fs[K.F_T_TORSIONAL_STICK]))
+    iss[K.I_NREC] = 0
+    iss[K.I_NEV] = 0
+    iss[K.I_STEPS] = 0
+    iss[K.I_STATUS] = K.RUNNING
+    if math.isfinite(fs[K.F_TEND]) and record_every > 0:
+        cap = int((fs[K.F_TEND] - t_start) / (dt * record_every)) + 4
+    else:
+        cap = 1024
+    rec = np.empty((cap, K.NR))
+    ev_t = np.empty(64)
+    ev_k = np.empty(64, dtype=np.int64)
+    H, BP, rec, ev_t, ev_k = K.run(K.parameter_vector(params), y, fs, iss, st["H"], st["hidx"],
+                                   st["BP"], st["bidx"], rec, ev_t, ev_k)
+    st["H"], st["BP"] = H, BP
+    code = int(iss[K.I_STATUS])
+    status = _STATUS[code]
+    events = [(float(ev_t[i]), K.EVENT_NAMES[int(ev_k[i])]) for i in range(iss[K.I_NEV])]
+    return SimulationResult(params, dt, t_start, status, K.STATUS_MESSAGES[code],
+                            rec[:iss[K.I_NREC]].copy(), events, st, model=model)
+
+
+def continue_run(result, t_end, record_every=None):
+    """Continue ``result`` to ``t_end`` (see :meth:`SimulationResult.continue_to`)."""
+    if result.status not in ("finished", "stopped"):
+        raise ValueError(f"cannot continue a run whose status is {result.status!r}")
+    t_end = _real("t_end", t_end, lambda v: v > result.t_final,
+                  f"t_end > t_final = {result.t_final:g}")
+    old = result._kernel_state
+    st = {key: (value.copy() if isinstance(value, np.ndarray) else value)
+          for key, value in old.items()}
+    st["fs"][K.F_TEND] = t_end
+    st["fs"][K.F_THETA_STOP] = np.inf
+    if record_every is None:
+        record_every = int(st["iss"][K.I_RECORD_EVERY])
+    st["iss"][K.I_RECORD_EVERY] = record_every
+    return _run(result.params, result.dt, st, record_every, model=result.model)
+
+
+def _not_drilling(params, dt, state):
+    fs = np.zeros(K.NF)
+    fs[K.F_TBOUNCE] = np.nan
+    iss = np.zeros(K.NI, dtype=np.int64)
+    st = dict(y=np.array(state + [0.0, 0.0]), fs=fs, iss=iss, q0=(0.0, 0.0), stick0=(0.0, 0.0))
+    message = (f"not drilling: W0 = {params.W0:g} <= lam = {params.lam:g}, the weight on bit does "
+               "not overcome the wearflat contact force (only frictional contact); nothing to "
+               "integrate")
+    return SimulationResult(params, dt, 0.0, "not_drilling", message, np.empty((0, K.NR)), [], st)
