@@ -440,7 +440,9 @@ def run(p, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
 
     while status == RUNNING:
         t_target = grid0 + (k + 1) * dt
+        on_grid = True
         if t_target > t_end - 1e-9 * dt:
+            on_grid = t_target <= t_end
             t_target = t_end
         switches = 0
         while True:
@@ -598,8 +600,9 @@ def run(p, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
                 nDr, sr = delayed(H, hidx, p, y[0], y[2], theta_of(p, t, y))
                 rec = record(rec, iss, p, t, y, mode, nDr, sr)
             break
-        k += 1
-        iss[I_K] = k
+        if on_grid:
+            k += 1   # a grid step done (a last partial step to t_end is not one)
+            iss[I_K] = k
         if t >= t_end:
             status = FINISHED
         if record_every > 0 and (k % record_every == 0 or status != RUNNING):

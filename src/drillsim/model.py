@@ -21,7 +21,7 @@ __all__ = ["simulate", "default_dt", "STRETCHED_STEP"]
 
 #: Default step in the stretched time of the axial dynamics, ``dt sqrt(n psi)``.
 #: Chosen by the convergence study of ``docs/numerics.md``.
-STRETCHED_STEP = 0.02
+STRETCHED_STEP = 0.05
 
 _STATUS = {
     K.FINISHED: "finished",

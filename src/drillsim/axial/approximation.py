@@ -1,0 +1,263 @@
+"""The analytical approximation of the axial limit cycle (section 4.2) and the
+prediction of the axial regime (section 4.3).
+
+Over one period the approximate cycle is a slip phase ``[0, pi]`` in which the
+delayed velocity is taken at rest, ``w2(s - tb_n) = -vb0`` (4.10)-(4.13); a
+stick phase ``[pi, tb_n]`` with ``w1 = -C1`` and ``w2 = -vb0``; and a sliding
+phase ``[tb_n, tb_n + pi]`` (4.14)-(4.15) in which the delayed slip drives
+``w1`` back to ``C1``.  The amplitude is ``C1 = vb0 tb_n0`` (4.16), the nominal
+depth of cut per blade.
+
+Time origin: the slip phase starts at ``w1 = C1``, ``w2 = -vb0`` as in
+(4.12)-(4.13), not at ``w1 = 0`` as in the description of Figure 3.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import typing
+
+import numpy as np
+
+from ..params import Params, _check
+from .stability import CRITICAL_DELAY
+
+__all__ = [
+    "ApproxLimitCycle",
+    "ApproxOrbit",
+    "approx_limit_cycle",
+    "approx_mean_friction",
+    "predict_regime",
+    "predict_axial_regime",
+]
+
+PI = math.pi
+
+
+def _check_positive(name, value):
+    return _check(name, value, lambda v: v > 0, f"0 < {name} < inf")
+
+
+def _check_cycle_inputs(tb_n, vb0, tb_n0):
+    return (_check_positive("tb_n", tb_n), _check_positive("vb0", vb0),
+            _check_positive("tb_n0", tb_n0))
+
+
+class ApproxOrbit(typing.NamedTuple):
+    """The approximate cycle sampled at given times (arrays of the times' shape)."""
+
+    w1: np.ndarray
+    w2: np.ndarray
+    friction: np.ndarray
+
+
+def approx_mean_friction(tb_n, vb0, tb_n0):
+    """Mean friction of the approximate cycle, (4.18).
+
+    Parameters
+    ----------
+    tb_n : float
+        Stretched delay, ``> 0``.
+    vb0 : float
+        Stretched nominal axial speed ``vb0 = v0 / sqrt(n psi) > 0``.
+    tb_n0 : float
+        Stretched nominal delay ``tb_n0 = tau_n0 sqrt(n psi) > 0``.
+
+    Returns
+    -------
+    float
+        ``lam_n <gb>_a ~ vb0 tb_n0 (tb_n - pi + 1) / (tb_n + pi)``.
+
+    Notes
+    -----
+    The formula is returned as printed for every ``tb_n > 0``, although the
+    approximate cycle it comes from needs ``tb_n >= pi``: section 5 extends it
+    (through (5.6)) down to its zero at ``tb_n = pi - 1``; it is negative below.
+    """
+    tb_n, vb0, tb_n0 = _check_cycle_inputs(tb_n, vb0, tb_n0)
+    return vb0 * tb_n0 * (tb_n - PI + 1.0) / (tb_n + PI)
+
+
+@dataclasses.dataclass(frozen=True)
+class ApproxLimitCycle:
+    """The approximate axial limit cycle (4.10)-(4.18).
+
+    Parameters
+    ----------
+    tb_n : float
+        Stretched delay; the stick phase needs ``tb_n >= pi``.
+    vb0 : float
+        Stretched nominal axial speed, ``> 0``.
+    tb_n0 : float
+        Stretched nominal delay, ``> 0``.
+    lam_n : float
+        Per-blade bluntness; the cycle needs ``vb0 tb_n0 < lam_n`` (4.19).
+
+    Attributes
+    ----------
+    period : float
+        ``tb_a = pi + tb_n``.
+    amplitude : float
+        ``C1 = vb0 tb_n0`` (4.16): ``w1`` oscillates in ``[-C1, C1]``.
+    max_friction : float
+        Largest ``lam_n gb`` over the cycle, ``-w1(tb_k) = C1``, held through the stick.
+    mean_friction : float
+        ``lam_n <gb>_a`` by (4.18), the clipped mean (see :meth:`orbit`).
+    slip, stick, sliding : float
+        Durations of the three phases: ``pi``, ``tb_n - pi`` and ``pi``.
+
+    Raises
+    ------
+    ValueError
+        If an input is not finite and positive, if ``tb_n < pi`` (no stick phase)
+        or if ``vb0 tb_n0 >= lam_n`` (the friction would exceed ``lam_n``:
+        bit bouncing is predicted instead, see :func:`predict_regime`).
+    """
+
+    tb_n: float
+    vb0: float
+    tb_n0: float
+    lam_n: float
+    period: float = dataclasses.field(init=False)
+    amplitude: float = dataclasses.field(init=False)
+    max_friction: float = dataclasses.field(init=False)
+    mean_friction: float = dataclasses.field(init=False)
+    slip: float = dataclasses.field(init=False)
+    stick: float = dataclasses.field(init=False)
+    sliding: float = dataclasses.field(init=False)
+
+    def __post_init__(self):
+        tb_n, vb0, tb_n0 = _check_cycle_inputs(self.tb_n, self.vb0, self.tb_n0)
+        lam_n = _check_positive("lam_n", self.lam_n)
+        if tb_n < PI:
+            raise ValueError(f"tb_n = {tb_n!r} is out of range; valid range: tb_n >= pi "
+                             "(the approximate cycle has a stick phase of length tb_n - pi)")
+        amplitude = vb0 * tb_n0
+        if amplitude >= lam_n:
+            raise ValueError(f"vb0 * tb_n0 = {amplitude!r} >= lam_n = {lam_n!r}; valid range: "
+                             "vb0 * tb_n0 < lam_n (4.19), otherwise bit bouncing is predicted")
+        values = dict(tb_n=tb_n, vb0=vb0, tb_n0=tb_n0, lam_n=lam_n,
+                      period=PI + tb_n, amplitude=amplitude, max_friction=amplitude,
+                      mean_friction=approx_mean_friction(tb_n, vb0, tb_n0),
+                      slip=PI, stick=tb_n - PI, sliding=PI)
+        for name, value in values.items():
+            object.__setattr__(self, name, value)
+
+    def orbit(self, s):
+        """The approximate cycle at the times ``s`` (taken modulo the period).
+
+        Parameters
+        ----------
+        s : float or array_like of float
+            Stretched times; ``s = 0`` is the start of the slip phase.
+
+        Returns
+        -------
+        ApproxOrbit
+            ``w1``, ``w2`` and the friction ``lam_n gb``:
+
+            - slip, ``[0, pi)``: ``w1 = C1 cos s``, ``w2 = C1 sin s - vb0`` (4.12)-(4.13),
+              friction 0;
+            - stick, ``[pi, tb_n)``: ``w1 = -C1``, ``w2 = -vb0``, friction ``C1``;
+            - sliding, ``[tb_n, tb_n + pi)``: ``w1 = -C1 cos(s - tb_n)``,
+              ``w2 = -vb0`` (4.14)-(4.15), friction ``max(-w1, 0)``.
+
+        Notes
+        -----
+        In stick and sliding the friction that keeps ``w2' = 0`` is ``-w1``; it
+        turns negative in the second half of the sliding phase.  Like
+        (4.17)-(4.18), the friction is clipped at 0 there, so the mean of
+        ``friction`` over a period is :attr:`mean_friction`.  The ``w1`` and
+        ``w2`` of that last quarter are the paper's, although with zero friction
+        the true ``w2`` would start to slip.
+        """
+        phase = np.mod(np.asarray(s, dtype=float), self.period)
+        c1, vb0, tb_n = self.amplitude, self.vb0, self.tb_n
+        slipping = phase < PI
+        sliding = phase >= tb_n
+        w1 = np.where(slipping, c1 * np.cos(phase),
+                      np.where(sliding, -c1 * np.cos(phase - tb_n), -c1))
+        w2 = np.where(slipping, c1 * np.sin(phase) - vb0, -vb0)
+        friction = np.where(slipping, 0.0, np.maximum(-w1, 0.0))
+        return ApproxOrbit(w1=w1, w2=w2, friction=friction)
+
+
+def approx_limit_cycle(tb_n, vb0, tb_n0, lam_n):
+    """The approximate axial limit cycle of section 4.2, (4.10)-(4.18).
+
+    Parameters
+    ----------
+    tb_n : float
+        Stretched delay, ``tb_n >= pi``.
+    vb0 : float
+        Stretched nominal axial speed, ``> 0``.
+    tb_n0 : float
+        Stretched nominal delay, ``> 0``.
+    lam_n : float
+        Per-blade bluntness, ``lam_n > vb0 tb_n0``.
+
+    Returns
+    -------
+    ApproxLimitCycle
+        Period, amplitude, maximum and mean friction, phase durations, and
+        :meth:`ApproxLimitCycle.orbit`.
+    """
+    return ApproxLimitCycle(tb_n=tb_n, vb0=vb0, tb_n0=tb_n0, lam_n=lam_n)
+
+
+def predict_regime(tb_n, vb0, tb_n0, lam_n):
+    """The axial regime that section 4.3 predicts, from (4.19) and the critical delay.
+
+    Parameters
+    ----------
+    tb_n : float
+        Stretched delay, ``> 0``.
+    vb0 : float
+        Stretched nominal axial speed, ``> 0`` (a drilling bit).
+    tb_n0 : float
+        Stretched nominal delay, ``> 0``.
+    lam_n : float
+        Per-blade bluntness, ``>= 0``.
+
+    Returns
+    -------
+    str
+        ``"equilibrium"`` if ``tb_n < pi / sqrt(2)`` (stable axial equilibrium);
+        otherwise ``"bouncing"`` if ``vb0 tb_n0 >= lam_n`` (no stick phase, (4.19)
+        fails) and ``"limit_cycle"`` if ``vb0 tb_n0 < lam_n``.
+    """
+    tb_n, vb0, tb_n0 = _check_cycle_inputs(tb_n, vb0, tb_n0)
+    lam_n = _check("lam_n", lam_n, lambda v: v >= 0, "0 <= lam_n < inf")
+    if tb_n < CRITICAL_DELAY:
+        return "equilibrium"
+    if vb0 * tb_n0 >= lam_n:
+        return "bouncing"
+    return "limit_cycle"
+
+
+def predict_axial_regime(params):
+    """The predicted axial regime of a parameter set at its nominal speed.
+
+    Parameters
+    ----------
+    params : Params
+        The model's groups; the delay is the nominal one, ``tb_n = tb_n0``.
+
+    Returns
+    -------
+    str
+        ``"not_drilling"`` if ``W0 <= lam``, else :func:`predict_regime` with
+        ``(tb_n0, vb0, tb_n0, lam_n)``.
+
+    Notes
+    -----
+    ``vb0 tb_n0 = v0 tau_n0 = (W0 - lam) / n`` and ``lam_n = lam / n``, so
+    ``vb0 tb_n0 < lam_n`` is ``W0 / lam < 2`` (4.20), whatever ``psi`` and
+    ``omega0``; and ``tb_n0 < pi / sqrt(2)`` is ``omega0 > omega_s = 2 sqrt(2 psi / n)``.
+    """
+    if not isinstance(params, Params):
+        raise ValueError(f"params must be a drillsim.Params, got {type(params).__name__}")
+    if not params.drilling:
+        return "not_drilling"
+    return predict_regime(params.tb_n0, params.vb0, params.tb_n0, params.lam_n)

@@ -1,0 +1,299 @@
+"""Linear stability of the equilibrium of the fast axial subsystem (section 4).
+
+Near its equilibrium the wearflat is always in contact (``gb = 0``) and the
+fast system (4.3)-(4.4) is the linear delay equation
+
+    w1'(s) = w2(s - tb_n) - w2(s),        w2'(s) = w1(s),
+
+whose characteristic function is (4.7), ``P(s) = s^2 + 1 - exp(-s tb_n)``.
+``P(0) = 0`` for every delay: that root belongs to the family of equilibria
+``(0, w2)`` that the initial condition (4.6) fixes, so it says nothing about
+stability and is left out here (``MODEL.md``, errata).  The equilibrium is
+exponentially stable iff every other root has a negative real part, which holds
+for ``tb_n < pi / sqrt(2)`` (:data:`CRITICAL_DELAY`).
+
+The roots are computed by a Chebyshev collocation of the infinitesimal
+generator of the delay equation (a matrix eigenvalue problem whose rightmost
+eigenvalues converge spectrally to the rightmost roots), each eigenvalue is
+refined by Newton's method on ``P`` itself, and the number of collocation nodes
+is raised until every root to the right of the last one returned is resolved.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import scipy.linalg
+import scipy.optimize
+
+from ..params import _check, _positive_int
+
+__all__ = [
+    "CRITICAL_DELAY",
+    "CriticalDelay",
+    "characteristic_function",
+    "characteristic_roots",
+    "spectral_abscissa",
+    "is_equilibrium_stable",
+    "critical_delay",
+]
+
+#: Exact first delay at which a pair of roots of (4.7) crosses the imaginary
+#: axis: ``s = i w`` gives ``|1 - w^2| = 1`` and ``w tb_n = pi``, so ``w = sqrt(2)``
+#: and ``tb_n = pi / sqrt(2)`` (section 4).  :func:`critical_delay` finds it numerically.
+CRITICAL_DELAY = math.pi / math.sqrt(2.0)
+
+# Collocation nodes: Chebyshev collocation resolves an eigenvalue s when |s| tb_n is
+# below about 1.3 times the number of nodes; asking N >= R tb_n + _NODE_MARGIN for
+# every root within the radius R leaves a margin of at least 30 %.
+_NODE_MARGIN = 16
+_MAX_NODES = 1024
+_INITIAL_RADIUS = 2.0
+_NEWTON_STEPS = 50
+_NEWTON_STEP_TOL = 1e-12   # last Newton step, relative to 1 + |s|
+_RESIDUAL_TOL = 1e-10      # |P(s)| of an accepted root, relative to 1 + |s|^2
+_DUPLICATE_TOL = 1e-9      # two roots closer than this times 1 + |s| are the same
+_ZERO_ROOT_TOL = 1e-8      # |s| below this times min(1, tb_n, 1/tb_n) is the root s = 0
+_REAL_ROOT_TOL = 1e-10     # |Im s| below this times |s| is a real root
+_SCAN_STEP = 0.05          # delay step of the scan that brackets the first crossing
+_SCAN_END = 20.0
+
+
+def _check_delay(tb_n):
+    return _check("tb_n", tb_n, lambda v: v > 0, "0 < tb_n < inf")
+
+
+@dataclasses.dataclass(frozen=True)
+class CriticalDelay:
+    """First crossing of the imaginary axis by roots of (4.7).
+
+    Attributes
+    ----------
+    delay : float
+        The stretched delay ``tb_n`` at which the crossing happens.
+    frequency : float
+        The crossing frequency ``w > 0``: the roots are ``s = +/- i w`` there.
+    """
+
+    delay: float
+    frequency: float
+
+
+def characteristic_function(s, tb_n):
+    """The characteristic function (4.7), ``P(s) = s^2 + 1 - exp(-s tb_n)``.
+
+    Parameters
+    ----------
+    s : complex or array_like of complex
+        Points of the complex plane.
+    tb_n : float
+        Stretched delay ``tb_n > 0``.
+
+    Returns
+    -------
+    complex or ndarray of complex
+        ``P(s)``, evaluated as ``s^2 - expm1(-s tb_n)`` so that it stays accurate
+        near the root ``s = 0``.
+    """
+    tb_n = _check_delay(tb_n)
+    s = np.asarray(s, dtype=complex)
+    return s * s - np.expm1(-s * tb_n)
+
+
+def _chebyshev_differentiation(nodes):
+    """Chebyshev points ``x_j = cos(j pi / N)`` on [-1, 1] and their differentiation matrix."""
+    j = np.arange(nodes + 1)
+    x = np.cos(np.pi * j / nodes)
+    weight = np.where((j == 0) | (j == nodes), 2.0, 1.0) * (-1.0) ** j
+    difference = x[:, None] - x[None, :] + np.eye(nodes + 1)
+    matrix = weight[:, None] / weight[None, :] / difference
+    matrix -= np.diag(matrix.sum(axis=1))
+    return x, matrix
+
+
+def _generator_matrix(tb_n, nodes):
+    """Collocation of the generator of (4.8)-(4.9) on ``theta in [-tb_n, 0]``.
+
+    The state is the history ``(w1, w2)(s + theta)``.  The generator
+    differentiates in ``theta``; at ``theta = 0`` its domain condition is the
+    equation itself, ``w'(0) = L0 w(0) + L1 w(-tb_n)``.  Node 0 is
+    ``theta = 0``, node ``N`` is ``theta = -tb_n``.
+    """
+    _, d_x = _chebyshev_differentiation(nodes)
+    d_theta = d_x * (2.0 / tb_n)          # theta = tb_n (x - 1) / 2
+    matrix = np.kron(d_theta, np.eye(2))
+    now = np.array([[0.0, -1.0], [1.0, 0.0]])      # w1' = -w2(s) ..., w2' = w1(s)
+    delayed = np.array([[0.0, 1.0], [0.0, 0.0]])   # ... + w2(s - tb_n)
+    matrix[:2, :] = 0.0
+    matrix[:2, :2] = now
+    matrix[:2, -2:] = delayed
+    return matrix
+
+
+def _newton(start, tb_n):
+    """Newton's method on ``P`` from each start; returns the roots and a converged mask."""
+    s = np.array(start, dtype=complex)
+    step = np.full(s.shape, np.inf)
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        for _ in range(_NEWTON_STEPS):
+            value = s * s - np.expm1(-s * tb_n)
+            slope = 2.0 * s + tb_n * np.exp(-s * tb_n)
+            step = value / slope
+            s = s - step
+        residual = np.abs(s * s - np.expm1(-s * tb_n))
+        converged = (np.isfinite(s) & (np.abs(step) <= _NEWTON_STEP_TOL * (1.0 + np.abs(s)))
+                     & (residual <= _RESIDUAL_TOL * (1.0 + np.abs(s) ** 2)))
+    return s, converged
+
+
+def _sorted_roots(upper):
+    """Both members of each pair, by decreasing real part, positive imaginary part first."""
+    complex_upper = upper[upper.imag > 0]
+    roots = np.concatenate([upper, np.conj(complex_upper)])
+    return roots[np.lexsort((-roots.imag, -roots.real))]
+
+
+def _found_roots(tb_n, nodes):
+    """Distinct nonzero roots of (4.7) reached by Newton from the collocation eigenvalues.
+
+    Every root returned is a root of ``P`` (Newton converged, small residual); an
+    eigenvalue from which Newton fails, spurious or unresolved, gives none.
+    """
+    eigenvalues = scipy.linalg.eigvals(_generator_matrix(tb_n, nodes))
+    roots, converged = _newton(eigenvalues[eigenvalues.imag >= 0], tb_n)
+    nonzero = np.abs(roots) > _ZERO_ROOT_TOL * min(1.0, tb_n, 1.0 / tb_n)
+    roots = roots[converged & nonzero]
+    roots = np.where(roots.imag < 0, np.conj(roots), roots)   # the conjugate is a root too
+    real = np.abs(roots.imag) <= _REAL_ROOT_TOL * np.abs(roots)
+    roots[real] = _newton(roots[real].real, tb_n)[0]
+    close = np.abs(roots[:, None] - roots[None, :]) <= _DUPLICATE_TOL * (1.0 + np.abs(roots))
+    repeated = np.tril(close, k=-1).any(axis=1)     # the same root found from an earlier eigenvalue
+    return _sorted_roots(roots[~repeated])
+
+
+def _nodes_for_radius(radius, tb_n):
+    return int(math.ceil(radius * tb_n)) + _NODE_MARGIN
+
+
+def characteristic_roots(tb_n, count=10):
+    """The rightmost nonzero roots of the characteristic function (4.7).
+
+    Parameters
+    ----------
+    tb_n : float
+        Stretched delay ``tb_n = tau_n sqrt(n psi)``, finite and ``> 0``.
+    count : int, optional
+        How many roots to return (default 10), ``count >= 1``.
+
+    Returns
+    -------
+    ndarray of complex, shape (count,)
+        Roots of ``P(s) = s^2 + 1 - exp(-s tb_n)`` other than ``s = 0``, sorted by
+        decreasing real part.  Conjugate pairs are listed as both members, next
+        to each other, the one with positive imaginary part first; real roots
+        have an imaginary part of exactly 0.  If ``count`` ends in the middle of a
+        pair, the last root is the member with positive imaginary part and its
+        conjugate (also a root) is left out.
+
+    Raises
+    ------
+    ValueError
+        If ``tb_n`` is not finite and positive or ``count`` is not a positive integer.
+    RuntimeError
+        If more than 1024 collocation nodes would be needed (``tb_n`` of
+        several hundreds, or a very large ``count``).
+
+    Notes
+    -----
+    The linear part of (4.3)-(4.4) (slip, ``gb = 0``) is discretised by Chebyshev
+    collocation of its infinitesimal generator on ``[-tb_n, 0]``; its
+    eigenvalues are refined by Newton's method on ``P``.  A root is kept only
+    when Newton converged to it (last step below ``1e-12 (1 + |s|)``, residual
+    ``|P(s)|`` below ``1e-10 (1 + |s|^2)``), so spurious eigenvalues of the
+    discretisation give no root; duplicates are merged and the root ``s = 0``
+    that ``P`` has for every delay is dropped.  The roots found are thus true
+    roots, and the only risk is missing one.  Every root with ``Re s >= sigma`` satisfies
+    ``|s|^2 <= 1 + exp(-sigma tb_n)``; the number of nodes is raised until all
+    roots within that radius, with ``sigma`` the real part of the last root
+    returned, are resolved, so no root to its right can be missing.
+    """
+    tb_n = _check_delay(tb_n)
+    count = _positive_int("count", count)
+    nodes = _nodes_for_radius(_INITIAL_RADIUS, tb_n)
+    while nodes <= _MAX_NODES:
+        roots = _found_roots(tb_n, nodes)
+        if len(roots) < count:
+            nodes *= 2
+            continue
+        exponent = min(-roots[count - 1].real * tb_n, 700.0)
+        needed = _nodes_for_radius(math.sqrt(1.0 + math.exp(exponent)), tb_n)
+        if nodes >= needed:
+            return roots[:count]
+        nodes = needed
+    raise RuntimeError(
+        f"characteristic_roots(tb_n={tb_n!r}, count={count}) needs more than "
+        f"{_MAX_NODES} collocation nodes; use a smaller tb_n or count"
+    )
+
+
+def spectral_abscissa(tb_n):
+    """Largest real part of the nonzero roots of (4.7).
+
+    Parameters
+    ----------
+    tb_n : float
+        Stretched delay, finite and ``> 0``.
+
+    Returns
+    -------
+    float
+        ``max Re s`` over the roots ``s != 0`` of ``P``: the exponential growth
+        (``> 0``) or decay (``< 0``) rate of the linearised fast system.
+    """
+    return float(characteristic_roots(tb_n, count=1)[0].real)
+
+
+def is_equilibrium_stable(tb_n):
+    """Whether the equilibrium of the fast system (4.3)-(4.4) is exponentially stable.
+
+    Parameters
+    ----------
+    tb_n : float
+        Stretched delay, finite and ``> 0``.
+
+    Returns
+    -------
+    bool
+        True iff every nonzero root of (4.7) has a negative real part, which the
+        paper states holds for ``tb_n < pi / sqrt(2)`` (section 4).
+    """
+    return spectral_abscissa(tb_n) < 0.0
+
+
+def critical_delay():
+    """The first delay at which a pair of roots of (4.7) crosses the imaginary axis.
+
+    Returns
+    -------
+    CriticalDelay
+        ``delay`` and crossing ``frequency``; analytically ``pi / sqrt(2)`` and
+        ``sqrt(2)`` (:data:`CRITICAL_DELAY`).
+
+    Notes
+    -----
+    The spectral abscissa (:func:`spectral_abscissa`) is scanned in steps of
+    0.05 from ``tb_n = 0.05`` until it becomes non-negative; Brent's method then
+    finds its zero, and the frequency is the imaginary part of the rightmost
+    root there.
+    """
+    lower = _SCAN_STEP
+    while spectral_abscissa(lower + _SCAN_STEP) < 0.0:
+        lower += _SCAN_STEP
+        if lower > _SCAN_END:
+            raise RuntimeError(f"no crossing found for tb_n <= {_SCAN_END}")
+    delay = scipy.optimize.brentq(spectral_abscissa, lower, lower + _SCAN_STEP,
+                                  xtol=1e-15, rtol=4 * np.finfo(float).eps)
+    frequency = abs(characteristic_roots(delay, count=1)[0].imag)
+    return CriticalDelay(delay=float(delay), frequency=float(frequency))
