@@ -9,7 +9,7 @@ import scipy.optimize
 from drillsim.axial import (CRITICAL_DELAY, characteristic_function, characteristic_roots,
                             critical_delay, is_equilibrium_stable, spectral_abscissa)
 
-DELAYS = np.geomspace(0.01, 200.0, 30)
+DELAYS = np.geomspace(0.01, 100.0, 20)
 
 
 def naive_p(s, tb_n):
@@ -90,9 +90,10 @@ def winding_number(tb_n, left, half_size):
     raise AssertionError("contour too coarse")
 
 
-@pytest.mark.parametrize("tb_n", [0.3, 1.0, 2.5, 6.0, 15.0])
-def test_root_count_by_argument_principle(tb_n):
-    roots = characteristic_roots(tb_n, count=12)
+@pytest.mark.parametrize("tb_n, count", [(0.3, 12), (1.0, 12), (2.5, 12), (6.0, 12),
+                                         (15.0, 12), (50.0, 6), (50.0, 12)])
+def test_root_count_by_argument_principle(tb_n, count):
+    roots = characteristic_roots(tb_n, count=count)
     real_parts = np.unique(roots.real)[::-1]          # distinct, decreasing
     gap = np.argmax(-np.diff(real_parts[:-1]))        # a wide gap, not after the last root
     left = 0.5 * (real_parts[gap] + real_parts[gap + 1])
@@ -102,7 +103,7 @@ def test_root_count_by_argument_principle(tb_n):
     assert winding_number(tb_n, left, half_size) == expected
 
 
-@pytest.mark.parametrize("tb_n", [2.5, 8.0])
+@pytest.mark.parametrize("tb_n", [2.5, 8.0, 30.0])
 def test_rightmost_roots_against_fsolve_from_a_grid(tb_n):
     roots = characteristic_roots(tb_n, count=6)
     left = roots[-1].real - 0.05

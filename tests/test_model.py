@@ -179,6 +179,15 @@ def test_revolutions_stop_at_the_exact_angle():
     assert r.status == "finished"
 
 
+def test_continuation_by_revolutions():
+    first = simulate(FIG11, revolutions=5, record_every=0)
+    more = first.continue_to(revolutions=7)
+    theta = FIG11.omega0 * more.t[-1] + more.phi[-1]
+    assert theta == pytest.approx(24 * math.pi, abs=1e-9)
+    whole = simulate(FIG11, revolutions=12, record_every=0)
+    assert np.allclose(more.final_state, whole.final_state, atol=1e-7)
+
+
 def test_not_drilling_is_an_answer_not_an_error():
     r = simulate(FIG11.replace(W0=2.0), 10.0)
     assert r.status == "not_drilling" and "not drilling" in r.message

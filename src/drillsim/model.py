@@ -270,17 +270,23 @@ def _run(params, dt, st, record_every, model="full"):
                             rec[:iss[K.I_NREC]].copy(), events, st, model=model)
 
 
-def continue_run(result, t_end, record_every=None):
-    """Continue ``result`` to ``t_end`` (see :meth:`SimulationResult.continue_to`)."""
+def continue_run(result, t_end=None, record_every=None, revolutions=None):
+    """Continue ``result`` (see :meth:`SimulationResult.continue_to`)."""
     if result.status not in ("finished", "stopped"):
         raise ValueError(f"cannot continue a run whose status is {result.status!r}")
-    t_end = _real("t_end", t_end, lambda v: v > result.t_final,
-                  f"t_end > t_final = {result.t_final:g}")
+    if t_end is None and revolutions is None:
+        raise ValueError("give t_end or revolutions to continue a run")
+    t_end = math.inf if t_end is None else _real(
+        "t_end", t_end, lambda v: v > result.t_final, f"t_end > t_final = {result.t_final:g}")
+    if revolutions is not None:
+        revolutions = _real("revolutions", revolutions, lambda v: v > 0, "revolutions > 0")
     old = result._kernel_state
     st = {key: (value.copy() if isinstance(value, np.ndarray) else value)
           for key, value in old.items()}
-    st["fs"][K.F_TEND] = t_end
-    st["fs"][K.F_THETA_STOP] = np.inf
+    fs = st["fs"]
+    fs[K.F_TEND] = t_end
+    theta_now = result.params.omega0 * fs[K.F_T] + st["y"][2]
+    fs[K.F_THETA_STOP] = np.inf if revolutions is None else theta_now + 2.0 * math.pi * revolutions
     if record_every is None:
         record_every = int(st["iss"][K.I_RECORD_EVERY])
     st["iss"][K.I_RECORD_EVERY] = record_every

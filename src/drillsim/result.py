@@ -139,15 +139,25 @@ class SimulationResult:
                        axial_stick_fraction=None, torsional_stick_fraction=None)
         return out
 
-    def continue_to(self, t_end, record_every=None):
-        """Continue this run to ``t_end`` on the same grid; returns a new result.
+    def continue_to(self, t_end=None, record_every=None, revolutions=None):
+        """Continue this run on the same grid; returns a new result.
 
-        The new result covers ``[t_final, t_end]``: its arrays start at this
+        Parameters
+        ----------
+        t_end : float, optional
+            New end time (> :attr:`t_final`).
+        record_every : int, optional
+            Sampling of the continuation (default: as this run).
+        revolutions : float, optional
+            Stop when the bit has turned by ``2 pi revolutions`` more (the end
+            time is then ``t_end`` or unbounded).
+
+        The new result covers ``[t_final, end]``: its arrays start at this
         run's last state and its summary averages over that interval only.
         """
         from .model import continue_run
 
-        return continue_run(self, t_end, record_every=record_every)
+        return continue_run(self, t_end, record_every=record_every, revolutions=revolutions)
 
     def __repr__(self):
         return (f"SimulationResult(status={self.status!r}, t=[{self.t_start:g}, "
