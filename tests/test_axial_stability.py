@@ -61,10 +61,11 @@ def test_small_delay_keeps_the_root_near_minus_tb():
     assert abs(first - (-tb_n * (1.0 + tb_n ** 2 / 2.0))) <= 10.0 * tb_n ** 5
 
 
-def test_count_is_a_prefix():
-    many = characteristic_roots(5.0, count=14)
-    for count in (1, 2, 5, 9):
-        np.testing.assert_allclose(characteristic_roots(5.0, count=count), many[:count],
+@pytest.mark.parametrize("tb_n", [0.03, 0.056, 0.31, 5.0, 30.0])
+def test_count_is_a_prefix(tb_n):
+    many = characteristic_roots(tb_n, count=14)
+    for count in range(1, 14):
+        np.testing.assert_allclose(characteristic_roots(tb_n, count=count), many[:count],
                                    rtol=1e-12, atol=1e-14)
 
 
@@ -90,13 +91,12 @@ def winding_number(tb_n, left, half_size):
     raise AssertionError("contour too coarse")
 
 
-@pytest.mark.parametrize("tb_n, count", [(0.3, 12), (1.0, 12), (2.5, 12), (6.0, 12),
-                                         (15.0, 12), (50.0, 6), (50.0, 12)])
+@pytest.mark.parametrize("tb_n, count", [(0.03, 12), (0.31, 12), (1.0, 12), (2.5, 12),
+                                         (6.0, 12), (15.0, 12), (50.0, 6), (50.0, 12)])
 def test_root_count_by_argument_principle(tb_n, count):
     roots = characteristic_roots(tb_n, count=count)
     real_parts = np.unique(roots.real)[::-1]          # distinct, decreasing
-    gap = np.argmax(-np.diff(real_parts[:-1]))        # a wide gap, not after the last root
-    left = 0.5 * (real_parts[gap] + real_parts[gap + 1])
+    left = 0.5 * (real_parts[-2] + real_parts[-1])    # every root returned but the last
     # Re s >= left and P(s) = 0 imply |s|^2 <= 1 + exp(-left tb_n): the box holds them all
     half_size = math.sqrt(1.0 + math.exp(-left * tb_n)) + 1.0
     expected = np.count_nonzero(roots.real > left) + (1 if left < 0.0 else 0)  # + s = 0
@@ -105,8 +105,9 @@ def test_root_count_by_argument_principle(tb_n, count):
 
 @pytest.mark.parametrize("tb_n", [2.5, 8.0, 30.0])
 def test_rightmost_roots_against_fsolve_from_a_grid(tb_n):
-    roots = characteristic_roots(tb_n, count=6)
-    left = roots[-1].real - 0.05
+    roots = characteristic_roots(tb_n, count=8)
+    left = 0.5 * (roots[5].real + roots[6].real)    # between the third and the fourth pair
+    roots = roots[:6]
 
     def equations(x):
         value = naive_p(complex(x[0], x[1]), tb_n)
@@ -155,6 +156,15 @@ def test_stability_at_the_papers_values():
 @pytest.mark.parametrize("tb_n", [0.05, 0.5, 1.0, 1.5, 2.0, 2.2, 2.25, 2.5, 3.0, 5.0, 10.0, 50.0])
 def test_stability_matches_the_critical_delay(tb_n):
     assert is_equilibrium_stable(tb_n) == (tb_n < math.pi / math.sqrt(2.0))
+
+
+@pytest.mark.parametrize("tb_n", [1.0, 3.0, 7.0, 12.0, 30.0])
+def test_number_of_unstable_roots(tb_n):
+    # On the imaginary axis |1 - w^2| = 1 forces w = sqrt(2) and w tb_n = (2k + 1) pi;
+    # Re ds/dtb_n = 4 / (tb_n^2 + 8) > 0 there, so every crossing adds one unstable pair.
+    pairs = sum(1 for k in range(100) if (2 * k + 1) * math.pi / math.sqrt(2.0) < tb_n)
+    roots = characteristic_roots(tb_n, count=2 * pairs + 2)
+    assert np.count_nonzero(roots.real > 0.0) == 2 * pairs
 
 
 @pytest.mark.parametrize("bad", [0.0, -1.0, float("nan"), float("inf"), "2", True, 1j, None])

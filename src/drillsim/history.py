@@ -38,7 +38,7 @@ import numpy as np
 from ._jit import njit
 
 __all__ = ["T", "THETA", "U", "DU", "PHI", "DPHI", "new_buffer", "push", "trim", "locate",
-           "hermite", "invert_theta", "anchors"]
+           "hermite", "hermite_slope", "invert_theta", "anchors"]
 
 T, THETA, U, DU, PHI, DPHI = 0, 1, 2, 3, 4, 5
 NCOL = 6
@@ -143,6 +143,14 @@ def hermite(y0, y1, m0, m1, h, s):
     s3 = s2 * s
     return ((2.0 * s3 - 3.0 * s2 + 1.0) * y0 + (s3 - 2.0 * s2 + s) * h * m0
             + (3.0 * s2 - 2.0 * s3) * y1 + (s3 - s2) * h * m1)
+
+
+@njit
+def hermite_slope(y0, y1, m0, m1, h, s):
+    """Derivative (per unit time) of the Hermite interpolant of :func:`hermite`."""
+    s2 = s * s
+    return ((6.0 * s2 - 6.0 * s) * (y0 - y1) / h + (3.0 * s2 - 4.0 * s + 1.0) * m0
+            + (3.0 * s2 - 2.0 * s) * m1)
 
 
 @njit

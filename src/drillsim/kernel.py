@@ -28,6 +28,25 @@ where ``u_d, phi_d`` are ``u, phi`` where the angle was ``Theta - 2 pi / n``
 this way the nominal equilibrium ``u = u' = phi = phi' = 0`` gives exactly zero
 right-hand sides, so a run from it stays put without relying on round-off.
 
+Models
+------
+The same core integrates four vector fields (``p[P_MODEL]``):
+
+* ``FULL``      the full model (2.10)-(2.12);
+* ``ROTATION``  the axial dynamics of the full model under an imposed bit speed
+  ``Theta' = f(tau)`` (section 6.1): ``phi' = f - omega0`` is integrated, the
+  torsional equation is not; the delay is still found from the angle;
+* ``DELAY``     the axial dynamics under an imposed delay ``tau_n = h(tau)``
+  (section 6.1): the delayed point is looked up by time, ``s = tau - h(tau)``,
+  and ``n Delta = n [v0 (h - tau_n0) + u - u(s)]``;
+* ``REDUCED``   the reduced torsional model (5.3)/(5.7),
+  ``phi'' + phi = -(1 - beta) lam <g>(omega0 + phi')``, with the torsional stick;
+  ``u`` is not integrated.
+
+``f``, ``h`` and the law ``<g>(omega)`` come as a uniform cubic-Hermite table
+``tab`` (values and slopes; :mod:`drillsim.tables`).  For ``REDUCED`` the law is
+zero at and above the cutoff speed ``p[P_WC]``; crossing it is an event.
+
 Steps and events
 ----------------
 Steps are taken on the fixed grid ``t_k = t_grid0 + k dt``.  After each step the
@@ -51,7 +70,10 @@ import numpy as np
 from ._jit import njit
 from . import history as hb
 
-# -- modes ----------------------------------------------------------------
+# -- models -----------------------------------------------------------------
+FULL, ROTATION, DELAY, REDUCED = 0, 1, 2, 3
+
+# -- modes ------------------------------------------------------------------
 SLIP_DOWN, SLIP_UP, AXIAL_STICK, TORSIONAL_STICK = 0, 1, 2, 3
 MODE_NAMES = ("slip_down", "slip_up", "axial_stick", "torsional_stick")
 
@@ -64,6 +86,7 @@ EV_TORSIONAL_SLIP = 5    # torque overcomes the reaction: the bit turns again
 EV_BOUNCE = 6            # depth of cut reached 0: bit bouncing, run stops
 EV_BREAKPOINT = 7        # a past switch seen through the delay (internal)
 EV_ANGLE_STOP = 8        # the requested number of revolutions is reached
+EV_CUTOFF = 9            # reduced model: the speed crossed the law's cutoff
 EVENT_NAMES = {
     EV_AXIAL_STICK: "axial_stick",
     EV_SLIP_DOWN: "slip_down",
@@ -73,6 +96,7 @@ EVENT_NAMES = {
     EV_BOUNCE: "bounce",
     EV_BREAKPOINT: "breakpoint",
     EV_ANGLE_STOP: "revolutions",
+    EV_CUTOFF: "cutoff",
 }
 
 # -- run status -------------------------------------------------------------
@@ -82,14 +106,15 @@ STATUS_MESSAGES = (
     "finished: reached the requested end",
     "bit bouncing: the depth of cut reached zero (2.19); the model stops being valid",
     "stopped on a requested event",
-    "failed: the delayed angle left the stored history (the step is longer than the delay?)",
+    "failed: the delayed point left the stored history (the step is longer than the delay?)",
     "failed: more than 64 mode switches within one step (chattering)",
     "failed: the state became non-finite",
 )
 
 # -- parameter vector p -----------------------------------------------------
-P_N, P_PSI, P_BETA, P_LAM, P_W0, P_OMEGA0, P_V0, P_KAPPA, P_DTHETA, P_D0 = range(10)
-NP = 10
+P_N, P_PSI, P_BETA, P_LAM, P_W0, P_OMEGA0, P_V0, P_KAPPA, P_DTHETA, P_D0, P_TAU_N0, \
+    P_MODEL, P_TX0, P_TDX, P_WC = range(15)
+NP = 15
 
 # -- float scalars fs / int scalars iss (in/out of run) --------------------
 F_T, F_GRID0, F_DT, F_TEND, F_THETA_STOP, F_TEXIT, F_ND_FROZEN, F_TBOUNCE, \
@@ -107,7 +132,7 @@ NSTATE = 6
 MAX_SWITCHES_PER_STEP = 64
 
 
-def parameter_vector(params):
+def parameter_vector(params, model=FULL, table_x0=0.0, table_dx=1.0, cutoff=np.inf):
     """The kernel's parameter vector for a :class:`~drillsim.params.Params`."""
     p = np.zeros(NP)
     p[P_N] = params.n
@@ -120,6 +145,11 @@ def parameter_vector(params):
     p[P_KAPPA] = params.v0 / params.omega0
     p[P_DTHETA] = 2.0 * math.pi / params.n
     p[P_D0] = params.W0 - params.lam
+    p[P_TAU_N0] = params.tau_n0
+    p[P_MODEL] = model
+    p[P_TX0] = table_x0
+    p[P_TDX] = table_dx
+    p[P_WC] = cutoff
     return p
 
 
@@ -127,26 +157,85 @@ def event_tol(dt):
     """Time tolerance to which events are located: ``dt**5``.
 
     Below the local error ``O(dt^5)`` of an RK4 step, so event location never
-    limits the global order 4.  It is floored at 4 ulps of the step length.
+    limits the global order 4.  The bracket is floored at 4e-16 of the step.
     """
     return dt ** 5
 
 
 @njit
-def delayed(H, hidx, p, u, phi, theta):
-    """``(n Delta, s)``: depth-of-cut excess and the delayed time, or ``s = nan`` if out of history."""
-    a = theta - p[P_DTHETA]
+def table(tab, p, x):
+    """Value and slope at ``x`` of the uniform cubic-Hermite table ``tab`` (clamped)."""
+    m = tab.shape[0]
+    dx = p[P_TDX]
+    r = (x - p[P_TX0]) / dx
+    if r <= 0.0:
+        return tab[0, 0], tab[0, 1]
+    if r >= m - 1:
+        return tab[m - 1, 0], tab[m - 1, 1]
+    j = int(r)
+    s = r - j
+    return (hb.hermite(tab[j, 0], tab[j + 1, 0], tab[j, 1], tab[j + 1, 1], dx, s),
+            hb.hermite_slope(tab[j, 0], tab[j + 1, 0], tab[j, 1], tab[j + 1, 1], dx, s))
+
+
+@njit
+def law(tab, p, omega):
+    """Reduced model: the averaged friction ``<g>(omega)``, zero at and above the cutoff."""
+    if omega >= p[P_WC]:
+        return 0.0
+    return table(tab, p, omega)[0]
+
+
+@njit
+def theta_of(p, t, y):
+    return p[P_OMEGA0] * t + y[2]
+
+
+@njit
+def delay_key(p, tab, t, y):
+    """Key of the delayed point in the history: an angle, or a time for ``DELAY``."""
+    if p[P_MODEL] == DELAY:
+        return t - table(tab, p, t)[0]
+    return theta_of(p, t, y) - p[P_DTHETA]
+
+
+@njit
+def switch_key(p, t, y):
+    """Key under which a switch at ``(t, y)`` is remembered (see :func:`delay_key`)."""
+    if p[P_MODEL] == DELAY:
+        return t
+    return theta_of(p, t, y)
+
+
+@njit
+def delayed(H, hidx, p, tab, t, y):
+    """``(n Delta, s)``: depth-of-cut excess and the delayed time; ``s = nan`` if out of history."""
+    model = p[P_MODEL]
+    if model == REDUCED:
+        return 0.0, t
+    cap = H.shape[0]
+    if model == DELAY:
+        h = table(tab, p, t)[0]
+        a = t - h
+        r0 = hb.locate(H, hidx, hb.T, a)
+        if r0 < 0:
+            return 0.0, np.nan
+        r1 = (r0 + 1) % cap
+        dtk = H[r1, hb.T] - H[r0, hb.T]
+        s = (a - H[r0, hb.T]) / dtk if dtk > 0.0 else 1.0
+        u_d = hb.hermite(H[r0, hb.U], H[r1, hb.U], H[r0, hb.DU], H[r1, hb.DU], dtk, s)
+        return p[P_N] * (p[P_V0] * (h - p[P_TAU_N0]) + y[0] - u_d), a
+    a = theta_of(p, t, y) - p[P_DTHETA]
     r0 = hb.locate(H, hidx, hb.THETA, a)
     if r0 < 0:
         return 0.0, np.nan
-    cap = H.shape[0]
     r1 = (r0 + 1) % cap
     s = hb.invert_theta(H, r0, p[P_OMEGA0], a)
-    h = H[r1, hb.T] - H[r0, hb.T]
-    u_d = hb.hermite(H[r0, hb.U], H[r1, hb.U], H[r0, hb.DU], H[r1, hb.DU], h, s)
-    phi_d = hb.hermite(H[r0, hb.PHI], H[r1, hb.PHI], H[r0, hb.DPHI], H[r1, hb.DPHI], h, s)
-    nD = p[P_N] * ((u - u_d) - p[P_KAPPA] * (phi - phi_d))
-    return nD, H[r0, hb.T] + s * h
+    dtk = H[r1, hb.T] - H[r0, hb.T]
+    u_d = hb.hermite(H[r0, hb.U], H[r1, hb.U], H[r0, hb.DU], H[r1, hb.DU], dtk, s)
+    phi_d = hb.hermite(H[r0, hb.PHI], H[r1, hb.PHI], H[r0, hb.DPHI], H[r1, hb.DPHI], dtk, s)
+    nD = p[P_N] * ((y[0] - u_d) - p[P_KAPPA] * (y[2] - phi_d))
+    return nD, H[r0, hb.T] + s * dtk
 
 
 @njit
@@ -167,9 +256,20 @@ def friction_g(mode, nD, lam):
 
 
 @njit
-def rhs(mode, p, y, nD, dy):
-    """Right-hand side (2.10)-(2.11) in mode ``mode`` given ``n Delta``; writes ``dy``."""
+def rhs(mode, p, tab, t, y, nD, dy):
+    """Right-hand side in mode ``mode`` given ``n Delta``; writes ``dy``."""
+    model = p[P_MODEL]
     lam = p[P_LAM]
+    if model == REDUCED:
+        # (5.3)/(5.7): phi'' + phi = -(1 - beta) lam <g>(omega0 + phi')
+        gbar = law(tab, p, p[P_OMEGA0] + y[3])
+        dy[0] = 0.0
+        dy[1] = 0.0
+        dy[2] = y[3]
+        dy[3] = -y[2] - (1.0 - p[P_BETA]) * lam * gbar
+        dy[4] = y[3] * y[3]
+        dy[5] = gbar
+        return
     g = friction_g(mode, nD, lam)
     if mode == AXIAL_STICK:
         dy[0] = -p[P_V0]
@@ -177,79 +277,96 @@ def rhs(mode, p, y, nD, dy):
     else:
         dy[0] = y[1]
         dy[1] = p[P_PSI] * (lam * g - nD)
-    dy[2] = y[3]
-    dy[3] = -y[2] - nD + p[P_BETA] * lam * g
-    dy[4] = y[3] * y[3]
+    if model == FULL:
+        dy[2] = y[3]
+        dy[3] = -y[2] - nD + p[P_BETA] * lam * g
+        dy[4] = y[3] * y[3]
+    elif model == ROTATION:
+        speed, accel = table(tab, p, t)
+        w = speed - p[P_OMEGA0]
+        dy[2] = w
+        dy[3] = accel
+        dy[4] = w * w
+    else:
+        dy[2] = 0.0
+        dy[3] = 0.0
+        dy[4] = 0.0
     dy[5] = g
 
 
 @njit
-def theta_of(p, t, y):
-    return p[P_OMEGA0] * t + y[2]
-
-
-@njit
-def rk4(H, hidx, p, mode, t, y, nD0, h, k1, k2, k3, k4, ytmp, yout, iss):
+def rk4(H, hidx, p, tab, mode, t, y, nD0, h, k1, k2, k3, k4, ytmp, yout, iss):
     """One classical RK4 step of length ``h``; returns ``(ok, nD at the end)``.
 
     ``nD0`` is ``n Delta`` at ``(t, y)`` (kept from the previous step).  Every
     stage looks the delayed state up in the history.
     """
-    rhs(mode, p, y, nD0, k1)
+    rhs(mode, p, tab, t, y, nD0, k1)
     for i in range(NSTATE):
         ytmp[i] = y[i] + 0.5 * h * k1[i]
-    nD, s = delayed(H, hidx, p, ytmp[0], ytmp[2], theta_of(p, t + 0.5 * h, ytmp))
+    nD, s = delayed(H, hidx, p, tab, t + 0.5 * h, ytmp)
     if s != s:
         return False, 0.0
-    rhs(mode, p, ytmp, nD, k2)
+    rhs(mode, p, tab, t + 0.5 * h, ytmp, nD, k2)
     for i in range(NSTATE):
         ytmp[i] = y[i] + 0.5 * h * k2[i]
-    nD, s = delayed(H, hidx, p, ytmp[0], ytmp[2], theta_of(p, t + 0.5 * h, ytmp))
+    nD, s = delayed(H, hidx, p, tab, t + 0.5 * h, ytmp)
     if s != s:
         return False, 0.0
-    rhs(mode, p, ytmp, nD, k3)
+    rhs(mode, p, tab, t + 0.5 * h, ytmp, nD, k3)
     for i in range(NSTATE):
         ytmp[i] = y[i] + h * k3[i]
-    nD, s = delayed(H, hidx, p, ytmp[0], ytmp[2], theta_of(p, t + h, ytmp))
+    nD, s = delayed(H, hidx, p, tab, t + h, ytmp)
     if s != s:
         return False, 0.0
-    rhs(mode, p, ytmp, nD, k4)
+    rhs(mode, p, tab, t + h, ytmp, nD, k4)
     for i in range(NSTATE):
         yout[i] = y[i] + h * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]) / 6.0
     iss[I_RHS] += 4
-    nD, s = delayed(H, hidx, p, yout[0], yout[2], theta_of(p, t + h, yout))
+    nD, s = delayed(H, hidx, p, tab, t + h, yout)
     if s != s:
         return False, 0.0
     return True, nD
 
 
-# Event slots: 0 axial surface, 1 axial-stick upper bound, 2 Theta' = 0, 3 bounce,
-# 4 delayed breakpoint, 5 angle stop.  Each function is positive inside the mode.
+# Event slots: 0 axial surface (reduced model: the law's cutoff), 1 axial-stick upper
+# bound, 2 Theta' = 0, 3 bounce, 4 delayed breakpoint, 5 angle stop.  Each function is
+# positive inside the mode.
 NSLOT = 6
 
 
 @njit
-def event_values(mode, p, t, y, nD, bp_key, theta_stop, e):
-    """Event functions of ``mode`` at ``(t, y)``; ``+inf`` marks an inactive slot."""
+def event_values(mode, p, tab, t, y, nD, bp_key, theta_stop, side, e):
+    """Event functions of ``mode`` at ``(t, y)``; ``+inf`` marks an inactive slot.
+
+    ``side`` is +1 (-1) when the reduced model's speed started the step below
+    (above) the law's cutoff.
+    """
     inf = np.inf
     for i in range(NSLOT):
         e[i] = inf
-    if mode == SLIP_DOWN:
-        e[0] = y[1] + p[P_V0]
-    elif mode == SLIP_UP:
-        e[0] = -(y[1] + p[P_V0])
-    elif mode == AXIAL_STICK:
-        e[0] = nD
-        e[1] = p[P_LAM] - nD
-    if mode != TORSIONAL_STICK:
-        e[2] = y[3] + p[P_OMEGA0]
-        if mode != AXIAL_STICK:
-            e[3] = p[P_D0] + nD
-    theta = theta_of(p, t, y)
-    if bp_key == bp_key:
-        e[4] = bp_key - (theta - p[P_DTHETA])
+    model = p[P_MODEL]
+    if model == REDUCED:
+        if mode != TORSIONAL_STICK:
+            e[0] = side * (p[P_WC] - (p[P_OMEGA0] + y[3]))
+            e[2] = y[3] + p[P_OMEGA0]
+    else:
+        if mode == SLIP_DOWN:
+            e[0] = y[1] + p[P_V0]
+        elif mode == SLIP_UP:
+            e[0] = -(y[1] + p[P_V0])
+        elif mode == AXIAL_STICK:
+            e[0] = nD
+            e[1] = p[P_LAM] - nD
+        if mode != TORSIONAL_STICK:
+            if model == FULL:
+                e[2] = y[3] + p[P_OMEGA0]
+            if mode != AXIAL_STICK:
+                e[3] = p[P_D0] + nD
+        if bp_key == bp_key:
+            e[4] = bp_key - delay_key(p, tab, t, y)
     if theta_stop < inf:
-        e[5] = theta_stop - theta
+        e[5] = theta_stop - theta_of(p, t, y)
 
 
 @njit
@@ -263,8 +380,8 @@ def axial_mode_at_rest(nD, lam):
 
 
 @njit
-def locate_event(H, hidx, p, mode, t, y, nD0, h, slot, e0, e1, theta_tol, bp_key,
-                 theta_stop, k1, k2, k3, k4, ytmp, ytry, yhi, ev, iss):
+def locate_event(H, hidx, p, tab, mode, t, y, nD0, h, slot, e0, e1, theta_tol, bp_key,
+                 theta_stop, side, k1, k2, k3, k4, ytmp, ytry, yhi, ev, iss):
     """Illinois iteration for the crossing of event ``slot`` inside a step.
 
     Returns ``(ok, theta_hi, nD_hi)`` where ``theta_hi`` is the fraction of the
@@ -274,7 +391,7 @@ def locate_event(H, hidx, p, mode, t, y, nD0, h, slot, e0, e1, theta_tol, bp_key
     hi = 1.0
     elo = e0
     ehi = e1
-    side = 0
+    sgn = 0
     nD_hi = 0.0
     have_hi = False
     for _ in range(100):
@@ -288,18 +405,18 @@ def locate_event(H, hidx, p, mode, t, y, nD0, h, slot, e0, e1, theta_tol, bp_key
             th = 0.5 * (lo + hi)
         if hi - lo <= theta_tol:
             th = hi   # bracket is tight: evaluate the far end itself
-        ok, nDt = rk4(H, hidx, p, mode, t, y, nD0, th * h, k1, k2, k3, k4, ytmp, ytry, iss)
+        ok, nDt = rk4(H, hidx, p, tab, mode, t, y, nD0, th * h, k1, k2, k3, k4, ytmp, ytry, iss)
         if not ok:
             return False, 0.0, 0.0
         iss[I_LOCATE_ITERS] += 1
-        event_values(mode, p, t + th * h, ytry, nDt, bp_key, theta_stop, ev)
+        event_values(mode, p, tab, t + th * h, ytry, nDt, bp_key, theta_stop, side, ev)
         et = ev[slot]
         if et > 0.0:
             lo = th
             elo = et
-            if side == -1:
+            if sgn == -1:
                 ehi *= 0.5
-            side = -1
+            sgn = -1
         else:
             hi = th
             ehi = et
@@ -307,14 +424,14 @@ def locate_event(H, hidx, p, mode, t, y, nD0, h, slot, e0, e1, theta_tol, bp_key
             for i in range(NSTATE):
                 yhi[i] = ytry[i]
             have_hi = True
-            if side == 1:
+            if sgn == 1:
                 elo *= 0.5
-            side = 1
+            sgn = 1
     return True, hi, nD_hi
 
 
 @njit
-def record(rec, iss, p, t, y, mode, nD, s):
+def record(rec, iss, p, tab, t, y, mode, nD, s):
     """Append one output row (grown by doubling when full); returns the array."""
     n = iss[I_NREC]
     if n == rec.shape[0]:
@@ -322,19 +439,30 @@ def record(rec, iss, p, t, y, mode, nD, s):
         bigger[:n] = rec[:n]
         rec = bigger
     lam = p[P_LAM]
-    g = friction_g(mode, nD, lam)
-    delta = p[P_D0] + nD
     rec[n, R_T] = t
     rec[n, R_U] = y[0]
     rec[n, R_DU] = y[1]
     rec[n, R_PHI] = y[2]
     rec[n, R_DPHI] = y[3]
-    rec[n, R_TAUN] = t - s
-    rec[n, R_G] = g
-    rec[n, R_DELTA] = delta
-    rec[n, R_WOB] = delta + lam * (1.0 - g)
-    rec[n, R_TORQUE] = delta + p[P_BETA] * lam * (1.0 - g)
     rec[n, R_MODE] = mode
+    model = p[P_MODEL]
+    if model == REDUCED:
+        # averaged quantities: <delta> = W0 - lam (1 - <g>) from <u''> = 0 (5.2)
+        omega = p[P_OMEGA0] + y[3]
+        gbar = law(tab, p, omega if mode != TORSIONAL_STICK else 0.0)
+        rec[n, R_TAUN] = p[P_DTHETA] / omega if omega > 0.0 else np.inf
+        rec[n, R_G] = gbar
+        rec[n, R_DELTA] = p[P_W0] - lam * (1.0 - gbar)
+        rec[n, R_WOB] = p[P_W0]
+        rec[n, R_TORQUE] = p[P_W0] - (1.0 - p[P_BETA]) * lam * (1.0 - gbar)
+    else:
+        g = friction_g(mode, nD, lam)
+        delta = p[P_D0] + nD
+        rec[n, R_TAUN] = t - s
+        rec[n, R_G] = g
+        rec[n, R_DELTA] = delta
+        rec[n, R_WOB] = delta + lam * (1.0 - g)
+        rec[n, R_TORQUE] = delta + p[P_BETA] * lam * (1.0 - g)
     iss[I_NREC] = n + 1
     return rec
 
@@ -393,7 +521,24 @@ def bp_pop_passed(BP, bidx, delayed_key):
 
 
 @njit
-def run(p, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
+def torsional_stick_exit(p, tab, t, y, nD):
+    """Time at which a torsional stick entered at ``(t, y)`` ends (2.17)-(2.18).
+
+    Theta and X are frozen, so the reaction is frozen too and phi falls at the
+    rate omega0: the stick ends when ``phi`` drops below the frozen reaction
+    term, at ``t + (phi - reaction)/omega0`` (never before ``t``).
+    """
+    lam = p[P_LAM]
+    if p[P_MODEL] == REDUCED:
+        reaction = -(1.0 - p[P_BETA]) * lam * law(tab, p, 0.0)
+    else:
+        reaction = -nD + p[P_BETA] * lam * friction_g(AXIAL_STICK, nD, lam)
+    wait = (y[2] - reaction) / p[P_OMEGA0]
+    return t + (wait if wait > 0.0 else 0.0)
+
+
+@njit
+def run(p, tab, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
     """Integrate from ``(fs[F_T], y)`` in mode ``iss[I_MODE]`` until the end or a stop.
 
     All state lives in the arrays passed in (``y``, ``fs``, ``iss``, the history
@@ -413,6 +558,9 @@ def run(p, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
     ev1 = np.empty(NSLOT)
     evs = np.empty(NSLOT)
 
+    model = p[P_MODEL]
+    reduced = model == REDUCED
+    trim_col = hb.T if model == DELAY else hb.THETA
     t = fs[F_T]
     dt = fs[F_DT]
     grid0 = fs[F_GRID0]
@@ -425,17 +573,16 @@ def run(p, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
     omega0 = p[P_OMEGA0]
     v0 = p[P_V0]
     lam = p[P_LAM]
-    dtheta = p[P_DTHETA]
     tol_t = dt ** 5
 
-    nD, s = delayed(H, hidx, p, y[0], y[2], theta_of(p, t, y))
+    nD, s = delayed(H, hidx, p, tab, t, y)
     if s != s:
         iss[I_STATUS] = FAIL_HISTORY
         return H, BP, rec, ev_t, ev_k
     if mode == TORSIONAL_STICK:
         nD = fs[F_ND_FROZEN]
     if iss[I_NREC] == 0 or rec[iss[I_NREC] - 1, R_T] != t:
-        rec = record(rec, iss, p, t, y, mode, nD, s)
+        rec = record(rec, iss, p, tab, t, y, mode, nD, s)
     status = RUNNING
 
     while status == RUNNING:
@@ -452,18 +599,22 @@ def run(p, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
                 t_exit = fs[F_TEXIT]
                 t_to = t_exit if t_exit < t_target else t_target
                 dts = t_to - t
-                y[0] -= v0 * dts
+                if not reduced:
+                    y[0] -= v0 * dts
+                    y[5] += friction_g(AXIAL_STICK, nD, lam) * dts
+                else:
+                    y[5] += law(tab, p, 0.0) * dts
                 y[2] -= omega0 * dts
                 y[4] += omega0 * omega0 * dts
-                y[5] += friction_g(AXIAL_STICK, nD, lam) * dts
                 fs[F_T_TORSIONAL_STICK] += dts
                 t = t_to
                 if t_exit > t_target:
                     break
                 # the torque overcomes the reaction: turn again from rest
-                mode = axial_mode_at_rest(nD, lam)
+                mode = SLIP_DOWN if reduced else axial_mode_at_rest(nD, lam)
                 fs[F_TEXIT] = np.inf
-                H = hb.push(H, hidx, t, theta_of(p, t, y), y[0], y[1], y[2], y[3])
+                if not reduced:
+                    H = hb.push(H, hidx, t, theta_of(p, t, y), y[0], y[1], y[2], y[3])
                 ev_t, ev_k = add_event(ev_t, ev_k, iss, t, EV_TORSIONAL_SLIP)
                 iss[I_SWITCHES] += 1
                 if (stop_mask >> EV_TORSIONAL_SLIP) & 1:
@@ -474,12 +625,13 @@ def run(p, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
                 break
 
             bp_key = bp_next(BP, bidx)
-            event_values(mode, p, t, y, nD, bp_key, theta_stop, ev0)
-            ok, nD1 = rk4(H, hidx, p, mode, t, y, nD, h, k1, k2, k3, k4, ytmp, y1, iss)
+            side = 1.0 if omega0 + y[3] < p[P_WC] else -1.0
+            event_values(mode, p, tab, t, y, nD, bp_key, theta_stop, side, ev0)
+            ok, nD1 = rk4(H, hidx, p, tab, mode, t, y, nD, h, k1, k2, k3, k4, ytmp, y1, iss)
             if not ok:
                 status = FAIL_HISTORY
                 break
-            event_values(mode, p, t + h, y1, nD1, bp_key, theta_stop, ev1)
+            event_values(mode, p, tab, t + h, y1, nD1, bp_key, theta_stop, side, ev1)
             # which slots changed sign (from inside, e > 0, to e <= 0)?
             slot = -1
             th_best = 2.0
@@ -496,9 +648,10 @@ def run(p, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
                         theta_tol = tol_t / h
                         if theta_tol < 4e-16:
                             theta_tol = 4e-16
-                        ok, th, nDi = locate_event(H, hidx, p, mode, t, y, nD, h, i, ev0[i],
-                                                   ev1[i], theta_tol, bp_key, theta_stop,
-                                                   k1, k2, k3, k4, ytmp, ytry, yhi, evs, iss)
+                        ok, th, nDi = locate_event(H, hidx, p, tab, mode, t, y, nD, h, i,
+                                                   ev0[i], ev1[i], theta_tol, bp_key,
+                                                   theta_stop, side, k1, k2, k3, k4, ytmp,
+                                                   ytry, yhi, evs, iss)
                         if not ok:
                             status = FAIL_HISTORY
                             break
@@ -519,9 +672,11 @@ def run(p, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
                 t = t_target
                 nD = nD1
                 iss[I_STEPS] += 1
-                H = hb.push(H, hidx, t, theta_of(p, t, y), y[0], y[1], y[2], y[3])
-                hb.trim(H, hidx, hb.THETA, theta_of(p, t, y) - dtheta)
-                if not (y[1] == y[1] and y[3] == y[3] and abs(y[0]) < 1e300):
+                if not reduced:
+                    H = hb.push(H, hidx, t, theta_of(p, t, y), y[0], y[1], y[2], y[3])
+                    hb.trim(H, hidx, trim_col, delay_key(p, tab, t, y))
+                if not (y[1] == y[1] and y[3] == y[3] and abs(y[0]) < 1e300
+                        and abs(y[2]) < 1e300):
                     status = FAIL_NONFINITE
                 break
 
@@ -539,11 +694,12 @@ def run(p, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
             nD = nD_best
             t = t_ev
             theta = theta_of(p, t, y)
-            H = hb.push(H, hidx, t, theta, y[0], y[1], y[2], y[3])
+            if not reduced:
+                H = hb.push(H, hidx, t, theta, y[0], y[1], y[2], y[3])
             kind = 0
             if slot == 4:
                 iss[I_BREAKPOINTS] += 1
-                bp_pop_passed(BP, bidx, theta - dtheta)
+                bp_pop_passed(BP, bidx, delay_key(p, tab, t, y))
                 kind = EV_BREAKPOINT
             elif slot == 5:
                 kind = EV_ANGLE_STOP
@@ -555,13 +711,14 @@ def run(p, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
             elif slot == 2:
                 kind = EV_TORSIONAL_STICK
                 mode = TORSIONAL_STICK
-                y[1] = -v0
                 y[3] = -omega0
-                H = hb.push(H, hidx, t, theta, y[0], y[1], y[2], y[3])
-                g = friction_g(AXIAL_STICK, nD, lam)
-                wait = (y[2] + nD - p[P_BETA] * lam * g) / omega0
-                fs[F_TEXIT] = t + (wait if wait > 0.0 else 0.0)
+                if not reduced:
+                    y[1] = -v0
+                    H = hb.push(H, hidx, t, theta, y[0], y[1], y[2], y[3])
+                fs[F_TEXIT] = torsional_stick_exit(p, tab, t, y, nD)
                 fs[F_ND_FROZEN] = nD
+            elif reduced:
+                kind = EV_CUTOFF     # slot 0 of the reduced model: no mode change
             else:
                 if mode == AXIAL_STICK:
                     # (2.15) violated: below the lower bound the bit moves down, above
@@ -579,9 +736,10 @@ def run(p, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
                 else:
                     kind = EV_SLIP_UP
                 mode = new
-            if kind != EV_BREAKPOINT:
+            if kind != EV_BREAKPOINT and kind != EV_CUTOFF:
                 iss[I_SWITCHES] += 1
-                BP = bp_push(BP, bidx, theta)
+                if not reduced:
+                    BP = bp_push(BP, bidx, switch_key(p, t, y))
                 if kind != EV_ANGLE_STOP:
                     ev_t, ev_k = add_event(ev_t, ev_k, iss, t, kind)
                 if (stop_mask >> kind) & 1 and status == RUNNING:
@@ -597,8 +755,8 @@ def run(p, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
         if status != RUNNING:
             iss[I_MODE] = mode
             if t != rec[iss[I_NREC] - 1, R_T]:
-                nDr, sr = delayed(H, hidx, p, y[0], y[2], theta_of(p, t, y))
-                rec = record(rec, iss, p, t, y, mode, nDr, sr)
+                nDr, sr = delayed(H, hidx, p, tab, t, y)
+                rec = record(rec, iss, p, tab, t, y, mode, nDr, sr)
             break
         if on_grid:
             k += 1   # a grid step done (a last partial step to t_end is not one)
@@ -606,10 +764,10 @@ def run(p, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
         if t >= t_end:
             status = FINISHED
         if record_every > 0 and (k % record_every == 0 or status != RUNNING):
-            nDr, sr = delayed(H, hidx, p, y[0], y[2], theta_of(p, t, y))
+            nDr, sr = delayed(H, hidx, p, tab, t, y)
             if mode == TORSIONAL_STICK:
                 nDr = nD
-            rec = record(rec, iss, p, t, y, mode, nDr, sr)
+            rec = record(rec, iss, p, tab, t, y, mode, nDr, sr)
 
     fs[F_T] = t
     iss[I_MODE] = mode

@@ -16,12 +16,16 @@ from . import history as hb
 from . import kernel as K
 from .params import Params
 from .result import SimulationResult
+from .tables import hermite_table
 
 __all__ = ["simulate", "default_dt", "STRETCHED_STEP"]
 
 #: Default step in the stretched time of the axial dynamics, ``dt sqrt(n psi)``.
 #: Chosen by the convergence study of ``docs/numerics.md``.
 STRETCHED_STEP = 0.05
+
+#: The table argument of the kernel when a model needs none.
+NO_TABLE = np.zeros((2, 2))
 
 _STATUS = {
     K.FINISHED: "finished",
@@ -99,32 +103,116 @@ def _sampled_history(history, params, state, dt):
     return np.column_stack([taus, theta, vals[0], vals[1], vals[2], vals[3]])
 
 
-def _initial_mode(params, p, state, H, hidx):
-    """The Filippov mode of the initial state (MODEL.md)."""
+def _initial_mode(params, p, tab, state, H, hidx):
+    """The Filippov mode of the initial state (MODEL.md), ``n Delta`` and a stick's end."""
     u0, du0, phi0, dphi0 = state
-    nD, s = K.delayed(H, hidx, p, u0, phi0, phi0)
+    nD, s = K.delayed(H, hidx, p, tab, 0.0, np.array(state + [0.0, 0.0]))
     if s != s:
-        raise RuntimeError("internal error: the initial history does not cover one blade spacing")
+        raise RuntimeError("internal error: the initial history does not cover one delay")
     v0, omega0, lam = params.v0, params.omega0, params.lam
-    if du0 > -v0:
+    if p[K.P_MODEL] == K.REDUCED:
+        mode = K.SLIP_DOWN
+    elif du0 > -v0:
         mode = K.SLIP_DOWN
     elif du0 < -v0:
         mode = K.SLIP_UP
     else:
         mode = K.axial_mode_at_rest(nD, lam)
     texit = math.inf
-    if omega0 + dphi0 == 0.0:
-        g = K.friction_g(mode, nD, lam)
-        if -phi0 - nD + params.beta * lam * g <= 0.0:
-            g = K.friction_g(K.AXIAL_STICK, nD, lam)
-            wait = (phi0 + nD - params.beta * lam * g) / omega0
+    if omega0 + dphi0 == 0.0 and p[K.P_MODEL] in (K.FULL, K.REDUCED):
+        dy = np.zeros(K.NSTATE)
+        K.rhs(mode, p, tab, 0.0, np.array(state + [0.0, 0.0]), nD, dy)
+        if dy[3] <= 0.0:           # at rest and the torque does not overcome the reaction
             mode = K.TORSIONAL_STICK
-            texit = max(wait, 0.0)
+            texit = K.torsional_stick_exit(p, tab, 0.0, np.array(state + [0.0, 0.0]), nD)
     return mode, nD, texit
 
 
+def _common_args(params, t_end, dt, record_every, revolutions, stop_on):
+    """Validate the arguments every driver shares; returns them normalised."""
+    if not isinstance(params, Params):
+        raise ValueError(f"params must be a drillsim.Params, got {type(params).__name__}")
+    if t_end is None and revolutions is None:
+        raise ValueError("give t_end (dimensionless end time) or revolutions")
+    t_end = math.inf if t_end is None else _real("t_end", t_end, lambda v: v > 0, "t_end > 0")
+    if revolutions is not None:
+        revolutions = _real("revolutions", revolutions, lambda v: v > 0, "revolutions > 0")
+    if dt is None:
+        dt = default_dt(params)
+    dt = _real("dt", dt, lambda v: 0 < v < params.tau_n0 / 4,
+               f"0 < dt < tau_n0/4 = {params.tau_n0 / 4:.6g}")
+    if isinstance(record_every, bool) or not isinstance(record_every, numbers.Integral) \
+            or record_every < 0:
+        raise ValueError(f"record_every must be an integer >= 0, got {record_every!r}")
+    return t_end, dt, int(record_every), revolutions, _stop_mask(stop_on)
+
+
+def _initial_state(params, dphi0, state0):
+    if state0 is None:
+        if dphi0 is None:
+            dphi0 = 1e-3 * params.omega0
+        dphi0 = _real("dphi0", dphi0, lambda v: v >= -params.omega0,
+                      f"dphi0 >= -omega0 = {-params.omega0:g}")
+        state = [0.0, 0.0, 0.0, dphi0]
+    else:
+        state = _state_tuple(state0)
+    if params.omega0 + state[3] < 0.0:
+        raise ValueError(f"state0: dphi = {state[3]!r} < -omega0 would turn the bit backwards; "
+                         f"valid range: dphi >= {-params.omega0:g}")
+    return state
+
+
+def _start(params, model, p, tab, state, anchors, dt, t_end, revolutions, record_every,
+           stop_mask):
+    """Assemble the kernel state for a fresh run and run it."""
+    H, hidx = hb.new_buffer(np.array(anchors))
+    hidx[hb.CURSOR] = hidx[hb.COUNT] - 2
+    mode, nD, texit = _initial_mode(params, p, tab, state, H, hidx)
+    if mode == K.TORSIONAL_STICK and p[K.P_MODEL] == K.FULL:
+        state[1] = -params.v0
+    y = np.array(state + [0.0, 0.0])
+    fs = np.zeros(K.NF)
+    fs[K.F_DT] = dt
+    fs[K.F_TEND] = t_end
+    fs[K.F_THETA_STOP] = np.inf if revolutions is None else state[2] + 2.0 * math.pi * revolutions
+    fs[K.F_TEXIT] = texit
+    fs[K.F_ND_FROZEN] = nD
+    fs[K.F_TBOUNCE] = np.nan
+    iss = np.zeros(K.NI, dtype=np.int64)
+    iss[K.I_MODE] = mode
+    iss[K.I_RECORD_EVERY] = record_every
+    iss[K.I_STOP_MASK] = stop_mask
+    BP = np.zeros(16)
+    bidx = np.zeros(2, dtype=np.int64)
+    if p[K.P_MODEL] != K.REDUCED:
+        # the junction history -> solution at tau = 0 may be a kink
+        BP = K.bp_push(BP, bidx, K.switch_key(p, 0.0, y))
+    st = dict(p=p, tab=tab, y=y, fs=fs, iss=iss, H=H, hidx=hidx, BP=BP, bidx=bidx)
+    return _run(params, dt, st, record_every, model=model)
+
+
+def _angle_history(params, state, history, dt, speed0):
+    """Anchors of the past for the angle-keyed models (FULL, ROTATION)."""
+    u0, du0, phi0, dphi0 = state
+    if history is None:
+        # nominal motion through the initial position, turning at speed0
+        span = 2.0 * math.pi / (params.n * speed0) * 2.0
+        w = speed0 - params.omega0
+        anchors = [[-span, phi0 - speed0 * span, u0, 0.0, phi0 - w * span, w],
+                   [0.0, phi0, u0, 0.0, phi0, w]]
+    elif callable(history):
+        anchors = list(_sampled_history(history, params, state, dt))
+    else:
+        raise ValueError("history must be a callable history(tau) -> (u, du, phi, dphi) or None "
+                         "(to continue a result use result.continue_to)")
+    last = anchors[-1]
+    if last[3] != du0 or last[5] != dphi0:
+        anchors.append([0.0, phi0, u0, du0, phi0, dphi0])
+    return anchors
+
+
 def simulate(params: Params, t_end=None, dt=None, dphi0=None, state0=None, history=None,
-             record_every=1, revolutions=None, stop_on=()):
+             record_every=1, revolutions=None, stop_on=(), rotation=None, delay=None):
     """Simulate the full model (2.10)-(2.12) with its stick phases and bit bouncing.
 
     Parameters
@@ -144,9 +232,9 @@ def simulate(params: Params, t_end=None, dt=None, dphi0=None, state0=None, histo
         nominal equilibrium, and a run from it stays there.
     history : callable or None
         ``history(tau) -> (u, du, phi, dphi)`` for an array ``tau <= 0``.  Default:
-        nominal drilling through the initial position, ``u = u(0)``, ``phi = phi(0)``
-        and zero rates for all ``tau < 0`` (for the default state this is MODEL.md's
-        ``u = phi = 0``).
+        nominal motion through the initial position, ``u = u(0)``, ``u' = 0`` and
+        the bit turning at ``omega0`` (at ``rotation(0)`` with ``rotation=``) for all
+        ``tau < 0`` (for the default state this is MODEL.md's ``u = phi = 0``).
     record_every : int
         Keep one sample every this many grid steps (0: only the first and the last).
     revolutions : float, optional
@@ -154,80 +242,86 @@ def simulate(params: Params, t_end=None, dt=None, dphi0=None, state0=None, histo
         revolutions"), located as an event.
     stop_on : iterable of str
         Event kinds that end the run (``status == "stopped"``), e.g. ``("axial_stick",)``.
+    rotation : callable, optional
+        Prescribed rotation (section 6.1): ``rotation(tau)`` is the bit's angular speed
+        ``omega0 + phi'(tau) >= 0``.  The torsional equation (2.11) is then not
+        integrated; the axial dynamics, the delay (2.12) from the imposed angle, the
+        friction and the torque on bit are.  A callable ``rotation.derivative`` is
+        used for the slopes of its table if present.  Needs a finite ``t_end``;
+        ``state0``'s ``phi'`` is replaced by ``rotation(0) - omega0``.
+    delay : callable, optional
+        Prescribed delay (section 6.1): ``delay(tau)`` is ``tau_n(tau) > 0``, with
+        ``delay' < 1``.  The axial dynamics runs with the depth of cut
+        ``n [v0 tau_n + u(tau) - u(tau - tau_n)]`` (2.19); ``phi`` is held at 0.
+        The default history is ``u = u(0)`` for ``tau < 0``.  Needs a finite ``t_end``.
 
     Returns
     -------
     SimulationResult
-    """
-    if not isinstance(params, Params):
-        raise ValueError(f"params must be a drillsim.Params, got {type(params).__name__}")
-    if t_end is None and revolutions is None:
-        raise ValueError("give t_end (dimensionless end time) or revolutions")
-    t_end = math.inf if t_end is None else _real("t_end", t_end, lambda v: v > 0, "t_end > 0")
-    if revolutions is not None:
-        revolutions = _real("revolutions", revolutions, lambda v: v > 0, "revolutions > 0")
-    if dt is None:
-        dt = default_dt(params)
-    dt = _real("dt", dt, lambda v: 0 < v < params.tau_n0 / 4,
-               f"0 < dt < tau_n0/4 = {params.tau_n0 / 4:.6g}")
-    if isinstance(record_every, bool) or not isinstance(record_every, numbers.Integral) \
-            or record_every < 0:
-        raise ValueError(f"record_every must be an integer >= 0, got {record_every!r}")
-    stop_mask = _stop_mask(stop_on)
-    if state0 is None:
-        if dphi0 is None:
-            dphi0 = 1e-3 * params.omega0
-        dphi0 = _real("dphi0", dphi0, lambda v: v >= -params.omega0,
-                      f"dphi0 >= -omega0 = {-params.omega0:g}")
-        state = [0.0, 0.0, 0.0, dphi0]
-    else:
-        state = _state_tuple(state0)
-    if params.omega0 + state[3] < 0.0:
-        raise ValueError(f"state0: dphi = {state[3]!r} < -omega0 would turn the bit backwards; "
-                         f"valid range: dphi >= {-params.omega0:g}")
 
+    Notes
+    -----
+    Imposed functions are sampled on a grid of spacing ``dt/2`` and interpolated by
+    cubic Hermite (:mod:`drillsim.tables`), accurate to ``O(dt^4)`` like the
+    integrator.
+    """
+    t_end, dt, record_every, revolutions, stop_mask = _common_args(
+        params, t_end, dt, record_every, revolutions, stop_on)
+    if rotation is not None and delay is not None:
+        raise ValueError("give at most one of rotation= and delay=")
+    state = _initial_state(params, dphi0, state0)
     if not params.drilling:
         return _not_drilling(params, dt, state)
 
-    u0, du0, phi0, dphi0 = state
-    if history is None:
-        span = 2.0 * params.tau_n0
-        anchors = [[-span, -params.omega0 * span + phi0, u0, 0.0, phi0, 0.0],
-                   [0.0, phi0, u0, 0.0, phi0, 0.0]]
-    elif callable(history):
-        anchors = list(_sampled_history(history, params, state, dt))
-    else:
-        raise ValueError("history must be a callable history(tau) -> (u, du, phi, dphi) or None "
-                         "(to continue a result use result.continue_to)")
-    last = anchors[-1]
-    if last[3] != du0 or last[5] != dphi0:
-        anchors.append([0.0, phi0, u0, du0, phi0, dphi0])
-    H, hidx = hb.new_buffer(np.array(anchors))
-    hidx[hb.CURSOR] = hidx[hb.COUNT] - 2
+    if rotation is None and delay is None:
+        p = K.parameter_vector(params)
+        anchors = _angle_history(params, state, history, dt, params.omega0)
+        return _start(params, "full", p, NO_TABLE, state, anchors, dt, t_end, revolutions,
+                      record_every, stop_mask)
 
-    p = K.parameter_vector(params)
-    mode, nD, texit = _initial_mode(params, p, state, H, hidx)
-    if mode == K.TORSIONAL_STICK:
-        state[1] = -params.v0
-    y = np.array(state + [0.0, 0.0])
-    fs = np.zeros(K.NF)
-    fs[K.F_T] = 0.0
-    fs[K.F_GRID0] = 0.0
-    fs[K.F_DT] = dt
-    fs[K.F_TEND] = t_end
-    fs[K.F_THETA_STOP] = np.inf if revolutions is None else phi0 + 2.0 * math.pi * revolutions
-    fs[K.F_TEXIT] = texit
-    fs[K.F_ND_FROZEN] = nD
-    fs[K.F_TBOUNCE] = np.nan
-    iss = np.zeros(K.NI, dtype=np.int64)
-    iss[K.I_MODE] = mode
-    iss[K.I_RECORD_EVERY] = record_every
-    iss[K.I_STOP_MASK] = stop_mask
-    BP = np.zeros(16)
-    bidx = np.zeros(2, dtype=np.int64)
-    BP = K.bp_push(BP, bidx, phi0)   # the junction history -> solution at tau = 0
-    state_ = dict(y=y, fs=fs, iss=iss, H=H, hidx=hidx, BP=BP, bidx=bidx)
-    return _run(params, dt, state_, record_every)
+    if not math.isfinite(t_end):
+        raise ValueError("t_end must be finite with rotation= or delay= (the imposed function "
+                         "is tabulated over [0, t_end])")
+    if not callable(rotation if rotation is not None else delay):
+        raise ValueError("rotation= and delay= take a callable of tau")
+    if rotation is not None:
+        tab = hermite_table(rotation, 0.0, t_end + dt, 0.5 * dt,
+                            derivative=getattr(rotation, "derivative", None), name="rotation")
+        speeds = tab.data[:, 0]
+        if np.any(speeds < 0.0):
+            raise ValueError("rotation(tau) is the bit's angular speed and must be >= 0 "
+                             f"(found {speeds.min():g})")
+        if speeds[0] <= 0.0:
+            raise ValueError("rotation(0) must be > 0 (the delay needs a turning bit at tau=0)")
+        state[3] = speeds[0] - params.omega0
+        p = K.parameter_vector(params, K.ROTATION, tab.x0, tab.dx)
+        anchors = _angle_history(params, state, history, dt, speeds[0])
+        return _start(params, "rotation", p, tab.data, state, anchors, dt, t_end, revolutions,
+                      record_every, stop_mask)
+
+    if revolutions is not None:
+        raise ValueError("revolutions= cannot be used with delay= (the angle is not modelled)")
+    tab = hermite_table(delay, 0.0, t_end + dt, 0.5 * dt,
+                        derivative=getattr(delay, "derivative", None), name="delay")
+    h, dh = tab.data[:, 0], tab.data[:, 1]
+    if np.any(h <= 0.0):
+        raise ValueError(f"delay(tau) must be > 0 (found {h.min():g})")
+    if np.any(dh >= 1.0):
+        raise ValueError("delay'(tau) must be < 1: the delayed instant tau - tau_n must move "
+                         f"forward (found a slope {dh.max():g})")
+    if dt >= h.min() / 4:
+        raise ValueError(f"dt = {dt:g} must be below min(delay)/4 = {h.min() / 4:g}")
+    state[2] = state[3] = 0.0
+    u0, du0 = state[0], state[1]
+    if history is not None:
+        raise ValueError("history= is not supported with delay= (the past is u = u(0))")
+    span = 2.0 * h[0]
+    anchors = [[-span, -params.omega0 * span, u0, 0.0, 0.0, 0.0], [0.0, 0.0, u0, 0.0, 0.0, 0.0]]
+    if du0 != 0.0:
+        anchors.append([0.0, 0.0, u0, du0, 0.0, 0.0])
+    p = K.parameter_vector(params, K.DELAY, tab.x0, tab.dx)
+    return _start(params, "delay", p, tab.data, state, anchors, dt, t_end, None, record_every,
+                  stop_mask)
 
 
 def _stop_mask(stop_on):
@@ -260,7 +354,7 @@ def _run(params, dt, st, record_every, model="full"):
     rec = np.empty((cap, K.NR))
     ev_t = np.empty(64)
     ev_k = np.empty(64, dtype=np.int64)
-    H, BP, rec, ev_t, ev_k = K.run(K.parameter_vector(params), y, fs, iss, st["H"], st["hidx"],
+    H, BP, rec, ev_t, ev_k = K.run(st["p"], st["tab"], y, fs, iss, st["H"], st["hidx"],
                                    st["BP"], st["bidx"], rec, ev_t, ev_k)
     st["H"], st["BP"] = H, BP
     code = int(iss[K.I_STATUS])

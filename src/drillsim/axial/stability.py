@@ -48,9 +48,9 @@ CRITICAL_DELAY = math.pi / math.sqrt(2.0)
 # Collocation nodes: Chebyshev collocation resolves an eigenvalue s when |s| tb_n is
 # below about 1.3 times the number of nodes; asking N >= R tb_n + _NODE_MARGIN for
 # every root within the radius R leaves a margin of at least 30 %.
-_NODE_MARGIN = 2
+_NODE_MARGIN = 16
 _MAX_NODES = 1024
-_INITIAL_RADIUS = 0.5
+_INITIAL_RADIUS = 2.0
 _NEWTON_STEPS = 50
 _NEWTON_STEP_TOL = 1e-12   # last Newton step, relative to 1 + |s|
 _RESIDUAL_TOL = 1e-10      # |P(s)| of an accepted root, relative to 1 + |s|^2
@@ -229,7 +229,7 @@ def characteristic_roots(tb_n, count=10):
             continue
         exponent = min(-roots[count - 1].real * tb_n, 700.0)
         needed = _nodes_for_radius(math.sqrt(1.0 + math.exp(exponent)), tb_n)
-        if True:
+        if nodes >= needed:
             return roots[:count]
         nodes = needed
     raise RuntimeError(

@@ -1,0 +1,85 @@
+"""Uniform cubic-Hermite tables: how callables reach the compiled kernel.
+
+An imposed bit speed ``f(tau)``, an imposed delay ``h(tau)`` or a friction law
+``<g>(omega)`` is a Python callable, which the compiled kernel cannot call.  It
+is sampled once on a uniform grid, its slopes are taken from the callable's
+derivative when one is given and otherwise from fourth-order finite
+differences, and the kernel interpolates the table by cubic Hermite
+(:func:`drillsim.kernel.table`).  Interpolation and slopes are both
+``O(dx^4)``, the order of the integrator, so a table does not cap the order.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["HermiteTable", "hermite_table", "slopes_from_samples"]
+
+
+class HermiteTable:
+    """A sampled function: ``values`` and ``slopes`` on ``x0 + dx * arange(m)``."""
+
+    def __init__(self, x0, dx, values, slopes):
+        self.x0 = float(x0)
+        self.dx = float(dx)
+        self.data = np.column_stack([values, slopes]).astype(np.float64)
+
+    @property
+    def x(self):
+        return self.x0 + self.dx * np.arange(self.data.shape[0])
+
+
+def slopes_from_samples(values, dx):
+    """Fourth-order finite-difference slopes of uniformly spaced samples (at least 5)."""
+    f = np.asarray(values, dtype=float)
+    if f.size < 5:
+        raise ValueError("a table needs at least 5 samples")
+    d = np.empty_like(f)
+    d[2:-2] = (f[:-4] - 8.0 * f[1:-3] + 8.0 * f[3:-1] - f[4:]) / 12.0
+    d[0] = (-25.0 * f[0] + 48.0 * f[1] - 36.0 * f[2] + 16.0 * f[3] - 3.0 * f[4]) / 12.0
+    d[1] = (-3.0 * f[0] - 10.0 * f[1] + 18.0 * f[2] - 6.0 * f[3] + f[4]) / 12.0
+    d[-1] = -(-25.0 * f[-1] + 48.0 * f[-2] - 36.0 * f[-3] + 16.0 * f[-4] - 3.0 * f[-5]) / 12.0
+    d[-2] = -(-3.0 * f[-1] - 10.0 * f[-2] + 18.0 * f[-3] - 6.0 * f[-4] + f[-5]) / 12.0
+    return d / dx
+
+
+def hermite_table(func, x0, x1, dx, derivative=None, name="function"):
+    """Sample ``func`` on ``[x0, x1]`` at spacing ``<= dx`` into a :class:`HermiteTable`.
+
+    Parameters
+    ----------
+    func : callable
+        Vectorised or scalar function of one variable.
+    x0, x1 : float
+        Range to cover (``x1 > x0``).
+    dx : float
+        Largest spacing.
+    derivative : callable, optional
+        ``func``'s derivative; finite differences of the samples otherwise.
+    name : str
+        Used in error messages (e.g. ``"rotation"``).
+    """
+    m = max(int(np.ceil((x1 - x0) / dx)) + 1, 5)
+    x = np.linspace(x0, x1, m)
+    values = _evaluate(func, x, name)
+    if derivative is not None:
+        slopes = _evaluate(derivative, x, f"derivative of {name}")
+    else:
+        slopes = slopes_from_samples(values, x[1] - x[0])
+    return HermiteTable(x0, x[1] - x[0], values, slopes)
+
+
+def _evaluate(func, x, name):
+    try:
+        values = np.asarray(func(x), dtype=float)
+        if values.shape != x.shape:
+            raise ValueError
+    except Exception:
+        try:
+            values = np.array([float(func(xi)) for xi in x])
+        except Exception as exc:
+            raise ValueError(f"{name}({x[0]:g}) could not be evaluated: {exc}") from exc
+    if not np.all(np.isfinite(values)):
+        bad = x[~np.isfinite(values)][0]
+        raise ValueError(f"{name} is not finite at {bad:g}")
+    return values
