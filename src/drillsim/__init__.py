@@ -19,3 +19,4 @@ from ._jit import NUMBA_ENABLED
 __all__ = ["Params", "PhysicalScales", "PRESETS", "simulate", "default_dt",
            "SimulationResult", "NUMBA_ENABLED"]
 __version__ = "0.1.0"
+from .sweep import sweep, SweepResult  # noqa: E402  (stability maps: docs/maps.md)

@@ -203,11 +203,67 @@ def _angle_history(params, state, history, dt, speed0):
     elif callable(history):
         anchors = list(_sampled_history(history, params, state, dt))
     else:
-        raise ValueError("history must be a callable history(tau) -> (u, du, phi, dphi) or None "
-                         "(to continue a result use result.continue_to)")
+        anchors = _anchor_array(history, params, state)
+        if anchors[0][1] > anchors[-1][1] - 2.0 * math.pi / params.n:
+            raise ValueError("history: the anchors must go back by one blade spacing in angle "
+                             "(Theta(0) - 2 pi / n)")
     last = anchors[-1]
     if last[3] != du0 or last[5] != dphi0:
         anchors.append([0.0, phi0, u0, du0, phi0, dphi0])
+    return anchors
+
+
+def _anchor_array(history, params, state):
+    """Anchors given as an array of rows ``(tau, u, du, phi, dphi)``, used as they are."""
+    try:
+        a = np.array(history, dtype=float)
+    except (TypeError, ValueError):
+        a = None
+    if a is None or a.ndim != 2 or a.shape[1] != 5 or a.shape[0] < 2:
+        raise ValueError("history must be None, a callable history(tau) -> (u, du, phi, dphi), "
+                         "or an array of anchors with rows (tau, u, du, phi, dphi) "
+                         "(to continue a result use result.continue_to)")
+    if not np.all(np.isfinite(a)):
+        raise ValueError("history: the anchors must be finite")
+    if np.any(np.diff(a[:, 0]) < 0.0) or a[-1, 0] != 0.0:
+        raise ValueError("history: anchor times must be non-decreasing and end at tau = 0")
+    theta = params.omega0 * a[:, 0] + a[:, 3]
+    if np.any(params.omega0 + a[:, 4] < 0.0) or np.any(np.diff(theta) < 0.0):
+        raise ValueError("history: the bit never turns backwards (omega0 + dphi >= 0)")
+    u0, phi0 = state[0], state[2]
+    if abs(a[-1, 1] - u0) > 1e-12 * (1 + abs(u0)) or abs(a[-1, 3] - phi0) > 1e-12 * (1 + abs(phi0)):
+        raise ValueError("the last anchor (tau = 0) must match state0 in position (u, phi)")
+    return [[r[0], params.omega0 * r[0] + r[3], r[1], r[2], r[3], r[4]] for r in a]
+
+
+def _time_history(params, state, history, dt, span):
+    """Anchors of the past for the time-keyed model (DELAY): ``u`` only, on ``[-span, 0]``."""
+    u0, du0 = state[0], state[1]
+    if history is None:
+        anchors = [[-span, -params.omega0 * span, u0, 0.0, 0.0, 0.0],
+                   [0.0, 0.0, u0, 0.0, 0.0, 0.0]]
+    elif callable(history):
+        m = int(math.ceil(span / dt)) + 1
+        taus = np.linspace(-span, 0.0, m)
+        vals = np.asarray(history(taus), dtype=float)
+        if vals.ndim != 2 or vals.shape[1] != m or vals.shape[0] < 2:
+            raise ValueError("history(tau) must return (u, du, ...) for an array of tau "
+                             f"(shape (>=2, m)); got shape {vals.shape}")
+        if not np.all(np.isfinite(vals[:2])):
+            raise ValueError("history(tau) returned non-finite values on tau <= 0")
+        if abs(vals[0, -1] - u0) > 1e-12 * (1 + abs(u0)):
+            raise ValueError("history(0) must match state0 in position: u is continuous "
+                             f"(history(0) gives u={vals[0, -1]!r}, state0 has u={u0!r})")
+        zeros = np.zeros(m)
+        anchors = list(np.column_stack([taus, params.omega0 * taus, vals[0], vals[1], zeros,
+                                        zeros]))
+    else:
+        anchors = _anchor_array(history, params, state)
+        if anchors[0][0] > -span:
+            raise ValueError(f"history: the anchors must reach back to tau = {-span:g} "
+                             "(1.5 times the initial delay)")
+    if anchors[-1][3] != du0:
+        anchors.append([0.0, 0.0, u0, du0, 0.0, 0.0])
     return anchors
 
 
@@ -230,8 +286,10 @@ def simulate(params: Params, t_end=None, dt=None, dphi0=None, state0=None, histo
     state0 : sequence of 4 floats, optional
         Initial ``(u, u', phi, phi')``.  ``(0, 0, 0, 0)`` is the exact, unstable
         nominal equilibrium, and a run from it stays there.
-    history : callable or None
-        ``history(tau) -> (u, du, phi, dphi)`` for an array ``tau <= 0``.  Default:
+    history : callable, array or None
+        ``history(tau) -> (u, du, phi, dphi)`` for an array ``tau <= 0`` (sampled at
+        spacing ``dt``), or an array of Hermite anchors with rows
+        ``(tau, u, du, phi, dphi)`` ending at ``tau = 0``, used as they are.  Default:
         nominal motion through the initial position, ``u = u(0)``, ``u' = 0`` and
         the bit turning at ``omega0`` (at ``rotation(0)`` with ``rotation=``) for all
         ``tau < 0`` (for the default state this is MODEL.md's ``u = phi = 0``).
@@ -253,7 +311,8 @@ def simulate(params: Params, t_end=None, dt=None, dphi0=None, state0=None, histo
         Prescribed delay (section 6.1): ``delay(tau)`` is ``tau_n(tau) > 0``, with
         ``delay' < 1``.  The axial dynamics runs with the depth of cut
         ``n [v0 tau_n + u(tau) - u(tau - tau_n)]`` (2.19); ``phi`` is held at 0.
-        The default history is ``u = u(0)`` for ``tau < 0``.  Needs a finite ``t_end``.
+        The default history is ``u = u(0)`` for ``tau < 0``; a ``history`` callable
+        needs to give ``(u, du)`` (further rows are ignored).  Needs a finite ``t_end``.
 
     Returns
     -------
@@ -312,13 +371,7 @@ def simulate(params: Params, t_end=None, dt=None, dphi0=None, state0=None, histo
     if dt >= h.min() / 4:
         raise ValueError(f"dt = {dt:g} must be below min(delay)/4 = {h.min() / 4:g}")
     state[2] = state[3] = 0.0
-    u0, du0 = state[0], state[1]
-    if history is not None:
-        raise ValueError("history= is not supported with delay= (the past is u = u(0))")
-    span = 2.0 * h[0]
-    anchors = [[-span, -params.omega0 * span, u0, 0.0, 0.0, 0.0], [0.0, 0.0, u0, 0.0, 0.0, 0.0]]
-    if du0 != 0.0:
-        anchors.append([0.0, 0.0, u0, du0, 0.0, 0.0])
+    anchors = _time_history(params, state, history, dt, 1.5 * h[0])
     p = K.parameter_vector(params, K.DELAY, tab.x0, tab.dx)
     return _start(params, "delay", p, tab.data, state, anchors, dt, t_end, None, record_every,
                   stop_mask)
@@ -364,17 +417,23 @@ def _run(params, dt, st, record_every, model="full"):
                             rec[:iss[K.I_NREC]].copy(), events, st, model=model)
 
 
-def continue_run(result, t_end=None, record_every=None, revolutions=None):
+def continue_run(result, t_end=None, record_every=None, revolutions=None, stop_on=None):
     """Continue ``result`` (see :meth:`SimulationResult.continue_to`)."""
     if result.status not in ("finished", "stopped"):
         raise ValueError(f"cannot continue a run whose status is {result.status!r}")
     if t_end is None and revolutions is None:
         raise ValueError("give t_end or revolutions to continue a run")
+    old = result._kernel_state
+    if result.model in ("rotation", "delay"):
+        # the imposed function was tabulated over the first run's [0, t_end + dt]
+        table_end = old["p"][K.P_TX0] + old["p"][K.P_TDX] * (old["tab"].shape[0] - 1)
+        if t_end is None or t_end > table_end:
+            raise ValueError(f"t_end must be given and <= {table_end:g} to continue a run with "
+                             "an imposed rotation or delay (its table ends there)")
     t_end = math.inf if t_end is None else _real(
         "t_end", t_end, lambda v: v > result.t_final, f"t_end > t_final = {result.t_final:g}")
     if revolutions is not None:
         revolutions = _real("revolutions", revolutions, lambda v: v > 0, "revolutions > 0")
-    old = result._kernel_state
     st = {key: (value.copy() if isinstance(value, np.ndarray) else value)
           for key, value in old.items()}
     fs = st["fs"]
@@ -384,6 +443,8 @@ def continue_run(result, t_end=None, record_every=None, revolutions=None):
     if record_every is None:
         record_every = int(st["iss"][K.I_RECORD_EVERY])
     st["iss"][K.I_RECORD_EVERY] = record_every
+    if stop_on is not None:
+        st["iss"][K.I_STOP_MASK] = _stop_mask(stop_on)
     return _run(result.params, result.dt, st, record_every, model=result.model)
 
 

@@ -139,7 +139,7 @@ class SimulationResult:
                        axial_stick_fraction=None, torsional_stick_fraction=None)
         return out
 
-    def continue_to(self, t_end=None, record_every=None, revolutions=None):
+    def continue_to(self, t_end=None, record_every=None, revolutions=None, stop_on=None):
         """Continue this run on the same grid; returns a new result.
 
         Parameters
@@ -151,13 +151,16 @@ class SimulationResult:
         revolutions : float, optional
             Stop when the bit has turned by ``2 pi revolutions`` more (the end
             time is then ``t_end`` or unbounded).
+        stop_on : iterable of str, optional
+            Event kinds that end the continuation (default: as this run).
 
         The new result covers ``[t_final, end]``: its arrays start at this
         run's last state and its summary averages over that interval only.
         """
         from .model import continue_run
 
-        return continue_run(self, t_end, record_every=record_every, revolutions=revolutions)
+        return continue_run(self, t_end, record_every=record_every, revolutions=revolutions,
+                            stop_on=stop_on)
 
     def __repr__(self):
         return (f"SimulationResult(status={self.status!r}, t=[{self.t_start:g}, "

@@ -1,0 +1,145 @@
+"""Simulation of the fast axial subsystem (4.3)-(4.5) with a frozen delay.
+
+The fast subsystem is the axial equation (3.1) with the delay frozen at
+``tb_n``, in the stretched time ``s = tau sqrt(n psi)``:
+
+    w1' = w2(s - tb_n) - w2(s)
+    w2' = w1 + lam_n gb,     gb = (1 - sign(w2 + vb0)) / 2     (4.3)-(4.5)
+
+with ``w1 = u(s - tb_n) - u(s) - vb0 (tb_n - tb_n0)`` and ``w2 = du/ds``.  It
+depends on four numbers only, ``(tb_n, vb0, tb_n0, lam_n)``.  drillsim runs it
+on the integrator core of the full model, with no second integrator: it is the
+full model's axial dynamics under an imposed constant delay (``simulate(...,
+delay=...)``) for the parameter set :func:`fast_params`, ``n = 1`` and
+``psi = 1``, for which the stretched time is the model's own time, ``u' = w2``,
+``w1 = vb0 tb_n0 - delta`` and ``lam_n gb = lam g``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..model import simulate, STRETCHED_STEP
+from ..params import Params, _check
+
+__all__ = ["fast_params", "FastResult", "simulate_fast", "equilibrium_speed"]
+
+
+def _positive(name, value):
+    return _check(name, value, lambda v: v > 0, f"{name} > 0")
+
+
+def fast_params(vb0, tb_n0, lam_n) -> Params:
+    """The parameter set whose axial dynamics under a frozen delay is the fast subsystem.
+
+    ``n = 1``, ``psi = 1`` (so ``s = tau``), ``lam = lam_n``,
+    ``W0 = lam_n + vb0 tb_n0`` and ``omega0 = 2 pi / tb_n0``, which give back
+    ``v0 = vb0`` and ``tau_n0 = tb_n0``; ``beta = 0`` (torsion is not integrated).
+    """
+    vb0, tb_n0 = _positive("vb0", vb0), _positive("tb_n0", tb_n0)
+    lam_n = _check("lam_n", lam_n, lambda v: v >= 0, "lam_n >= 0")
+    return Params(n=1, psi=1.0, beta=0.0, lam=lam_n, W0=lam_n + vb0 * tb_n0,
+                  omega0=2.0 * math.pi / tb_n0)
+
+
+def equilibrium_speed(tb_n, vb0, tb_n0):
+    """``w2`` of the equilibrium, ``-vb0 (tb_n - tb_n0) / tb_n`` (section 4, after (4.6))."""
+    return -vb0 * (tb_n - tb_n0) / tb_n
+
+
+class FastResult:
+    """A trajectory of the fast subsystem in its own variables.
+
+    Attributes
+    ----------
+    s, w1, w2 : ndarray
+        Stretched time and the state (4.3)-(4.4).
+    friction : ndarray
+        ``lam_n gb(w2)`` (4.5), with the Filippov value in stick.
+    mode : ndarray of int
+        As :attr:`drillsim.SimulationResult.mode` (slip_down, slip_up, axial_stick).
+    events : list of (float, str)
+        Mode switches.
+    status : str
+        ``finished``, ``bounced``, ``stopped`` or ``failed``.
+    run : SimulationResult
+        The underlying run of the core.
+    """
+
+    def __init__(self, run, vb0, tb_n0):
+        self.run = run
+        self.status = run.status
+        self.events = run.events
+        self.s = run.t
+        self.w2 = run.du
+        self.w1 = vb0 * tb_n0 - run.delta
+        self.friction = run.params.lam * run.g
+        self.mode = run.mode
+
+    @property
+    def bounced(self):
+        return self.run.bounced
+
+    def mean_friction(self):
+        """Time mean of ``lam_n gb`` over the run, integrated by the core."""
+        return self.run.summary()["mean_lambda_n_g"]
+
+
+def simulate_fast(tb_n, vb0, tb_n0, lam_n, s_end, *, w2_history=None, w2_0=None, ds=None,
+                  record_every=1, stop_on=()):
+    """Simulate the fast subsystem (4.3)-(4.5) from an initial function ``w2`` on ``[-tb_n, 0]``.
+
+    Parameters
+    ----------
+    tb_n, vb0, tb_n0, lam_n : float
+        Frozen delay, nominal speed and delay (stretched), and per-blade bluntness.
+    s_end : float
+        End of the run in stretched time.
+    w2_history : callable, optional
+        ``w2(s)`` for an array ``s <= 0``; default: the equilibrium
+        :func:`equilibrium_speed`.  ``w1(0)`` follows from (4.6).
+    w2_0 : float, optional
+        ``w2`` at ``s = 0`` (may differ from ``w2_history(0)``); default
+        ``w2_history(0) + 1e-3 vb0``, a small kick off the equilibrium.
+    ds : float, optional
+        Step in stretched time; default as the full model's, 0.05.
+    record_every, stop_on
+        As in :func:`drillsim.simulate`.
+
+    Returns
+    -------
+    FastResult
+    """
+    p = fast_params(vb0, tb_n0, lam_n)
+    tb_n = _positive("tb_n", tb_n)
+    ds = STRETCHED_STEP if ds is None else ds
+    span = 1.5 * tb_n
+    m = max(int(math.ceil(span / (ds / 4))) + 1, 9)
+    s = np.linspace(-span, 0.0, m)
+    if w2_history is None:
+        w2 = np.full(m, equilibrium_speed(tb_n, vb0, tb_n0))
+    else:
+        w2 = np.asarray(w2_history(s), dtype=float) * np.ones(m)
+        if not np.all(np.isfinite(w2)):
+            raise ValueError("w2_history returned non-finite values on [-1.5 tb_n, 0]")
+    # u(s) = -int_s^0 w2, by the trapezoid rule corrected with end slopes (O(h^4))
+    from scipy.integrate import cumulative_simpson
+
+    u = cumulative_simpson(w2, x=s, initial=0.0)
+    u -= u[-1]
+    if w2_0 is None:
+        w2_0 = w2[-1] + 1e-3 * vb0
+    anchors = np.column_stack([s, u, w2, np.zeros(m), np.zeros(m)])
+    run = simulate(p, s_end, dt=ds, state0=(0.0, float(w2_0), 0.0, 0.0), history=anchors,
+                   record_every=record_every, stop_on=stop_on, delay=_constant(tb_n))
+    return FastResult(run, vb0, tb_n0)
+
+
+def _constant(value):
+    def delay(tau):
+        return np.full(np.shape(tau), value)
+
+    delay.derivative = lambda tau: np.zeros(np.shape(tau))
+    return delay

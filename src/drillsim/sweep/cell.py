@@ -1,0 +1,155 @@
+"""One cell of a sweep: the full-model run, cut into windows, and its record.
+
+:func:`run_cell` runs ``transient`` revolutions, then the measured window of
+``revolutions - transient`` in two halves of equal revolutions (each a
+:meth:`~drillsim.result.SimulationResult.continue_to` of the previous run, so
+the trajectory is one and the same), with ``record_every=0`` throughout: only
+the integrator's running integrals and the events are used.  It returns one
+record (a dict of scalars, the fields of :data:`FIELDS`) which
+:mod:`drillsim.sweep.classify` has labelled.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..model import simulate
+from .classify import (AXIAL_EVENT_KINDS, AXIAL_REGIMES, TORSIONAL_REGIMES, classify_axial,
+                       classify_torsional, rms_ratio)
+
+__all__ = ["FIELDS", "STATUSES", "MAP_STRETCHED_STEP", "run_cell", "empty_columns", "map_dt"]
+
+#: Run statuses of a cell (their index is the stored code).
+STATUSES = ("finished", "bounced", "not_drilling", "failed")
+
+NAN = float("nan")
+
+#: Every per-cell field: name -> (dtype, fill value, description).
+FIELDS = {
+    "axial": ("i1", -1, "axial regime code, index into AXIAL_REGIMES"),
+    "torsional": ("i1", -1, "torsional regime code, index into TORSIONAL_REGIMES"),
+    "status": ("i1", -1, "status of the cell's last run, index into STATUSES"),
+    "t_bounce": ("f8", NAN, "time of bit bouncing (NaN if none)"),
+    "revolutions_reached": ("f8", NAN, "bit revolutions done when the run ended"),
+    "t_final": ("f8", NAN, "time at which the run ended"),
+    "std_dphi": ("f8", NAN, "(1/T) int phi'^2 over the window (mean square, section 5.3)"),
+    "rms_dphi": ("f8", NAN, "sqrt(std_dphi)"),
+    "mean_lambda_n_g": ("f8", NAN, "lambda_n <g> over the window"),
+    "axial_stick_fraction": ("f8", NAN, "share of the window in axial stick"),
+    "torsional_stick_fraction": ("f8", NAN, "share of the window with the bit stopped"),
+    "rms_dphi_first": ("f8", NAN, "rms(phi') over the first half of the window"),
+    "rms_dphi_second": ("f8", NAN, "rms(phi') over the second half of the window"),
+    "rms_ratio": ("f8", NAN, "rms_dphi_second / rms_dphi_first"),
+    "axial_events": ("i4", -1, "axial stick and contact-loss events in the window"),
+    "torsional_sticks": ("i4", -1, "torsional stick events in the window"),
+    "steps": ("i8", -1, "integrator steps of the whole cell"),
+    "dt": ("f8", NAN, "the step used"),
+}
+
+_AVERAGED = ("std_dphi", "mean_lambda_n_g", "axial_stick_fraction", "torsional_stick_fraction")
+
+
+def empty_columns(n: int) -> dict:
+    """Arrays of length ``n`` for every field, filled with the fill values."""
+    return {name: np.full(n, fill, dtype=dtype) for name, (dtype, fill, _) in FIELDS.items()}
+
+
+def _combine(summaries):
+    """Time averages over consecutive intervals, weighted by their durations."""
+    total = 0.0
+    acc = dict.fromkeys(_AVERAGED, 0.0)
+    for s in summaries:
+        T = s["averaged_until"] - s["t_start"]
+        if T <= 0 or s["std_dphi"] is None:
+            continue
+        total += T
+        for key in _AVERAGED:
+            acc[key] += s[key] * T
+    if total <= 0:
+        return {key: NAN for key in _AVERAGED}
+    return {key: value / total for key, value in acc.items()}
+
+
+def run_cell(params, dt, revolutions, transient) -> dict:
+    """Simulate and classify one cell.
+
+    Parameters
+    ----------
+    params : Params
+        The cell's parameters.
+    dt : float
+        Step of the integrator.
+    revolutions : float
+        Total bit revolutions (MODEL.md's "N bit revolutions").
+    transient : float
+        Revolutions discarded before the measured window, ``0 <= transient < revolutions``.
+
+    Returns
+    -------
+    dict
+        One value per name of :data:`FIELDS`.  Averaged figures are over the
+        measured window; for a run that bounced (or failed) they are over
+        ``[0, t_end]`` of the whole run, as MODEL.md asks of bouncing runs.
+    """
+    rec = {name: fill for name, (_, fill, _) in FIELDS.items()}
+    rec["dt"] = float(dt)
+    if not params.drilling:
+        rec.update(axial=AXIAL_REGIMES.index("not_drilling"),
+                   torsional=TORSIONAL_REGIMES.index("none"),
+                   status=STATUSES.index("not_drilling"), revolutions_reached=0.0, t_final=0.0,
+                   axial_events=0, torsional_sticks=0, steps=0)
+        return rec
+    half = 0.5 * (revolutions - transient)
+    segments = ([transient] if transient > 0 else []) + [half, half]
+    n_transient = len(segments) - 2
+    summaries, events = [], []
+    run = None
+    for revs in segments:
+        run = (simulate(params, dt=dt, revolutions=revs, record_every=0) if run is None
+               else run.continue_to(revolutions=revs, record_every=0))
+        summaries.append(run.summary())
+        events.append(run.events)
+        if run.status != "finished":
+            break
+    status = run.status
+    rec["status"] = STATUSES.index(status)
+    rec["t_final"] = run.t_final
+    theta = params.omega0 * run.t_final + run.final_state[2]
+    rec["revolutions_reached"] = theta / (2.0 * math.pi)
+    rec["steps"] = sum(s["steps"] for s in summaries)
+    if status == "bounced":
+        rec["t_bounce"] = float(run.t_bounce)
+    complete = status == "finished" and len(summaries) == len(segments)
+    window = summaries[n_transient:] if complete else summaries
+    window_events = [e for evs in events[n_transient:] for e in evs] if complete else \
+        [e for evs in events for e in evs]
+    figures = _combine(window)
+    rec.update(figures)
+    rec["rms_dphi"] = math.sqrt(figures["std_dphi"]) if figures["std_dphi"] >= 0 else NAN
+    rec["axial_events"] = sum(1 for _, k in window_events if k in AXIAL_EVENT_KINDS)
+    rec["torsional_sticks"] = sum(1 for _, k in window_events if k == "torsional_stick")
+    if complete:
+        first, second = summaries[n_transient]["rms_dphi"], summaries[n_transient + 1]["rms_dphi"]
+        rec["rms_dphi_first"], rec["rms_dphi_second"] = first, second
+        rec["rms_ratio"] = rms_ratio(first, second)
+    axial = classify_axial(drilling=True, status=status, window_events=window_events,
+                           axial_stick_fraction=figures["axial_stick_fraction"],
+                           mean_lambda_n_g=figures["mean_lambda_n_g"])
+    torsional = classify_torsional(axial=axial, window_events=window_events,
+                                   torsional_stick_fraction=figures["torsional_stick_fraction"],
+                                   rms_first=rec["rms_dphi_first"] if complete else 0.0,
+                                   rms_second=rec["rms_dphi_second"] if complete else 0.0)
+    rec["axial"] = AXIAL_REGIMES.index(axial)
+    rec["torsional"] = TORSIONAL_REGIMES.index(torsional)
+    return rec
+
+
+#: Stretched step ``dt sqrt(n psi)`` of the maps (drillsim's default is 0.05); see docs/maps.md.
+MAP_STRETCHED_STEP = 0.1
+
+
+def map_dt(params) -> float:
+    """The maps' step: ``MAP_STRETCHED_STEP / sqrt(n psi)``, at most ``tau_n0 / 20``."""
+    return min(MAP_STRETCHED_STEP / params.sqrt_npsi, params.tau_n0 / 20.0)

@@ -1,0 +1,164 @@
+"""The grid of a parameter study: its axes, its cells and how they are batched.
+
+A grid is the Cartesian product of one or more axes, each a parameter of
+:class:`~drillsim.params.Params` with a list of values.  Cells are numbered in
+C order (the last axis varies fastest), and batched into *chunks* of
+consecutive cells; a chunk is the unit of work sent to an executor and the
+unit written to a store.  The chunk layout depends only on the grid and the
+chunk size, never on the executor, so a store can be resumed with any executor.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import numbers
+
+import numpy as np
+
+from ..params import Params
+
+__all__ = ["PARAM_NAMES", "Grid", "Chunk", "make_grid", "default_chunk_size", "make_chunks",
+           "estimated_cost"]
+
+#: The parameters a grid may vary (the six groups of :class:`Params`).
+PARAM_NAMES = ("n", "psi", "beta", "lam", "W0", "omega0")
+
+#: Default chunk size: aim for this many chunks, with at most ``MAX_CHUNK`` cells each.
+TARGET_CHUNKS = 256
+MAX_CHUNK = 64
+
+
+@dataclasses.dataclass(frozen=True)
+class Grid:
+    """Axes of a parameter study over a base parameter set.
+
+    Attributes
+    ----------
+    base : Params
+        Values of the parameters that the grid does not vary.
+    dims : tuple of str
+        Names of the varied parameters, in the order given.
+    coords : tuple of ndarray
+        Values of each axis (float64; ``n`` holds integers stored as floats).
+    """
+
+    base: Params
+    dims: tuple
+    coords: tuple
+
+    @property
+    def shape(self) -> tuple:
+        return tuple(len(c) for c in self.coords)
+
+    @property
+    def size(self) -> int:
+        return int(np.prod(self.shape, dtype=np.int64))
+
+    def cell_values(self, flat: int) -> dict:
+        """The varied parameters of cell ``flat`` (C order)."""
+        index = np.unravel_index(flat, self.shape)
+        out = {}
+        for name, axis, i in zip(self.dims, self.coords, index):
+            value = float(axis[i])
+            out[name] = int(value) if name == "n" else value
+        return out
+
+    def cell_params(self, flat: int) -> Params:
+        """The full :class:`Params` of cell ``flat``."""
+        return self.base.replace(**self.cell_values(flat))
+
+
+def _axis(name, values):
+    if isinstance(values, (str, bytes)) or not np.iterable(values):
+        raise ValueError(f"{name}: give a sequence of values to sweep over, got {values!r}")
+    values = list(values)
+    if not values:
+        raise ValueError(f"{name}: the list of values is empty")
+    out = []
+    for v in values:
+        if isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real):
+            raise ValueError(f"{name}: values must be real numbers, got {v!r}")
+        v = float(v)
+        if not math.isfinite(v):
+            raise ValueError(f"{name}: values must be finite, got {v!r}")
+        if name == "n" and not (v.is_integer() and v >= 1):
+            raise ValueError(f"n: values must be integers >= 1, got {v!r}")
+        out.append(v)
+    if len(set(out)) != len(out):
+        raise ValueError(f"{name}: the values contain duplicates")
+    return np.array(out, dtype=np.float64)
+
+
+def make_grid(base_params, axes: dict) -> Grid:
+    """Validate ``axes`` (name -> values) against ``base_params`` and build the grid.
+
+    Every cell's parameters are validated too (e.g. a negative ``lam``), so that
+    an invalid grid fails before any work is done, with the parameter named.
+    """
+    if not isinstance(base_params, Params):
+        raise ValueError(f"base_params must be a drillsim.Params, got {type(base_params).__name__}")
+    if not axes:
+        raise ValueError("give at least one parameter to sweep over, e.g. W0=[...], "
+                         f"among {', '.join(PARAM_NAMES)}")
+    dims, coords = [], []
+    for name, values in axes.items():
+        if name not in PARAM_NAMES:
+            raise ValueError(f"unknown parameter {name!r} to sweep over; valid names: "
+                             f"{', '.join(PARAM_NAMES)}")
+        coords.append(_axis(name, values))
+        dims.append(name)
+    for name, axis in zip(dims, coords):    # each value valid (Params checks its range)
+        for v in axis:
+            try:
+                base_params.replace(**{name: int(v) if name == "n" else float(v)})
+            except ValueError as exc:
+                raise ValueError(f"{name}: value {v!r} is invalid: {exc}") from None
+    return Grid(base=base_params, dims=tuple(dims), coords=tuple(coords))
+
+
+def default_chunk_size(size: int) -> int:
+    """Cells per chunk: ``ceil(size / 256)``, between 1 and 64.
+
+    A function of the number of cells only (not of the workers), so that a
+    store's layout does not depend on where it is computed.
+    """
+    return int(min(MAX_CHUNK, max(1, math.ceil(size / TARGET_CHUNKS))))
+
+
+@dataclasses.dataclass(frozen=True)
+class Chunk:
+    """Consecutive cells ``start <= flat < stop`` (C order) of the grid."""
+
+    index: int
+    start: int
+    stop: int
+
+    @property
+    def cells(self) -> range:
+        return range(self.start, self.stop)
+
+    def __len__(self):
+        return self.stop - self.start
+
+
+def make_chunks(size: int, chunk_size: int) -> list:
+    """Split ``size`` cells into chunks of ``chunk_size`` (the last may be shorter)."""
+    return [Chunk(i, start, min(start + chunk_size, size))
+            for i, start in enumerate(range(0, size, chunk_size))]
+
+
+def estimated_cost(params: Params, dt: float, revolutions: float) -> float:
+    """A rough number of integrator steps for one cell, used only to order the work.
+
+    Zero when the bit does not drill; the steps of ``revolutions`` at the nominal
+    speed otherwise, divided by 20 where section 4.3 predicts early bouncing
+    (``W0 > 2.5 lam`` below ``omega_s``).  It changes the order in which chunks
+    are submitted (costliest first) and the time-left estimate, never a result.
+    """
+    if not params.drilling:
+        return 0.0
+    steps = 2.0 * math.pi * revolutions / (params.omega0 * dt)
+    if params.W0 > 2.5 * params.lam and params.omega0 < params.omega_s:
+        steps /= 20.0
+    return steps
