@@ -90,8 +90,11 @@ class SimulationResult:
         return tuple(float(v) for v in self._kernel_state["y"][:4])
 
     def mode_names(self):
-        """The recorded modes as strings."""
-        return [K.MODE_NAMES[m] for m in self.mode]
+        """The recorded modes as strings (the reduced model: "turning" or "torsional_stick")."""
+        names = K.MODE_NAMES
+        if self.model == "reduced":
+            names = ("turning",) + names[1:]
+        return [names[m] for m in self.mode]
 
     # -- figures --------------------------------------------------------------
     def summary(self) -> dict:
@@ -131,7 +134,8 @@ class SimulationResult:
                 std_dphi=float(q2 / T),
                 rms_dphi=float(math.sqrt(max(q2, 0.0) / T)),
                 mean_lambda_n_g=float(self.params.lam_n * qg / T),
-                axial_stick_fraction=float((fs[K.F_T_AXIAL_STICK] - ks["stick0"][0]) / T),
+                axial_stick_fraction=(None if self.model == "reduced" else
+                                      float((fs[K.F_T_AXIAL_STICK] - ks["stick0"][0]) / T)),
                 torsional_stick_fraction=float((fs[K.F_T_TORSIONAL_STICK] - ks["stick0"][1]) / T),
             )
         else:

@@ -147,7 +147,7 @@ def run_cell(params, dt, revolutions, transient) -> dict:
 
 
 #: Stretched step ``dt sqrt(n psi)`` of the maps (drillsim's default is 0.05); see docs/maps.md.
-MAP_STRETCHED_STEP = 0.1
+MAP_STRETCHED_STEP = 0.15
 
 
 def map_dt(params) -> float:

@@ -1,0 +1,301 @@
+"""Stability maps of the paper: Figures 6, 7 and 21 (section 4.3 and 6.2.1).
+
+Each figure is a computation (``figNN_data``: a :func:`drillsim.sweep` over the
+figure's grid, returning a :class:`~drillsim.sweep.SweepResult`), numbers derived
+from it (:func:`bouncing_transition`, :func:`prediction_agreement`) and a drawing
+(``plot_figNN``, the only functions that import matplotlib).  The grids, their
+ranges and the choices the captions leave open are stated in ``docs/maps.md``.
+
+The predictions drawn over the maps are the paper's, computed here from their
+formulas: no bouncing while ``W0 / lam < 2`` (4.20), and a stable axial
+equilibrium above ``omega_s = 2 sqrt(2 psi / n)`` (section 4.3).
+"""
+
+from __future__ import annotations
+
+import typing
+
+import numpy as np
+
+from .params import Params
+from .sweep import SweepResult, sweep
+
+__all__ = ["FIG06_BASE", "FIG07_BASE", "FIG21_BASE", "QUICK", "fig06_data", "fig07_data",
+           "fig21_data", "predicted_axial_regime", "prediction_agreement",
+           "bouncing_transition", "Transition", "plot_fig06", "plot_fig07", "plot_fig21"]
+
+#: Figure 6's caption: n = 6, beta = 0.276, omega0 = 4, psi = 63.1 (W0 and lam are swept).
+FIG06_BASE = Params(n=6, psi=63.1, beta=0.276, lam=2.0, W0=3.0, omega0=4.0)
+#: Figure 7's caption: n = 6, beta = 0.43, lam = 4.2 (omega0, W0 and psi are swept).
+FIG07_BASE = Params(n=6, psi=63.1, beta=0.43, lam=4.2, W0=6.0, omega0=4.0)
+#: Figure 21's caption: n = 6, beta = 0.276, psi = 63.1; the caption gives no lam:
+#: drillsim uses lam = 2.3, the value of its ``fig11`` preset.
+FIG21_BASE = Params(n=6, psi=63.1, beta=0.276, lam=2.3, W0=3.44, omega0=4.0)
+
+#: Resolutions of ``--quick`` (each map well under a minute on two cores).
+QUICK = {"fig06": 20, "fig07": (10, 8), "fig21": (12, 10)}
+
+
+def _axis(lo, hi, n):
+    return np.round(np.linspace(lo, hi, int(n)), 10)
+
+
+def fig06_data(resolution=100, *, revolutions=300, W0_range=(0.1, 10.0), lam_range=(0.1, 10.0),
+               **sweep_kwargs) -> SweepResult:
+    """Figure 6: the axial regimes in the (W0, lam) plane.
+
+    Parameters
+    ----------
+    resolution : int
+        Cells per axis (default 100: 100 x 100 cells, W0 and lam in steps of 0.1).
+    revolutions : float
+        Bit revolutions per cell (the paper: 300).
+    W0_range, lam_range : (float, float)
+        Ranges of the axes (inclusive).
+    **sweep_kwargs
+        Passed to :func:`drillsim.sweep` (``executor``, ``store``, ``progress``, ``dt``, ...).
+
+    Returns
+    -------
+    SweepResult
+        Dimensions ``(W0, lam)``.
+    """
+    return sweep(FIG06_BASE, W0=_axis(*W0_range, resolution), lam=_axis(*lam_range, resolution),
+                 revolutions=revolutions, **sweep_kwargs)
+
+
+def fig07_data(resolution=(40, 40), *, psis=(30.0, 63.1, 120.0), revolutions=300,
+               omega0_range=(1.0, 16.0), W0_range=(2.1, 14.7), **sweep_kwargs) -> SweepResult:
+    """Figure 7: the axial regimes in the (omega0, W0) plane for several psi.
+
+    Parameters
+    ----------
+    resolution : (int, int)
+        Cells along omega0 and along W0.
+    psis : sequence of float
+        The values of psi (one panel each); ``omega_s = 9.17`` for psi = 63.1.
+    omega0_range, W0_range : (float, float)
+        Ranges of the axes; the default W0 range is ``lam * [0.5, 3.5]``.
+    **sweep_kwargs
+        Passed to :func:`drillsim.sweep`.
+
+    Returns
+    -------
+    SweepResult
+        Dimensions ``(psi, omega0, W0)``.
+    """
+    n_omega, n_w = resolution
+    return sweep(FIG07_BASE, psi=list(psis), omega0=_axis(*omega0_range, n_omega),
+                 W0=_axis(*W0_range, n_w), revolutions=revolutions, **sweep_kwargs)
+
+
+def fig21_data(resolution=(45, 40), *, revolutions=300, omega0_range=(1.0, 12.0),
+               ratio_range=(1.05, 4.0), base=FIG21_BASE, **sweep_kwargs) -> SweepResult:
+    """Figure 21: the bouncing transition against omega0 (section 6.2.1).
+
+    Parameters
+    ----------
+    resolution : (int, int)
+        Cells along omega0 and along ``W0 / lam``.
+    omega0_range : (float, float)
+        Range of omega0; ``omega_s = 9.17`` for the caption's psi = 63.1, n = 6.
+    ratio_range : (float, float)
+        Range of ``W0 / lam``; ``W0 = lam * ratio`` at the base's ``lam``.
+    base : Params
+        The fixed parameters (caption: n = 6, beta = 0.276, psi = 63.1; lam = 2.3).
+    **sweep_kwargs
+        Passed to :func:`drillsim.sweep`.
+
+    Returns
+    -------
+    SweepResult
+        Dimensions ``(omega0, W0)``.
+    """
+    n_omega, n_ratio = resolution
+    W0 = np.round(base.lam * np.linspace(*ratio_range, int(n_ratio)), 10)
+    return sweep(base, omega0=_axis(*omega0_range, n_omega), W0=W0, revolutions=revolutions,
+                 **sweep_kwargs)
+
+
+# -- numbers derived from a map ----------------------------------------------------
+
+def predicted_axial_regime(params: Params) -> str:
+    """The axial regime section 4.3 predicts (nominal delay, no torsional vibration).
+
+    ``not_drilling`` if ``W0 <= lam``; ``equilibrium`` if ``omega0 > omega_s``
+    (``tb_n0 < pi / sqrt(2)``); ``bouncing`` if ``W0 / lam >= 2`` (4.20 fails);
+    ``limit_cycle`` otherwise.
+    """
+    if not params.drilling:
+        return "not_drilling"
+    if params.omega0 > params.omega_s:
+        return "equilibrium"
+    if params.W0 >= 2.0 * params.lam:
+        return "bouncing"
+    return "limit_cycle"
+
+
+def prediction_agreement(result: SweepResult) -> dict:
+    """How often the map's bouncing / not bouncing agrees with section 4.3's prediction.
+
+    Returns
+    -------
+    dict
+        ``cells`` (drilling cells that did not fail), ``agree`` (share where
+        "bounced" equals "predicted to bounce"), ``bounced_not_predicted`` and
+        ``predicted_not_bounced`` (counts), and ``failed`` (cells the integrator
+        could not finish, left out).
+    """
+    axial = result.axial_regime.ravel()
+    n_cells = n_agree = bnp = pnb = 0
+    for flat, regime in enumerate(axial):
+        if regime in ("not_drilling", "failed"):
+            continue
+        p = result.params_at(np.unravel_index(flat, result.shape))
+        predicted = predicted_axial_regime(p) == "bouncing"
+        bounced = regime == "bouncing"
+        n_cells += 1
+        n_agree += predicted == bounced
+        bnp += bounced and not predicted
+        pnb += predicted and not bounced
+    return {"cells": n_cells, "agree": n_agree / n_cells if n_cells else float("nan"),
+            "bounced_not_predicted": bnp, "predicted_not_bounced": pnb,
+            "failed": int(np.sum(axial == "failed"))}
+
+
+class Transition(typing.NamedTuple):
+    """The bouncing transition along ``W0 / lam``, one value per cell of another axis."""
+
+    across: str                #: the other axis (e.g. ``"lam"`` or ``"omega0"``)
+    values: np.ndarray         #: its values
+    last_drilling: np.ndarray  #: largest W0/lam below ``first_bouncing`` that did not bounce
+    first_bouncing: np.ndarray  #: smallest W0/lam that bounced (NaN: none did)
+    estimate: np.ndarray       #: midpoint of the two (NaN where undefined)
+
+
+def bouncing_transition(result: SweepResult, across: str) -> Transition:
+    """The smallest ``W0 / lam`` that bounces, for each value of the axis ``across``.
+
+    ``result`` must have ``W0`` among its dimensions and exactly one other
+    (``across``); ``lam`` is that axis or the base's.  Cells that failed are
+    skipped.  Where the bouncing region is not one interval the *first* bouncing
+    ratio is reported.
+    """
+    if set(result.dims) != {"W0", across}:
+        raise ValueError(f"bouncing_transition needs a result over (W0, {across}), "
+                         f"got {result.dims}")
+    regimes = result.axial_regime
+    if result.dims[0] != "W0":
+        regimes = regimes.T
+    W0 = result.coords["W0"]
+    values = result.coords[across]
+    last = np.full(values.size, np.nan)
+    first = np.full(values.size, np.nan)
+    for j, v in enumerate(values):
+        lam = v if across == "lam" else result.base.lam
+        ratio = W0 / lam
+        column = regimes[:, j]
+        order = np.argsort(ratio)
+        for i in order:
+            if column[i] == "bouncing":
+                first[j] = ratio[i]
+                break
+            if column[i] in ("limit_cycle", "equilibrium"):
+                last[j] = ratio[i]
+    estimate = np.where(np.isfinite(first) & np.isfinite(last), 0.5 * (first + last), np.nan)
+    return Transition(across, values, last, first, estimate)
+
+
+# -- drawing ---------------------------------------------------------------------
+
+def plot_fig06(result: SweepResult, ax=None):
+    """Figure 6: the (W0, lam) map with the prediction W0 / lam = 2 (4.20) drawn over it."""
+    import matplotlib.pyplot as plt
+
+    if ax is None:
+        _, ax = plt.subplots(figsize=(6.4, 5.2), layout="constrained")
+    result.plot("axial_regime", x="W0", y="lam", ax=ax)
+    W0 = result.coords["W0"]
+    lo, hi = W0.min(), W0.max()
+    w = np.linspace(lo, hi, 200)
+    ax.plot(w, w / 2.0, "r--", lw=1.5, label=r"$\mathcal{W}_o/\lambda = 2$ (4.20)")
+    ax.plot(w, w, "w:", lw=1.0, label=r"$\mathcal{W}_o = \lambda$")
+    tr = bouncing_transition(result, "lam")
+    ok = np.isfinite(tr.estimate)
+    ax.plot(tr.estimate[ok] * tr.values[ok], tr.values[ok], "y-", lw=1.2,
+            label="bouncing transition (map)")
+    ax.set_xlim(*_limits(W0))
+    ax.set_ylim(*_limits(result.coords["lam"]))
+    b = result.base
+    ax.set_title(f"Figure 6: n={b.n}, beta={b.beta:g}, omega0={b.omega0:g}, psi={b.psi:g}; "
+                 f"{result.attrs.get('revolutions', 0):g} revolutions", fontsize="medium")
+    ax.legend(loc="upper left", fontsize="small", framealpha=0.85)
+    return ax
+
+
+def plot_fig07(result: SweepResult, fig=None):
+    """Figure 7: one (omega0, W0) panel per psi with omega_s and W0 = 2 lam drawn over it."""
+    import matplotlib.pyplot as plt
+
+    psis = result.coords["psi"]
+    if fig is None:
+        fig = plt.figure(figsize=(4.6 * len(psis), 4.4), layout="constrained")
+    axes = fig.subplots(1, len(psis), squeeze=False, sharey=True)[0]
+    lam = result.base.lam
+    for ax, psi in zip(axes, psis):
+        sub = result.select(psi=psi)
+        sub.plot("axial_regime", x="omega0", y="W0", ax=ax, colorbar=ax is axes[-1])
+        omega_s = sub.base.omega_s
+        ax.axvline(omega_s, color="r", ls="--", lw=1.4, label=rf"$\omega_s$ = {omega_s:.2f}")
+        ax.axhline(2 * lam, color="r", ls=":", lw=1.4, label=r"$\mathcal{W}_o = 2\lambda$")
+        ax.axhline(lam, color="w", ls=":", lw=1.0)
+        ax.set_title(f"psi = {psi:g}", fontsize="medium")
+        if ax is axes[0]:
+            ax.legend(loc="lower right", fontsize="small", framealpha=0.85)
+    b = result.base
+    fig.suptitle(f"Figure 7: n={b.n}, beta={b.beta:g}, lam={b.lam:g}; "
+                 f"{result.attrs.get('revolutions', 0):g} revolutions", fontsize="medium")
+    return fig
+
+
+def plot_fig21(result: SweepResult, fig=None):
+    """Figure 21: the (omega0, W0/lam) map and the bouncing transition against omega0."""
+    import matplotlib.pyplot as plt
+
+    if fig is None:
+        fig = plt.figure(figsize=(11, 4.4), layout="constrained")
+    ax1, ax2 = fig.subplots(1, 2)
+    lam = result.base.lam
+    scaled = SweepResult(result.base, ("omega0", "W0/lam"),
+                         [result.coords["omega0"], result.coords["W0"] / lam],
+                         result.data, attrs=result.attrs)
+    scaled.plot("axial_regime", x="omega0", y="W0/lam", ax=ax1)
+    ax1.set_ylabel(r"$\mathcal{W}_o / \lambda$")
+    omega_s = result.base.omega_s
+    tr = bouncing_transition(result, "omega0")
+    for ax in (ax1, ax2):
+        ax.axvline(omega_s, color="r", ls="--", lw=1.4, label=rf"$\omega_s$ = {omega_s:.2f}")
+        ax.axhline(2.0, color="r", ls=":", lw=1.4, label=r"$\mathcal{W}_o/\lambda = 2$ (4.20)")
+    ax1.plot(tr.values, tr.estimate, "y-", lw=1.2, label="transition (map)")
+    ax1.legend(loc="upper left", fontsize="small", framealpha=0.85)
+    ok = np.isfinite(tr.first_bouncing)
+    ax2.fill_between(tr.values, tr.last_drilling, tr.first_bouncing, color="0.8",
+                     label="between last drilling and first bouncing cell")
+    ax2.plot(tr.values[ok], tr.first_bouncing[ok], "k.-", label="first bouncing W0/lam")
+    ax2.set_xlabel(r"$\omega_o$")
+    ax2.set_ylabel(r"bouncing transition $\mathcal{W}_o / \lambda$")
+    ax2.set_xlim(*_limits(result.coords["omega0"]))
+    ax2.set_ylim(1.0, float(np.nanmax(result.coords["W0"] / lam)) + 0.1)
+    ax2.legend(loc="upper left", fontsize="small")
+    ax2.grid(alpha=0.3)
+    b = result.base
+    fig.suptitle(f"Figure 21: n={b.n}, beta={b.beta:g}, psi={b.psi:g}, lam={b.lam:g}; "
+                 f"{result.attrs.get('revolutions', 0):g} revolutions", fontsize="medium")
+    return fig
+
+
+def _limits(c):
+    c = np.asarray(c, dtype=float)
+    if c.size == 1:
+        return c[0] - 0.5, c[0] + 0.5
+    return c[0] - 0.5 * (c[1] - c[0]), c[-1] + 0.5 * (c[-1] - c[-2])

@@ -1,0 +1,177 @@
+"""The reduced torsional model (5.3)/(5.7) on the integrator core.
+
+    phi'' + phi = -(1 - beta) lam <g>(omega0 + phi')
+
+with the torsional stick of (2.17)-(2.18): when ``Theta' = omega0 + phi'`` reaches
+0 with ``phi'' < 0`` the bit stops, ``phi`` falls at the rate ``omega0``, and it
+turns again when ``-phi - (1 - beta) lam <g>(0) > 0``.  ``<g>`` is the averaged
+wearflat friction of the fast axial dynamics: the analytical law ``G_a`` (5.6),
+or the numerical one, the mean friction of the fast subsystem's limit cycle
+(:func:`numerical_law`).  Both are zero from a cutoff speed on; crossing it is
+located as an event, so the jump of the law there does not cost accuracy.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+
+import numpy as np
+
+from .. import kernel as K
+from ..model import _common_args, _initial_state, _not_drilling, _start, NO_TABLE
+from ..params import Params
+from ..tables import HermiteTable, slopes_from_samples
+from .law import G_a, cutoff_speed, dG_a
+
+__all__ = ["simulate", "NumericalLaw", "numerical_law", "analytical_law_table"]
+
+LAWS = ("analytical", "numerical")
+
+
+def analytical_law_table(params, cutoff="omega_s", points=2049):
+    """``G_a`` (5.6) and its derivative tabulated on ``[0, cutoff speed]``."""
+    speed = cutoff_speed(params, cutoff)
+    omega = np.linspace(0.0, speed, points)
+    values = G_a(omega, params, cutoff="formula")
+    slopes = dG_a(omega, params, cutoff="formula")
+    return HermiteTable(0.0, omega[1] - omega[0], values, slopes), speed
+
+
+class NumericalLaw:
+    """The numerical velocity-weakening law ``<g>(omega)`` of one parameter set.
+
+    Attributes
+    ----------
+    omega : ndarray
+        Speeds at which the fast subsystem's limit cycle was computed.
+    gbar : ndarray
+        Its mean of ``gb`` over one period (``mean_friction / lam_n``).
+    cutoff : float
+        Speed from which no axial limit cycle exists (the equilibrium is stable):
+        ``<g> = 0`` at and above it.
+    table : HermiteTable
+        The table the core interpolates.
+    """
+
+    def __init__(self, omega, gbar, cutoff):
+        self.omega = omega
+        self.gbar = gbar
+        self.cutoff = cutoff
+        self.table = HermiteTable(omega[0], omega[1] - omega[0], gbar,
+                                  slopes_from_samples(gbar, omega[1] - omega[0]))
+
+    def __call__(self, omega):
+        """``<g>`` at ``omega`` (cubic Hermite between the computed speeds)."""
+        omega = np.asarray(omega, dtype=float)
+        out = np.zeros_like(omega)
+        p = np.zeros(K.NP)
+        p[K.P_TX0], p[K.P_TDX], p[K.P_WC] = self.table.x0, self.table.dx, self.cutoff
+        for i, w in np.ndenumerate(omega):
+            out[i] = K.law(self.table.data, p, float(w))
+        return out if out.ndim else float(out)
+
+
+@functools.lru_cache(maxsize=32)
+def _numerical_law(key, points, nodes):
+    from ..axial import NoLimitCycle, limit_cycle
+
+    params = Params(**dict(key))
+    vb0, tb_n0, lam_n = params.vb0, params.tb_n0, params.lam_n
+    stretch = params.sqrt_npsi
+
+    def cycle_mean(omega):
+        tb_n = 2.0 * math.pi * stretch / (params.n * omega)
+        try:
+            return limit_cycle(tb_n, vb0, tb_n0, lam_n, nodes=nodes).mean_friction / lam_n
+        except NoLimitCycle as exc:
+            if exc.regime == "bouncing":
+                raise ValueError(
+                    f"no numerical law: the fast subsystem bounces at omega = {omega:g} "
+                    f"(W0/lam = {params.W0 / params.lam:.3g}; the reduced model needs an axial "
+                    "limit cycle, (4.20))") from None
+            return None
+
+    # the cutoff: the largest speed with a limit cycle, by bisection from omega_s
+    hi = 1.2 * params.omega_s
+    lo = 0.5 * params.omega_s
+    if cycle_mean(hi) is not None:
+        raise ValueError(f"the axial limit cycle persists above {hi:g}; no cutoff found")
+    while cycle_mean(lo) is None:
+        lo *= 0.5
+    for _ in range(20):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if cycle_mean(mid) is not None else (lo, mid)
+    cutoff = lo
+    omega = np.linspace(0.0, cutoff, points)
+    gbar = np.empty(points)
+    for i, w in enumerate(omega[1:], start=1):
+        gbar[i] = cycle_mean(w)
+    # omega -> 0: the delay grows without bound, the cycle is all plateau: linear extrapolation
+    gbar[0] = 2.0 * gbar[1] - gbar[2]
+    return NumericalLaw(omega, gbar, cutoff)
+
+
+def numerical_law(params, points=41, nodes=32):
+    """The numerical law ``<g>(omega)``: the mean friction of the fast limit cycle.
+
+    For each speed ``omega`` of a uniform grid on ``[0, cutoff]`` the fast subsystem
+    (4.3)-(4.5) with the frozen delay ``tb_n = 2 pi sqrt(n psi) / (n omega)`` (5.5)
+    and the nominal ``vb0``, ``tb_n0`` of ``params`` is solved for its limit cycle by
+    shooting (:func:`drillsim.axial.limit_cycle`); ``<g>`` is its mean friction
+    divided by ``lam_n``.  The cutoff is the largest speed with a cycle, found by
+    bisection.  At ``omega = 0`` (infinite delay) the value is extrapolated
+    linearly from the two slowest speeds.  Cached per parameter set.
+    """
+    if not isinstance(params, Params):
+        raise ValueError(f"params must be a drillsim.Params, got {type(params).__name__}")
+    if not params.drilling:
+        raise ValueError("no numerical law: the bit does not drill (W0 <= lam)")
+    return _numerical_law(tuple(sorted(params.as_dict().items())), int(points), int(nodes))
+
+
+def simulate(params, t_end=None, dt=None, law="analytical", dphi0=None, state0=None,
+             record_every=1, revolutions=None, stop_on=(), cutoff="omega_s"):
+    """Simulate the reduced torsional model (5.3)/(5.7) with its torsional stick.
+
+    Parameters
+    ----------
+    params : Params
+    t_end, dt, dphi0, record_every, revolutions, stop_on
+        As in :func:`drillsim.simulate` (same defaults).  ``state0`` may be a pair
+        ``(phi, phi')`` or the full model's 4-tuple (its ``u, u'`` are ignored).
+    law : {"analytical", "numerical"}
+        ``G_a`` (5.6), or the numerical law of :func:`numerical_law`.
+    cutoff : {"omega_s", "formula"}
+        Cutoff of the analytical law (see :func:`drillsim.torsional.G_a`).
+
+    Returns
+    -------
+    SimulationResult
+        With ``model == "reduced"``.  ``u`` and ``du`` are not modelled (NaN);
+        ``g`` is ``<g>``, ``delta``, ``wob`` and ``torque`` are the averaged depth of
+        cut ``W0 - lam (1 - <g>)``, weight and torque on bit, and ``tau_n`` is the
+        approximation (5.5) ``2 pi / (n (omega0 + phi'))`` (infinite in stick).
+    """
+    t_end, dt, record_every, revolutions, stop_mask = _common_args(
+        params, t_end, dt, record_every, revolutions, stop_on)
+    if law not in LAWS:
+        raise ValueError(f"law = {law!r} is not valid; valid values: {', '.join(LAWS)}")
+    if state0 is not None and len(state0) == 2:
+        state0 = (0.0, 0.0, state0[0], state0[1])
+    state = _initial_state(params, dphi0, state0)
+    state[0] = state[1] = 0.0
+    if not params.drilling:
+        return _not_drilling(params, dt, state)
+    if law == "analytical":
+        table, speed = analytical_law_table(params, cutoff)
+    else:
+        numerical = numerical_law(params)
+        table, speed = numerical.table, numerical.cutoff
+    p = K.parameter_vector(params, K.REDUCED, table.x0, table.dx, speed)
+    anchors = [[-1.0, -params.omega0, 0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]]
+    result = _start(params, "reduced", p, table.data, state, anchors, dt, t_end, revolutions,
+                    record_every, stop_mask)
+    result.u[:] = np.nan
+    result.du[:] = np.nan
+    return result
