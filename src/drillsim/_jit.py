@@ -2,15 +2,16 @@
 
 The integrator's kernels are written once, as plain scalar Python over numpy
 arrays.  When numba is installed (``pip install drillsim[fast]``) they are
-compiled in nopython mode and cached on disk, so a second process loads them
-instead of compiling again.  Without numba, or with ``NUMBA_DISABLE_JIT=1`` or
+compiled in nopython mode and cached on disk (``~/.cache/drillsim/numba-<hash of
+the kernel sources>``, or ``NUMBA_CACHE_DIR`` when set), so a second process loads
+them instead of compiling again.  Without numba, or with ``NUMBA_DISABLE_JIT=1`` or
 ``DRILLSIM_DISABLE_NUMBA=1`` in the environment, the very same functions run
 as ordinary Python.
 """
 
 import os
 
-__all__ = ["njit", "NUMBA_ENABLED"]
+__all__ = ["njit", "njit_inline", "NUMBA_ENABLED"]
 
 _disabled = os.environ.get("DRILLSIM_DISABLE_NUMBA", "") not in ("", "0")
 
@@ -23,9 +24,55 @@ except ImportError:  # pure-Python path
 
 NUMBA_ENABLED = _numba is not None and not _numba.config.DISABLE_JIT
 
+_KERNEL_SOURCES = ("_jit.py", "history.py", "kernel.py")
+
+
+def _cache_dir():
+    """A cache directory keyed by the kernels' sources.
+
+    numba checks a cached function against its own file only: after an edit of
+    ``history.py`` alone, ``kernel.py``'s cache would still hold the old history
+    code.  Keying the directory by a hash of all kernel sources rules that out.
+    """
+    import hashlib
+
+    here = os.path.dirname(os.path.abspath(__file__))
+    digest = hashlib.sha256()
+    for name in _KERNEL_SOURCES:
+        with open(os.path.join(here, name), "rb") as f:
+            digest.update(f.read())
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    path = os.path.join(base, "drillsim", "numba-" + digest.hexdigest()[:16])
+    try:
+        os.makedirs(path, exist_ok=True)
+        probe = os.path.join(path, ".writable")
+        with open(probe, "w"):
+            pass
+    except OSError:
+        return None
+    return path
+
+
+if NUMBA_ENABLED and not os.environ.get("NUMBA_CACHE_DIR"):
+    _dir = _cache_dir()
+    if _dir is not None:
+        _numba.config.CACHE_DIR = _dir
+
 
 def njit(func):
     """Compile ``func`` with numba (nopython, cached) when available."""
     if _numba is None:
         return func
     return _numba.njit(cache=True, nogil=True)(func)
+
+
+def njit_inline(func):
+    """Like :func:`njit`, and inlined by numba into every caller.
+
+    For the helpers of the hot loop that take arrays: a compiled call updates the
+    reference count of every array argument, which costs more than the work of
+    these small functions; inlined, it is gone.
+    """
+    if _numba is None:
+        return func
+    return _numba.njit(cache=True, nogil=True, inline="always")(func)

@@ -49,7 +49,34 @@ def _build_parser():
     sim.add_argument("--json", action="store_true", help="print summary() and parameters as JSON")
     sim.add_argument("--plot", type=Path, metavar="FILE",
                      help="save a plot of u', phi' and the delay against time to FILE")
+    figs = sub.add_parser(
+        "figures", help="regenerate the paper's figures and an HTML gallery",
+        description="Compute and draw every figure of the paper that drillsim reproduces, "
+        "and write DIR/index.html with each figure beside the paper's caption and a verdict.",
+    )
+    figs.add_argument("--out", type=Path, default=Path("figures"),
+                      help="output directory (default: %(default)s)")
+    figs.add_argument("--quick", action="store_true", help="coarse resolutions (a few minutes)")
+    figs.add_argument("--only", type=_figure_list, metavar="N,M,...",
+                      help="only these figure numbers, e.g. 6,11")
     return parser
+
+
+def _figure_list(text):
+    try:
+        return [int(part) for part in text.split(",") if part.strip()]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected figure numbers like 6,11; got {text!r}")
+
+
+def _figures(args):
+    from .gallery import build_gallery
+
+    failed = build_gallery(args.out, quick=args.quick, only=args.only)
+    if failed:
+        print(f"drillsim: {failed} figure(s) failed; see the gallery for the tracebacks",
+              file=sys.stderr)
+    return 1 if failed else 0
 
 
 def _simulate(args):
@@ -98,6 +125,8 @@ def main(argv=None):
     try:
         if args.command == "simulate":
             return _simulate(args)
+        if args.command == "figures":
+            return _figures(args)
     except ValueError as exc:
         print(f"drillsim: error: {exc}", file=sys.stderr)
         return 2

@@ -35,7 +35,7 @@ time (column ``T``, an imposed delay).
 
 import numpy as np
 
-from ._jit import njit
+from ._jit import njit, njit_inline
 
 __all__ = ["T", "THETA", "U", "DU", "PHI", "DPHI", "new_buffer", "push", "trim", "locate",
            "hermite", "hermite_slope", "invert_theta", "anchors"]
@@ -108,7 +108,7 @@ def trim(H, idx, key, oldest_needed):
     idx[CURSOR] = max(idx[CURSOR] - dropped, 0)
 
 
-@njit
+@njit_inline
 def locate(H, idx, key, a):
     """Physical row of the anchor that starts the segment holding ``key == a``.
 
@@ -136,7 +136,7 @@ def locate(H, idx, key, a):
     return r0
 
 
-@njit
+@njit_inline
 def hermite(y0, y1, m0, m1, h, s):
     """Cubic Hermite interpolant at ``s`` in [0, 1] of a segment of length ``h``."""
     s2 = s * s
@@ -145,7 +145,7 @@ def hermite(y0, y1, m0, m1, h, s):
             + (3.0 * s2 - 2.0 * s3) * y1 + (s3 - s2) * h * m1)
 
 
-@njit
+@njit_inline
 def hermite_slope(y0, y1, m0, m1, h, s):
     """Derivative (per unit time) of the Hermite interpolant of :func:`hermite`."""
     s2 = s * s
@@ -153,7 +153,7 @@ def hermite_slope(y0, y1, m0, m1, h, s):
             + (3.0 * s2 - 2.0 * s) * m1)
 
 
-@njit
+@njit_inline
 def invert_theta(H, r0, omega0, a):
     """Fraction ``s`` of the segment starting at row ``r0`` where ``Theta == a``.
 
@@ -186,7 +186,7 @@ def invert_theta(H, r0, omega0, a):
             + m1 * (3.0 * s2 - 2.0 * s)
         step = f / df if df > 0.0 else 0.0
         snew = s - step
-        if df <= 0.0 or snew <= lo or snew >= hi:
+        if df <= 0.0 or snew < lo or snew > hi:
             snew = 0.5 * (lo + hi)
         if abs(snew - s) <= 1e-15:
             return snew

@@ -67,7 +67,7 @@ import math
 
 import numpy as np
 
-from ._jit import njit
+from ._jit import njit, njit_inline
 from . import history as hb
 
 # -- models -----------------------------------------------------------------
@@ -162,7 +162,7 @@ def event_tol(dt):
     return dt ** 5
 
 
-@njit
+@njit_inline
 def table(tab, p, x):
     """Value and slope at ``x`` of the uniform cubic-Hermite table ``tab`` (clamped)."""
     m = tab.shape[0]
@@ -178,7 +178,7 @@ def table(tab, p, x):
             hb.hermite_slope(tab[j, 0], tab[j + 1, 0], tab[j, 1], tab[j + 1, 1], dx, s))
 
 
-@njit
+@njit_inline
 def law(tab, p, omega):
     """Reduced model: the averaged friction ``<g>(omega)``, zero at and above the cutoff."""
     if omega >= p[P_WC]:
@@ -186,7 +186,7 @@ def law(tab, p, omega):
     return table(tab, p, omega)[0]
 
 
-@njit
+@njit_inline
 def theta_of(p, t, y):
     return p[P_OMEGA0] * t + y[2]
 
@@ -210,6 +210,12 @@ def switch_key(p, t, y):
 @njit
 def delayed(H, hidx, p, tab, t, y):
     """``(n Delta, s)``: depth-of-cut excess and the delayed time; ``s = nan`` if out of history."""
+    return _delayed(H, hidx, p, tab, t, y)
+
+
+@njit_inline
+def _delayed(H, hidx, p, tab, t, y):
+    """:func:`delayed`, inlined into the Runge-Kutta stages."""
     model = p[P_MODEL]
     if model == REDUCED:
         return 0.0, t
@@ -238,7 +244,7 @@ def delayed(H, hidx, p, tab, t, y):
     return nD, H[r0, hb.T] + s * dtk
 
 
-@njit
+@njit_inline
 def friction_g(mode, nD, lam):
     """``g = 1 - c``: the lost share of the wearflat contact force (2.13), (2.16)."""
     if mode == SLIP_DOWN:
@@ -255,7 +261,7 @@ def friction_g(mode, nD, lam):
     return 0.0
 
 
-@njit
+@njit_inline
 def rhs(mode, p, tab, t, y, nD, dy):
     """Right-hand side in mode ``mode`` given ``n Delta``; writes ``dy``."""
     model = p[P_MODEL]
@@ -299,31 +305,27 @@ def rk4(H, hidx, p, tab, mode, t, y, nD0, h, k1, k2, k3, k4, ytmp, yout, iss):
     """One classical RK4 step of length ``h``; returns ``(ok, nD at the end)``.
 
     ``nD0`` is ``n Delta`` at ``(t, y)`` (kept from the previous step).  Every
-    stage looks the delayed state up in the history.
+    later stage, and the end of the step, looks the delayed state up in the history.
     """
-    rhs(mode, p, tab, t, y, nD0, k1)
+    stages = (k1, k2, k3, k4)
+    nD = nD0
     for i in range(NSTATE):
-        ytmp[i] = y[i] + 0.5 * h * k1[i]
-    nD, s = delayed(H, hidx, p, tab, t + 0.5 * h, ytmp)
-    if s != s:
-        return False, 0.0
-    rhs(mode, p, tab, t + 0.5 * h, ytmp, nD, k2)
-    for i in range(NSTATE):
-        ytmp[i] = y[i] + 0.5 * h * k2[i]
-    nD, s = delayed(H, hidx, p, tab, t + 0.5 * h, ytmp)
-    if s != s:
-        return False, 0.0
-    rhs(mode, p, tab, t + 0.5 * h, ytmp, nD, k3)
-    for i in range(NSTATE):
-        ytmp[i] = y[i] + h * k3[i]
-    nD, s = delayed(H, hidx, p, tab, t + h, ytmp)
-    if s != s:
-        return False, 0.0
-    rhs(mode, p, tab, t + h, ytmp, nD, k4)
+        ytmp[i] = y[i]
+    for j in range(4):
+        if j > 0:
+            c = h if j == 3 else 0.5 * h
+            prev = stages[j - 1]
+            for i in range(NSTATE):
+                ytmp[i] = y[i] + c * prev[i]
+            nD, s = _delayed(H, hidx, p, tab, t + c, ytmp)
+            if s != s:
+                return False, 0.0
+        rhs(mode, p, tab, t + (0.0 if j == 0 else (h if j == 3 else 0.5 * h)), ytmp, nD,
+            stages[j])
     for i in range(NSTATE):
         yout[i] = y[i] + h * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]) / 6.0
     iss[I_RHS] += 4
-    nD, s = delayed(H, hidx, p, tab, t + h, yout)
+    nD, s = _delayed(H, hidx, p, tab, t + h, yout)
     if s != s:
         return False, 0.0
     return True, nD
@@ -424,6 +426,8 @@ def locate_event(H, hidx, p, tab, mode, t, y, nD0, h, slot, e0, e1, theta_tol, b
             for i in range(NSTATE):
                 yhi[i] = ytry[i]
             have_hi = True
+            if et == 0.0:
+                break      # exactly on the surface
             if sgn == 1:
                 elo *= 0.5
             sgn = 1
@@ -763,7 +767,7 @@ def run(p, tab, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
             iss[I_K] = k
         if t >= t_end:
             status = FINISHED
-        if record_every > 0 and (k % record_every == 0 or status != RUNNING):
+        if status != RUNNING or (record_every > 0 and k % record_every == 0):
             nDr, sr = delayed(H, hidx, p, tab, t, y)
             if mode == TORSIONAL_STICK:
                 nDr = nD
