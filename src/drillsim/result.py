@@ -146,6 +146,9 @@ class SimulationResult:
     def continue_to(self, t_end=None, record_every=None, revolutions=None, stop_on=None):
         """Continue this run on the same grid; returns a new result.
 
+        The new result covers ``[t_final, end]``: its arrays start at this
+        run's last state and its summary averages over that interval only.
+
         Parameters
         ----------
         t_end : float, optional
@@ -157,9 +160,6 @@ class SimulationResult:
             time is then ``t_end`` or unbounded).
         stop_on : iterable of str, optional
             Event kinds that end the continuation (default: as this run).
-
-        The new result covers ``[t_final, end]``: its arrays start at this
-        run's last state and its summary averages over that interval only.
         """
         from .model import continue_run
 
