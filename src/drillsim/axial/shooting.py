@@ -30,7 +30,7 @@ from scipy.interpolate import CubicHermiteSpline
 from ..model import simulate
 from ..params import _check
 from .fast import _constant, equilibrium_speed, fast_params, simulate_fast
-from .stability import CRITICAL_DELAY
+from .stability import CRITICAL_DELAY, spectral_abscissa
 
 __all__ = ["LimitCycle", "NoLimitCycle", "limit_cycle"]
 
@@ -172,7 +172,7 @@ def _jacobian(F, x, Fx):
 
 
 def limit_cycle(tb_n, vb0, tb_n0, lam_n, *, nodes=48, tol=1e-10, ds=0.02, max_iter=12,
-                transient=40):
+                transient=None):
     """The stable stick-slip limit cycle of the fast subsystem, by shooting.
 
     Parameters
@@ -189,9 +189,12 @@ def limit_cycle(tb_n, vb0, tb_n0, lam_n, *, nodes=48, tol=1e-10, ds=0.02, max_it
         Step of the core in stretched time.
     max_iter : int
         Newton iterations allowed.
-    transient : int
-        Slip phases simulated from the (kicked) equilibrium to find the cycle's
-        basin and the initial guess.
+    transient : int, optional
+        Periods (``tb_n + pi``) simulated from the kicked equilibrium to reach the
+        cycle and the initial guess.  Default: 40, plus two decades of growth at the
+        equilibrium's rate ``sigma`` (:func:`~drillsim.axial.spectral_abscissa`),
+        ``2 ln(10) / (sigma (tb_n + pi))``, when the equilibrium is unstable -- just
+        above the critical delay ``sigma`` is tiny -- at most 2000.
 
     Returns
     -------
@@ -217,6 +220,12 @@ def limit_cycle(tb_n, vb0, tb_n0, lam_n, *, nodes=48, tol=1e-10, ds=0.02, max_it
     if not isinstance(nodes, int) or nodes < 4:
         raise ValueError(f"nodes must be an integer >= 4, got {nodes!r}")
 
+    if transient is None:
+        sigma = spectral_abscissa(tb_n)
+        transient = 40
+        if sigma > 0:
+            transient = int(min(2000, 40 + math.ceil(2 * math.log(10)
+                                                     / (sigma * (tb_n + math.pi)))))
     P = _ReturnMap(tb_n, vb0, tb_n0, lam_n, nodes, ds)
     x = _initial_guess(P, tb_n, vb0, tb_n0, lam_n, ds, transient)
     F = lambda z: P(z) - z

@@ -18,7 +18,7 @@ import dataclasses
 import importlib
 from typing import Callable
 
-__all__ = ["GalleryEntry", "gallery"]
+__all__ = ["GalleryEntry", "gallery", "entry", "run_example"]
 
 MODULES = ("axial", "torsional", "maps", "antiresonance")
 
@@ -64,3 +64,48 @@ def gallery():
             continue
         entries.extend(getattr(module, "GALLERY", []))
     return sorted(entries, key=lambda e: e.number)
+
+
+def entry(number):
+    """The :class:`GalleryEntry` of the paper's figure ``number``."""
+    found = {e.number: e for e in gallery()}
+    if number not in found:
+        raise ValueError(f"no figure {number} in the gallery; available: "
+                         f"{', '.join(str(n) for n in sorted(found))}")
+    return found[number]
+
+
+def run_example(number, filename, doc, argv=None):
+    """Command line of an example script: compute, print the verdict, save ``filename``.
+
+    Parameters
+    ----------
+    number : int
+        The paper's figure number.
+    filename : str
+        Name of the PNG written into ``--out`` (default ``figures/``).
+    doc : str
+        The script's docstring (its first line is the command's description).
+    argv : list of str, optional
+        Arguments (default: the command line).
+    """
+    import argparse
+    from pathlib import Path
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    parser = argparse.ArgumentParser(description=doc.strip().splitlines()[0])
+    parser.add_argument("--out", default="figures", help="output directory (default: %(default)s)")
+    parser.add_argument("--quick", action="store_true", help="coarse resolution, well under a minute")
+    args = parser.parse_args(argv)
+    figure = entry(number)
+    data = figure.data(quick=args.quick)
+    status, text = figure.verdict(data)
+    print(f"Figure {number}: {status}. {text}")
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / filename
+    figure.draw(data).savefig(path, dpi=120)
+    print(f"wrote {path.resolve()}")
+    return 0
