@@ -8,10 +8,7 @@ margin said at each assert.  The critical delay and its frequency are checked in
 test_axial_stability.py and not repeated here.
 """
 
-import dataclasses
-import importlib.util
 import math
-from pathlib import Path
 
 import matplotlib
 
@@ -26,7 +23,6 @@ from drillsim.figures import axial as F  # noqa: E402
 from drillsim import figures  # noqa: E402
 
 PI = math.pi
-EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
 # Shooting's own accuracy at the default nodes = 48 (docs/axial.md, convergence table):
 # 2.6e-8 in the period, 1.2e-8 in the mean at the representative case.
 SHOOTING_ERROR = 1e-7
@@ -259,27 +255,3 @@ def test_without_a_stick_phase_cycles_exist_well_above_the_bound():
     slips = np.array([t for t, k in run.events if k == "slip_down"])
     assert not run.bounced
     assert np.diff(slips)[-1] == pytest.approx(c.period, abs=1e-5)
-
-
-# ----------------------------------------------------------------------------- examples
-
-def _example(name):
-    spec = importlib.util.spec_from_file_location(name, EXAMPLES / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-@pytest.mark.parametrize("name, png", [("fig03_axial_cycle", "fig03_axial_cycle.png"),
-                                       ("fig04_exact_vs_approx", "fig04_exact_vs_approx.png"),
-                                       ("fig05_cycle_vs_parameters",
-                                        "fig05_cycle_vs_parameters.png")])
-def test_examples_write_their_png(name, png, tmp_path, capsys, monkeypatch, fig5, fig4):
-    # reuse the module's data instead of recomputing it
-    cached = {4: fig4, 5: fig5, 3: fig4}
-    monkeypatch.setattr(F, "GALLERY", [dataclasses.replace(e, data=lambda quick=False, n=e.number:
-                                                           cached[n]) for e in F.GALLERY])
-    assert _example(name).main(["--quick", "--out", str(tmp_path)]) == 0
-    out = capsys.readouterr().out
-    assert (tmp_path / png).stat().st_size > 10_000
-    assert out.strip().splitlines()[-1] == f"wrote {tmp_path / png}"

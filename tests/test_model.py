@@ -236,3 +236,14 @@ def test_history_buffer_stays_bounded_over_a_million_steps():
     # one blade spacing at the slowest rotation needs at most a few thousand anchors
     assert st["H"].shape[0] <= 8192
     assert st["hidx"][1] < st["H"].shape[0]
+
+
+def test_a_switch_that_leaves_the_surface_later_in_the_step_is_located():
+    """A crossing into upward slip with n Delta just above lam, which then falls below it
+    within the next step, used to re-trigger at the step start (chattering failure)."""
+    p = Params(n=6, psi=63.1, beta=0.43, lam=4.2, W0=10.474785681062885,
+               omega0=8.105661589014831)
+    r = simulate(p, 40.0, record_every=0)
+    assert r.status == "bounced", r.message        # W0/lam = 2.49: it bounces, no failure
+    times = [t for t, _ in r.events]
+    assert len(times) == len(set(times))            # no repeated switch at one instant

@@ -158,32 +158,27 @@ class TestKnownCases:
         assert rec["rms_ratio"] > 2
 
     def test_window_split_matches_one_run(self):
-        # the record's window figures are those of one run continued over the window
+        # the record's window figures are those of one run continued over the window (cutting
+        # the window in halves cuts one step at the junction: a perturbation of O(dt^5))
         p = Params.preset("fig11")
         _, _, rec = cell(p, revolutions=60, transient=10)
         r = drillsim.simulate(p, dt=map_dt(p), revolutions=10, record_every=0)
         w = r.continue_to(revolutions=50, record_every=0).summary()
-        assert rec["std_dphi"] == pytest.approx(w["std_dphi"], rel=1e-12)
-        assert rec["mean_lambda_n_g"] == pytest.approx(w["mean_lambda_n_g"], rel=1e-12)
+        assert rec["std_dphi"] == pytest.approx(w["std_dphi"], rel=1e-6)
+        assert rec["mean_lambda_n_g"] == pytest.approx(w["mean_lambda_n_g"], rel=1e-6)
 
 
 # -- grid, validation -------------------------------------------------------------------
 
 class TestValidation:
     def run(self, **kw):
-        calls = []
-
-        class Spy(SerialExecutor):
+        class NoWork(SerialExecutor):
             def submit(self, fn, *a, **k):
-                calls.append(1)
-                return super().submit(fn, *a, **k)
+                raise AssertionError("work was submitted before the arguments were validated")
 
-        kw.setdefault("executor", Spy())
+        kw.setdefault("executor", NoWork())
         kw.setdefault("progress", False)
-        try:
-            return sweep(FIG6, **kw)
-        finally:
-            assert not calls or "W0" in kw   # only a valid call may submit work
+        return sweep(FIG6, **kw)
 
     @pytest.mark.parametrize("kw, word", [
         (dict(W0=[1, 2], zeta=[1]), "zeta"),
@@ -335,3 +330,21 @@ class TestMaps:
         # far above 2 lam it bounces, below lam it does not drill
         assert res.axial_regime[-1, 0] == "bouncing"
         assert res.axial_regime[0, -1] == "not_drilling"
+
+    def test_fig07_fig21_shapes_and_drawings(self):
+        mpl = pytest.importorskip("matplotlib")
+        mpl.use("Agg")
+        import matplotlib.pyplot as plt
+        kw = dict(revolutions=20, executor=SerialExecutor(), progress=False)
+        f7 = maps.fig07_data((2, 3), psis=(30.0, 63.1), **kw)
+        assert f7.dims == ("psi", "omega0", "W0") and f7.shape == (2, 2, 3)
+        assert f7.base.lam == 4.2 and f7.base.beta == 0.43
+        f21 = maps.fig21_data((3, 4), **kw)
+        assert f21.dims == ("omega0", "W0") and f21.shape == (3, 4)
+        assert np.allclose(f21.coords["W0"] / f21.base.lam, np.linspace(1.05, 4.0, 4))
+        tr = maps.bouncing_transition(f21, "omega0")
+        assert tr.values.shape == (3,)
+        maps.plot_fig07(f7)
+        maps.plot_fig21(f21)
+        maps.plot_fig06(maps.fig06_data(3, **kw))
+        plt.close("all")

@@ -382,14 +382,14 @@ def axial_mode_at_rest(nD, lam):
 
 
 @njit
-def locate_event(H, hidx, p, tab, mode, t, y, nD0, h, slot, e0, e1, theta_tol, bp_key,
+def locate_event(H, hidx, p, tab, mode, t, y, nD0, h, slot, lo, e0, e1, theta_tol, bp_key,
                  theta_stop, side, k1, k2, k3, k4, ytmp, ytry, yhi, ev, iss):
-    """Illinois iteration for the crossing of event ``slot`` inside a step.
+    """Illinois iteration for the crossing of event ``slot`` in ``[lo, 1]`` of a step.
 
+    ``e0 > 0`` is the event function at the fraction ``lo``, ``e1 <= 0`` at 1.
     Returns ``(ok, theta_hi, nD_hi)`` where ``theta_hi`` is the fraction of the
     step just past the crossing (``e <= 0``); ``yhi`` receives the state there.
     """
-    lo = 0.0
     hi = 1.0
     elo = e0
     ehi = e1
@@ -642,8 +642,30 @@ def run(p, tab, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
             nD_best = 0.0
             for i in range(NSLOT):
                 if ev1[i] <= 0.0 and (ev0[i] > 0.0 or ev1[i] < ev0[i]):
-                    if ev0[i] <= 0.0:
-                        # already on the surface at the step start: the switch is here
+                    lo = 0.0
+                    elo = ev0[i]
+                    if elo <= 0.0:
+                        # on the surface at the step start (just after a switch): the
+                        # function may first move inside and cross later in the step;
+                        # look for an inside point at fractions 1/2, 1/4, ...
+                        trial = 0.5
+                        for _ in range(40):
+                            ok, nDt = rk4(H, hidx, p, tab, mode, t, y, nD, trial * h, k1, k2,
+                                          k3, k4, ytmp, ytry, iss)
+                            if not ok:
+                                break
+                            event_values(mode, p, tab, t + trial * h, ytry, nDt, bp_key,
+                                         theta_stop, side, evs)
+                            if evs[i] > 0.0:
+                                lo = trial
+                                elo = evs[i]
+                                break
+                            trial *= 0.5
+                        if not ok:
+                            status = FAIL_HISTORY
+                            break
+                    if elo <= 0.0:
+                        # it leaves at once: the switch is at the step start
                         th = 0.0
                         nDi = nD
                         for j in range(NSTATE):
@@ -652,8 +674,8 @@ def run(p, tab, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
                         theta_tol = tol_t / h
                         if theta_tol < 4e-16:
                             theta_tol = 4e-16
-                        ok, th, nDi = locate_event(H, hidx, p, tab, mode, t, y, nD, h, i,
-                                                   ev0[i], ev1[i], theta_tol, bp_key,
+                        ok, th, nDi = locate_event(H, hidx, p, tab, mode, t, y, nD, h, i, lo,
+                                                   elo, ev1[i], theta_tol, bp_key,
                                                    theta_stop, side, k1, k2, k3, k4, ytmp,
                                                    ytry, yhi, evs, iss)
                         if not ok:

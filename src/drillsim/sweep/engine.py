@@ -78,6 +78,21 @@ def default_workers() -> int:
         return os.cpu_count() or 1
 
 
+def _exit_with_parent(parent_pid):
+    """Pool initializer: end this worker when the sweep's process has gone (e.g. kill -9).
+
+    Without it, the idle workers of a killed sweep would wait forever on their queue.
+    """
+    import threading
+
+    def watch():
+        while os.getppid() == parent_pid:
+            time.sleep(1.0)
+        os._exit(1)
+
+    threading.Thread(target=watch, name="drillsim-sweep-parent-watch", daemon=True).start()
+
+
 def _run_chunk(cells, revolutions, transient):
     """Worker entry point: simulate the cells ``[(params dict, dt), ...]`` of one chunk."""
     columns = empty_columns(len(cells))
@@ -97,11 +112,10 @@ def _real(name, value, ok, valid):
     return float(value)
 
 
-def _cell_dts(grid, dt):
+def _cell_dts(grid, params, dt):
     """The step of every cell, validated (``0 < dt < tau_n0 / 4``) before any work."""
     out = np.empty(grid.size)
-    for flat in range(grid.size):
-        p = grid.cell_params(flat)
+    for flat, p in enumerate(params):
         if dt is None:
             value = map_dt(p)
         elif callable(dt):
@@ -147,7 +161,9 @@ class _Reporter:
         self.cost_left -= cost
         elapsed = time.perf_counter() - self.t0
         rate = self.computed / elapsed if elapsed > 0 else math.inf
-        if self.cost_done > 0:
+        if self.done >= self.total:
+            eta = 0.0
+        elif self.cost_done > 0:
             eta = elapsed * max(self.cost_left, 0.0) / self.cost_done
         else:
             eta = (self.total - self.done) / rate if rate > 0 else math.nan
@@ -254,9 +270,10 @@ def sweep(base_params, *, revolutions=300, transient=None, dt=None, chunk_size=N
     if store is not None and not isinstance(store, (str, os.PathLike)):
         raise ValueError(f"store must be a directory path, got {store!r}")
 
-    dts = _cell_dts(grid, dt)
-    cells = [(grid.cell_params(flat).as_dict(), float(dts[flat])) for flat in range(grid.size)]
-    costs = np.array([estimated_cost(Params(**v), d, revolutions) for v, d in cells])
+    params = [grid.cell_params(flat) for flat in range(grid.size)]
+    dts = _cell_dts(grid, params, dt)
+    cells = [(p.as_dict(), float(d)) for p, d in zip(params, dts)]
+    costs = np.array([estimated_cost(p, d, revolutions) for p, d in zip(params, dts)])
     chunks = make_chunks(grid.size, chunk_size)
     arguments = {
         "drillsim_version": __version__,
@@ -287,7 +304,9 @@ def sweep(base_params, *, revolutions=300, transient=None, dt=None, chunk_size=N
     own = executor is None and len(todo) > 0
     if own:
         simulate(Params.preset("fig11"), revolutions=0.01, record_every=0)   # load the JIT
-        executor = cf.ProcessPoolExecutor(max_workers=max(1, min(default_workers(), len(todo))))
+        executor = cf.ProcessPoolExecutor(max_workers=max(1, min(default_workers(), len(todo))),
+                                          initializer=_exit_with_parent,
+                                          initargs=(os.getpid(),))
     futures = {}
     try:
         for c in todo:
