@@ -133,7 +133,11 @@ MAX_SWITCHES_PER_STEP = 64
 
 
 def parameter_vector(params, model=FULL, table_x0=0.0, table_dx=1.0, cutoff=np.inf):
-    """The kernel's parameter vector for a :class:`~drillsim.params.Params`."""
+    """The kernel's parameters for a :class:`~drillsim.params.Params`, as a tuple.
+
+    A tuple of floats is passed to compiled functions by value; an array would
+    cost a reference-count update at every call of the hot loop.
+    """
     p = np.zeros(NP)
     p[P_N] = params.n
     p[P_PSI] = params.psi
@@ -150,7 +154,7 @@ def parameter_vector(params, model=FULL, table_x0=0.0, table_dx=1.0, cutoff=np.i
     p[P_TX0] = table_x0
     p[P_TDX] = table_dx
     p[P_WC] = cutoff
-    return p
+    return tuple(float(v) for v in p)
 
 
 def event_tol(dt):
@@ -307,21 +311,26 @@ def rk4(H, hidx, p, tab, mode, t, y, nD0, h, k1, k2, k3, k4, ytmp, yout, iss):
     ``nD0`` is ``n Delta`` at ``(t, y)`` (kept from the previous step).  Every
     later stage, and the end of the step, looks the delayed state up in the history.
     """
-    stages = (k1, k2, k3, k4)
-    nD = nD0
+    half = 0.5 * h
+    rhs(mode, p, tab, t, y, nD0, k1)
     for i in range(NSTATE):
-        ytmp[i] = y[i]
-    for j in range(4):
-        if j > 0:
-            c = h if j == 3 else 0.5 * h
-            prev = stages[j - 1]
-            for i in range(NSTATE):
-                ytmp[i] = y[i] + c * prev[i]
-            nD, s = _delayed(H, hidx, p, tab, t + c, ytmp)
-            if s != s:
-                return False, 0.0
-        rhs(mode, p, tab, t + (0.0 if j == 0 else (h if j == 3 else 0.5 * h)), ytmp, nD,
-            stages[j])
+        ytmp[i] = y[i] + half * k1[i]
+    nD, s = _delayed(H, hidx, p, tab, t + half, ytmp)
+    if s != s:
+        return False, 0.0
+    rhs(mode, p, tab, t + half, ytmp, nD, k2)
+    for i in range(NSTATE):
+        ytmp[i] = y[i] + half * k2[i]
+    nD, s = _delayed(H, hidx, p, tab, t + half, ytmp)
+    if s != s:
+        return False, 0.0
+    rhs(mode, p, tab, t + half, ytmp, nD, k3)
+    for i in range(NSTATE):
+        ytmp[i] = y[i] + h * k3[i]
+    nD, s = _delayed(H, hidx, p, tab, t + h, ytmp)
+    if s != s:
+        return False, 0.0
+    rhs(mode, p, tab, t + h, ytmp, nD, k4)
     for i in range(NSTATE):
         yout[i] = y[i] + h * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]) / 6.0
     iss[I_RHS] += 4
@@ -338,37 +347,37 @@ NSLOT = 6
 
 
 @njit
-def event_values(mode, p, tab, t, y, nD, bp_key, theta_stop, side, e):
-    """Event functions of ``mode`` at ``(t, y)``; ``+inf`` marks an inactive slot.
+def event_values(mode, p, tab, t, y, nD, bp_key, theta_stop, side):
+    """Event functions of ``mode`` at ``(t, y)``, one per slot; ``+inf`` marks an inactive slot.
 
     ``side`` is +1 (-1) when the reduced model's speed started the step below
     (above) the law's cutoff.
     """
     inf = np.inf
-    for i in range(NSLOT):
-        e[i] = inf
+    e0 = e1 = e2 = e3 = e4 = e5 = inf
     model = p[P_MODEL]
     if model == REDUCED:
         if mode != TORSIONAL_STICK:
-            e[0] = side * (p[P_WC] - (p[P_OMEGA0] + y[3]))
-            e[2] = y[3] + p[P_OMEGA0]
+            e0 = side * (p[P_WC] - (p[P_OMEGA0] + y[3]))
+            e2 = y[3] + p[P_OMEGA0]
     else:
         if mode == SLIP_DOWN:
-            e[0] = y[1] + p[P_V0]
+            e0 = y[1] + p[P_V0]
         elif mode == SLIP_UP:
-            e[0] = -(y[1] + p[P_V0])
+            e0 = -(y[1] + p[P_V0])
         elif mode == AXIAL_STICK:
-            e[0] = nD
-            e[1] = p[P_LAM] - nD
+            e0 = nD
+            e1 = p[P_LAM] - nD
         if mode != TORSIONAL_STICK:
             if model == FULL:
-                e[2] = y[3] + p[P_OMEGA0]
+                e2 = y[3] + p[P_OMEGA0]
             if mode != AXIAL_STICK:
-                e[3] = p[P_D0] + nD
+                e3 = p[P_D0] + nD
         if bp_key == bp_key:
-            e[4] = bp_key - delay_key(p, tab, t, y)
+            e4 = bp_key - delay_key(p, tab, t, y)
     if theta_stop < inf:
-        e[5] = theta_stop - theta_of(p, t, y)
+        e5 = theta_stop - theta_of(p, t, y)
+    return (e0, e1, e2, e3, e4, e5)
 
 
 @njit
@@ -383,7 +392,7 @@ def axial_mode_at_rest(nD, lam):
 
 @njit
 def locate_event(H, hidx, p, tab, mode, t, y, nD0, h, slot, lo, e0, e1, theta_tol, bp_key,
-                 theta_stop, side, k1, k2, k3, k4, ytmp, ytry, yhi, ev, iss):
+                 theta_stop, side, k1, k2, k3, k4, ytmp, ytry, yhi, iss):
     """Illinois iteration for the crossing of event ``slot`` in ``[lo, 1]`` of a step.
 
     ``e0 > 0`` is the event function at the fraction ``lo``, ``e1 <= 0`` at 1.
@@ -411,8 +420,7 @@ def locate_event(H, hidx, p, tab, mode, t, y, nD0, h, slot, lo, e0, e1, theta_to
         if not ok:
             return False, 0.0, 0.0
         iss[I_LOCATE_ITERS] += 1
-        event_values(mode, p, tab, t + th * h, ytry, nDt, bp_key, theta_stop, side, ev)
-        et = ev[slot]
+        et = event_values(mode, p, tab, t + th * h, ytry, nDt, bp_key, theta_stop, side)[slot]
         if et > 0.0:
             lo = th
             elo = et
@@ -558,9 +566,6 @@ def run(p, tab, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
     y1 = np.empty(NSTATE)
     ytry = np.empty(NSTATE)
     yhi = np.empty(NSTATE)
-    ev0 = np.empty(NSLOT)
-    ev1 = np.empty(NSLOT)
-    evs = np.empty(NSLOT)
 
     model = p[P_MODEL]
     reduced = model == REDUCED
@@ -630,12 +635,12 @@ def run(p, tab, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
 
             bp_key = bp_next(BP, bidx)
             side = 1.0 if omega0 + y[3] < p[P_WC] else -1.0
-            event_values(mode, p, tab, t, y, nD, bp_key, theta_stop, side, ev0)
+            ev0 = event_values(mode, p, tab, t, y, nD, bp_key, theta_stop, side)
             ok, nD1 = rk4(H, hidx, p, tab, mode, t, y, nD, h, k1, k2, k3, k4, ytmp, y1, iss)
             if not ok:
                 status = FAIL_HISTORY
                 break
-            event_values(mode, p, tab, t + h, y1, nD1, bp_key, theta_stop, side, ev1)
+            ev1 = event_values(mode, p, tab, t + h, y1, nD1, bp_key, theta_stop, side)
             # which slots changed sign (from inside, e > 0, to e <= 0)?
             slot = -1
             th_best = 2.0
@@ -654,11 +659,11 @@ def run(p, tab, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
                                           k3, k4, ytmp, ytry, iss)
                             if not ok:
                                 break
-                            event_values(mode, p, tab, t + trial * h, ytry, nDt, bp_key,
-                                         theta_stop, side, evs)
-                            if evs[i] > 0.0:
+                            et = event_values(mode, p, tab, t + trial * h, ytry, nDt, bp_key,
+                                              theta_stop, side)[i]
+                            if et > 0.0:
                                 lo = trial
-                                elo = evs[i]
+                                elo = et
                                 break
                             trial *= 0.5
                         if not ok:
@@ -677,7 +682,7 @@ def run(p, tab, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
                         ok, th, nDi = locate_event(H, hidx, p, tab, mode, t, y, nD, h, i, lo,
                                                    elo, ev1[i], theta_tol, bp_key,
                                                    theta_stop, side, k1, k2, k3, k4, ytmp,
-                                                   ytry, yhi, evs, iss)
+                                                   ytry, yhi, iss)
                         if not ok:
                             status = FAIL_HISTORY
                             break

@@ -65,8 +65,9 @@ class NumericalLaw:
         """``<g>`` at ``omega`` (cubic Hermite between the computed speeds)."""
         omega = np.asarray(omega, dtype=float)
         out = np.zeros_like(omega)
-        p = np.zeros(K.NP)
+        p = [0.0] * K.NP
         p[K.P_TX0], p[K.P_TDX], p[K.P_WC] = self.table.x0, self.table.dx, self.cutoff
+        p = tuple(p)
         for i, w in np.ndenumerate(omega):
             out[i] = K.law(self.table.data, p, float(w))
         return out if out.ndim else float(out)
