@@ -1,9 +1,13 @@
 /*
  * fig11.c -- a hand-written C port of drillsim's integrator core, for benchmarking.
  *
- * This is the SAME scheme as drillsim.kernel.run for the full model (2.10)-(2.12),
+ * This is the SAME scheme as drillsim.kernel.run for the full model (2.10)-(2.12)
+ * (the FULL branch of kernel.run; the other models of the kernel are not ported),
  * written out operation by operation so that, compiled without floating-point
- * contraction, it reproduces drillsim's numbers to round-off:
+ * contraction, it reproduces drillsim's numbers bit for bit.  It has to follow
+ * kernel.py and history.py: benchmarks/bench_integrator.py compares the two on every
+ * run (std_dphi and every work counter) and says so in docs/performance.md when
+ * they part.  The scheme:
  *
  *   - fixed-step classical RK4 on the grid t_k = k dt, with the delayed state looked
  *     up in the history at each of the three later stages and at the step end
@@ -23,6 +27,11 @@
  * and the counters are kept.  The initial history and state are those of
  * drillsim.simulate with its defaults: nominal drilling on tau <= 0 and the rotary
  * kick phi'(0) = dphi0.
+ *
+ * Two details that matter for the work counters (both in drillsim since the commit
+ * "Kernel speed"): the Newton inverse of Theta accepts an update that lands exactly on
+ * a bracket end (the bracket test is strict: snew < lo || snew > hi), and the Illinois
+ * iteration stops as soon as the event function is exactly 0.0 at the new far end.
  *
  * Usage:  fig11 n psi beta lam W0 omega0 dt t_end [dphi0 [repeats]]
  *         (dphi0 defaults to 1e-3 omega0, repeats to 1)
@@ -146,6 +155,9 @@ static inline double hermite(double y0, double y1, double m0, double m1, double 
             + (3.0 * s2 - 2.0 * s3) * y1 + (s3 - s2) * h * m1);
 }
 
+/* work counters of the Newton inverse (reported, not part of the scheme) */
+static long newton_calls = 0, newton_iters = 0;
+
 static double invert_theta(const Hist *hs, long r0, double omega0, double a)
 {
     const double *H = hs->H;
@@ -160,8 +172,10 @@ static double invert_theta(const Hist *hs, long r0, double omega0, double a)
     double m1 = h * (omega0 + B[C_DPHI]);
     double target = a - th0;
     double lo = 0.0, hi = 1.0;
+    newton_calls += 1;
     double s = target / dth;
     for (int it = 0; it < 50; it++) {
+        newton_iters += 1;
         double s2 = s * s;
         double f = dth * (3.0 * s2 - 2.0 * s2 * s) + m0 * (s2 * s - 2.0 * s2 + s)
                    + m1 * (s2 * s - s2) - target;
@@ -173,7 +187,9 @@ static double invert_theta(const Hist *hs, long r0, double omega0, double a)
                     + m1 * (3.0 * s2 - 2.0 * s);
         double step = df > 0.0 ? f / df : 0.0;
         double snew = s - step;
-        if (df <= 0.0 || snew <= lo || snew >= hi)
+        /* strict test: a Newton update that lands on the bracket end it came from
+           (f == 0, or a step below half an ulp) has converged and is kept */
+        if (df <= 0.0 || snew < lo || snew > hi)
             snew = 0.5 * (lo + hi);
         if (fabs(snew - s) <= 1e-15)
             return snew;
@@ -355,6 +371,8 @@ static int locate_event(Hist *hs, const Par *p, int mode, double t, const double
             nD_hi = nDt;
             memcpy(yhi, ytry, sizeof ytry);
             have_hi = 1;
+            if (et == 0.0)
+                break;      /* exactly on the surface */
             if (side == 1)
                 elo *= 0.5;
             side = 1;
@@ -363,6 +381,15 @@ static int locate_event(Hist *hs, const Par *p, int mode, double t, const double
     *th_out = hi;
     *nD_hi_out = nD_hi;
     return 1;
+}
+
+/* end of a torsional stick entered at (t, y): Theta and X frozen, phi falls at omega0 */
+static inline double torsional_stick_exit(const Par *p, double t, const double *y, double nD)
+{
+    double lam = p->lam;
+    double reaction = -nD + p->beta * lam * friction_g(AXIAL_STICK, nD, lam);
+    double wait = (y[2] - reaction) / p->omega0;
+    return t + (wait > 0.0 ? wait : 0.0);
 }
 
 /* ---------------------------------------------------------------- breakpoints */
@@ -433,8 +460,11 @@ static void run(const Par *p, State *st, Hist *hs, Bps *bp, double dt, double t_
 
     while (status == RUNNING) {
         double t_target = grid0 + (double)(k + 1) * dt;
-        if (t_target > t_end - 1e-9 * dt)
+        int on_grid = 1;
+        if (t_target > t_end - 1e-9 * dt) {
+            on_grid = t_target <= t_end;
             t_target = t_end;
+        }
         int switches = 0;
         for (;;) {
             double h = t_target - t;
@@ -507,7 +537,8 @@ static void run(const Par *p, State *st, Hist *hs, Bps *bp, double dt, double t_
                 double theta = theta_of(p, t, y);
                 hist_push(hs, t, theta, y[0], y[1], y[2], y[3]);
                 hist_trim(hs, C_THETA, theta_of(p, t, y) - dtheta);
-                if (!(y[1] == y[1] && y[3] == y[3] && fabs(y[0]) < 1e300))
+                if (!(y[1] == y[1] && y[3] == y[3] && fabs(y[0]) < 1e300
+                      && fabs(y[2]) < 1e300))
                     status = FAIL_NONFINITE;
                 break;
             }
@@ -538,12 +569,10 @@ static void run(const Par *p, State *st, Hist *hs, Bps *bp, double dt, double t_
             } else if (slot == 2) {
                 kind = EV_TORSIONAL_STICK;
                 mode = TORSIONAL_STICK;
-                y[1] = -v0;
                 y[3] = -omega0;
+                y[1] = -v0;
                 hist_push(hs, t, theta, y[0], y[1], y[2], y[3]);
-                double g = friction_g(AXIAL_STICK, nD, lam);
-                double wait = (y[2] + nD - p->beta * lam * g) / omega0;
-                st->texit = t + (wait > 0.0 ? wait : 0.0);
+                st->texit = torsional_stick_exit(p, t, y, nD);
                 st->nD_frozen = nD;
             } else {
                 int nw;
@@ -579,7 +608,8 @@ static void run(const Par *p, State *st, Hist *hs, Bps *bp, double dt, double t_
         }
         if (status != RUNNING)
             break;
-        k += 1;
+        if (on_grid)
+            k += 1;   /* a grid step done (a last partial step to t_end is not one) */
         if (t >= t_end)
             status = FINISHED;
     }
@@ -680,6 +710,8 @@ int main(int argc, char **argv)
     State st;
     double best = INFINITY;
     for (int r = 0; r < repeats; r++) {
+        newton_calls = 0;
+        newton_iters = 0;
         Hist hs;
         Bps bp;
         setup(&p, dphi0, &st, &hs, &bp);
@@ -695,11 +727,12 @@ int main(int argc, char **argv)
     printf("{\"std_dphi\": %.17g, \"mean_g\": %.17g, \"t_final\": %.17g, \"status\": \"%s\", "
            "\"steps\": %ld, \"grid_steps\": %ld, \"events\": %ld, \"rhs\": %ld, "
            "\"switches\": %ld, \"breakpoints\": %ld, \"locate_iters\": %ld, "
+           "\"newton_calls\": %ld, \"newton_iters\": %ld, "
            "\"axial_stick_time\": %.17g, \"torsional_stick_time\": %.17g, "
            "\"y\": [%.17g, %.17g, %.17g, %.17g], \"events_by_kind\": {",
            T > 0 ? st.y[4] / T : NAN, T > 0 ? st.y[5] / T : NAN, st.t,
            STATUS_NAMES[st.status], st.steps, st.k, st.nev, st.rhs, st.switches,
-           st.breakpoints, st.locate_iters, st.t_axial, st.t_torsional,
+           st.breakpoints, st.locate_iters, newton_calls, newton_iters, st.t_axial, st.t_torsional,
            st.y[0], st.y[1], st.y[2], st.y[3]);
     int first = 1;
     for (int kk = 1; kk < NEV_KINDS; kk++) {
