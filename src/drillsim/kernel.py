@@ -214,12 +214,12 @@ def switch_key(p, t, y):
 @njit
 def delayed(H, hidx, p, tab, t, y):
     """``(n Delta, s)``: depth-of-cut excess and the delayed time; ``s = nan`` if out of history."""
-    return _delayed(H, hidx, p, tab, t, y)
+    return _delayed(H, hidx, p, tab, t, y[0], y[2])
 
 
 @njit_inline
-def _delayed(H, hidx, p, tab, t, y):
-    """:func:`delayed`, inlined into the Runge-Kutta stages."""
+def _delayed(H, hidx, p, tab, t, u, phi):
+    """:func:`delayed` on the scalars ``u, phi``, inlined into the Runge-Kutta stages."""
     model = p[P_MODEL]
     if model == REDUCED:
         return 0.0, t
@@ -234,8 +234,8 @@ def _delayed(H, hidx, p, tab, t, y):
         dtk = H[r1, hb.T] - H[r0, hb.T]
         s = (a - H[r0, hb.T]) / dtk if dtk > 0.0 else 1.0
         u_d = hb.hermite(H[r0, hb.U], H[r1, hb.U], H[r0, hb.DU], H[r1, hb.DU], dtk, s)
-        return p[P_N] * (p[P_V0] * (h - p[P_TAU_N0]) + y[0] - u_d), a
-    a = theta_of(p, t, y) - p[P_DTHETA]
+        return p[P_N] * (p[P_V0] * (h - p[P_TAU_N0]) + u - u_d), a
+    a = p[P_OMEGA0] * t + phi - p[P_DTHETA]
     r0 = hb.locate(H, hidx, hb.THETA, a)
     if r0 < 0:
         return 0.0, np.nan
@@ -244,7 +244,7 @@ def _delayed(H, hidx, p, tab, t, y):
     dtk = H[r1, hb.T] - H[r0, hb.T]
     u_d = hb.hermite(H[r0, hb.U], H[r1, hb.U], H[r0, hb.DU], H[r1, hb.DU], dtk, s)
     phi_d = hb.hermite(H[r0, hb.PHI], H[r1, hb.PHI], H[r0, hb.DPHI], H[r1, hb.DPHI], dtk, s)
-    nD = p[P_N] * ((y[0] - u_d) - p[P_KAPPA] * (y[2] - phi_d))
+    nD = p[P_N] * ((u - u_d) - p[P_KAPPA] * (phi - phi_d))
     return nD, H[r0, hb.T] + s * dtk
 
 
@@ -266,75 +266,68 @@ def friction_g(mode, nD, lam):
 
 
 @njit_inline
-def rhs(mode, p, tab, t, y, nD, dy):
-    """Right-hand side in mode ``mode`` given ``n Delta``; writes ``dy``."""
+def rhs(mode, p, tab, t, u, du, phi, dphi, nD):
+    """Right-hand side in mode ``mode`` at ``(t; u, u', phi, phi')`` given ``n Delta``.
+
+    Returns the derivatives of ``(u, u', phi, phi', Q2, Qg)`` as a tuple (scalars
+    only: nothing to reference-count in the hot loop).
+    """
     model = p[P_MODEL]
     lam = p[P_LAM]
     if model == REDUCED:
         # (5.3)/(5.7): phi'' + phi = -(1 - beta) lam <g>(omega0 + phi')
-        gbar = law(tab, p, p[P_OMEGA0] + y[3])
-        dy[0] = 0.0
-        dy[1] = 0.0
-        dy[2] = y[3]
-        dy[3] = -y[2] - (1.0 - p[P_BETA]) * lam * gbar
-        dy[4] = y[3] * y[3]
-        dy[5] = gbar
-        return
+        gbar = law(tab, p, p[P_OMEGA0] + dphi)
+        return (0.0, 0.0, dphi, -phi - (1.0 - p[P_BETA]) * lam * gbar, dphi * dphi, gbar)
     g = friction_g(mode, nD, lam)
     if mode == AXIAL_STICK:
-        dy[0] = -p[P_V0]
-        dy[1] = 0.0
+        d0 = -p[P_V0]
+        d1 = 0.0
     else:
-        dy[0] = y[1]
-        dy[1] = p[P_PSI] * (lam * g - nD)
+        d0 = du
+        d1 = p[P_PSI] * (lam * g - nD)
     if model == FULL:
-        dy[2] = y[3]
-        dy[3] = -y[2] - nD + p[P_BETA] * lam * g
-        dy[4] = y[3] * y[3]
-    elif model == ROTATION:
+        return (d0, d1, dphi, -phi - nD + p[P_BETA] * lam * g, dphi * dphi, g)
+    if model == ROTATION:
         speed, accel = table(tab, p, t)
         w = speed - p[P_OMEGA0]
-        dy[2] = w
-        dy[3] = accel
-        dy[4] = w * w
-    else:
-        dy[2] = 0.0
-        dy[3] = 0.0
-        dy[4] = 0.0
-    dy[5] = g
+        return (d0, d1, w, accel, w * w, g)
+    return (d0, d1, 0.0, 0.0, 0.0, g)
 
 
 @njit
-def rk4(H, hidx, p, tab, mode, t, y, nD0, h, k1, k2, k3, k4, ytmp, yout, iss):
-    """One classical RK4 step of length ``h``; returns ``(ok, nD at the end)``.
+def rk4(H, hidx, p, tab, mode, t, y, nD0, h, yout):
+    """One classical RK4 step of length ``h`` from ``(t, y)`` into ``yout``.
 
     ``nD0`` is ``n Delta`` at ``(t, y)`` (kept from the previous step).  Every
-    later stage, and the end of the step, looks the delayed state up in the history.
+    later stage, and the end of the step, looks the delayed state up in the
+    history.  Returns ``(ok, n Delta at the end)``; ``ok`` is False when a
+    delayed point left the history.
     """
     half = 0.5 * h
-    rhs(mode, p, tab, t, y, nD0, k1)
-    for i in range(NSTATE):
-        ytmp[i] = y[i] + half * k1[i]
-    nD, s = _delayed(H, hidx, p, tab, t + half, ytmp)
+    u, du, phi, dphi = y[0], y[1], y[2], y[3]
+    a0, a1, a2, a3, a4, a5 = rhs(mode, p, tab, t, u, du, phi, dphi, nD0)
+    su, sdu, sphi, sdphi = u + half * a0, du + half * a1, phi + half * a2, dphi + half * a3
+    nD, s = _delayed(H, hidx, p, tab, t + half, su, sphi)
     if s != s:
         return False, 0.0
-    rhs(mode, p, tab, t + half, ytmp, nD, k2)
-    for i in range(NSTATE):
-        ytmp[i] = y[i] + half * k2[i]
-    nD, s = _delayed(H, hidx, p, tab, t + half, ytmp)
+    b0, b1, b2, b3, b4, b5 = rhs(mode, p, tab, t + half, su, sdu, sphi, sdphi, nD)
+    su, sdu, sphi, sdphi = u + half * b0, du + half * b1, phi + half * b2, dphi + half * b3
+    nD, s = _delayed(H, hidx, p, tab, t + half, su, sphi)
     if s != s:
         return False, 0.0
-    rhs(mode, p, tab, t + half, ytmp, nD, k3)
-    for i in range(NSTATE):
-        ytmp[i] = y[i] + h * k3[i]
-    nD, s = _delayed(H, hidx, p, tab, t + h, ytmp)
+    c0, c1, c2, c3, c4, c5 = rhs(mode, p, tab, t + half, su, sdu, sphi, sdphi, nD)
+    su, sdu, sphi, sdphi = u + h * c0, du + h * c1, phi + h * c2, dphi + h * c3
+    nD, s = _delayed(H, hidx, p, tab, t + h, su, sphi)
     if s != s:
         return False, 0.0
-    rhs(mode, p, tab, t + h, ytmp, nD, k4)
-    for i in range(NSTATE):
-        yout[i] = y[i] + h * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]) / 6.0
-    iss[I_RHS] += 4
-    nD, s = _delayed(H, hidx, p, tab, t + h, yout)
+    d0, d1, d2, d3, d4, d5 = rhs(mode, p, tab, t + h, su, sdu, sphi, sdphi, nD)
+    yout[0] = u + h * (a0 + 2.0 * b0 + 2.0 * c0 + d0) / 6.0
+    yout[1] = du + h * (a1 + 2.0 * b1 + 2.0 * c1 + d1) / 6.0
+    yout[2] = phi + h * (a2 + 2.0 * b2 + 2.0 * c2 + d2) / 6.0
+    yout[3] = dphi + h * (a3 + 2.0 * b3 + 2.0 * c3 + d3) / 6.0
+    yout[4] = y[4] + h * (a4 + 2.0 * b4 + 2.0 * c4 + d4) / 6.0
+    yout[5] = y[5] + h * (a5 + 2.0 * b5 + 2.0 * c5 + d5) / 6.0
+    nD, s = _delayed(H, hidx, p, tab, t + h, yout[0], yout[2])
     if s != s:
         return False, 0.0
     return True, nD
@@ -392,7 +385,7 @@ def axial_mode_at_rest(nD, lam):
 
 @njit
 def locate_event(H, hidx, p, tab, mode, t, y, nD0, h, slot, lo, e0, e1, theta_tol, bp_key,
-                 theta_stop, side, k1, k2, k3, k4, ytmp, ytry, yhi, iss):
+                 theta_stop, side, ytry, yhi, iss):
     """Illinois iteration for the crossing of event ``slot`` in ``[lo, 1]`` of a step.
 
     ``e0 > 0`` is the event function at the fraction ``lo``, ``e1 <= 0`` at 1.
@@ -416,7 +409,8 @@ def locate_event(H, hidx, p, tab, mode, t, y, nD0, h, slot, lo, e0, e1, theta_to
             th = 0.5 * (lo + hi)
         if hi - lo <= theta_tol:
             th = hi   # bracket is tight: evaluate the far end itself
-        ok, nDt = rk4(H, hidx, p, tab, mode, t, y, nD0, th * h, k1, k2, k3, k4, ytmp, ytry, iss)
+        ok, nDt = rk4(H, hidx, p, tab, mode, t, y, nD0, th * h, ytry)
+        iss[I_RHS] += 4
         if not ok:
             return False, 0.0, 0.0
         iss[I_LOCATE_ITERS] += 1
@@ -558,11 +552,6 @@ def run(p, tab, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
     calling again.  Returns the arrays that may have been reallocated:
     ``(H, BP, rec, ev_t, ev_k)``.
     """
-    k1 = np.empty(NSTATE)
-    k2 = np.empty(NSTATE)
-    k3 = np.empty(NSTATE)
-    k4 = np.empty(NSTATE)
-    ytmp = np.empty(NSTATE)
     y1 = np.empty(NSTATE)
     ytry = np.empty(NSTATE)
     yhi = np.empty(NSTATE)
@@ -636,7 +625,8 @@ def run(p, tab, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
             bp_key = bp_next(BP, bidx)
             side = 1.0 if omega0 + y[3] < p[P_WC] else -1.0
             ev0 = event_values(mode, p, tab, t, y, nD, bp_key, theta_stop, side)
-            ok, nD1 = rk4(H, hidx, p, tab, mode, t, y, nD, h, k1, k2, k3, k4, ytmp, y1, iss)
+            ok, nD1 = rk4(H, hidx, p, tab, mode, t, y, nD, h, y1)
+            iss[I_RHS] += 4
             if not ok:
                 status = FAIL_HISTORY
                 break
@@ -655,8 +645,8 @@ def run(p, tab, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
                         # look for an inside point at fractions 1/2, 1/4, ...
                         trial = 0.5
                         for _ in range(40):
-                            ok, nDt = rk4(H, hidx, p, tab, mode, t, y, nD, trial * h, k1, k2,
-                                          k3, k4, ytmp, ytry, iss)
+                            ok, nDt = rk4(H, hidx, p, tab, mode, t, y, nD, trial * h, ytry)
+                            iss[I_RHS] += 4
                             if not ok:
                                 break
                             et = event_values(mode, p, tab, t + trial * h, ytry, nDt, bp_key,
@@ -681,8 +671,7 @@ def run(p, tab, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
                             theta_tol = 4e-16
                         ok, th, nDi = locate_event(H, hidx, p, tab, mode, t, y, nD, h, i, lo,
                                                    elo, ev1[i], theta_tol, bp_key,
-                                                   theta_stop, side, k1, k2, k3, k4, ytmp,
-                                                   ytry, yhi, iss)
+                                                   theta_stop, side, ytry, yhi, iss)
                         if not ok:
                             status = FAIL_HISTORY
                             break

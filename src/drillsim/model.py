@@ -120,8 +120,7 @@ def _initial_mode(params, p, tab, state, H, hidx):
         mode = K.axial_mode_at_rest(nD, lam)
     texit = math.inf
     if omega0 + dphi0 == 0.0 and p[K.P_MODEL] in (K.FULL, K.REDUCED):
-        dy = np.zeros(K.NSTATE)
-        K.rhs(mode, p, tab, 0.0, np.array(state + [0.0, 0.0]), nD, dy)
+        dy = K.rhs(mode, p, tab, 0.0, u0, du0, phi0, dphi0, nD)
         if dy[3] <= 0.0:           # at rest and the torque does not overcome the reaction
             mode = K.TORSIONAL_STICK
             texit = K.torsional_stick_exit(p, tab, 0.0, np.array(state + [0.0, 0.0]), nD)
