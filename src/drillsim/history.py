@@ -88,7 +88,7 @@ def push(H, idx, t, theta, u, du, phi, dphi):
     return H
 
 
-@njit
+@njit_inline
 def trim(H, idx, key, oldest_needed):
     """Drop anchors that no lookup at ``key >= oldest_needed`` can reach.
 

@@ -195,12 +195,12 @@ def theta_of(p, t, y):
     return p[P_OMEGA0] * t + y[2]
 
 
-@njit
-def delay_key(p, tab, t, y):
+@njit_inline
+def delay_key(p, tab, t, phi):
     """Key of the delayed point in the history: an angle, or a time for ``DELAY``."""
     if p[P_MODEL] == DELAY:
         return t - table(tab, p, t)[0]
-    return theta_of(p, t, y) - p[P_DTHETA]
+    return p[P_OMEGA0] * t + phi - p[P_DTHETA]
 
 
 @njit
@@ -340,8 +340,8 @@ NSLOT = 6
 
 
 @njit
-def event_values(mode, p, tab, t, y, nD, bp_key, theta_stop, side):
-    """Event functions of ``mode`` at ``(t, y)``, one per slot; ``+inf`` marks an inactive slot.
+def event_values(mode, p, tab, t, du, phi, dphi, nD, bp_key, theta_stop, side):
+    """Event functions of ``mode`` at ``(t; u', phi, phi')``, one per slot (``+inf``: inactive).
 
     ``side`` is +1 (-1) when the reduced model's speed started the step below
     (above) the law's cutoff.
@@ -351,25 +351,25 @@ def event_values(mode, p, tab, t, y, nD, bp_key, theta_stop, side):
     model = p[P_MODEL]
     if model == REDUCED:
         if mode != TORSIONAL_STICK:
-            e0 = side * (p[P_WC] - (p[P_OMEGA0] + y[3]))
-            e2 = y[3] + p[P_OMEGA0]
+            e0 = side * (p[P_WC] - (p[P_OMEGA0] + dphi))
+            e2 = dphi + p[P_OMEGA0]
     else:
         if mode == SLIP_DOWN:
-            e0 = y[1] + p[P_V0]
+            e0 = du + p[P_V0]
         elif mode == SLIP_UP:
-            e0 = -(y[1] + p[P_V0])
+            e0 = -(du + p[P_V0])
         elif mode == AXIAL_STICK:
             e0 = nD
             e1 = p[P_LAM] - nD
         if mode != TORSIONAL_STICK:
             if model == FULL:
-                e2 = y[3] + p[P_OMEGA0]
+                e2 = dphi + p[P_OMEGA0]
             if mode != AXIAL_STICK:
                 e3 = p[P_D0] + nD
         if bp_key == bp_key:
-            e4 = bp_key - delay_key(p, tab, t, y)
+            e4 = bp_key - delay_key(p, tab, t, phi)
     if theta_stop < inf:
-        e5 = theta_stop - theta_of(p, t, y)
+        e5 = theta_stop - (p[P_OMEGA0] * t + phi)
     return (e0, e1, e2, e3, e4, e5)
 
 
@@ -414,7 +414,8 @@ def locate_event(H, hidx, p, tab, mode, t, y, nD0, h, slot, lo, e0, e1, theta_to
         if not ok:
             return False, 0.0, 0.0
         iss[I_LOCATE_ITERS] += 1
-        et = event_values(mode, p, tab, t + th * h, ytry, nDt, bp_key, theta_stop, side)[slot]
+        et = event_values(mode, p, tab, t + th * h, ytry[1], ytry[2], ytry[3], nDt, bp_key,
+                          theta_stop, side)[slot]
         if et > 0.0:
             lo = th
             elo = et
@@ -624,13 +625,15 @@ def run(p, tab, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
 
             bp_key = bp_next(BP, bidx)
             side = 1.0 if omega0 + y[3] < p[P_WC] else -1.0
-            ev0 = event_values(mode, p, tab, t, y, nD, bp_key, theta_stop, side)
+            ev0 = event_values(mode, p, tab, t, y[1], y[2], y[3], nD, bp_key, theta_stop,
+                               side)
             ok, nD1 = rk4(H, hidx, p, tab, mode, t, y, nD, h, y1)
             iss[I_RHS] += 4
             if not ok:
                 status = FAIL_HISTORY
                 break
-            ev1 = event_values(mode, p, tab, t + h, y1, nD1, bp_key, theta_stop, side)
+            ev1 = event_values(mode, p, tab, t + h, y1[1], y1[2], y1[3], nD1, bp_key,
+                               theta_stop, side)
             # which slots changed sign (from inside, e > 0, to e <= 0)?
             slot = -1
             th_best = 2.0
@@ -649,8 +652,8 @@ def run(p, tab, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
                             iss[I_RHS] += 4
                             if not ok:
                                 break
-                            et = event_values(mode, p, tab, t + trial * h, ytry, nDt, bp_key,
-                                              theta_stop, side)[i]
+                            et = event_values(mode, p, tab, t + trial * h, ytry[1], ytry[2],
+                                              ytry[3], nDt, bp_key, theta_stop, side)[i]
                             if et > 0.0:
                                 lo = trial
                                 elo = et
@@ -694,7 +697,7 @@ def run(p, tab, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
                 iss[I_STEPS] += 1
                 if not reduced:
                     H = hb.push(H, hidx, t, theta_of(p, t, y), y[0], y[1], y[2], y[3])
-                    hb.trim(H, hidx, trim_col, delay_key(p, tab, t, y))
+                    hb.trim(H, hidx, trim_col, delay_key(p, tab, t, y[2]))
                 if not (y[1] == y[1] and y[3] == y[3] and abs(y[0]) < 1e300
                         and abs(y[2]) < 1e300):
                     status = FAIL_NONFINITE
@@ -719,7 +722,7 @@ def run(p, tab, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
             kind = 0
             if slot == 4:
                 iss[I_BREAKPOINTS] += 1
-                bp_pop_passed(BP, bidx, delay_key(p, tab, t, y))
+                bp_pop_passed(BP, bidx, delay_key(p, tab, t, y[2]))
                 kind = EV_BREAKPOINT
             elif slot == 5:
                 kind = EV_ANGLE_STOP
