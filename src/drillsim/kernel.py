@@ -583,6 +583,9 @@ def run(p, tab, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
     if iss[I_NREC] == 0 or rec[iss[I_NREC] - 1, R_T] != t:
         rec = record(rec, iss, p, tab, t, y, mode, nD, s)
     status = RUNNING
+    # reduced model: +1 below the law's cutoff, -1 above; flipped by each crossing (a
+    # crossing lands on the cutoff itself, where the speed alone cannot tell the side)
+    side = 1.0 if omega0 + y[3] < p[P_WC] else -1.0
 
     while status == RUNNING:
         t_target = grid0 + (k + 1) * dt
@@ -624,7 +627,6 @@ def run(p, tab, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
                 break
 
             bp_key = bp_next(BP, bidx)
-            side = 1.0 if omega0 + y[3] < p[P_WC] else -1.0
             ev0 = event_values(mode, p, tab, t, y[1], y[2], y[3], nD, bp_key, theta_stop,
                                side)
             ok, nD1 = rk4(H, hidx, p, tab, mode, t, y, nD, h, y1)
@@ -742,6 +744,7 @@ def run(p, tab, y, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
                 fs[F_ND_FROZEN] = nD
             elif reduced:
                 kind = EV_CUTOFF     # slot 0 of the reduced model: no mode change
+                side = -side
             else:
                 if mode == AXIAL_STICK:
                     # (2.15) violated: below the lower bound the bit moves down, above
