@@ -5,9 +5,7 @@ Each figure is a pair ``figN_data(quick=False) -> dict`` (numbers only) and
 flat (arrays and plain numbers or strings), so that :func:`drillsim.gallery.save_data`
 stores them and the drawings and verdicts work on reloaded data.
 
-Parameters
-----------
-The paper never gives the per-blade bluntness ``lam_n`` of Figures 3-5.
+Choices of parameters: the paper never gives the per-blade bluntness ``lam_n`` of Figures 3-5.
 drillsim uses :data:`LAM_N` ``= 0.5``: it must exceed the amplitude
 ``C1 = vb0 tb_n0`` over every sweep, otherwise the approximation predicts bit
 bouncing (4.19); the largest amplitude swept here is ``0.043 * 11 = 0.473``

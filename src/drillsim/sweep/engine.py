@@ -57,6 +57,7 @@ class SerialExecutor(cf.Executor):
         self._shutdown = False
 
     def submit(self, fn, /, *args, **kwargs):
+        """Run ``fn(*args, **kwargs)`` now; returns a finished future."""
         if self._shutdown:
             raise RuntimeError("cannot submit to a SerialExecutor after shutdown")
         future = cf.Future()
