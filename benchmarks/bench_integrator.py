@@ -365,7 +365,6 @@ def build_section(info, nb, pure, cres, c_msg, startup, study, repeats, loads=(N
             got["seconds"], grid_py)
     L.append("")
     per_nb = nb["rec0"]["seconds"] / grid
-    per_nb_short = nb["short"]["seconds"] / grid_py
     pj = pure["NUMBA_DISABLE_JIT=1"]
     pure_ratio = pj["seconds"] / nb["short"]["seconds"]
     L.append(f"- Ratio pure Python / numba (same run, t_end = {T_END_PY:g}): "

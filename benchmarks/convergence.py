@@ -10,7 +10,6 @@ and the figure ``docs/img/convergence.png``.  About a minute with numba.
 
 from __future__ import annotations
 
-import math
 import re
 import sys
 from pathlib import Path

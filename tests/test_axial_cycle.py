@@ -1,11 +1,9 @@
 """The fast subsystem on the core, and its limit cycle by shooting."""
 
-import math
-
 import numpy as np
 import pytest
 
-from drillsim import axial, simulate
+from drillsim import axial
 from drillsim.axial import NoLimitCycle, limit_cycle, simulate_fast
 
 FIG5 = dict(vb0=0.063, tb_n0=6.8, lam_n=0.5)

@@ -9,7 +9,6 @@ import numpy as np
 import pytest
 
 import drillsim
-from drillsim import Params, simulate
 
 SCRIPT = """
 import json, sys

@@ -8,7 +8,9 @@ The public entry points:
   presets of the paper's figures and the conversion from field units;
 - :func:`simulate` -- the full model (2.10)-(2.12) with its Filippov stick
   phases and bit bouncing, on an event-driven fixed-step integrator;
-- :class:`SimulationResult` -- arrays, events, status and :meth:`summary`.
+- :class:`SimulationResult` -- arrays, events, status and :meth:`summary`;
+- :mod:`drillsim.axial` (section 4), :mod:`drillsim.torsional` (section 5),
+  :func:`sweep` (stability maps), :mod:`drillsim.antiresonance` (section 6.1).
 """
 
 from .params import Params, PhysicalScales, PRESETS
@@ -16,7 +18,10 @@ from .model import simulate, default_dt
 from .result import SimulationResult
 from ._jit import NUMBA_ENABLED
 
-__all__ = ["Params", "PhysicalScales", "PRESETS", "simulate", "default_dt",
-           "SimulationResult", "NUMBA_ENABLED"]
 __version__ = "0.1.0"
-from .sweep import sweep, SweepResult  # noqa: E402  (stability maps: docs/maps.md)
+
+from .sweep import sweep, SweepResult  # noqa: E402  (after __version__: the store records it)
+from . import axial, torsional  # noqa: E402
+
+__all__ = ["Params", "PhysicalScales", "PRESETS", "simulate", "default_dt",
+           "SimulationResult", "NUMBA_ENABLED", "sweep", "SweepResult", "axial", "torsional"]

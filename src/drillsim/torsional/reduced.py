@@ -19,7 +19,7 @@ import math
 import numpy as np
 
 from .. import kernel as K
-from ..model import _common_args, _initial_state, _not_drilling, _start, NO_TABLE
+from ..model import _common_args, _initial_state, _not_drilling, _start
 from ..params import Params
 from ..tables import HermiteTable, slopes_from_samples
 from .law import G_a, cutoff_speed, dG_a
