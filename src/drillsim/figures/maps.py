@@ -18,7 +18,7 @@ from ..params import Params
 from ..sweep import SweepResult
 from . import GalleryEntry
 
-__all__ = ["FIG22_BASE", "fig6_data", "fig6", "fig7_data", "fig7", "fig21_data", "fig21",
+__all__ = ["FIG22_BASE", "run_map_example", "fig6_data", "fig6", "fig7_data", "fig7", "fig21_data", "fig21",
            "fig22_data", "fig22", "GALLERY"]
 
 #: Figure 22: the caption gives no parameters; drillsim uses Figure 11's preset
@@ -264,3 +264,58 @@ GALLERY = [
                  "gives none); omega0 from 0.5 to 11.5; full model: 100 revolutions of transient, "
                  "then whole torsional periods."),
 ]
+
+
+# -- the command line of the map examples ------------------------------------------
+
+_MAPS = {
+    6: (maps.fig06_data, maps.QUICK["fig06"], 100, lambda r: maps.plot_fig06(r).figure),
+    7: (maps.fig07_data, maps.QUICK["fig07"], (40, 40), maps.plot_fig07),
+    21: (maps.fig21_data, maps.QUICK["fig21"], (45, 40), maps.plot_fig21),
+}
+
+
+def run_map_example(number, name, doc, argv=None):
+    """Command line of the map examples: compute (or reload) a map, print its verdict, save it.
+
+    Besides ``--out`` and ``--quick`` it takes ``--workers`` (processes),
+    ``--store`` (a directory that makes the sweep resumable) and ``--load`` (draw a
+    result saved before).  Writes ``NAME.npz`` (a :class:`~drillsim.SweepResult`)
+    and ``NAME.png`` into ``--out``.
+    """
+    import argparse
+    import concurrent.futures as cf
+    from pathlib import Path
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    compute, quick, full, draw = _MAPS[number]
+    parser = argparse.ArgumentParser(description=doc.strip().splitlines()[0])
+    parser.add_argument("--quick", action="store_true",
+                        help=f"resolution {quick} instead of {full}")
+    parser.add_argument("--out", default="figures", help="output directory (default: %(default)s)")
+    parser.add_argument("--workers", type=int, default=None, help="processes (default: all cores)")
+    parser.add_argument("--store", default=None, help="directory to keep finished chunks in")
+    parser.add_argument("--load", default=None, metavar="NPZ",
+                        help=f"draw a result saved before (a {name}.npz) instead of computing")
+    args = parser.parse_args(argv)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    if args.load:
+        result = SweepResult.load(args.load)
+    else:
+        executor = cf.ProcessPoolExecutor(args.workers) if args.workers else None
+        try:
+            result = compute(quick if args.quick else full, executor=executor, store=args.store)
+        finally:
+            if executor is not None:
+                executor.shutdown()
+        print(f"wrote {Path(result.save(out / f'{name}.npz')).resolve()}")
+    entry = next(e for e in GALLERY if e.number == number)
+    status, text = entry.verdict(_pack(result))
+    print(f"Figure {number}: {status}. {text}")
+    png = out / f"{name}.png"
+    draw(result).savefig(png, dpi=150)
+    print(f"wrote {png.resolve()}")
+    return 0
