@@ -33,3 +33,15 @@ def test_a_sweep_round_trips_through_the_gallery_data(tmp_path):
     save_data(tmp_path / "m.npz", M._pack(r))
     back = M._unpack(load_data(tmp_path / "m.npz"))
     assert back.equals(r)
+
+
+def test_map_example_redraws_a_saved_result(tmp_path, capsys):
+    from drillsim import maps
+
+    small = sweep(maps.FIG21_BASE, omega0=[2.0, 8.0], W0=[3.0, 6.0], revolutions=5,
+                  progress=False)
+    saved = small.save(tmp_path / "small.npz")
+    assert M.run_map_example(21, "fig21_map", "Figure 21.",
+                             ["--load", saved, "--out", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    assert "Figure 21:" in out and (tmp_path / "fig21_map.png").stat().st_size > 5_000
