@@ -42,16 +42,29 @@ def _unpack(data) -> SweepResult:
                        attrs=data.get("attrs"))
 
 
+#: Per map: the sweep, its quick and full resolutions, the drawing of a SweepResult.
+_MAPS = {
+    6: (maps.fig06_data, maps.QUICK["fig06"], 100, lambda r: maps.plot_fig06(r).figure),
+    7: (maps.fig07_data, maps.QUICK["fig07"], (40, 40), maps.plot_fig07),
+    21: (maps.fig21_data, maps.QUICK["fig21"], (45, 40), maps.plot_fig21),
+}
+
+
+def _map_data(number, quick, **sweep_kwargs):
+    compute, coarse, full, _ = _MAPS[number]
+    return compute(coarse if quick else full, **sweep_kwargs)
+
+
 # -- Figure 6 ---------------------------------------------------------------------
 
 def fig6_data(quick=False):
     """Figure 6's map: 100 x 100 cells (``quick``: 20 x 20), 300 revolutions each."""
-    return _pack(maps.fig06_data(maps.QUICK["fig06"] if quick else 100, progress=False))
+    return _pack(_map_data(6, quick, progress=False))
 
 
 def fig6(data=None, quick=False):
     data = fig6_data(quick) if data is None else data
-    return maps.plot_fig06(_unpack(data)).figure
+    return _MAPS[6][3](_unpack(data))
 
 
 def _verdict6(data):
@@ -74,18 +87,17 @@ def _verdict6(data):
 
 def fig7_data(quick=False):
     """Figure 7's maps for psi = 30, 63.1, 120: 40 x 40 cells each (``quick``: 10 x 8)."""
-    return _pack(maps.fig07_data(maps.QUICK["fig07"] if quick else (40, 40), progress=False))
+    return _pack(_map_data(7, quick, progress=False))
 
 
 def fig7(data=None, quick=False):
     data = fig7_data(quick) if data is None else data
-    return maps.plot_fig07(_unpack(data))
+    return _MAPS[7][3](_unpack(data))
 
 
 def _verdict7(data):
     result = _unpack(data)
-    above = below = 0
-    eq_above = 0
+    above = eq_above = 0
     for psi in result.coords["psi"]:
         sub = result.select(psi=psi)
         omega_s = 2 * math.sqrt(2 * psi / result.base.n)
@@ -95,8 +107,6 @@ def _verdict7(data):
             if w > omega_s:
                 above += drilling.size
                 eq_above += int(np.sum(drilling == "equilibrium"))
-            else:
-                below += drilling.size
     a = maps.prediction_agreement(result)
     share = eq_above / above if above else float("nan")
     status = "reproduced" if share > 0.95 else "differs"
@@ -111,12 +121,12 @@ def _verdict7(data):
 
 def fig21_data(quick=False):
     """Figure 21's map: 45 omega0 x 40 W0/lam cells (``quick``: 12 x 10)."""
-    return _pack(maps.fig21_data(maps.QUICK["fig21"] if quick else (45, 40), progress=False))
+    return _pack(_map_data(21, quick, progress=False))
 
 
 def fig21(data=None, quick=False):
     data = fig21_data(quick) if data is None else data
-    return maps.plot_fig21(_unpack(data))
+    return _MAPS[21][3](_unpack(data))
 
 
 def _verdict21(data):
@@ -268,11 +278,6 @@ GALLERY = [
 
 # -- the command line of the map examples ------------------------------------------
 
-_MAPS = {
-    6: (maps.fig06_data, maps.QUICK["fig06"], 100, lambda r: maps.plot_fig06(r).figure),
-    7: (maps.fig07_data, maps.QUICK["fig07"], (40, 40), maps.plot_fig07),
-    21: (maps.fig21_data, maps.QUICK["fig21"], (45, 40), maps.plot_fig21),
-}
 
 
 def run_map_example(number, name, doc, argv=None):
@@ -290,7 +295,7 @@ def run_map_example(number, name, doc, argv=None):
     import matplotlib
 
     matplotlib.use("Agg")
-    compute, quick, full, draw = _MAPS[number]
+    _, quick, full, draw = _MAPS[number]
     parser = argparse.ArgumentParser(description=doc.strip().splitlines()[0])
     parser.add_argument("--quick", action="store_true",
                         help=f"resolution {quick} instead of {full}")
@@ -307,7 +312,7 @@ def run_map_example(number, name, doc, argv=None):
     else:
         executor = cf.ProcessPoolExecutor(args.workers) if args.workers else None
         try:
-            result = compute(quick if args.quick else full, executor=executor, store=args.store)
+            result = _map_data(number, args.quick, executor=executor, store=args.store)
         finally:
             if executor is not None:
                 executor.shutdown()
