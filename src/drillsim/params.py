@@ -15,7 +15,7 @@ import dataclasses
 import math
 from typing import TYPE_CHECKING, Any
 
-from . import _validation as V
+from . import _validation as V, contact
 
 if TYPE_CHECKING:       # at run time it is imported where used: drillsim.field imports params
     from .field.scales import PhysicalScales
@@ -160,8 +160,8 @@ class Params:
 
     @property
     def T0(self) -> float:
-        """Nominal torque on bit ``T0 = W0 - lam + beta lam``."""
-        return self.W0 - self.lam + self.beta * self.lam
+        """Nominal torque on bit ``T0 = W0 - lam + beta lam`` (:func:`drillsim.contact.nominal_torque`)."""
+        return contact.nominal_torque(self)
 
     @property
     def vb0(self) -> float:

@@ -8,6 +8,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from . import contact
 from .events import EventKind
 from .integrator import Integrator, Segment
 from .kernel import layout as L
@@ -221,8 +222,7 @@ class SimulationResult:
         p = self.params
         d = integ.integrals.minus(self._integrals0)
         q2 = d.q2
-        g = d.qg / T
-        delta = p.W0 - p.lam + d.qd / T
+        mean = contact.forces(d.qg / T, d.qd / T, p)     # linear: the means' forces
         out.update(
             std_dphi=float(q2 / T),
             rms_dphi=float(math.sqrt(max(q2, 0.0) / T)),
@@ -230,9 +230,9 @@ class SimulationResult:
             axial_stick_fraction=(None if self.model == "reduced" else
                                   float(d.axial_stick / T)),
             torsional_stick_fraction=float(d.torsional_stick / T),
-            mean_depth_of_cut=float(delta),
-            mean_weight_on_bit=float(delta + p.lam * (1.0 - g)),
-            mean_torque_on_bit=float(delta + p.beta * p.lam * (1.0 - g)),
+            mean_depth_of_cut=float(mean.delta),
+            mean_weight_on_bit=float(mean.wob),
+            mean_torque_on_bit=float(mean.torque),
             mean_axial_speed=(None if self.model == "reduced" else float(p.v0 + d.u / T)),
             mean_rotary_power=float(d.qp / T),
         )

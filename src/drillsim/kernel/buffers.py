@@ -11,10 +11,11 @@ the capacity the driver allows (``max_events``).
 import numpy as np
 
 from .._jit import njit, njit_inline
-from .layout import (I_COUNT0, I_EV_MAX, I_EVENTS, I_NEV, I_NREC, MAX_SWITCHES_PER_STEP, P_BETA,
-                     P_D0, P_DTHETA, P_LAM, P_MODEL, P_OMEGA0, P_W0, R_DELTA, R_DPHI, R_DU, R_G,
+from .layout import (I_COUNT0, I_EV_MAX, I_EVENTS, I_NEV, I_NREC, MAX_SWITCHES_PER_STEP,
+                     P_DTHETA, P_MODEL, P_OMEGA0, R_DELTA, R_DPHI, R_DU, R_G,
                      R_MODE, R_PHI, R_T, R_TAUN, R_TORQUE, R_U, R_WOB, REDUCED, TORSIONAL_STICK)
-from .vector_field import friction_g, law
+from .contact import averaged_forces, bit_forces
+from .vector_field import law
 
 __all__ = ["short_of_room", "record", "add_event", "bp_push", "bp_next", "bp_pop_passed",
            "bp_grown", "RESERVE_ANCHORS", "RESERVE_BREAKPOINTS", "RESERVE_EVENTS",
@@ -59,7 +60,6 @@ def record(rec, iss, p, tab, t, y, mode, nD, s):
     delay of the full model; the reduced model records its averaged quantities.
     """
     n = iss[I_NREC]
-    lam = p[P_LAM]
     rec[R_T, n] = t
     rec[R_U, n] = y[0]
     rec[R_DU, n] = y[1]
@@ -67,24 +67,17 @@ def record(rec, iss, p, tab, t, y, mode, nD, s):
     rec[R_DPHI, n] = y[3]
     rec[R_MODE, n] = mode
     if p[P_MODEL] == REDUCED:
-        # averaged quantities: <delta> = W0 - lam (1 - <g>) from <u''> = 0 (5.2)
+        # the averaged quantities of (5.7)
         omega = p[P_OMEGA0] + y[3]
         gbar = law(tab, p, omega if mode != TORSIONAL_STICK else 0.0)
         rec[R_U, n] = np.nan     # not modelled by the reduced model
         rec[R_DU, n] = np.nan
         rec[R_TAUN, n] = p[P_DTHETA] / omega if omega > 0.0 else np.inf
         rec[R_G, n] = gbar
-        rec[R_DELTA, n] = p[P_W0] - lam * (1.0 - gbar)
-        rec[R_WOB, n] = p[P_W0]
-        rec[R_TORQUE, n] = p[P_W0] - (1.0 - p[P_BETA]) * lam * (1.0 - gbar)
+        rec[R_DELTA, n], rec[R_WOB, n], rec[R_TORQUE, n] = averaged_forces(p, gbar)
     else:
-        g = friction_g(mode, nD, lam)
-        delta = p[P_D0] + nD
         rec[R_TAUN, n] = t - s
-        rec[R_G, n] = g
-        rec[R_DELTA, n] = delta
-        rec[R_WOB, n] = delta + lam * (1.0 - g)
-        rec[R_TORQUE, n] = delta + p[P_BETA] * lam * (1.0 - g)
+        rec[R_G, n], rec[R_DELTA, n], rec[R_WOB, n], rec[R_TORQUE, n] = bit_forces(mode, p, nD)
     iss[I_NREC] = n + 1
 
 

@@ -24,6 +24,7 @@ import numpy as np
 from .._jit import njit, njit_inline
 from .layout import (AXIAL_STICK, FULL, NSLOT, P_D0, P_LAM, P_MODEL, P_OMEGA0, P_V0, P_WC, REDUCED,
                      SLIP_DOWN, SLIP_UP, TORSIONAL_STICK)
+from .contact import stick_margins
 from .stepper import rk4
 from .vector_field import delay_key
 
@@ -59,8 +60,7 @@ def event_values(mode, p, tab, t, y, nD, targets):
         elif mode == SLIP_UP:
             e_axial = -(du + p[P_V0])
         elif mode == AXIAL_STICK:
-            e_axial = nD
-            e_upper = p[P_LAM] - nD
+            e_axial, e_upper = stick_margins(nD, p[P_LAM])
         if mode != TORSIONAL_STICK:
             if model == FULL:
                 e_rotation = dphi + p[P_OMEGA0]

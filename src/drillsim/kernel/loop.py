@@ -31,8 +31,9 @@ from .layout import (AXIAL_STICK, DELAY, EV_ANGLE_STOP, EV_BOUNCE, EV_BREAKPOINT
                      P_LAM, P_MODEL, P_OMEGA0, P_V0, R_T, REDUCED, RUNNING, SLIP_DOWN, STOPPED,
                      TORSIONAL_STICK)
 from .stepper import rk4
-from .switching import axial_mode_at_rest, initial_mode, switch_rule, torsional_stick_exit
-from .vector_field import delay_key, delayed_lookup, friction_g, law, switch_key, theta_of
+from .contact import axial_mode_at_rest, friction_g
+from .switching import initial_mode, switch_rule, torsional_stick_exit
+from .vector_field import delay_key, delayed_lookup, law, switch_key, theta_of
 
 __all__ = ["run"]
 

@@ -11,22 +11,13 @@ import math
 from .._jit import njit, njit_inline
 from .layout import (AXIAL_STICK, BOUNCED, EV_ANGLE_STOP, EV_AXIAL_STICK, EV_BOUNCE, EV_BREAKPOINT,
                      EV_CUTOFF, EV_SLIP_DOWN, EV_SLIP_UP, EV_TORSIONAL_STICK, FINISHED, FULL,
-                     P_BETA, P_LAM, P_MODEL, P_OMEGA0, P_V0, REDUCED, RUNNING, SLIP_DOWN, SLIP_UP,
+                     P_LAM, P_MODEL, P_OMEGA0, P_V0, REDUCED, RUNNING, SLIP_DOWN, SLIP_UP,
                      SLOT_AXIAL, SLOT_BOUNCE, SLOT_BREAKPOINT, SLOT_CUTOFF, SLOT_REVOLUTIONS,
                      SLOT_ROTATION, TORSIONAL_STICK)
-from .vector_field import friction_g, law, rhs
+from .contact import averaged_reaction, axial_mode_at_rest, stick_reaction
+from .vector_field import law, rhs
 
-__all__ = ["axial_mode_at_rest", "torsional_stick_exit", "switch_rule", "initial_mode"]
-
-
-@njit_inline
-def axial_mode_at_rest(nD, lam):
-    """Mode of a bit with ``X' = 0``: stick if ``0 <= W0 - delta <= lam`` (2.15), else slip."""
-    if nD < 0.0:
-        return SLIP_DOWN       # W0 - delta > lam: the bit moves down, contact kept
-    if nD > lam:
-        return SLIP_UP         # W0 - delta < 0: the bit lifts, contact lost
-    return AXIAL_STICK
+__all__ = ["torsional_stick_exit", "switch_rule", "initial_mode"]
 
 
 @njit_inline
@@ -37,11 +28,10 @@ def torsional_stick_exit(p, tab, t, phi, nD):
     rate omega0: the stick ends when ``phi`` drops below the frozen reaction
     term, at ``t + (phi - reaction)/omega0`` (never before ``t``).
     """
-    lam = p[P_LAM]
     if p[P_MODEL] == REDUCED:
-        reaction = -(1.0 - p[P_BETA]) * lam * law(tab, p, 0.0)
+        reaction = averaged_reaction(p, law(tab, p, 0.0))
     else:
-        reaction = -nD + p[P_BETA] * lam * friction_g(AXIAL_STICK, nD, lam)
+        reaction = stick_reaction(p, nD)
     wait = (phi - reaction) / p[P_OMEGA0]
     return t + (wait if wait > 0.0 else 0.0)
 

@@ -21,12 +21,12 @@ import numpy as np
 
 from .. import history as hb
 from .._jit import njit, njit_inline
-from .layout import (AXIAL_STICK, DELAY, FULL, P_BETA, P_D0, P_DTHETA, P_KAPPA, P_LAM, P_MODEL, P_N,
-                     P_OMEGA0, P_PSI, P_TAU_N0, P_TDX, P_TX0, P_V0, P_WC, REDUCED, ROTATION,
-                     SLIP_DOWN, SLIP_UP)
+from .contact import averaged_forces, averaged_reaction, bit_forces
+from .layout import (AXIAL_STICK, DELAY, FULL, P_BETA, P_DTHETA, P_KAPPA, P_LAM, P_MODEL, P_N,
+                     P_OMEGA0, P_PSI, P_TAU_N0, P_TDX, P_TX0, P_V0, P_WC, REDUCED, ROTATION)
 
 __all__ = ["table", "law", "theta_of", "delay_key", "switch_key", "delayed_term",
-           "delayed_lookup", "friction_g", "rhs"]
+           "delayed_lookup", "rhs"]
 
 
 @njit_inline
@@ -117,23 +117,6 @@ def delayed_lookup(H, hidx, p, tab, t, u, phi):
 
 
 @njit_inline
-def friction_g(mode, nD, lam):
-    """``g = 1 - c``: the lost share of the wearflat contact force (2.13), (2.16)."""
-    if mode == SLIP_DOWN:
-        return 0.0
-    if mode == SLIP_UP:
-        return 1.0
-    if lam > 0.0:
-        g = nD / lam
-        if g < 0.0:
-            return 0.0
-        if g > 1.0:
-            return 1.0
-        return g
-    return 0.0
-
-
-@njit_inline
 def rhs(mode, p, tab, t, u, du, phi, dphi, nD):
     """Right-hand side in mode ``mode`` at ``(t; u, u', phi, phi')`` given ``n Delta``.
 
@@ -148,17 +131,16 @@ def rhs(mode, p, tab, t, u, du, phi, dphi, nD):
         # (5.3)/(5.7): phi'' + phi = -(1 - beta) lam <g>(omega0 + phi'); the averaged depth
         # of cut is W0 - lam (1 - <g>) (5.2), its excess lam <g>
         gbar = law(tab, p, p[P_OMEGA0] + dphi)
-        torque = p[P_D0] + lam * gbar + beta * lam * (1.0 - gbar)
-        return (0.0, 0.0, dphi, -phi - (1.0 - beta) * lam * gbar, dphi * dphi, gbar,
+        torque = averaged_forces(p, gbar)[2]
+        return (0.0, 0.0, dphi, -phi + averaged_reaction(p, gbar), dphi * dphi, gbar,
                 lam * gbar, torque * (p[P_OMEGA0] + dphi))
-    g = friction_g(mode, nD, lam)
+    g, _, _, torque = bit_forces(mode, p, nD)
     if mode == AXIAL_STICK:
         d0 = -p[P_V0]
         d1 = 0.0
     else:
         d0 = du
         d1 = p[P_PSI] * (lam * g - nD)
-    torque = p[P_D0] + nD + beta * lam * (1.0 - g)
     if model == FULL:
         return (d0, d1, dphi, -phi - nD + beta * lam * g, dphi * dphi, g, nD,
                 torque * (p[P_OMEGA0] + dphi))

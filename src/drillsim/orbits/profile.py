@@ -38,6 +38,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .. import contact
 from ..params import Params
 
 if TYPE_CHECKING:
@@ -382,8 +383,7 @@ def section_history(params: Params, depth_of_cut: float, tau: np.ndarray, theta:
     """
     v0, omega0, lam = params.v0, params.omega0, params.lam
     excess = depth_of_cut - (params.W0 - lam)
-    share = min(max(excess / lam, 0.0), 1.0) if lam > 0.0 else 0.0
-    phi0 = -excess + params.beta * lam * share
+    phi0 = float(contact.stick_reaction(excess, params))
     entry = tau[-1]
     # the slip, the stick entry again with the rates the stick sets, and the exit
     tau = np.concatenate([tau, [entry, 0.0]])

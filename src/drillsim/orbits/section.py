@@ -26,6 +26,7 @@ import dataclasses
 import math
 from typing import TYPE_CHECKING
 
+from .. import contact
 from ..model import default_dt, simulate
 from ..params import Params
 from ..torsional import simulate as simulate_reduced
@@ -161,7 +162,7 @@ class ReducedSection:
             gbar = G_a(0.0, p, cutoff=self.cutoff)
         else:
             gbar = float(numerical_law(p)(0.0))
-        return -(1.0 - p.beta) * p.lam * gbar, -p.omega0
+        return float(contact.averaged_reaction(gbar, p)), -p.omega0
 
     def _simulate(self, t_end, record_every, stop_on=()):
         return simulate_reduced(self.params, t_end=t_end, dt=self.dt, law=self.law,

@@ -34,6 +34,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .. import contact
 from ..axial import NoLimitCycle, limit_cycle
 from ..model import simulate_fixed as simulate_full
 from ..params import Params
@@ -460,7 +461,7 @@ def predicted_mean_torque(params: Params, omegas: ArrayLike,
         g = numerical_law(params)(omegas)
     else:
         raise ValueError(f"law = {law!r} is not valid; valid values: analytical, numerical")
-    return params.T0 + (1.0 - params.beta) * params.lam * np.asarray(g)
+    return contact.averaged_forces(g, params).torque
 
 
 # -- growth of the torsional oscillation (section 5.2, Figures 13 and 14) --------
