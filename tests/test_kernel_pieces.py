@@ -81,7 +81,7 @@ def test_event_location_finds_the_root_of_the_actual_substep():
     y0 = np.array([1.0, -omega0 + 0.05])          # phi' just above -omega0, phi'' = -1
     y = (0.0, 0.0, y0[0], y0[1], 0.0, 0.0, 0.0, 0.0)
     h = 0.2
-    targets = (math.nan, math.inf, 1.0)
+    targets = (math.nan, math.inf, 1.0, np.zeros((0, L.NTH)))
     e0 = crossing.event_values(L.SLIP_DOWN, p, tab, 0.0, y, 0.0, targets)[L.SLOT_ROTATION]
     ok, nD1, s1, y1 = stepper.rk4(EMPTY_H, EMPTY_IDX, p, tab, L.SLIP_DOWN, 0.0, y, 0.0, h)
     e1 = crossing.event_values(L.SLIP_DOWN, p, tab, h, y1, nD1, targets)[L.SLOT_ROTATION]

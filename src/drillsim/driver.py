@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from . import _validation as V
-from .events import EventKind, RunStats
+from .events import EventKind, RunStats, Threshold
 from .integrator import (DEFAULT_MAX_EVENTS, DEFAULT_TIME_LIMIT, Integrals, Integrator, Segment,
                          check_duration, run_span)
 from .kernel import layout as L
@@ -32,7 +32,8 @@ if TYPE_CHECKING:
     from .tables import HermiteTable
 
 __all__ = ["RunArguments", "simulate_with", "with_tolerance", "stability_limit", "step_value",
-           "not_drilling", "stop_mask", "record_every_value", "initial_state", "STOPPABLE"]
+           "not_drilling", "stop_mask", "thresholds_of", "record_every_value", "initial_state",
+           "STOPPABLE"]
 
 #: The event kinds a run can be stopped on (``stop_on=``).
 STOPPABLE = tuple(k.value for k in EventKind)
@@ -43,13 +44,47 @@ def record_every_value(value: int, name: str = "record_every") -> int:
     return V.integer(name, value, ge=0, le=2 ** 62, valid=f"{name} >= 0, below 2**62")
 
 
-def stop_mask(stop_on: str | Iterable[str]) -> int:
-    """The kernel's bit mask of the event kinds in ``stop_on`` (a kind or an iterable)."""
-    kinds = V.names("stop_on", stop_on, STOPPABLE)   # an EventKind is its string
+def stop_mask(stop_on: str | Threshold | Iterable[str | Threshold]) -> int:
+    """The kernel's bit mask of the event kinds in ``stop_on`` (a kind or an iterable; its
+    thresholds are :func:`thresholds_of`'s)."""
+    kinds = V.names("stop_on", [k for k in _items(stop_on) if not isinstance(k, Threshold)],
+                    STOPPABLE)   # an EventKind is its string
     mask = 0
     for kind in kinds:
         mask |= 1 << L.EVENT_CODES[EventKind(kind)]
     return mask
+
+
+def _items(value):
+    if isinstance(value, (str, Threshold)):
+        return [value]
+    try:
+        return list(value)
+    except TypeError:
+        return [value]      # refused by the validation with its name
+
+
+def thresholds_of(stop_on: str | Threshold | Iterable[str | Threshold],
+                  record_events: Threshold | Iterable[Threshold] = ()) -> tuple:
+    """The user's events of a run: the thresholds of ``stop_on`` (made terminal) and those
+    of ``record_events`` (as given), each a :class:`~drillsim.events.Threshold`."""
+    recorded = _items(record_events)
+    for item in recorded:
+        if not isinstance(item, Threshold):
+            raise ValueError(f"record_events: {item!r} is not a drillsim.Threshold (the "
+                             "built-in events are always recorded)")
+    out = tuple(k.stopping() for k in _items(stop_on) if isinstance(k, Threshold))
+    out += tuple(recorded)
+    names = [t.name for t in out]
+    duplicated = sorted({n for n in names if names.count(n) > 1})
+    if duplicated:
+        raise ValueError(f"stop_on/record_events: two thresholds named {duplicated[0]!r}; give "
+                         "each its own name=")
+    clash = sorted(set(names) & set(STOPPABLE))
+    if clash:
+        raise ValueError(f"stop_on/record_events: a threshold may not be named like the event "
+                         f"kind {clash[0]!r}")
+    return out
 
 
 @dataclasses.dataclass(frozen=True)
@@ -67,10 +102,12 @@ class RunArguments:
     progress: object
     time_limit: float
     max_events: int
+    thresholds: tuple = ()
 
     @classmethod
     def validate(cls, params: Params, t_end: float | None, dt: float | None, record_every: int,
                  revolutions: float | None, stop_on: str | Iterable[str], *,
+                 record_events: Threshold | Iterable[Threshold] = (),
                  progress: bool | Callable[[Progress], object] | None = None,
                  time_limit: float = DEFAULT_TIME_LIMIT, max_events: int = DEFAULT_MAX_EVENTS,
                  default_dt: Callable[[Params], float] | None) -> RunArguments:
@@ -95,7 +132,8 @@ class RunArguments:
                             valid="time_limit > 0 seconds (inf: no limit)")
         max_events = V.integer("max_events", max_events, ge=0, le=2 ** 62)
         return cls(t_end, dt, record_every_value(record_every), revolutions,
-                   stop_mask(stop_on), progress, time_limit, max_events)
+                   stop_mask(stop_on), progress, time_limit, max_events,
+                   thresholds_of(stop_on, record_events))
 
 
 #: RK4 is stable for ``y' = i w y`` while ``|w dt| <= 2 sqrt(2)``.
@@ -158,7 +196,8 @@ def simulate_with(params: Params, model: Model, state: Sequence[float], anchors:
     integrator = Integrator(params, model, state, anchors, args.dt, kinks=kinks, table=table,
                             cutoff=cutoff, max_events=args.max_events)
     segment = integrator.advance(args.t_end, args.revolutions, record_every=args.record_every,
-                                 stop_mask=args.stop_mask, progress=args.progress,
+                                 stop_mask=args.stop_mask, thresholds=args.thresholds,
+                                 progress=args.progress,
                                  time_limit=args.time_limit, should_stop=should_stop)
     return SimulationResult(params, segment, integrator, model)
 

@@ -11,9 +11,10 @@ from __future__ import annotations
 
 import dataclasses
 import enum
+import math
 import typing
 
-__all__ = ["Mode", "EventKind", "Event", "RunStats"]
+__all__ = ["Mode", "EventKind", "Event", "Threshold", "THRESHOLD_QUANTITIES", "RunStats"]
 
 
 class Mode(enum.IntEnum):
@@ -67,11 +68,112 @@ class Event(typing.NamedTuple):
     """One event of a run: the located time and the kind.
 
     A plain tuple ``(t, kind)`` too: ``t, kind = event`` works, and ``kind``
-    compares equal to its string (``event.kind == "axial_stick"``).
+    compares equal to its string (``event.kind == "axial_stick"``).  The event of a
+    user's :class:`Threshold` has the threshold as its kind (equal to its name).
     """
 
     t: float
-    kind: EventKind
+    kind: EventKind | Threshold
+
+
+#: The recorded quantities a :class:`Threshold` can watch: the result's arrays of the
+#: same name (``t``, ``u``, ``du``, ``phi``, ``dphi``, ``g``, ``delta`` the depth of cut,
+#: ``wob`` and ``torque`` on bit) and ``bit_speed``, ``Theta' = omega0 + phi'``.  Values
+#: are the kernel's rows of :mod:`drillsim.kernel.layout` (``R_*``); the delay ``tau_n``
+#: is not among them (a threshold on it is one on the bit speed).
+THRESHOLD_QUANTITIES = {"t": 0, "u": 1, "du": 2, "phi": 3, "dphi": 4, "bit_speed": 4, "g": 6,
+                        "delta": 7, "wob": 8, "torque": 9}
+_DIRECTIONS = {"rising": 1, "falling": -1, "either": 0}
+
+
+@dataclasses.dataclass(frozen=True, eq=False)
+class Threshold:
+    """A user's event: a recorded quantity reaching a level, located like the built-in events.
+
+    Pass thresholds to :func:`drillsim.simulate` as ``stop_on=`` (the run stops at the
+    first one, ``status == "stopped"``) or ``record_events=`` (stored in ``events``,
+    stopping only if ``terminal``); no kernel code changes for a new threshold.  The
+    crossing is located on the integrator's own sub-step to ``dt**5`` in time, as a
+    switch is (``docs/numerics.md``); it changes no mode and is no kink.
+
+    Parameters
+    ----------
+    quantity : str
+        One of :data:`THRESHOLD_QUANTITIES` (dimensionless, the paper's scaling:
+        ``wob`` the weight on bit, ``torque`` the torque on bit, ``delta`` the depth of
+        cut, ``bit_speed`` ``omega0 + phi'``, ``t`` the time).
+    level : float
+        The level, finite.
+    direction : {"either", "rising", "falling"}
+        The crossings that count.
+    terminal : bool
+        Whether the run stops at the first crossing that counts (always, in ``stop_on``).
+    name : str, optional
+        The event's kind in ``events`` and ``events_of``; default e.g. ``"wob rising 4"``.
+
+    Examples
+    --------
+    >>> import drillsim
+    >>> p = drillsim.Params.preset("fig11")
+    >>> r = drillsim.simulate(p, 30.0, dt=4e-3, stop_on=Threshold("wob", 4.0, "rising"))
+    >>> r.status, round(float(r.wob[-1]), 6)
+    ('stopped', 4.0)
+    """
+
+    quantity: str
+    level: float
+    direction: str = "either"
+    terminal: bool = False
+    name: str = ""
+
+    def __post_init__(self):
+        if self.quantity not in THRESHOLD_QUANTITIES:
+            raise ValueError(f"Threshold: quantity = {self.quantity!r} is not a recorded "
+                             f"quantity; valid: {', '.join(THRESHOLD_QUANTITIES)}")
+        try:
+            level = float(self.level)
+        except (TypeError, ValueError):
+            level = float("nan")
+        if not math.isfinite(level) or isinstance(self.level, bool):
+            raise ValueError(f"Threshold: level = {self.level!r} must be a finite number")
+        if self.direction not in _DIRECTIONS:
+            raise ValueError(f"Threshold: direction = {self.direction!r}; valid: "
+                             f"{', '.join(_DIRECTIONS)}")
+        if not isinstance(self.terminal, bool):
+            raise ValueError(f"Threshold: terminal = {self.terminal!r} must be True or False")
+        if not isinstance(self.name, str):
+            raise ValueError(f"Threshold: name = {self.name!r} must be a string")
+        object.__setattr__(self, "level", level)
+        if not self.name:
+            object.__setattr__(self, "name", f"{self.quantity} {self.direction} {level:g}")
+
+    @property
+    def sign(self) -> int:
+        """The direction as the kernel codes it: +1 rising, -1 falling, 0 either."""
+        return _DIRECTIONS[self.direction]
+
+    def kernel_row(self, params) -> tuple:
+        """``(row, level)`` in the kernel's terms (``bit_speed`` is ``phi'`` + ``omega0``)."""
+        level = self.level - params.omega0 if self.quantity == "bit_speed" else self.level
+        return THRESHOLD_QUANTITIES[self.quantity], level
+
+    def stopping(self) -> "Threshold":
+        """This threshold, terminal (what ``stop_on=`` makes of it)."""
+        return self if self.terminal else dataclasses.replace(self, terminal=True)
+
+    def __eq__(self, other):
+        if isinstance(other, str):
+            return self.name == other
+        if isinstance(other, Threshold):
+            return (self.quantity, self.level, self.direction, self.terminal, self.name) == (
+                other.quantity, other.level, other.direction, other.terminal, other.name)
+        return NotImplemented
+
+    def __hash__(self):
+        return hash(self.name)
+
+    def __str__(self) -> str:
+        return self.name
 
 
 @dataclasses.dataclass(frozen=True)

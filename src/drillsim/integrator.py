@@ -28,7 +28,7 @@ import numpy as np
 
 from . import history as hb
 from ._jit import NUMBA_ENABLED
-from .events import Event, RunStats
+from .events import Event, RunStats, Threshold
 from .kernel import buffers as B
 from .kernel import layout as L
 from .kernel import run as kernel_run
@@ -40,7 +40,7 @@ if typing.TYPE_CHECKING:
     from .params import Params
     from .tables import HermiteTable
 
-__all__ = ["Integrator", "Segment", "Integrals", "Progress", "DEFAULT_MAX_EVENTS",
+__all__ = ["Integrator", "Segment", "Integrals", "Progress", "threshold_table", "DEFAULT_MAX_EVENTS",
            "DEFAULT_TIME_LIMIT", "SECONDS_PER_STEP", "run_span", "estimated_seconds",
            "check_duration"]
 
@@ -240,6 +240,8 @@ class Integrator:
                                                   L.F_T_AXIAL_STICK, L.F_T_TORSIONAL_STICK,
                                                   L.F_U)))
 
+    thresholds: tuple = ()
+
     def copy(self) -> "Integrator":
         """An independent copy (to continue a run without changing the original)."""
         other = copy.copy(self)
@@ -275,6 +277,7 @@ class Integrator:
 
     def advance(self, t_end: float = math.inf, revolutions: float | None = None, *,
                 record_every: int = 1, stop_mask: int = 0,
+                thresholds: Sequence[Threshold] = (),
                 progress: Callable[[Progress], object] | None = None,
                 time_limit: float = DEFAULT_TIME_LIMIT,
                 should_stop: Callable[..., bool] | None = None) -> Segment:
@@ -290,6 +293,9 @@ class Integrator:
             Keep one sample every this many grid steps (0: the first and the last).
         stop_mask : int
             Bit mask of event codes that stop the run.
+        thresholds : sequence of Threshold
+            The user's events (:class:`~drillsim.events.Threshold`), located and stored
+            like the built-in ones; a terminal one stops the run.
         progress : callable or bool, optional
             ``True`` for a progress bar (``tqdm`` when installed, else a line on
             stderr); a callable receives a :class:`Progress` after each chunk.
@@ -334,6 +340,12 @@ class Integrator:
         events = min(4 * B.RESERVE_EVENTS, int(iss[L.I_EV_MAX]))
         ev_t = np.empty(events)
         ev_k = np.empty(events, dtype=np.int64)
+        self.thresholds = tuple(thresholds)
+        if self.model == Model.REDUCED and any(t.quantity in ("u", "du") for t in thresholds):
+            raise ValueError("stop_on/record_events: the reduced model (5.7) has no u, u' to "
+                             "watch; valid quantities: t, phi, dphi, bit_speed, g, delta, wob, "
+                             "torque")
+        th = threshold_table(self.thresholds, self.params)
         bar = _ProgressReporter(progress, t_start, t_end, theta0, revolutions)
         _announce_compilation()
         budget = 2048
@@ -343,7 +355,7 @@ class Integrator:
                     iss[L.I_BUDGET] = budget
                     clock = time.perf_counter()
                     kernel_run(self.p, self.tab, fs, iss, self.H, self.hidx, self.BP, self.bidx,
-                               rec, ev_t, ev_k)
+                               rec, ev_t, ev_k, th)
                     if iss[L.I_STATUS] != L.RUNNING:
                         break
                     if iss[L.I_GROW]:
@@ -352,7 +364,7 @@ class Integrator:
                     if interrupt.requested or (should_stop is not None and should_stop()):
                         iss[L.I_STATUS] = L.STOPPED
                         exc = KeyboardInterrupt()
-                        exc.segment = self._segment(rec, ev_t, ev_k, counters0, k0, t_start,
+                        exc.segment = self._segment(rec, ev_t, ev_k, th, counters0, k0, t_start,
                                                     start_integrals, interrupted=True)
                         exc.integrator = self
                         raise exc
@@ -363,7 +375,7 @@ class Integrator:
                 bar.update(self.t, self.theta, final=True)
             finally:
                 bar.close()
-        return self._segment(rec, ev_t, ev_k, counters0, k0, t_start, start_integrals)
+        return self._segment(rec, ev_t, ev_k, th, counters0, k0, t_start, start_integrals)
 
     def _grow(self, which, rec, ev_t, ev_k):
         """Double the buffers the kernel said it needs (it never reallocates itself)."""
@@ -380,12 +392,13 @@ class Integrator:
         self.iss[L.I_GROW] = 0
         return rec, ev_t, ev_k
 
-    def _segment(self, rec, ev_t, ev_k, counters0, k0, t_start, start_integrals,
+    def _segment(self, rec, ev_t, ev_k, th, counters0, k0, t_start, start_integrals,
                  interrupted=False):
         iss = self.iss
         code = int(iss[L.I_STATUS])
-        events = [Event(float(ev_t[i]), L.EVENT_KINDS[int(ev_k[i])])
-                  for i in range(int(iss[L.I_NEV]))]
+        kinds = {**L.EVENT_KINDS,
+                 **{L.EV_USER0 + i: t for i, t in enumerate(self.thresholds)}}
+        events = [Event(float(ev_t[i]), kinds[int(ev_k[i])]) for i in range(int(iss[L.I_NEV]))]
         if interrupted:
             status = "interrupted"
             message = "interrupted (KeyboardInterrupt): the run can be continued"
@@ -394,8 +407,10 @@ class Integrator:
         n = int(iss[L.I_NREC])
         # a view when the buffer is nearly full; a copy frees a mostly unused one
         samples = rec[:, :n] if 4 * n >= 3 * rec.shape[1] else rec[:, :n].copy()
-        return Segment(samples, events, status, message,
-                       self._stats(counters0, k0), t_start, start_integrals)
+        stats = self._stats(counters0, k0)
+        stats.counts.update({t.name: int(th[i, L.TH_COUNT]) for i, t in enumerate(self.thresholds)
+                             if th[i, L.TH_COUNT]})
+        return Segment(samples, events, status, message, stats, t_start, start_integrals)
 
     def _stats(self, counters0, k0) -> RunStats:
         d = self.iss - counters0
@@ -461,6 +476,25 @@ def _announce_compilation():
         return
     print("drillsim: compiling the integrator for its first use (15 to 40 s; cached for later "
           "runs) ...", file=sys.stderr, flush=True)
+
+
+#: How far past its level, in units of the level (at least 1), a quantity must go to
+#: change side (:mod:`drillsim.kernel.thresholds`): 64 units of round-off.
+THRESHOLD_BAND = 64 * np.finfo(float).eps
+
+
+def threshold_table(thresholds: Sequence[Threshold], params: Params) -> np.ndarray:
+    """The kernel's table of the user's thresholds (columns ``TH_*`` of
+    :mod:`drillsim.kernel.layout`), every side still to be decided at the start."""
+    th = np.zeros((len(thresholds), L.NTH))
+    for i, threshold in enumerate(thresholds):
+        row, level = threshold.kernel_row(params)
+        th[i, L.TH_ROW] = row
+        th[i, L.TH_LEVEL] = level
+        th[i, L.TH_DIRECTION] = threshold.sign
+        th[i, L.TH_TERMINAL] = float(threshold.terminal)
+        th[i, L.TH_BAND] = THRESHOLD_BAND * max(abs(level), 1.0)
+    return th
 
 
 def run_span(params: Params, span: float, revolutions: float | None) -> float:

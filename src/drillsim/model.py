@@ -15,7 +15,8 @@ import numpy as np
 from . import _validation as V
 from . import accuracy
 from .driver import (RunArguments, initial_state, not_drilling, record_every_value, stop_mask,
-                     with_tolerance)
+                     thresholds_of, with_tolerance)
+from .events import Threshold
 from .integrator import DEFAULT_MAX_EVENTS, DEFAULT_TIME_LIMIT
 from .kernel.layout import I_RECORD_EVERY as L_RECORD_EVERY, I_STOP_MASK as L_STOP_MASK, \
     Model, P_TDX, P_TX0
@@ -200,12 +201,13 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
              dphi0: float | None = None, state0: Sequence[float] | None = None,
              history: Callable[[np.ndarray], ArrayLike] | ArrayLike | None = None,
              record_every: int = 1, revolutions: float | None = None,
-             stop_on: str | Iterable[str] = (),
+             stop_on: str | Threshold | Iterable[str | Threshold] = (),
              rotation: Callable[[ArrayLike], ArrayLike] | None = None,
              delay: Callable[[ArrayLike], ArrayLike] | None = None, *, tol: float | None = None,
              progress: bool | Callable[[Progress], object] | None = None,
              time_limit: float = DEFAULT_TIME_LIMIT,
-             max_events: int = DEFAULT_MAX_EVENTS) -> SimulationResult:
+             max_events: int = DEFAULT_MAX_EVENTS,
+             record_events: Threshold | Iterable[Threshold] = ()) -> SimulationResult:
     """Simulate the full model (2.10)-(2.12) with its stick phases and bit bouncing.
 
     Parameters
@@ -237,9 +239,11 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
     revolutions : float, optional
         Stop when the bit has turned by ``2 pi revolutions`` (``docs/model.md``'s "N bit
         revolutions"), located as an event.
-    stop_on : iterable of str
-        Event kinds that end the run (``status == "stopped"``), e.g. ``("axial_stick",)``;
-        see :class:`~drillsim.events.EventKind`.
+    stop_on : iterable of str or Threshold
+        Event kinds that end the run (``status == "stopped"``), e.g. ``("axial_stick",)``
+        (see :class:`~drillsim.events.EventKind`), and the user's thresholds on recorded
+        quantities, e.g. ``Threshold("wob", 4.0, "rising")``
+        (:class:`~drillsim.events.Threshold`), each located like a switch.
     rotation : callable, optional
         Prescribed rotation (section 6.1): ``rotation(tau)`` is the bit's angular speed
         ``omega0 + phi'(tau) >= 0``.  The torsional equation (2.11) is then not
@@ -271,6 +275,10 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
     max_events : int
         Events stored at most in the result's ``events`` (all are counted in its
         ``stats``).
+    record_events : Threshold or iterable of Threshold
+        The user's events to locate and store in ``events`` without stopping (unless
+        ``terminal``): the times the weight on bit, the torque, the bit speed, the depth
+        of cut, ... cross a level (:class:`~drillsim.events.Threshold`).
 
     Returns
     -------
@@ -292,8 +300,8 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
     integrator.
     """
     args = RunArguments.validate(params, t_end, dt, record_every, revolutions, stop_on,
-                                 progress=progress, time_limit=time_limit,
-                                 max_events=max_events, default_dt=None)
+                                 record_events=record_events, progress=progress,
+                                 time_limit=time_limit, max_events=max_events, default_dt=None)
     if rotation is not None and delay is not None:
         raise ValueError("give at most one of rotation= and delay=")
     state = initial_state(params, dphi0, state0)
@@ -381,7 +389,7 @@ def attach_partial_result(exc, params, model):
 
 
 def continue_run(result, t_end=None, record_every=None, revolutions=None, stop_on=None,
-                 progress=None):
+                 progress=None, record_events=None):
     """Continue ``result`` (see :meth:`SimulationResult.continue_to`).
 
     A result with an error estimate continues its companion runs too, and the
@@ -405,12 +413,18 @@ def continue_run(result, t_end=None, record_every=None, revolutions=None, stop_o
     record_every = (int(old.iss[L_RECORD_EVERY]) if record_every is None
                     else record_every_value(record_every))
     mask = int(old.iss[L_STOP_MASK]) if stop_on is None else stop_mask(stop_on)
+    stopping = tuple(t for t in old.thresholds if t.terminal) if stop_on is None else stop_on
+    recording = (tuple(t for t in old.thresholds if not t.terminal) if record_events is None
+                 else record_events)
+    thresholds = (thresholds_of(stopping, recording) if stop_on is not None
+                  or record_events is not None else old.thresholds)
     model = Model[result.model.upper()]
 
     def advance(source, record, should_stop):
         integrator = source._integrator.copy()
         segment = integrator.advance(t_end, revolutions, record_every=record_every if record
-                                     else 0, stop_mask=mask, progress=progress if record
+                                     else 0, stop_mask=mask, thresholds=thresholds,
+                                     progress=progress if record
                                      else None, should_stop=should_stop)
         return SimulationResult(source.params, segment, integrator, model)
 

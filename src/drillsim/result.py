@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from . import contact
-from .events import EventKind
+from .events import EventKind, Threshold
 from .integrator import Integrator, Segment
 from .kernel import layout as L
 from .kernel.layout import Model
@@ -142,14 +142,21 @@ class SimulationResult:
             names = ("turning",) + names[1:]
         return [names[m] for m in self.mode]
 
-    def events_of(self, kind: str | EventKind) -> np.ndarray:
+    def events_of(self, kind: str | EventKind | Threshold) -> np.ndarray:
         """Times of the stored events of ``kind`` (an :class:`~drillsim.events.EventKind`
-        or its string), in order."""
-        try:
-            kind = EventKind(kind)
-        except ValueError:
-            raise ValueError(f"events_of: kind = {kind!r} is not an event kind; valid kinds: "
-                             f"{', '.join(k.value for k in EventKind)}") from None
+        or its string, or one of the run's :class:`~drillsim.events.Threshold` or its name),
+        in order."""
+        thresholds = self._integrator.thresholds if self._integrator is not None else ()
+        names = [t.name for t in thresholds]
+        if isinstance(kind, Threshold):
+            kind = kind.name
+        if kind not in names:
+            try:
+                kind = EventKind(kind)
+            except ValueError:
+                valid = [k.value for k in EventKind] + names
+                raise ValueError(f"events_of: kind = {kind!r} is not an event kind of this run; "
+                                 f"valid kinds: {', '.join(valid)}") from None
         return np.array([t for t, k in self.events if k == kind], dtype=float)
 
     def history_anchors(self) -> np.ndarray:
@@ -241,8 +248,11 @@ class SimulationResult:
         return out
 
     def continue_to(self, t_end: float | None = None, record_every: int | None = None,
-                    revolutions: float | None = None, stop_on: str | Iterable[str] | None = None,
-                    progress: bool | Callable[[Progress], object] | None = None) -> SimulationResult:
+                    revolutions: float | None = None,
+                    stop_on: str | Threshold | Iterable[str | Threshold] | None = None,
+                    progress: bool | Callable[[Progress], object] | None = None,
+                    record_events: Threshold | Iterable[Threshold] | None = None
+                    ) -> SimulationResult:
         """Continue this run on the same grid; returns a new result.
 
         The new result covers ``[t_final, end]``: its arrays start at this run's last
@@ -258,15 +268,17 @@ class SimulationResult:
         revolutions : float, optional
             Stop when the bit has turned by ``2 pi revolutions`` more (the end time is
             then ``t_end`` or unbounded).
-        stop_on : iterable of str, optional
-            Event kinds that end the continuation (default: as this run).
+        stop_on : iterable of str or Threshold, optional
+            Event kinds and thresholds that end the continuation (default: as this run).
         progress : bool or callable, optional
             As in :func:`drillsim.simulate`.
+        record_events : iterable of Threshold, optional
+            The thresholds recorded without stopping (default: as this run).
         """
         from .model import continue_run
 
         return continue_run(self, t_end, record_every=record_every, revolutions=revolutions,
-                            stop_on=stop_on, progress=progress)
+                            stop_on=stop_on, progress=progress, record_events=record_events)
 
     # -- results as data (drillsim.export) ------------------------------------------------
     def to_xarray(self) -> xarray.Dataset:

@@ -11,13 +11,13 @@ the capacity the driver allows (``max_events``).
 import numpy as np
 
 from .._jit import njit, njit_inline
-from .layout import (I_COUNT0, I_EV_MAX, I_EVENTS, I_NEV, I_NREC, MAX_SWITCHES_PER_STEP,
-                     P_DTHETA, P_MODEL, P_OMEGA0, R_DELTA, R_DPHI, R_DU, R_G,
-                     R_MODE, R_PHI, R_T, R_TAUN, R_TORQUE, R_U, R_WOB, REDUCED, TORSIONAL_STICK)
+from .layout import (I_COUNT0, I_EV_MAX, I_EVENTS, I_NEV, I_NREC, MAX_SWITCHES_PER_STEP, NR,
+                     P_DTHETA, P_MODEL, P_OMEGA0, REDUCED, TORSIONAL_STICK)
 from .contact import averaged_forces, bit_forces
 from .vector_field import law
 
-__all__ = ["short_of_room", "record", "add_event", "bp_push", "bp_next", "bp_pop_passed",
+__all__ = ["short_of_room", "sample", "record", "add_event", "store_event", "bp_push",
+           "bp_next", "bp_pop_passed",
            "bp_grown", "RESERVE_ANCHORS", "RESERVE_BREAKPOINTS", "RESERVE_EVENTS",
            "RESERVE_SAMPLES", "GROW_HISTORY", "GROW_BREAKPOINTS", "GROW_EVENTS", "GROW_SAMPLES"]
 
@@ -34,58 +34,67 @@ GROW_HISTORY, GROW_BREAKPOINTS, GROW_EVENTS, GROW_SAMPLES = 1, 2, 4, 8
 
 
 @njit_inline
-def short_of_room(H, hidx, BP, bidx, rec, ev_t, iss):
+def short_of_room(H, hidx, BP, bidx, rec, ev_t, iss, n_thresholds):
     """The buffers (bits ``GROW_*``) that might not hold what the next grid step adds.
 
     The event buffer counts only while it may still grow (``iss[I_EV_MAX]``): once at
-    its cap, further events are counted but not stored.
+    its cap, further events are counted but not stored.  Each of the user's
+    ``n_thresholds`` may cross once on every piece of a step and once at every switch.
     """
     need = 0
+    reserve_events = RESERVE_EVENTS + RESERVE_EVENTS * n_thresholds
     if H.shape[0] - hidx[1] < RESERVE_ANCHORS:
         need |= GROW_HISTORY
     if BP.shape[0] - bidx[1] < RESERVE_BREAKPOINTS:
         need |= GROW_BREAKPOINTS
-    if ev_t.shape[0] < iss[I_EV_MAX] and ev_t.shape[0] - iss[I_NEV] < RESERVE_EVENTS:
+    if ev_t.shape[0] < iss[I_EV_MAX] and ev_t.shape[0] - iss[I_NEV] < reserve_events:
         need |= GROW_EVENTS
     if rec.shape[1] - iss[I_NREC] < RESERVE_SAMPLES:
         need |= GROW_SAMPLES
     return need
 
 
-@njit
-def record(rec, iss, p, tab, t, y, mode, nD, s):
-    """Append one output sample (a column) at ``(t, y)`` (there is room: :func:`short_of_room`).
+@njit_inline
+def sample(p, tab, t, y, mode, nD, s):
+    """The recorded quantities at ``(t, y)`` in ``mode``, as a tuple indexed by ``R_*``.
 
-    ``nD`` and the delayed time ``s`` give the depth of cut, the friction and the
-    delay of the full model; the reduced model records its averaged quantities.
+    ``nD`` and the delayed time ``s`` give the depth of cut, the friction and the delay
+    of the full model (:mod:`~drillsim.kernel.contact`); the reduced model gives its
+    averaged quantities (5.7) and no ``u, u'``.
     """
-    n = iss[I_NREC]
-    rec[R_T, n] = t
-    rec[R_U, n] = y[0]
-    rec[R_DU, n] = y[1]
-    rec[R_PHI, n] = y[2]
-    rec[R_DPHI, n] = y[3]
-    rec[R_MODE, n] = mode
     if p[P_MODEL] == REDUCED:
-        # the averaged quantities of (5.7)
         omega = p[P_OMEGA0] + y[3]
         gbar = law(tab, p, omega if mode != TORSIONAL_STICK else 0.0)
-        rec[R_U, n] = np.nan     # not modelled by the reduced model
-        rec[R_DU, n] = np.nan
-        rec[R_TAUN, n] = p[P_DTHETA] / omega if omega > 0.0 else np.inf
-        rec[R_G, n] = gbar
-        rec[R_DELTA, n], rec[R_WOB, n], rec[R_TORQUE, n] = averaged_forces(p, gbar)
-    else:
-        rec[R_TAUN, n] = t - s
-        rec[R_G, n], rec[R_DELTA, n], rec[R_WOB, n], rec[R_TORQUE, n] = bit_forces(mode, p, nD)
+        delta, wob, torque = averaged_forces(p, gbar)
+        return (t, np.nan, np.nan, y[2], y[3],
+                p[P_DTHETA] / omega if omega > 0.0 else np.inf, gbar, delta, wob, torque,
+                float(mode))
+    g, delta, wob, torque = bit_forces(mode, p, nD)
+    return (t, y[0], y[1], y[2], y[3], t - s, g, delta, wob, torque, float(mode))
+
+
+@njit
+def record(rec, iss, p, tab, t, y, mode, nD, s):
+    """Append one output sample (a column, :func:`sample`) at ``(t, y)`` (there is room:
+    :func:`short_of_room`)."""
+    n = iss[I_NREC]
+    values = sample(p, tab, t, y, mode, nD, s)
+    for row in range(NR):
+        rec[row, n] = values[row]
     iss[I_NREC] = n + 1
 
 
 @njit
 def add_event(ev_t, ev_k, iss, t, code):
     """Count one event of ``code``, and store it while the event buffer has room."""
-    iss[I_EVENTS] += 1
     iss[I_COUNT0 + code] += 1
+    store_event(ev_t, ev_k, iss, t, code)
+
+
+@njit_inline
+def store_event(ev_t, ev_k, iss, t, code):
+    """Count one event, and store it as ``code`` while the event buffer has room."""
+    iss[I_EVENTS] += 1
     n = iss[I_NEV]
     if n < ev_t.shape[0]:
         ev_t[n] = t

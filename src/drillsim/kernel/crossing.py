@@ -13,22 +13,25 @@ Two tuples carry the context of the event functions:
 
 ``start = (t, y, nD)``
     the start of the step: time, state tuple and ``n Delta``;
-``targets = (bp_key, theta_stop, side)``
+``targets = (bp_key, theta_stop, side, th)``
     the key of the next past switch to be seen through the delay (NaN: none), the
-    angle at which to stop (``inf``: none), and for the reduced model +1 (-1) when the
-    speed started the step below (above) the law's cutoff.
+    angle at which to stop (``inf``: none), for the reduced model +1 (-1) when the
+    speed started the step below (above) the law's cutoff, and the table of the user's
+    thresholds (:mod:`~drillsim.kernel.thresholds`).
 """
 
 import numpy as np
 
 from .._jit import njit, njit_inline
 from .layout import (AXIAL_STICK, FULL, NSLOT, P_D0, P_LAM, P_MODEL, P_OMEGA0, P_V0, P_WC, REDUCED,
-                     SLIP_DOWN, SLIP_UP, TORSIONAL_STICK)
+                     SLIP_DOWN, SLIP_UP, TH_TERMINAL, TORSIONAL_STICK)
 from .contact import stick_margins
 from .stepper import rk4
+from .thresholds import cross, distance, nearest
 from .vector_field import delay_key
 
-__all__ = ["event_values", "locate_event", "crossed", "any_crossed", "first_crossing"]
+__all__ = ["event_values", "event_value", "locate_event", "crossed", "any_crossed",
+           "first_crossing", "observe_thresholds"]
 
 #: fractions 1/2, 1/4, ... tried to find a point inside the mode after a switch
 MAX_HALVINGS = 40
@@ -43,9 +46,10 @@ def event_values(mode, p, tab, t, y, nD, targets):
     Slots: axial surface (``X' = v0 + u'`` in slip; ``n Delta`` in axial stick), the
     upper bound ``lam - n Delta`` of axial stick, ``Theta' = omega0 + phi'``, the depth
     of cut ``delta = W0 - lam + n Delta``, the delayed key against the next past
-    switch, the angle against the stop, and the reduced model's cutoff.
+    switch, the angle against the stop, the reduced model's cutoff, and the nearest of
+    the user's thresholds.
     """
-    bp_key, theta_stop, side = targets
+    bp_key, theta_stop, side, th = targets
     du, phi, dphi = y[1], y[2], y[3]
     inf = np.inf
     e_axial = e_upper = e_rotation = e_bounce = e_breakpoint = e_stop = e_cutoff = inf
@@ -70,7 +74,16 @@ def event_values(mode, p, tab, t, y, nD, targets):
             e_breakpoint = bp_key - delay_key(p, tab, t, phi)
     if theta_stop < inf:
         e_stop = theta_stop - (p[P_OMEGA0] * t + phi)
-    return (e_axial, e_upper, e_rotation, e_bounce, e_breakpoint, e_stop, e_cutoff)
+    e_threshold = nearest(th, p, tab, t, y, mode, nD)[0]
+    return (e_axial, e_upper, e_rotation, e_bounce, e_breakpoint, e_stop, e_cutoff, e_threshold)
+
+
+@njit_inline
+def event_value(slot, mode, p, tab, t, y, nD, targets):
+    """The event function of ``slot``; ``NSLOT + i`` is the user's threshold ``i``."""
+    if slot < NSLOT:
+        return event_values(mode, p, tab, t, y, nD, targets)[slot]
+    return distance(targets[3], slot - NSLOT, p, tab, t, y, mode, nD)
 
 
 @njit
@@ -82,7 +95,7 @@ def locate_event(H, hidx, p, tab, mode, start, h, slot, bracket, targets):
     start : tuple
         ``(t, y, nD)`` at the step start; the step has length ``h``.
     slot : int
-        The event slot.
+        The event slot (``NSLOT + i``: the user's threshold ``i``, :func:`event_value`).
     bracket : tuple
         ``(lo, e_lo, e_hi, theta_tol)``: the event function is ``e_lo > 0`` at the
         fraction ``lo`` of the step and ``e_hi <= 0`` at 1; iterate until the bracket
@@ -124,7 +137,7 @@ def locate_event(H, hidx, p, tab, mode, start, h, slot, bracket, targets):
         if not ok:
             return False, 0.0, 0.0, 0.0, y, iterations
         iterations += 1
-        et = event_values(mode, p, tab, t + th * h, ytry, nDt, targets)[slot]
+        et = event_value(slot, mode, p, tab, t + th * h, ytry, nDt, targets)
         if et > 0.0:
             lo = th
             elo = et
@@ -235,3 +248,37 @@ def first_crossing(H, hidx, p, tab, mode, start, h, ev0, ev1, targets, tol_t):
             nD_best, s_best = nDi, si
             y_best = yi
     return True, slot, th_best, nD_best, s_best, y_best, rhs_evaluations, iterations
+
+
+@njit
+def observe_thresholds(H, hidx, p, tab, mode, start, h, y1, nD1, targets, tol_t, ev_t, ev_k,
+                       iss):
+    """Locate the crossings of the observing (non-terminal) thresholds on an accepted piece.
+
+    ``start = (t, y, nD, s)`` and ``(y1, nD1)`` are the ends of the piece of length ``h``;
+    each crossing is located by :func:`locate_event` on the piece's own RK4 sub-step, to
+    the tolerance of the switches, and stored (:func:`~drillsim.kernel.thresholds.cross`).
+    The piece itself is not changed.  Returns ``(ok, rhs_evaluations, iterations)``;
+    ``ok`` is False when a delayed point left the history.
+    """
+    th = targets[3]
+    t, y, nD, s = start
+    n_rhs = 0
+    n_iter = 0
+    for i in range(th.shape[0]):
+        if th[i, TH_TERMINAL] != 0.0:
+            continue
+        e0 = distance(th, i, p, tab, t, y, mode, nD)
+        e1 = distance(th, i, p, tab, t + h, y1, mode, nD1)
+        if e0 > 0.0 and e1 <= 0.0:
+            theta_tol = tol_t / h if h > 0.0 else 1.0
+            if theta_tol < 4e-16:
+                theta_tol = 4e-16
+            ok, frac, _, _, _, its = locate_event(H, hidx, p, tab, mode, start, h, NSLOT + i,
+                                                  (0.0, e0, e1, theta_tol), targets)
+            n_rhs += 4 * its
+            n_iter += its
+            if not ok:
+                return False, n_rhs, n_iter
+            cross(th, i, ev_t, ev_k, iss, t + frac * h)
+    return True, n_rhs, n_iter

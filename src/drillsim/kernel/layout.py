@@ -21,7 +21,9 @@ The data of one trajectory (owned by :class:`drillsim.integrator.Integrator`):
 ``rec``
     recorded samples, one row per quantity (rows ``R_*``), one column per sample;
 ``ev_t, ev_k``
-    stored events (times and kind codes ``EV_*``).
+    stored events (times and kind codes ``EV_*``; ``EV_USER0 + i`` for threshold ``i``);
+``th``
+    the user's thresholds on recorded quantities, one row each (columns ``TH_*``).
 """
 
 import enum
@@ -66,7 +68,10 @@ EV_BOUNCE = 6            # depth of cut reached 0: bit bouncing, run stops
 EV_BREAKPOINT = 7        # a past switch seen through the delay (internal, not stored)
 EV_ANGLE_STOP = 8        # the requested number of revolutions is reached (not stored)
 EV_CUTOFF = 9            # reduced model: the speed crossed the law's cutoff
-N_EVENT_CODES = 10
+EV_THRESHOLD = 10        # a quantity crossed a user's threshold (stored as EV_USER0 + row)
+N_EVENT_CODES = 11
+#: ``ev_k`` of an event of the user's threshold in row ``i`` of the table ``th``
+EV_USER0 = 64
 #: event code -> public kind (the internal codes have none)
 EVENT_KINDS = {
     EV_AXIAL_STICK: EventKind.AXIAL_STICK,
@@ -87,7 +92,17 @@ SLOT_BOUNCE = 3         # delta = 0 (2.19)
 SLOT_BREAKPOINT = 4     # the delayed key passes the key of the next past switch
 SLOT_REVOLUTIONS = 5    # the angle reaches the requested stop
 SLOT_CUTOFF = 6         # reduced model: the speed reaches the law's cutoff
-NSLOT = 7
+SLOT_THRESHOLD = 7      # a recorded quantity reaches a user's threshold (the nearest of all)
+NSLOT = 8
+
+# -- the table of user thresholds th: one row per threshold ------------------------------
+#: columns: the recorded row ``R_*`` of the quantity, its level, the direction that counts
+#: (+1 rising, -1 falling, 0 either), terminal (1.0: the run stops there), the side the
+#: quantity is on (+1 below the level, -1 above, 0 not yet known: decided at the start of
+#: a run), the crossings counted, and the band (a few units of round-off of the level)
+#: by which the quantity must pass the level to change side
+TH_ROW, TH_LEVEL, TH_DIRECTION, TH_TERMINAL, TH_SIDE, TH_COUNT, TH_BAND = range(7)
+NTH = 7
 
 # -- run status --------------------------------------------------------------------------
 RUNNING, FINISHED, BOUNCED, STOPPED, FAIL_HISTORY, FAIL_ZENO, FAIL_NONFINITE = range(7)

@@ -20,9 +20,9 @@ import numpy as np
 from .. import history as hb
 from .._jit import njit, njit_inline
 from .buffers import add_event, bp_next, bp_pop_passed, bp_push, record, short_of_room
-from .crossing import any_crossed, event_values, first_crossing
+from .crossing import any_crossed, event_values, first_crossing, observe_thresholds
 from .layout import (AXIAL_STICK, DELAY, EV_ANGLE_STOP, EV_BOUNCE, EV_BREAKPOINT, EV_CUTOFF,
-                     EV_TORSIONAL_SLIP, EV_TORSIONAL_STICK, F_DPHI, F_DPHI_MAX, F_DPHI_MIN, F_DT,
+                     EV_THRESHOLD, I_COUNT0, SLOT_THRESHOLD, EV_TORSIONAL_SLIP, EV_TORSIONAL_STICK, F_DPHI, F_DPHI_MAX, F_DPHI_MIN, F_DT,
                      F_DU, F_GRID0, F_ND, F_PHI, F_Q2, F_QD, F_QG, F_QP, F_SIDE, F_T,
                      F_T_AXIAL_STICK, F_T_TORSIONAL_STICK, F_TBOUNCE, F_TEND, F_TEXIT, F_THETA_STOP,
                      F_U, FAIL_HISTORY, FAIL_NONFINITE, FAIL_ZENO, FINISHED, I_BREAKPOINTS,
@@ -33,6 +33,7 @@ from .layout import (AXIAL_STICK, DELAY, EV_ANGLE_STOP, EV_BOUNCE, EV_BREAKPOINT
 from .stepper import rk4
 from .contact import axial_mode_at_rest, friction_g
 from .switching import initial_mode, switch_rule, torsional_stick_exit
+from .thresholds import arm, cross, jumps, nearest, stick_crossing
 from .vector_field import delay_key, delayed_lookup, law, switch_key, theta_of
 
 __all__ = ["run"]
@@ -50,15 +51,12 @@ def grid_target(grid0, k, dt, t_end):
 
 
 @njit_inline
-def advance_stick(p, tab, fs, t, y, nD, t_target):
-    """Advance through a torsional stick (2.17)-(2.18) to its exit or to ``t_target``.
+def stick_motion(p, tab, y, nD, dts):
+    """The state ``dts`` into a torsional stick (2.17)-(2.18) that was at ``y``.
 
     X and Theta are frozen, so ``u`` and ``phi`` fall at the rates ``v0`` and ``omega0``
-    and the integrals grow at constant rates.  Returns ``(t, y, exited)``.
+    and the integrals grow at constant rates.
     """
-    t_exit = fs[F_TEXIT]
-    t_to = t_exit if t_exit < t_target else t_target
-    dts = t_to - t
     u, du, phi, dphi, q2, qg, qd, qp = y
     omega0 = p[P_OMEGA0]
     if p[P_MODEL] != REDUCED:
@@ -71,9 +69,21 @@ def advance_stick(p, tab, fs, t, y, nD, t_target):
         qd += p[P_LAM] * gbar * dts
     phi -= omega0 * dts
     q2 += omega0 * omega0 * dts
-    fs[F_T_TORSIONAL_STICK] += dts
     # Theta' = 0: no rotary work, qp unchanged
-    return t_to, (u, du, phi, dphi, q2, qg, qd, qp), not (t_exit > t_target)
+    return (u, du, phi, dphi, q2, qg, qd, qp)
+
+
+@njit_inline
+def advance_stick(p, tab, fs, t, y, nD, t_target):
+    """Advance through a torsional stick (:func:`stick_motion`) to its exit or to ``t_target``.
+
+    Returns ``(t, y, exited)``.
+    """
+    t_exit = fs[F_TEXIT]
+    t_to = t_exit if t_exit < t_target else t_target
+    dts = t_to - t
+    fs[F_T_TORSIONAL_STICK] += dts
+    return t_to, stick_motion(p, tab, y, nD, dts), not (t_exit > t_target)
 
 
 @njit_inline
@@ -99,11 +109,14 @@ def commit(p, tab, fs, iss, H, hidx, mode, t_old, t_new, y):
 
 
 @njit
-def apply_switch(p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, slot, mode, t, y, nD, side):
+def apply_switch(p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, th, slot, mode, t, y, nD,
+                 side):
     """Apply the switch table (:func:`~drillsim.kernel.switching.switch_rule`) at ``(t, y)``.
 
     Returns ``(mode, status, y, side)``.  The internal events (a delayed breakpoint, the
-    reduced model's cutoff) change no mode and are not stored.
+    reduced model's cutoff) change no mode and are not stored; a user's threshold changes
+    no mode either, and is stored (and stops the run if terminal) when its direction is
+    the one asked for.
     """
     reduced = p[P_MODEL] == REDUCED
     new_mode, code, status, project = switch_rule(slot, mode, p, nD)
@@ -123,9 +136,14 @@ def apply_switch(p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, slot, mode, t, 
         fs[F_DPHI_MIN] = -p[P_OMEGA0]     # Theta' = 0, the least the bit speed can be
     elif code == EV_CUTOFF:
         side = -side
+    elif code == EV_THRESHOLD:
+        # a terminal threshold (the observing ones never cut a step)
+        iss[I_COUNT0 + EV_THRESHOLD] += 1
+        if cross(th, nearest(th, p, tab, t, y, mode, nD)[1], ev_t, ev_k, iss, t) == STOPPED:
+            status = STOPPED
     elif project:
         y = (y[0], -p[P_V0], y[2], y[3], y[4], y[5], y[6], y[7])   # onto X' = 0
-    switched = code != EV_BREAKPOINT and code != EV_CUTOFF
+    switched = code != EV_BREAKPOINT and code != EV_CUTOFF and code != EV_THRESHOLD
     if switched:
         iss[I_SWITCHES] += 1
         if not reduced:
@@ -134,11 +152,14 @@ def apply_switch(p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, slot, mode, t, 
             add_event(ev_t, ev_k, iss, t, code)
         if (iss[I_STOP_MASK] >> code) & 1 and status == RUNNING:
             status = STOPPED
+        if jumps(th, ev_t, ev_k, iss, p, tab, t, y, new_mode, nD) == STOPPED and \
+                status == RUNNING:
+            status = STOPPED
     return new_mode, status, y, side
 
 
 @njit_inline
-def advance_to_grid(p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, t, y, mode, nD, s, side,
+def advance_to_grid(p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, th, t, y, mode, nD, s, side,
                     t_target, tol_t):
     """Integrate from ``(t, y)`` to ``t_target`` through any number of switches.
 
@@ -151,6 +172,17 @@ def advance_to_grid(p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, t, y, mode, 
     switches = 0
     while True:
         if mode == TORSIONAL_STICK:
+            if th.shape[0] > 0:
+                t_to = fs[F_TEXIT] if fs[F_TEXIT] < t_target else t_target
+                t_stop = stick_crossing(th, p, tab, t, y, stick_motion(p, tab, y, nD, t_to - t),
+                                        mode, nD, t_to, ev_t, ev_k, iss)
+                if t_stop < t_to:
+                    # a terminal threshold inside the stick: the run ends there
+                    t, y, _ = advance_stick(p, tab, fs, t, y, nD, t_stop)
+                    mode, status, y, side = apply_switch(
+                        p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, th, SLOT_THRESHOLD,
+                        mode, t, y, nD, side)
+                    break
             t, y, exited = advance_stick(p, tab, fs, t, y, nD, t_target)
             if not exited:
                 break
@@ -165,13 +197,16 @@ def advance_to_grid(p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, t, y, mode, 
             iss[I_SWITCHES] += 1
             if (iss[I_STOP_MASK] >> EV_TORSIONAL_SLIP) & 1:
                 status = STOPPED
+            if jumps(th, ev_t, ev_k, iss, p, tab, t, y, mode, nD) == STOPPED:
+                status = STOPPED
+            if status == STOPPED:
                 break
             if t < t_target:
                 continue
             break
 
         h = t_target - t
-        targets = (bp_next(BP, bidx), theta_stop, side)
+        targets = (bp_next(BP, bidx), theta_stop, side, th)
         ev0 = event_values(mode, p, tab, t, y, nD, targets)
         ok, nD1, s1, y1 = rk4(H, hidx, p, tab, mode, t, y, nD, h)
         iss[I_RHS] += 4
@@ -194,6 +229,16 @@ def advance_to_grid(p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, t, y, mode, 
             # a switch inside the step: advance to it, switch, go on in the new mode
             t_new = t_target if theta >= 1.0 else t + theta * h
             y_new, nD_new, s_new = y_cut, nD_cut, s_cut
+        if th.shape[0] > 0:
+            # before the commit trims the history the piece's sub-steps read
+            ok, n_rhs, n_iter = observe_thresholds(H, hidx, p, tab, mode, (t, y, nD, s),
+                                                   t_new - t, y_new, nD_new, targets, tol_t,
+                                                   ev_t, ev_k, iss)
+            iss[I_RHS] += n_rhs
+            iss[I_LOCATE_ITERS] += n_iter
+            if not ok:
+                status = FAIL_HISTORY
+                break
         finite = commit(p, tab, fs, iss, H, hidx, mode, t, t_new, y_new)
         t, y, nD, s = t_new, y_new, nD_new, s_new
         if not finite:
@@ -203,7 +248,7 @@ def advance_to_grid(p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, t, y, mode, 
             break
         switches += 1
         mode, status, y, side = apply_switch(
-            p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, slot, mode, t, y, nD, side)
+            p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, th, slot, mode, t, y, nD, side)
         if status != RUNNING:
             break
         if switches > MAX_SWITCHES_PER_STEP:
@@ -215,7 +260,7 @@ def advance_to_grid(p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, t, y, mode, 
 
 
 @njit
-def run(p, tab, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
+def run(p, tab, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k, th):
     """Integrate from the state in ``fs, iss`` until the end, a stop, or the step budget.
 
     ``iss[I_BUDGET] > 0`` limits the grid steps of this call, and a buffer without room
@@ -250,6 +295,7 @@ def run(p, tab, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
             bp_push(BP, bidx, switch_key(p, t, y[2]))
     elif mode == TORSIONAL_STICK:
         nD = fs[F_ND]
+    arm(th, p, tab, t, y, mode, nD)
     if iss[I_NREC] == 0:
         # the first sample of a segment (a later chunk of the segment has it already)
         record(rec, iss, p, tab, t, y, mode, nD, s)
@@ -259,14 +305,14 @@ def run(p, tab, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k):
     while status == RUNNING:
         if k == k_pause:
             break
-        grow = short_of_room(H, hidx, BP, bidx, rec, ev_t, iss)
+        grow = short_of_room(H, hidx, BP, bidx, rec, ev_t, iss, th.shape[0])
         if grow:
             iss[I_GROW] = grow
             break
         t_target, on_grid = grid_target(grid0, k, dt, t_end)
         status, t, y, mode, nD, s, side = advance_to_grid(
-            p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, t, y, mode, nD, s, side, t_target,
-            tol_t)
+            p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, th, t, y, mode, nD, s, side,
+            t_target, tol_t)
         if status != RUNNING:
             if t != rec[R_T, iss[I_NREC] - 1]:
                 record(rec, iss, p, tab, t, y, mode, nD, s)

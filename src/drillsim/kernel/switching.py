@@ -10,10 +10,10 @@ import math
 
 from .._jit import njit, njit_inline
 from .layout import (AXIAL_STICK, BOUNCED, EV_ANGLE_STOP, EV_AXIAL_STICK, EV_BOUNCE, EV_BREAKPOINT,
-                     EV_CUTOFF, EV_SLIP_DOWN, EV_SLIP_UP, EV_TORSIONAL_STICK, FINISHED, FULL,
-                     P_LAM, P_MODEL, P_OMEGA0, P_V0, REDUCED, RUNNING, SLIP_DOWN, SLIP_UP,
+                     EV_CUTOFF, EV_SLIP_DOWN, EV_SLIP_UP, EV_THRESHOLD, EV_TORSIONAL_STICK,
+                     FINISHED, FULL, P_LAM, P_MODEL, P_OMEGA0, P_V0, REDUCED, RUNNING, SLIP_DOWN, SLIP_UP,
                      SLOT_AXIAL, SLOT_BOUNCE, SLOT_BREAKPOINT, SLOT_CUTOFF, SLOT_REVOLUTIONS,
-                     SLOT_ROTATION, TORSIONAL_STICK)
+                     SLOT_ROTATION, SLOT_THRESHOLD, TORSIONAL_STICK)
 from .contact import averaged_reaction, axial_mode_at_rest, stick_reaction
 from .vector_field import law, rhs
 
@@ -57,7 +57,8 @@ def switch_rule(slot, mode, p, nD):
     Reaching ``X' = 0`` from either side enters axial stick if ``0 <= W0 - delta <= lam``
     (2.15), otherwise the bit crosses; axial stick ends downward below the lower bound
     and upward above the upper one; ``Theta' = 0`` stops the bit (2.17)-(2.18); a zero
-    depth of cut is bit bouncing (2.19).
+    depth of cut is bit bouncing (2.19); a user's threshold changes no mode
+    (:mod:`~drillsim.kernel.thresholds`).
     """
     if slot == SLOT_BREAKPOINT:
         return mode, EV_BREAKPOINT, RUNNING, False
@@ -69,6 +70,8 @@ def switch_rule(slot, mode, p, nD):
         return TORSIONAL_STICK, EV_TORSIONAL_STICK, RUNNING, False
     if slot == SLOT_CUTOFF:
         return mode, EV_CUTOFF, RUNNING, False
+    if slot == SLOT_THRESHOLD:
+        return mode, EV_THRESHOLD, RUNNING, False
     # the axial slots
     project = False
     if mode == AXIAL_STICK:
