@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy.interpolate import CubicHermiteSpline
 
-from drillsim import Params, default_dt, simulate
+from drillsim import Mode, Params, default_dt, simulate
 
 FIG11 = Params.preset("fig11")
 
@@ -34,25 +34,25 @@ def test_nominal_equilibrium_stays_exactly_put():
 
 def test_the_bit_never_turns_backwards(fig11):
     assert np.all(FIG11.omega0 + fig11.dphi >= 0.0)
-    stuck = fig11.mode == 3
+    stuck = fig11.mode == Mode.TORSIONAL_STICK
     assert stuck.any() and np.all(fig11.dphi[stuck] == -FIG11.omega0)
 
 
 def test_axial_speed_is_exactly_zero_throughout_every_stick(fig11):
-    stick = (fig11.mode == 2) | (fig11.mode == 3)
+    stick = (fig11.mode == Mode.AXIAL_STICK) | (fig11.mode == Mode.TORSIONAL_STICK)
     assert stick.sum() > 1000
     assert np.all(fig11.du[stick] == -FIG11.v0)       # X' = v0 + u' = 0
-    slip = fig11.mode == 0
+    slip = fig11.mode == Mode.SLIP_DOWN
     assert np.all(fig11.du[slip] > -FIG11.v0)
 
 
 def test_friction_follows_the_modes(fig11):
-    assert np.all(fig11.g[fig11.mode == 0] == 0.0)
-    g_stick = fig11.g[fig11.mode == 2]
+    assert np.all(fig11.g[fig11.mode == Mode.SLIP_DOWN] == 0.0)
+    g_stick = fig11.g[fig11.mode == Mode.AXIAL_STICK]
     assert np.all((0.0 <= g_stick) & (g_stick <= 1.0))
     # in axial stick g = (W0 - delta)/lam complements the wearflat force (2.16)
     c = 1.0 - g_stick
-    assert np.allclose(c, (FIG11.W0 - fig11.delta[fig11.mode == 2]) / FIG11.lam, atol=1e-12)
+    assert np.allclose(c, (FIG11.W0 - fig11.delta[fig11.mode == Mode.AXIAL_STICK]) / FIG11.lam, atol=1e-12)
 
 
 def _splines(r):

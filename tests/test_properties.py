@@ -5,7 +5,7 @@ import math
 import numpy as np
 from hypothesis import HealthCheck, given, settings, strategies as st
 
-from drillsim import Params, simulate
+from drillsim import Mode, Params, simulate
 
 
 @st.composite
@@ -34,7 +34,7 @@ def test_short_runs_finish_or_bounce_and_keep_the_invariants(case):
     arrays = [r.t, r.u, r.du, r.phi, r.dphi, r.tau_n, r.g, r.delta, r.wob, r.torque]
     assert all(np.all(np.isfinite(a)) for a in arrays)
     assert np.all(p.omega0 + r.dphi >= 0.0)                       # no backward rotation
-    stick = (r.mode == 2) | (r.mode == 3)
+    stick = (r.mode == Mode.AXIAL_STICK) | (r.mode == Mode.TORSIONAL_STICK)
     assert np.all(r.du[stick] == -p.v0)                            # X' = 0 in every stick
     assert np.all((r.g >= 0.0) & (r.g <= 1.0))
     assert np.all(r.tau_n > 0.0)

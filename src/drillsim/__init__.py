@@ -24,7 +24,7 @@ The public entry points:
 """
 
 from .params import Params, PhysicalScales, PRESETS
-from .events import Event, EventKind, Mode, RunStats, Threshold
+from .events import Event, EventKind, Mode, Model, RunStats, Status, Threshold
 from .model import simulate, default_dt
 from .result import SimulationResult
 from ._jit import NUMBA_ENABLED
@@ -36,5 +36,6 @@ from .sweep import SweepResult  # noqa: E402
 from . import advise, axial, export, field, orbits, torsional  # noqa: E402
 
 __all__ = ["Params", "PhysicalScales", "PRESETS", "simulate", "default_dt",
-           "SimulationResult", "Mode", "Event", "EventKind", "Threshold", "RunStats", "NUMBA_ENABLED",
-           "sweep", "SweepResult", "axial", "torsional", "field", "export", "advise", "orbits"]
+           "SimulationResult", "Mode", "Model", "Status", "Event", "EventKind", "Threshold",
+           "RunStats", "NUMBA_ENABLED", "sweep", "SweepResult", "axial", "torsional", "field",
+           "export", "advise", "orbits"]

@@ -44,6 +44,7 @@ import warnings
 from typing import TYPE_CHECKING
 
 from ._jit import NUMBA_ENABLED
+from .events import Status
 
 if TYPE_CHECKING:
     from collections.abc import Callable
@@ -313,7 +314,7 @@ def solve(run: Callable[..., SimulationResult], params: Params, tol: float, dt0:
         attempt += 1
         fine, middle, coarse = runs_at(k)
         est = estimate(fine, middle, coarse, params, tol, attempt)
-        if est.met or attempt == MAX_REFINEMENTS + 1 or fine.status == "failed":
+        if est.met or attempt == MAX_REFINEMENTS + 1 or fine.status == Status.FAILED:
             break
         if est.value >= previous:
             # a smaller step did not help: chaos, or an error that does not converge

@@ -38,6 +38,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from .axial import NoLimitCycle, limit_cycle
+from .events import Status
 from .model import simulate_fixed as simulate
 from .params import Params, _check
 from .result import SimulationResult
@@ -235,7 +236,7 @@ def follow_sticks(first: SimulationResult, t_end: float) -> StickRun:
     lam_n = first.params.lam_n
     pieces = [first]
     run = first
-    while run.status == "stopped" and run.t_final < t_end:
+    while run.status == Status.STOPPED and run.t_final < t_end:
         run = run.continue_to(t_end, stop_on="axial_stick")
         pieces.append(run)
     arrays = {name: [getattr(pieces[0], name)] for name in _FIELDS}
@@ -245,13 +246,13 @@ def follow_sticks(first: SimulationResult, t_end: float) -> StickRun:
     arrays = {name: np.concatenate(v) for name, v in arrays.items()}
     events = [e for piece in pieces for e in piece.events]
 
-    stuck = [p for p in pieces if p.status == "stopped"]
+    stuck = [p for p in pieces if p.status == Status.STOPPED]
     stick_t = np.array([p.t_final for p in stuck])
     height = np.array([lam_n * p.g[-1] for p in stuck])
     tau_n_at = np.array([p.tau_n[-1] for p in stuck])
     dphi_at = np.array([p.dphi[-1] for p in stuck])
     # each piece after the first is one cycle: from a stick to the next (or to the end)
-    cycles = [p for p in pieces[1:] if p.status == "stopped"]
+    cycles = [p for p in pieces[1:] if p.status == Status.STOPPED]
     period = np.array([p.t_final - p.t_start for p in cycles])
     cycle_mean = np.array([p.summary()["mean_lambda_n_g"] for p in cycles])
 

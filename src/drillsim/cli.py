@@ -26,6 +26,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from . import _validation as V
+from .events import Status
 from .integrator import DEFAULT_TIME_LIMIT
 
 if TYPE_CHECKING:
@@ -311,7 +312,7 @@ def _simulate(args):
         line = f"  {'revolutions':25s} {reached:.6g}"
         if args.revolutions is not None:
             line += f" of {args.revolutions:g} asked"
-            if reached < args.revolutions * (1 - 1e-9) and result.status == "finished":
+            if reached < args.revolutions * (1 - 1e-9) and result.status == Status.FINISHED:
                 line += f" (stopped at --t-end {t_end:g})"
         print(line)
         for key in ("std_dphi", "rms_dphi", "mean_lambda_n_g", "axial_stick_fraction",

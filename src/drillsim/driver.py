@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from . import _validation as V
-from .events import EventKind, RunStats, Threshold
+from .events import EventKind, Model, RunStats, Status, Threshold
 from .integrator import (DEFAULT_MAX_EVENTS, DEFAULT_TIME_LIMIT, Integrals, Integrator, Segment,
                          check_duration, run_span)
 from .kernel import layout as L
@@ -28,7 +28,6 @@ if TYPE_CHECKING:
     from collections.abc import Callable, Iterable, Sequence
     from numpy.typing import ArrayLike
     from .integrator import Progress
-    from .kernel.layout import Model
     from .tables import HermiteTable
 
 __all__ = ["RunArguments", "simulate_with", "with_tolerance", "stability_limit", "step_value",
@@ -242,12 +241,12 @@ def with_tolerance(params: Params, args: RunArguments, tol: float | None,
 
 
 def not_drilling(params: Params, dt: float, state: Sequence[float],
-                 model: Model = L.Model.FULL) -> SimulationResult:
+                 model: Model = Model.FULL) -> SimulationResult:
     """The result for ``W0 <= lam``: the bit does not cut, there is nothing to integrate."""
     message = (f"not drilling: W0 = {params.W0:g} <= lam = {params.lam:g}, the weight on bit "
                "does not overcome the wearflat contact force (only frictional contact); nothing "
                "to integrate")
     stats = RunStats(0, 0, 0, 0, 0, 0, 0, 0, {})
-    segment = Segment(np.empty((L.NR, 0)), [], "not_drilling", message, stats, 0.0,
+    segment = Segment(np.empty((L.NR, 0)), [], Status.NOT_DRILLING, message, stats, 0.0,
                       Integrals(*([0.0] * 7)))
     return SimulationResult(params, segment, None, model, dt=dt, state0=state)

@@ -14,7 +14,65 @@ import enum
 import math
 import typing
 
-__all__ = ["Mode", "EventKind", "Event", "Threshold", "THRESHOLD_QUANTITIES", "RunStats"]
+__all__ = ["Model", "Status", "Mode", "EventKind", "Event", "Threshold", "THRESHOLD_QUANTITIES",
+           "RunStats"]
+
+
+class _Named(str, enum.Enum):
+    """A string-valued enum that prints as, hashes as and compares equal to its value."""
+
+    def __str__(self) -> str:
+        return self.value
+
+    #: hash as the string (Enum hashes the member's name): a member and its string value
+    #: are the same dictionary key
+    __hash__ = str.__hash__
+
+
+class Model(_Named):
+    """The system a run integrates, chosen once per trajectory (``result.model``).
+
+    Each is a system of the kernel (``docs/architecture.md``) with its own state,
+    vector field, record and events.
+    """
+
+    #: The full model (2.10)-(2.12): axial and torsional dynamics with the delay (2.12).
+    FULL = "full"
+    #: Its axial dynamics under an imposed bit speed, the delay from the imposed angle
+    #: (section 6.1).
+    ROTATION = "rotation"
+    #: Its axial dynamics under an imposed delay ``tau_n(tau)`` (section 6.1; the fast
+    #: subsystem (4.3)-(4.5) is the constant case).
+    DELAY = "delay"
+    #: The reduced torsional model (5.3)/(5.7), ``phi'' + phi = -(1 - beta) lam <g>``.
+    REDUCED = "reduced"
+
+    @property
+    def has_axial(self) -> bool:
+        """Whether the system integrates the axial dynamics (``u``, ``u'``, the axial stick)."""
+        return self is not Model.REDUCED
+
+    @property
+    def has_torsion(self) -> bool:
+        """Whether the bit's speed is a state of the system (not imposed)."""
+        return self in (Model.FULL, Model.REDUCED)
+
+
+class Status(_Named):
+    """How a run ended (``result.status``); compares equal to its string."""
+
+    #: Reached the requested end (a time or a number of revolutions).
+    FINISHED = "finished"
+    #: Bit bouncing: the depth of cut reached zero (2.19), where the model stops being valid.
+    BOUNCED = "bounced"
+    #: Stopped on a requested event (``stop_on=``).
+    STOPPED = "stopped"
+    #: The integration failed (the message says why).
+    FAILED = "failed"
+    #: Ctrl-C: the run so far, which can be continued.
+    INTERRUPTED = "interrupted"
+    #: ``W0 <= lam``: the bit does not cut, nothing was integrated.
+    NOT_DRILLING = "not_drilling"
 
 
 class Mode(enum.IntEnum):
@@ -38,7 +96,7 @@ class Mode(enum.IntEnum):
         return self.name.lower()
 
 
-class EventKind(str, enum.Enum):
+class EventKind(_Named):
     """Kind of an :class:`Event`; compares equal to its string value."""
 
     #: ``X'`` reached 0 and the bit sticks axially (2.15).
@@ -55,13 +113,6 @@ class EventKind(str, enum.Enum):
     BOUNCE = "bounce"
     #: The bit speed crossed the friction law's cutoff (reduced model only).
     CUTOFF = "cutoff"
-
-    def __str__(self) -> str:
-        return self.value
-
-    #: hash as the string (Enum hashes the member's name): a kind and its string value
-    #: are the same dictionary key
-    __hash__ = str.__hash__
 
 
 class Event(typing.NamedTuple):

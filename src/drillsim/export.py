@@ -75,7 +75,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .events import Event, EventKind, Mode
+from .events import Event, EventKind, Mode, Model, Status
 
 if TYPE_CHECKING:
     import pandas
@@ -194,7 +194,7 @@ _MODEL_TITLES = {
 
 
 def _mode_flags(model):
-    if model == "reduced":
+    if model == Model.REDUCED:
         return ((int(Mode.SLIP_DOWN), "turning"),
                 (int(Mode.TORSIONAL_STICK), Mode.TORSIONAL_STICK.label))
     if model == "fast":
@@ -229,7 +229,7 @@ def _physical_arrays(result) -> dict:
     p = result.params
     values = {"rotary_speed": p.omega0 + result.dphi, "force": result.wob,
               "torque": result.torque, "length": result.delta,
-              "axial_speed": None if result.model == "reduced" else p.v0 + result.du}
+              "axial_speed": None if result.model == Model.REDUCED else p.v0 + result.du}
     out = {"time_s": s.to_field("time", result.t, "s")}
     for _, field, kind, unit, *_ in _PHYSICAL:
         v = values[kind]
@@ -271,7 +271,7 @@ def time_series(obj: SimulationResult | FastResult) -> tuple:
                      "time in units of sqrt(I/C) (section 2)")
     variables = []
     for name, long_name, comment in _DIMENSIONLESS:
-        if r.model == "reduced":
+        if r.model == Model.REDUCED:
             if name in ("u", "du"):
                 continue
             long_name, comment = _REDUCED.get(name, (long_name, comment))
@@ -375,7 +375,7 @@ def _field_summary(result):
     """The run's summary in field units, or None where it cannot be had (no scales, no
     bit radius, not the full model, nothing to average)."""
     s = result.params.scales
-    if s is None or s.radius is None or result.model != "full":
+    if s is None or s.radius is None or result.model != Model.FULL:
         return None
     try:
         return to_physical(result).summary
@@ -619,8 +619,8 @@ def to_physical(result: SimulationResult, start: float | None = None) -> Physica
     _require_scales(result)
     arrays = _physical_arrays(result)
     summary = None
-    if result.model == "full":
-        if start is not None or result.status == "not_drilling":
+    if result.model == Model.FULL:
+        if start is not None or result.status == Status.NOT_DRILLING:
             summary = result_in_field_units(result, 0.0 if start is None else start)
         else:
             summary = field_results(result.params, **_exact_means(result))

@@ -28,11 +28,10 @@ import numpy as np
 
 from . import history as hb
 from ._jit import NUMBA_ENABLED
-from .events import Event, RunStats, Threshold
+from .events import Event, Model, RunStats, Status, Threshold
 from .kernel import buffers as B
 from .kernel import layout as L
 from .kernel import run as kernel_run
-from .kernel.layout import Model
 
 if typing.TYPE_CHECKING:
     from collections.abc import Callable, Sequence
@@ -40,7 +39,8 @@ if typing.TYPE_CHECKING:
     from .params import Params
     from .tables import HermiteTable
 
-__all__ = ["Integrator", "Segment", "Integrals", "Progress", "threshold_table", "DEFAULT_MAX_EVENTS",
+__all__ = ["Integrator", "Segment", "Integrals", "Progress", "threshold_table",
+           "DEFAULT_MAX_EVENTS",
            "DEFAULT_TIME_LIMIT", "SECONDS_PER_STEP", "run_span", "estimated_seconds",
            "check_duration"]
 
@@ -400,7 +400,7 @@ class Integrator:
                  **{L.EV_USER0 + i: t for i, t in enumerate(self.thresholds)}}
         events = [Event(float(ev_t[i]), kinds[int(ev_k[i])]) for i in range(int(iss[L.I_NEV]))]
         if interrupted:
-            status = "interrupted"
+            status = Status.INTERRUPTED
             message = "interrupted (KeyboardInterrupt): the run can be continued"
         else:
             status, message = L.STATUS_NAMES[code], L.STATUS_MESSAGES[code]

@@ -16,10 +16,10 @@ from . import _validation as V
 from . import accuracy
 from .driver import (RunArguments, initial_state, not_drilling, record_every_value, stop_mask,
                      thresholds_of, with_tolerance)
-from .events import Threshold
+from .events import Model, Status, Threshold
 from .integrator import DEFAULT_MAX_EVENTS, DEFAULT_TIME_LIMIT
 from .kernel.layout import I_RECORD_EVERY as L_RECORD_EVERY, I_STOP_MASK as L_STOP_MASK, \
-    Model, P_TDX, P_TX0
+    P_TDX, P_TX0
 from .params import Params
 from .result import SimulationResult
 from .tables import hermite_table
@@ -395,12 +395,12 @@ def continue_run(result, t_end=None, record_every=None, revolutions=None, stop_o
     A result with an error estimate continues its companion runs too, and the
     continuation gets the estimate of its own stretch (its step cannot change).
     """
-    if result.status not in ("finished", "stopped", "interrupted"):
+    if result.status not in (Status.FINISHED, Status.STOPPED, Status.INTERRUPTED):
         raise ValueError(f"cannot continue a run whose status is {result.status!r}")
     if t_end is None and revolutions is None:
         raise ValueError("give t_end or revolutions to continue a run")
     old = result._integrator
-    if result.model in ("rotation", "delay"):
+    if result.model in (Model.ROTATION, Model.DELAY):
         # the imposed function was tabulated over the first run's [0, t_end + dt]
         table_end = old.p[P_TX0] + old.p[P_TDX] * (old.tab.shape[0] - 1)
         if t_end is None or t_end > table_end:
@@ -418,7 +418,7 @@ def continue_run(result, t_end=None, record_every=None, revolutions=None, stop_o
                  else record_events)
     thresholds = (thresholds_of(stopping, recording) if stop_on is not None
                   or record_events is not None else old.thresholds)
-    model = Model[result.model.upper()]
+    model = result.model
 
     def advance(source, record, should_stop):
         integrator = source._integrator.copy()

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
+from .events import Model
+
 if TYPE_CHECKING:
     from collections.abc import Sequence
     from matplotlib.figure import Figure
@@ -77,7 +79,7 @@ def plot_time_series(result: SimulationResult | FastResult, fig: Figure | None =
         _require_scales(result)           # the message says how to get them
         x, xlabel = coordinates[0].values, "time (s)"
         available = {v.name: v for v in variables if v.units not in ("1", "")}
-        default = DEFAULT_QUANTITIES["field_reduced" if model == "reduced" else "field"]
+        default = DEFAULT_QUANTITIES["field_reduced" if model == Model.REDUCED else "field"]
     else:
         x, xlabel = coord.values, label("tau_bar" if fast else "tau")
         available = {v.name: v for v in variables if v.units in ("1", "")}
@@ -101,7 +103,7 @@ def plot_time_series(result: SimulationResult | FastResult, fig: Figure | None =
                           fontsize="small")
         else:
             ax.plot(x, series.values, lw=0.7)
-        symbol = "mean_g" if (name == "g" and model == "reduced") else _SYMBOLS.get(name)
+        symbol = "mean_g" if (name == "g" and model == Model.REDUCED) else _SYMBOLS.get(name)
         ax.set_ylabel(label(symbol) if symbol else _WORDS.get(name, name))
         finish_axes(ax)
     run = result.run if fast else result

@@ -9,10 +9,9 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from . import contact
-from .events import EventKind, Threshold
+from .events import EventKind, Model, Status, Threshold
 from .integrator import Integrator, Segment
 from .kernel import layout as L
-from .kernel.layout import Model
 from .params import Params
 
 if TYPE_CHECKING:
@@ -28,9 +27,6 @@ __all__ = ["SimulationResult"]
 #: The recorded columns, in the order of :mod:`drillsim.kernel.layout`'s ``R_*``.
 COLUMNS = ("t", "u", "du", "phi", "dphi", "tau_n", "g", "delta", "wob", "torque")
 
-_MODEL_NAMES = {L.Model.FULL: "full", L.Model.ROTATION: "rotation", L.Model.DELAY: "delay",
-                L.Model.REDUCED: "reduced"}
-
 
 class SimulationResult:
     """One trajectory of the drill-bit model (or of a stretch of it).
@@ -41,9 +37,10 @@ class SimulationResult:
         The parameters simulated.
     dt : float
         Step of the fixed grid.
-    model : str
-        ``"full"``, ``"rotation"`` (imposed bit speed), ``"delay"`` (imposed delay) or
-        ``"reduced"`` (the reduced torsional model (5.7)).
+    model : Model
+        The system integrated (:class:`~drillsim.events.Model`, equal to its string):
+        ``FULL``, ``ROTATION`` (imposed bit speed), ``DELAY`` (imposed delay) or
+        ``REDUCED`` (the reduced torsional model (5.7)).
     t : ndarray, shape (m,)
         Sample times ``tau``: every ``record_every`` grid steps, and the first and the
         last state of the run.
@@ -91,11 +88,11 @@ class SimulationResult:
     MODE_NAMES = L.MODE_NAMES
 
     def __init__(self, params: Params, segment: Segment, integrator: Integrator | None,
-                 model: Model = L.Model.FULL, *, dt: float | None = None,
+                 model: Model = Model.FULL, *, dt: float | None = None,
                  state0: Sequence[float] | None = None) -> None:
         self.params = params
         self.dt = integrator.dt if integrator is not None else dt
-        self.model = _MODEL_NAMES[L.Model(model)]
+        self.model = Model(model)
         self._state0 = None if state0 is None else tuple(float(v) for v in state0)
         self.status = segment.status
         self.message = segment.message
@@ -113,12 +110,12 @@ class SimulationResult:
     @property
     def success(self) -> bool:
         """True unless the integration failed (bouncing is a result, not a failure)."""
-        return self.status != "failed"
+        return self.status != Status.FAILED
 
     @property
     def bounced(self) -> bool:
         """True when the run stopped on bit bouncing (the depth of cut reached 0, (2.19))."""
-        return self.status == "bounced"
+        return self.status == Status.BOUNCED
 
     @property
     def t_bounce(self) -> float | None:
@@ -138,7 +135,7 @@ class SimulationResult:
     def mode_names(self) -> list:
         """The recorded modes as strings (the reduced model: "turning" or "torsional_stick")."""
         names = L.MODE_NAMES
-        if self.model == "reduced":
+        if self.model == Model.REDUCED:
             names = ("turning",) + names[1:]
         return [names[m] for m in self.mode]
 
@@ -234,13 +231,13 @@ class SimulationResult:
             std_dphi=float(q2 / T),
             rms_dphi=float(math.sqrt(max(q2, 0.0) / T)),
             mean_lambda_n_g=float(p.lam_n * d.qg / T),
-            axial_stick_fraction=(None if self.model == "reduced" else
+            axial_stick_fraction=(None if self.model == Model.REDUCED else
                                   float(d.axial_stick / T)),
             torsional_stick_fraction=float(d.torsional_stick / T),
             mean_depth_of_cut=float(mean.delta),
             mean_weight_on_bit=float(mean.wob),
             mean_torque_on_bit=float(mean.torque),
-            mean_axial_speed=(None if self.model == "reduced" else float(p.v0 + d.u / T)),
+            mean_axial_speed=(None if self.model == Model.REDUCED else float(p.v0 + d.u / T)),
             mean_rotary_power=float(d.qp / T),
         )
         if self._dphi_range is not None:

@@ -5,7 +5,7 @@ An imposed bit speed ``f(tau)``, an imposed delay ``h(tau)`` or a friction law
 is sampled once on a uniform grid, its slopes are taken from the callable's
 derivative when one is given and otherwise from fourth-order finite
 differences, and the kernel interpolates the table by cubic Hermite
-(:func:`drillsim.kernel.vector_field.table`).  Interpolation and slopes are both
+(:func:`drillsim.kernel.table.table`).  Interpolation and slopes are both
 ``O(dx^4)``, the order of the integrator, so a table does not cap the order.
 """
 
@@ -39,7 +39,7 @@ class HermiteTable:
     def __call__(self, x: ArrayLike) -> np.ndarray:
         """The interpolant at ``x`` (an array), clamped at the ends as the kernel does.
 
-        The same cubic Hermite as :func:`drillsim.kernel.vector_field.table`, in numpy.
+        The same cubic Hermite as :func:`drillsim.kernel.table.table`, in numpy.
         """
         x = np.asarray(x, dtype=float)
         m = self.data.shape[0]

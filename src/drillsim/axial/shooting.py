@@ -27,6 +27,7 @@ import math
 import numpy as np
 from scipy.interpolate import CubicHermiteSpline
 
+from ..events import Status
 from ..model import simulate
 from .. import _validation as V
 from .fast import _constant, equilibrium_speed, fast_params, simulate_fast
@@ -141,11 +142,11 @@ class _ReturnMap:
         rest = simulate(self.params, self.t_end, dt=self.ds, state0=(u[-1], -self.vb0, 0, 0),
                         history=self.anchors(x), delay=self.delay, stop_on="slip_down",
                         record_every=record_every)
-        if rest.status != "stopped":
-            raise NoLimitCycle("equilibrium" if rest.status == "finished" else rest.status,
+        if rest.status != Status.STOPPED:
+            raise NoLimitCycle("equilibrium" if rest.status == Status.FINISHED else rest.status,
                                f"the bit did not slip again after sticking ({rest.message})")
         slip = rest.continue_to(self.t_end, stop_on="axial_stick", record_every=1)
-        if slip.status != "stopped":
+        if slip.status != Status.STOPPED:
             raise NoLimitCycle("bouncing" if slip.bounced else "equilibrium",
                                f"the slip phase did not end in a stick ({slip.message})")
         return rest, slip

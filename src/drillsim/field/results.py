@@ -41,6 +41,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..events import Status
 from ..params import Params
 
 if TYPE_CHECKING:
@@ -260,7 +261,7 @@ def result_in_field_units(result: SimulationResult, start: float = 0.0) -> Field
     penetration, the applied weight on the wearflats, the friction torque
     ``beta W0`` (``mu gamma a W_o / 2``), and an infinite MSE.
     """
-    if result.status == "not_drilling":
+    if result.status == Status.NOT_DRILLING:
         return not_drilling_results(result.params)
     return field_results(result.params, **run_means(result, start))
 

@@ -11,12 +11,10 @@ the capacity the driver allows (``max_events``).
 import numpy as np
 
 from .._jit import njit, njit_inline
-from .layout import (I_COUNT0, I_EV_MAX, I_EVENTS, I_NEV, I_NREC, MAX_SWITCHES_PER_STEP, NR,
-                     P_DTHETA, P_MODEL, P_OMEGA0, REDUCED, TORSIONAL_STICK)
-from .contact import averaged_forces, bit_forces
-from .vector_field import law
+from .layout import I_COUNT0, I_EV_MAX, I_EVENTS, I_NEV, I_NREC, MAX_SWITCHES_PER_STEP, NR
+from .systems import sample
 
-__all__ = ["short_of_room", "sample", "record", "add_event", "store_event", "bp_push",
+__all__ = ["short_of_room", "record", "add_event", "store_event", "bp_push",
            "bp_next", "bp_pop_passed",
            "bp_grown", "RESERVE_ANCHORS", "RESERVE_BREAKPOINTS", "RESERVE_EVENTS",
            "RESERVE_SAMPLES", "GROW_HISTORY", "GROW_BREAKPOINTS", "GROW_EVENTS", "GROW_SAMPLES"]
@@ -54,29 +52,10 @@ def short_of_room(H, hidx, BP, bidx, rec, ev_t, iss, n_thresholds):
     return need
 
 
-@njit_inline
-def sample(p, tab, t, y, mode, nD, s):
-    """The recorded quantities at ``(t, y)`` in ``mode``, as a tuple indexed by ``R_*``.
-
-    ``nD`` and the delayed time ``s`` give the depth of cut, the friction and the delay
-    of the full model (:mod:`~drillsim.kernel.contact`); the reduced model gives its
-    averaged quantities (5.7) and no ``u, u'``.
-    """
-    if p[P_MODEL] == REDUCED:
-        omega = p[P_OMEGA0] + y[3]
-        gbar = law(tab, p, omega if mode != TORSIONAL_STICK else 0.0)
-        delta, wob, torque = averaged_forces(p, gbar)
-        return (t, np.nan, np.nan, y[2], y[3],
-                p[P_DTHETA] / omega if omega > 0.0 else np.inf, gbar, delta, wob, torque,
-                float(mode))
-    g, delta, wob, torque = bit_forces(mode, p, nD)
-    return (t, y[0], y[1], y[2], y[3], t - s, g, delta, wob, torque, float(mode))
-
-
 @njit
 def record(rec, iss, p, tab, t, y, mode, nD, s):
-    """Append one output sample (a column, :func:`sample`) at ``(t, y)`` (there is room:
-    :func:`short_of_room`)."""
+    """Append one output sample (a column, :func:`~drillsim.kernel.systems.sample`) at
+    ``(t, y)`` (there is room: :func:`short_of_room`)."""
     n = iss[I_NREC]
     values = sample(p, tab, t, y, mode, nD, s)
     for row in range(NR):

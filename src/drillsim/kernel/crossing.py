@@ -23,12 +23,10 @@ Two tuples carry the context of the event functions:
 import numpy as np
 
 from .._jit import njit, njit_inline
-from .layout import (AXIAL_STICK, FULL, NSLOT, P_D0, P_LAM, P_MODEL, P_OMEGA0, P_V0, P_WC, REDUCED,
-                     SLIP_DOWN, SLIP_UP, TH_TERMINAL, TORSIONAL_STICK)
-from .contact import stick_margins
+from .layout import NSLOT, TH_TERMINAL
 from .stepper import rk4
+from .systems import delay_key, keeps_history, physical_events, theta_of
 from .thresholds import cross, distance, nearest
-from .vector_field import delay_key
 
 __all__ = ["event_values", "event_value", "locate_event", "crossed", "any_crossed",
            "first_crossing", "observe_thresholds"]
@@ -50,30 +48,13 @@ def event_values(mode, p, tab, t, y, nD, targets):
     the user's thresholds.
     """
     bp_key, theta_stop, side, th = targets
-    du, phi, dphi = y[1], y[2], y[3]
     inf = np.inf
-    e_axial = e_upper = e_rotation = e_bounce = e_breakpoint = e_stop = e_cutoff = inf
-    model = p[P_MODEL]
-    if model == REDUCED:
-        if mode != TORSIONAL_STICK:
-            e_cutoff = side * (p[P_WC] - (p[P_OMEGA0] + dphi))
-            e_rotation = dphi + p[P_OMEGA0]
-    else:
-        if mode == SLIP_DOWN:
-            e_axial = du + p[P_V0]
-        elif mode == SLIP_UP:
-            e_axial = -(du + p[P_V0])
-        elif mode == AXIAL_STICK:
-            e_axial, e_upper = stick_margins(nD, p[P_LAM])
-        if mode != TORSIONAL_STICK:
-            if model == FULL:
-                e_rotation = dphi + p[P_OMEGA0]
-            if mode != AXIAL_STICK:
-                e_bounce = p[P_D0] + nD
-        if bp_key == bp_key:
-            e_breakpoint = bp_key - delay_key(p, tab, t, phi)
+    e_axial, e_upper, e_rotation, e_bounce, e_cutoff = physical_events(mode, p, y, nD, side)
+    e_breakpoint = e_stop = inf
+    if bp_key == bp_key and keeps_history(p):
+        e_breakpoint = bp_key - delay_key(p, tab, t, y[2])
     if theta_stop < inf:
-        e_stop = theta_stop - (p[P_OMEGA0] * t + phi)
+        e_stop = theta_stop - theta_of(p, t, y[2])
     e_threshold = nearest(th, p, tab, t, y, mode, nD)[0]
     return (e_axial, e_upper, e_rotation, e_bounce, e_breakpoint, e_stop, e_cutoff, e_threshold)
 

@@ -26,33 +26,18 @@ The data of one trajectory (owned by :class:`drillsim.integrator.Integrator`):
     the user's thresholds on recorded quantities, one row each (columns ``TH_*``).
 """
 
-import enum
 import math
 
 import numpy as np
 
-from ..events import EventKind, Mode
+from .._jit import njit_inline
+from ..events import EventKind, Mode, Model, Status
 
-# -- models: which vector field the kernel integrates ------------------------------
-
-
-class Model(enum.IntEnum):
-    """The vector fields of the kernel (chosen once per trajectory).
-
-    ``FULL``: the full model (2.10)-(2.12).  ``ROTATION``: its axial dynamics under an
-    imposed bit speed, the delay from the imposed angle (section 6.1).  ``DELAY``: its
-    axial dynamics under an imposed delay ``tau_n(tau)`` (section 6.1; the fast
-    subsystem (4.3)-(4.5) is the constant case).  ``REDUCED``: the reduced torsional
-    model (5.3)/(5.7), ``phi'' + phi = -(1 - beta) lam <g>(omega0 + phi')``.
-    """
-
-    FULL = 0
-    ROTATION = 1
-    DELAY = 2
-    REDUCED = 3
-
-
-FULL, ROTATION, DELAY, REDUCED = (int(m) for m in Model)
+# -- models: which system the kernel integrates ------------------------------------
+#: the kernel's code of each system (:class:`~drillsim.events.Model`) in ``p[P_MODEL]``
+FULL, ROTATION, DELAY, REDUCED = range(4)
+MODEL_CODES = {Model.FULL: FULL, Model.ROTATION: ROTATION, Model.DELAY: DELAY,
+               Model.REDUCED: REDUCED}
 
 # -- modes ---------------------------------------------------------------------------
 SLIP_DOWN, SLIP_UP, AXIAL_STICK, TORSIONAL_STICK = (int(m) for m in Mode)
@@ -115,7 +100,9 @@ STATUS_MESSAGES = (
     "failed: more than 64 mode switches within one step (chattering)",
     "failed: the state became non-finite",
 )
-STATUS_NAMES = ("running", "finished", "bounced", "stopped", "failed", "failed", "failed")
+#: status code -> :class:`~drillsim.events.Status` (``RUNNING`` never reaches a result)
+STATUS_NAMES = (None, Status.FINISHED, Status.BOUNCED, Status.STOPPED, Status.FAILED,
+                Status.FAILED, Status.FAILED)
 
 # -- the parameter tuple p ---------------------------------------------------------------
 P_N, P_PSI, P_BETA, P_LAM, P_W0, P_OMEGA0, P_V0, P_KAPPA, P_DTHETA, P_D0, P_TAU_N0, \
@@ -168,13 +155,14 @@ def parameter_vector(params, model=Model.FULL, table_x0=0.0, table_dx=1.0, cutof
     p[P_DTHETA] = 2.0 * math.pi / params.n
     p[P_D0] = params.W0 - params.lam
     p[P_TAU_N0] = params.tau_n0
-    p[P_MODEL] = int(model)
+    p[P_MODEL] = MODEL_CODES[Model(model)]
     p[P_TX0] = table_x0
     p[P_TDX] = table_dx
     p[P_WC] = cutoff
     return tuple(float(v) for v in p)
 
 
+@njit_inline
 def event_tol(dt):
     """Time tolerance to which events are located: ``dt**5``.
 

@@ -21,20 +21,20 @@ from .. import history as hb
 from .._jit import njit, njit_inline
 from .buffers import add_event, bp_next, bp_pop_passed, bp_push, record, short_of_room
 from .crossing import any_crossed, event_values, first_crossing, observe_thresholds
-from .layout import (AXIAL_STICK, DELAY, EV_ANGLE_STOP, EV_BOUNCE, EV_BREAKPOINT, EV_CUTOFF,
-                     EV_THRESHOLD, I_COUNT0, SLOT_THRESHOLD, EV_TORSIONAL_SLIP, EV_TORSIONAL_STICK, F_DPHI, F_DPHI_MAX, F_DPHI_MIN, F_DT,
-                     F_DU, F_GRID0, F_ND, F_PHI, F_Q2, F_QD, F_QG, F_QP, F_SIDE, F_T,
-                     F_T_AXIAL_STICK, F_T_TORSIONAL_STICK, F_TBOUNCE, F_TEND, F_TEXIT, F_THETA_STOP,
-                     F_U, FAIL_HISTORY, FAIL_NONFINITE, FAIL_ZENO, FINISHED, I_BREAKPOINTS,
-                     I_BUDGET, I_GROW, I_K, I_LOCATE_ITERS, I_MODE, I_NREC, I_RECORD_EVERY, I_RHS,
-                     I_STATUS, I_STEPS, I_STOP_MASK, I_SWITCHES, MAX_SWITCHES_PER_STEP, MODE_UNSET,
-                     P_LAM, P_MODEL, P_OMEGA0, P_V0, R_T, REDUCED, RUNNING, SLIP_DOWN, STOPPED,
-                     TORSIONAL_STICK)
+from .layout import (AXIAL_STICK, EV_ANGLE_STOP, EV_BOUNCE, EV_BREAKPOINT, EV_CUTOFF, EV_THRESHOLD,
+                     EV_TORSIONAL_SLIP, EV_TORSIONAL_STICK, event_tol, F_DPHI, F_DPHI_MAX,
+                     F_DPHI_MIN, F_DT, F_DU, F_GRID0, F_ND, F_PHI, F_Q2, F_QD, F_QG, F_QP, F_SIDE,
+                     F_T, F_T_AXIAL_STICK, F_T_TORSIONAL_STICK, F_TBOUNCE, F_TEND, F_TEXIT,
+                     F_THETA_STOP, F_U, FAIL_HISTORY, FAIL_NONFINITE, FAIL_ZENO, FINISHED,
+                     I_BREAKPOINTS, I_BUDGET, I_COUNT0, I_GROW, I_K, I_LOCATE_ITERS, I_MODE, I_NREC,
+                     I_RECORD_EVERY, I_RHS, I_STATUS, I_STEPS, I_STOP_MASK, I_SWITCHES,
+                     MAX_SWITCHES_PER_STEP, MODE_UNSET, P_OMEGA0, P_V0, R_T, RUNNING,
+                     SLOT_THRESHOLD, STOPPED, TORSIONAL_STICK)
 from .stepper import rk4
-from .contact import axial_mode_at_rest, friction_g
 from .switching import initial_mode, switch_rule, torsional_stick_exit
 from .thresholds import arm, cross, jumps, nearest, stick_crossing
-from .vector_field import delay_key, delayed_lookup, law, switch_key, theta_of
+from .systems import (delay_key, delayed_lookup, history_key, keeps_history, stick_entry,
+                      stick_exit_mode, stick_motion, switch_key, theta_of)
 
 __all__ = ["run"]
 
@@ -51,31 +51,16 @@ def grid_target(grid0, k, dt, t_end):
 
 
 @njit_inline
-def stick_motion(p, tab, y, nD, dts):
-    """The state ``dts`` into a torsional stick (2.17)-(2.18) that was at ``y``.
-
-    X and Theta are frozen, so ``u`` and ``phi`` fall at the rates ``v0`` and ``omega0``
-    and the integrals grow at constant rates.
-    """
-    u, du, phi, dphi, q2, qg, qd, qp = y
-    omega0 = p[P_OMEGA0]
-    if p[P_MODEL] != REDUCED:
-        u -= p[P_V0] * dts
-        qg += friction_g(AXIAL_STICK, nD, p[P_LAM]) * dts
-        qd += nD * dts
-    else:
-        gbar = law(tab, p, 0.0)
-        qg += gbar * dts
-        qd += p[P_LAM] * gbar * dts
-    phi -= omega0 * dts
-    q2 += omega0 * omega0 * dts
-    # Theta' = 0: no rotary work, qp unchanged
-    return (u, du, phi, dphi, q2, qg, qd, qp)
+def push_anchor(p, H, hidx, t, y):
+    """Append the history anchor of ``(t, y)``, for a system with a delayed term."""
+    if keeps_history(p):
+        hb.push(H, hidx, t, theta_of(p, t, y[2]), y[0], y[1], y[2], y[3])
 
 
 @njit_inline
 def advance_stick(p, tab, fs, t, y, nD, t_target):
-    """Advance through a torsional stick (:func:`stick_motion`) to its exit or to ``t_target``.
+    """Advance through a torsional stick (:func:`~drillsim.kernel.systems.stick_motion`) to its
+    exit or to ``t_target``.
 
     Returns ``(t, y, exited)``.
     """
@@ -101,10 +86,9 @@ def commit(p, tab, fs, iss, H, hidx, mode, t_old, t_new, y):
     if y[3] < fs[F_DPHI_MIN]:
         fs[F_DPHI_MIN] = y[3]
     iss[I_STEPS] += 1
-    if p[P_MODEL] != REDUCED:
-        hb.push(H, hidx, t_new, theta_of(p, t_new, y[2]), y[0], y[1], y[2], y[3])
-        hb.trim(H, hidx, hb.T if p[P_MODEL] == DELAY else hb.THETA,
-                delay_key(p, tab, t_new, y[2]))
+    if keeps_history(p):
+        push_anchor(p, H, hidx, t_new, y)
+        hb.trim(H, hidx, history_key(p), delay_key(p, tab, t_new, y[2]))
     return y[1] == y[1] and y[3] == y[3] and abs(y[0]) < 1e300 and abs(y[2]) < 1e300
 
 
@@ -118,7 +102,6 @@ def apply_switch(p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, th, slot, mode,
     no mode either, and is stored (and stops the run if terminal) when its direction is
     the one asked for.
     """
-    reduced = p[P_MODEL] == REDUCED
     new_mode, code, status, project = switch_rule(slot, mode, p, nD)
     if code == EV_BREAKPOINT:
         iss[I_BREAKPOINTS] += 1
@@ -126,11 +109,9 @@ def apply_switch(p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, th, slot, mode,
     elif code == EV_BOUNCE:
         fs[F_TBOUNCE] = t
     elif code == EV_TORSIONAL_STICK:
-        # (2.17)-(2.18): the bit stops turning and, in the full model, axially
-        du = y[1] if reduced else -p[P_V0]
-        y = (y[0], du, y[2], -p[P_OMEGA0], y[4], y[5], y[6], y[7])
-        if not reduced:
-            hb.push(H, hidx, t, theta_of(p, t, y[2]), y[0], y[1], y[2], y[3])
+        # (2.17)-(2.18): the bit stops turning and, where it moves axially, axially
+        y = stick_entry(p, y)
+        push_anchor(p, H, hidx, t, y)
         fs[F_TEXIT] = torsional_stick_exit(p, tab, t, y[2], nD)
         fs[F_ND] = nD
         fs[F_DPHI_MIN] = -p[P_OMEGA0]     # Theta' = 0, the least the bit speed can be
@@ -146,7 +127,7 @@ def apply_switch(p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, th, slot, mode,
     switched = code != EV_BREAKPOINT and code != EV_CUTOFF and code != EV_THRESHOLD
     if switched:
         iss[I_SWITCHES] += 1
-        if not reduced:
+        if keeps_history(p):
             bp_push(BP, bidx, switch_key(p, t, y[2]))
         if code != EV_ANGLE_STOP:
             add_event(ev_t, ev_k, iss, t, code)
@@ -187,11 +168,8 @@ def advance_to_grid(p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, th, t, y, mo
             if not exited:
                 break
             # the torque overcomes the reaction: turn again from rest
-            if p[P_MODEL] == REDUCED:
-                mode = SLIP_DOWN
-            else:
-                mode = axial_mode_at_rest(nD, p[P_LAM])
-                hb.push(H, hidx, t, theta_of(p, t, y[2]), y[0], y[1], y[2], y[3])
+            mode = stick_exit_mode(p, nD)
+            push_anchor(p, H, hidx, t, y)
             fs[F_TEXIT] = np.inf
             add_event(ev_t, ev_k, iss, t, EV_TORSIONAL_SLIP)
             iss[I_SWITCHES] += 1
@@ -280,7 +258,7 @@ def run(p, tab, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k, th):
     record_every = iss[I_RECORD_EVERY]
     budget = iss[I_BUDGET]
     k_pause = k + budget if budget > 0 else -1
-    tol_t = dt ** 5
+    tol_t = event_tol(dt)
 
     nD, s = delayed_lookup(H, hidx, p, tab, t, y[0], y[2])
     if s != s:
@@ -290,7 +268,7 @@ def run(p, tab, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k, th):
         mode, y, t_exit = initial_mode(p, tab, t, y, nD)
         fs[F_TEXIT] = t_exit
         fs[F_ND] = nD
-        if p[P_MODEL] != REDUCED:
+        if keeps_history(p):
             # the junction history -> solution at the start may be a kink
             bp_push(BP, bidx, switch_key(p, t, y[2]))
     elif mode == TORSIONAL_STICK:

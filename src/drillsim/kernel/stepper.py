@@ -1,7 +1,7 @@
 """One classical Runge-Kutta step of the model, with the delayed term looked up per stage."""
 
 from .._jit import njit
-from .vector_field import delayed_term, rhs
+from .systems import delayed_term, rhs
 
 __all__ = ["rk4"]
 

@@ -9,13 +9,13 @@ projected onto the sliding surface ``X' = 0``.  The loop applies it
 import math
 
 from .._jit import njit, njit_inline
+from .contact import axial_mode_at_rest
 from .layout import (AXIAL_STICK, BOUNCED, EV_ANGLE_STOP, EV_AXIAL_STICK, EV_BOUNCE, EV_BREAKPOINT,
                      EV_CUTOFF, EV_SLIP_DOWN, EV_SLIP_UP, EV_THRESHOLD, EV_TORSIONAL_STICK,
-                     FINISHED, FULL, P_LAM, P_MODEL, P_OMEGA0, P_V0, REDUCED, RUNNING, SLIP_DOWN, SLIP_UP,
-                     SLOT_AXIAL, SLOT_BOUNCE, SLOT_BREAKPOINT, SLOT_CUTOFF, SLOT_REVOLUTIONS,
-                     SLOT_ROTATION, SLOT_THRESHOLD, TORSIONAL_STICK)
-from .contact import averaged_reaction, axial_mode_at_rest, stick_reaction
-from .vector_field import law, rhs
+                     FINISHED, P_LAM, P_OMEGA0, RUNNING, SLIP_DOWN, SLIP_UP, SLOT_AXIAL,
+                     SLOT_BOUNCE, SLOT_BREAKPOINT, SLOT_CUTOFF, SLOT_REVOLUTIONS, SLOT_ROTATION,
+                     SLOT_THRESHOLD, TORSIONAL_STICK)
+from .systems import axial_start_mode, rhs, stick_entry, torsional_reaction, turns
 
 __all__ = ["torsional_stick_exit", "switch_rule", "initial_mode"]
 
@@ -28,11 +28,7 @@ def torsional_stick_exit(p, tab, t, phi, nD):
     rate omega0: the stick ends when ``phi`` drops below the frozen reaction
     term, at ``t + (phi - reaction)/omega0`` (never before ``t``).
     """
-    if p[P_MODEL] == REDUCED:
-        reaction = averaged_reaction(p, law(tab, p, 0.0))
-    else:
-        reaction = stick_reaction(p, nD)
-    wait = (phi - reaction) / p[P_OMEGA0]
+    wait = (phi - torsional_reaction(p, tab, nD)) / p[P_OMEGA0]
     return t + (wait if wait > 0.0 else 0.0)
 
 
@@ -94,21 +90,12 @@ def initial_mode(p, tab, t, y, nD):
     at rest (``Theta' = 0``) whose torque does not overcome the reaction starts in
     torsional stick, with ``X' = 0`` imposed (2.18).  Returns ``(mode, y, t_exit)``.
     """
-    du, dphi = y[1], y[3]
-    v0 = p[P_V0]
-    model = p[P_MODEL]
-    if model == REDUCED or du > -v0:
-        mode = SLIP_DOWN
-    elif du < -v0:
-        mode = SLIP_UP
-    else:
-        mode = axial_mode_at_rest(nD, p[P_LAM])
+    mode = axial_start_mode(p, y[1], nD)
     t_exit = math.inf
-    if p[P_OMEGA0] + dphi == 0.0 and (model == FULL or model == REDUCED):
-        acceleration = rhs(mode, p, tab, t, y[0], du, y[2], dphi, nD)[3]
+    if p[P_OMEGA0] + y[3] == 0.0 and turns(p):
+        acceleration = rhs(mode, p, tab, t, y[0], y[1], y[2], y[3], nD)[3]
         if acceleration <= 0.0:
             mode = TORSIONAL_STICK
             t_exit = torsional_stick_exit(p, tab, t, y[2], nD)
-            if model == FULL:
-                y = (y[0], -v0, y[2], y[3], y[4], y[5], y[6], y[7])
+            y = stick_entry(p, y)
     return mode, y, t_exit

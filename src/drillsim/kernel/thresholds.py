@@ -2,7 +2,7 @@
 
 A threshold is a row of the table ``th`` (columns ``TH_*`` of
 :mod:`~drillsim.kernel.layout`): the recorded quantity (a row ``R_*`` of
-:func:`~drillsim.kernel.buffers.sample`), a level, the direction that counts, whether the
+:func:`~drillsim.kernel.systems.sample`), a level, the direction that counts, whether the
 run stops there, the side the quantity is on, the crossings counted and a band.  Its
 distance ``side (level - q) + band`` is positive while the quantity has not passed the
 level; the band (64 units of round-off of the level) keeps a quantity that the model
@@ -30,7 +30,8 @@ forces are frozen, so a crossing there is solved exactly (:func:`stick_crossing`
 import math
 
 from .._jit import njit_inline
-from .buffers import sample, store_event
+from .buffers import store_event
+from .systems import sample
 from .layout import (EV_USER0, STOPPED, TH_BAND, TH_COUNT, TH_DIRECTION, TH_LEVEL, TH_ROW, TH_SIDE,
                      TH_TERMINAL)
 

@@ -24,6 +24,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..events import Model
 from ..params import Params
 from .continuation import PARAMETERS, Branch, continue_orbit
 from .equilibrium import axial_threshold, stability
@@ -184,7 +185,7 @@ def bifurcation_diagram(params: Params, values: ArrayLike, *, parameter: str = "
         for i, value in enumerate(values):
             try:
                 orbit = periodic_orbit(params.replace(**{parameter: float(value)}),
-                                       model="reduced")
+                                       model=Model.REDUCED)
             except NoReturn:
                 continue
             reduced_max[i], reduced_min[i] = orbit.dtheta_max, orbit.dtheta_min

@@ -23,6 +23,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..events import Model, Status
 from ..model import simulate_fixed
 from ..params import Params, _check
 from .continuation import PARAMETERS
@@ -53,7 +54,7 @@ def carry(result: SimulationResult, params: Params) -> tuple:
         For ``simulate(params, state0=state0, history=history)``: the same profile, speeds
         and twist, in the deviation variables of ``params``.
     """
-    if result.model != "full":
+    if result.model != Model.FULL:
         raise ValueError(f"carry needs a full-model run, got model = {result.model!r}")
     old = result.params
     rows = result.history_anchors().copy()
@@ -175,9 +176,9 @@ def follow_attractor(params: Params, parameter: str, values: ArrayLike, *, settl
             run = simulate_fixed(here, t_end=settle, dt=dt, state0=state0, history=history,
                                  record_every=0)
         measured = run.continue_to(t_end=settle + measure, record_every=1) \
-            if run.status == "finished" else run
+            if run.status == Status.FINISHED else run
         points.append(SweepPoint(float(value), attractor(measured), run))
-        previous = measured if measured.status == "finished" else None
+        previous = measured if measured.status == Status.FINISHED else None
     return points, previous
 
 

@@ -15,6 +15,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..events import Mode
+
 if TYPE_CHECKING:
     from ..result import SimulationResult
 
@@ -110,8 +112,8 @@ def cycle_statistics(result: SimulationResult, t_from: float = 0.0) -> CycleStat
 
 def _window_extreme(result, inside, sign):
     params = result.params
-    w = np.where(result.mode == 3, 0.0, params.omega0 + result.dphi)
-    a = np.where(result.mode == 3, 0.0, params.T0 - result.torque - result.phi)
+    w = np.where(result.mode == Mode.TORSIONAL_STICK, 0.0, params.omega0 + result.dphi)
+    a = np.where(result.mode == Mode.TORSIONAL_STICK, 0.0, params.T0 - result.torque - result.phi)
     idx = np.flatnonzero(inside)
     i = idx[np.argmax(sign * w[idx])]
     value = _refined(result.t, w, a, i, sign)

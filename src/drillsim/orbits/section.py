@@ -27,6 +27,7 @@ import math
 from typing import TYPE_CHECKING
 
 from .. import contact
+from ..events import Model, Status
 from ..model import default_dt, simulate
 from ..params import Params
 from ..torsional import simulate as simulate_reduced
@@ -39,7 +40,7 @@ if TYPE_CHECKING:
 __all__ = ["NoReturn", "Crossing", "FullSection", "ReducedSection", "MODELS"]
 
 #: The models a section map exists for.
-MODELS = ("full", "reduced")
+MODELS = (Model.FULL, Model.REDUCED)
 
 #: Longest slip allowed before the orbit is declared not to return to the section, in
 #: torsional periods ``2 pi`` (the slow time scale of section 3).
@@ -101,7 +102,7 @@ class FullSection:
         Step of the integrator (default :func:`drillsim.default_dt`).
     """
 
-    model = "full"
+    model = Model.FULL
 
     def __init__(self, params: Params, dt: float | None = None) -> None:
         self.params = params
@@ -143,7 +144,7 @@ class ReducedSection:
         As in :func:`drillsim.torsional.simulate`.
     """
 
-    model = "reduced"
+    model = Model.REDUCED
 
     def __init__(self, params: Params, dt: float | None = None, law: str = "analytical",
                  cutoff: str = "omega_s") -> None:
@@ -191,12 +192,12 @@ def _arrival(slip, period):
 
 
 def _check_slip(run, max_time):
-    if run.status == "stopped":
+    if run.status == Status.STOPPED:
         return
     if run.bounced:
         raise NoReturn("bounced", f"the bit bounced at tau = {run.t_bounce:.6g} before it "
                        "stuck again (the depth of cut reached zero, (2.19))", run.t_final)
-    if run.status == "finished":
+    if run.status == Status.FINISHED:
         raise NoReturn("no_stick", f"the bit did not stick again within {max_time:.4g} time "
                        "units after the section (no torsional stick on this orbit)",
                        run.t_final)

@@ -34,6 +34,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..events import Model, Status
 from ..model import simulate
 from ..params import Params, _check
 from ..result import SimulationResult
@@ -162,7 +163,7 @@ def make_section(params: Params, model: str = "full", dt: float | None = None,
     if dt is not None:
         dt = _check("dt", dt, lambda v: 0 < v < params.tau_n0 / 4,
                     f"0 < dt < tau_n0/4 = {params.tau_n0 / 4:.6g}")
-    if model == "full":
+    if model == Model.FULL:
         section = FullSection(params, dt)
     else:
         section = ReducedSection(params, dt, law=law, cutoff=cutoff)
@@ -340,7 +341,7 @@ def _guess_trace(section, guess, transient):
         run = guess
     elif guess is None:
         run = simulate(section.params, t_end=transient, dt=section.dt, record_every=0)
-        if run.status != "finished":
+        if run.status != Status.FINISHED:
             raise NoReturn("bounced" if run.bounced else "failed",
                            f"the transient run from the default start ended early: "
                            f"{run.message}", run.t_final)
@@ -397,7 +398,7 @@ def periodic_orbit(params: Params, guess: SimulationResult | Trace | PeriodicOrb
     section = make_section(params, model, dt, law, cutoff)
     tol = _check("tol", tol, lambda v: v > 0, "tol > 0")
     transient = _check("transient", transient, lambda v: v > 0, "transient > 0")
-    if model == "reduced":
+    if model == Model.REDUCED:
         return finish(correct(lambda v: section, None, 0.0), 0)
     trace, from_simulation = _guess_trace(section, guess, transient)
     settled = 0
@@ -424,7 +425,7 @@ def finish(found: dict, multipliers: int) -> PeriodicOrbit:
                             record_every=1)
     high, low = speed_extrema(orbit)
     params = section.params
-    if section.model == "full":
+    if section.model == Model.FULL:
         rop = params.v0 + (orbit.u[-1] - orbit.u[0]) / (orbit.t_final - orbit.t_start)
     else:
         rop = math.nan

@@ -36,6 +36,7 @@ import numpy as np
 
 from .. import contact
 from ..axial import NoLimitCycle, limit_cycle
+from ..events import Model, Status
 from ..model import simulate_fixed as simulate_full
 from ..params import Params
 from .law import G_a
@@ -174,7 +175,7 @@ def settled_start(params: Params, phi0: float = 0.0, dphi0: float = 0.0,
     constant.derivative = lambda tau: np.zeros_like(np.asarray(tau, dtype=float))
     pre = simulate_full(params, t_settle, rotation=constant,
                         state0=(0.0, axial_kick * params.v0, 0.0, 0.0), record_every=1)
-    if pre.status != "finished":
+    if pre.status != Status.FINISHED:
         raise ValueError(f"settling run at constant rotation did not finish: {pre.message}")
     t = pre.t - pre.t_final
     last = t >= -0.25 * t_settle
@@ -275,7 +276,7 @@ def delay_comparison(result: SimulationResult, cycles: int = 3,
         If the run is not the full model or has fewer than ``cycles`` complete
         stick-slip cycles after ``t_from``.
     """
-    if result.model != "full":
+    if result.model != Model.FULL:
         raise ValueError(f"delay_comparison needs a full-model run, got model={result.model!r}")
     cycles = int(cycles)
     if cycles < 1:
@@ -412,14 +413,14 @@ def mean_torque(params: Params, omegas: ArrayLike, t_transient: float = 60.0,
             summary = None
         else:
             first = simulate_full(p, t_transient, dphi0=dphi0, record_every=0)
-            if first.status != "finished":
+            if first.status != Status.FINISHED:
                 status.append(first.status)
                 continue
             res = first.continue_to(revolutions=revolutions, record_every=1)
             t, phi, dphi, torque, g = res.t, res.phi, res.dphi, res.torque, res.g
             summary = res.summary()
         status.append(res.status)
-        if res.status != "finished" and res.status != "stopped":
+        if res.status != Status.FINISHED and res.status != Status.STOPPED:
             continue
         T = t[-1] - t[0]
         speed = p.omega0 + dphi
@@ -593,12 +594,12 @@ def compare_std(params: Params, t_end: float, phi0: float = 0.0, dphi0: float = 
             start = nominal_start(params, phi0, kick)
         res = simulate_full(params, t_end, record_every=0, **start.kwargs())
         s = res.summary()
-        ok = res.status == "finished"
+        ok = res.status == Status.FINISHED
         out[f"full_{kind}"] = s["std_dphi"] if ok else float("nan")
         out[f"stick_full_{kind}"] = sum(1 for _, k in res.events if k == "torsional_stick")
     for law in laws:
         res = _simulate_reduced(params, t_end, law=law, state0=(phi0, dphi0), record_every=0)
-        ok = res.status == "finished"
+        ok = res.status == Status.FINISHED
         out[f"reduced_{law}"] = res.summary()["std_dphi"] if ok else float("nan")
         out[f"stick_reduced_{law}"] = sum(1 for _, k in res.events if k == "torsional_stick")
     return out
@@ -643,10 +644,10 @@ def mean_friction_over_cycles(params: Params, transient_revolutions: int = 100,
     """
     _check_params(params)
     run = simulate_full(params, revolutions=transient_revolutions, record_every=0)
-    if run.status != "finished":
+    if run.status != Status.FINISHED:
         return CycleMeanFriction(math.nan, math.nan, run.status)
     look = run.continue_to(run.t_final + window * TWO_PI, record_every=5)
-    if look.status != "finished":
+    if look.status != Status.FINISHED:
         return CycleMeanFriction(math.nan, math.nan, look.status)
     peak = params.omega0 + float(np.max(look.dphi))
     d, t = look.dphi, look.t

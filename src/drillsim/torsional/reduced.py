@@ -21,7 +21,7 @@ import numpy as np
 
 from .. import _validation as V
 from ..driver import RunArguments, initial_state, not_drilling, with_tolerance
-from ..kernel import Model
+from ..events import Model
 from ..accuracy import DEFAULT_TOL, initial_step
 from ..model import attach_partial_result, default_dt
 from ..params import Params

@@ -1,0 +1,23 @@
+"""The axial dynamics under an imposed bit speed (section 6.1).
+
+The bit turns at ``rotation(tau) = omega0 + phi'(tau)``, a table; the torsional equation
+(2.11) is not integrated, and the delay (2.12) comes from the imposed angle (by angle,
+:mod:`.drilling`).  The axial dynamics, the friction and the torque on bit are those of
+the full model.
+"""
+
+from ..._jit import njit_inline
+from ..layout import P_OMEGA0
+from ..table import table
+from .drilling import axial
+
+__all__ = ["rhs"]
+
+
+@njit_inline
+def rhs(mode, p, tab, t, u, du, phi, dphi, nD):
+    """The derivatives of ``(u, u', phi, phi', Q2, Qg, Qd, Qp)``; ``phi`` follows the table."""
+    d0, d1, g, torque = axial(mode, p, du, nD)
+    speed, accel = table(tab, p, t)
+    w = speed - p[P_OMEGA0]
+    return (d0, d1, w, accel, w * w, g, nD, torque * speed)
