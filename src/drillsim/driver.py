@@ -10,6 +10,7 @@ arguments, build the past, and then all do the same: validate the shared argumen
 
 from __future__ import annotations
 
+import collections.abc
 import dataclasses
 import math
 from typing import TYPE_CHECKING
@@ -54,20 +55,21 @@ def stop_mask(stop_on: str | Threshold | Iterable[str | Threshold]) -> int:
     return mask
 
 
-def _items(value):
+def _items(value, name="stop_on"):
+    """The items of ``stop_on`` or ``record_events``: one kind or threshold, or a sequence."""
     if isinstance(value, (str, Threshold)):
         return [value]
-    try:
-        return list(value)
-    except TypeError:
-        return [value]      # refused by the validation with its name
+    if isinstance(value, (bytes, dict)) or not isinstance(value, collections.abc.Iterable):
+        raise ValueError(f"{name} must be a name, a drillsim.Threshold or a sequence of them "
+                         f"(names among {', '.join(STOPPABLE)}); got {value!r}")
+    return list(value)
 
 
 def thresholds_of(stop_on: str | Threshold | Iterable[str | Threshold],
                   record_events: Threshold | Iterable[Threshold] = ()) -> tuple:
     """The user's events of a run: the thresholds of ``stop_on`` (made terminal) and those
     of ``record_events`` (as given), each a :class:`~drillsim.events.Threshold`."""
-    recorded = _items(record_events)
+    recorded = _items(record_events, "record_events")
     for item in recorded:
         if not isinstance(item, Threshold):
             raise ValueError(f"record_events: {item!r} is not a drillsim.Threshold (the "

@@ -14,6 +14,9 @@ import enum
 import math
 import typing
 
+if typing.TYPE_CHECKING:
+    from .params import Params
+
 __all__ = ["Model", "Status", "Mode", "EventKind", "Event", "Threshold", "THRESHOLD_QUANTITIES",
            "RunStats"]
 
@@ -203,7 +206,7 @@ class Threshold:
         """The direction as the kernel codes it: +1 rising, -1 falling, 0 either."""
         return _DIRECTIONS[self.direction]
 
-    def kernel_row(self, params) -> tuple:
+    def kernel_row(self, params: Params) -> tuple:
         """``(row, level)`` in the kernel's terms (``bit_speed`` is ``phi'`` + ``omega0``)."""
         level = self.level - params.omega0 if self.quantity == "bit_speed" else self.level
         return THRESHOLD_QUANTITIES[self.quantity], level

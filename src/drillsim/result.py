@@ -152,8 +152,8 @@ class SimulationResult:
                 kind = EventKind(kind)
             except ValueError:
                 valid = [k.value for k in EventKind] + names
-                raise ValueError(f"events_of: kind = {kind!r} is not an event kind of this run; "
-                                 f"valid kinds: {', '.join(valid)}") from None
+                raise ValueError(f"events_of: kind = {kind!r} is not an event kind; valid kinds: "
+                                 f"{', '.join(valid)}") from None
         return np.array([t for t, k in self.events if k == kind], dtype=float)
 
     def history_anchors(self) -> np.ndarray:
