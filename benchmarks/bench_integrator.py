@@ -59,7 +59,9 @@ REF_DIVISOR = 40
 DT_FACTORS = (16, 12, 8, 6, 4, 3, 2, 1.5, 1, 0.5, 0.25)
 NO_JIT_ENV = {"NUMBA_DISABLE_JIT": None, "DRILLSIM_DISABLE_NUMBA": None}
 #: The last commit before the kernel's renovation (issue 11).
-BEFORE = "43e7cd7"
+RENOVATION = "43e7cd7"
+#: the commit whose kernel is timed against the current one (``--before``)
+BEFORE = RENOVATION
 #: The tolerances of the equal-accuracy comparison (None: the default, no ``tol=``).
 TOLERANCES = (None, 1e-6, 1e-3)
 #: The ladder of steps searched for the C port: ``2^(k / LADDER_DIVISIONS)`` apart.
@@ -514,8 +516,9 @@ def section_renovation(ren):
         return L + [f"Not measured: {ren['skipped']}.", ""]
     runs = ren["runs"]
     before, after = ren["before"], ren["after"]
-    L += [f"The source of commit `{BEFORE}` (the last before the kernel was split into "
-          "`drillsim.kernel`'s pieces and compiled without reference counting) and the current "
+    what = (" (the last before the kernel was split into `drillsim.kernel`'s pieces and "
+            "compiled without reference counting)" if BEFORE == RENOVATION else "")
+    L += [f"The source of commit `{BEFORE}`{what} and the current "
           "source, each imported by its own long-lived subprocess (`PYTHONPATH` on the "
           "source tree, its own empty numba cache; `benchmarks/_workers.py`), which compiles "
           "(one after the other) and then answers timing requests. Figure 11 case at "
@@ -691,7 +694,12 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--quick", action="store_true", help="fewer repeats (smoke test)")
     ap.add_argument("--no-write", action="store_true", help="do not write docs/performance.md")
+    ap.add_argument("--before", default=RENOVATION,
+                    help=f"the commit whose kernel is compared with this one (default "
+                         f"{RENOVATION}, the last before the kernel's renovation)")
     args = ap.parse_args(argv)
+    global BEFORE
+    BEFORE = args.before
     repeats = 2 if args.quick else 7
     t_start = time.perf_counter()
     if os.environ.get("NUMBA_DISABLE_JIT", "") not in ("", "0") or \

@@ -32,7 +32,15 @@ class _Named(str, enum.Enum):
     __hash__ = str.__hash__
 
 
-class Model(_Named):
+class _Word(_Named):
+    """A :class:`_Named` that also *shows* as its string (``repr`` gives ``'finished'``): a
+    run's status or system reads in a result's repr as the string it compares equal to."""
+
+    def __repr__(self) -> str:
+        return repr(self.value)
+
+
+class Model(_Word):
     """The system a run integrates, chosen once per trajectory (``result.model``).
 
     Each is a system of the kernel (``docs/architecture.md``) with its own state,
@@ -61,7 +69,7 @@ class Model(_Named):
         return self in (Model.FULL, Model.REDUCED)
 
 
-class Status(_Named):
+class Status(_Word):
     """How a run ended (``result.status``); compares equal to its string."""
 
     #: Reached the requested end (a time or a number of revolutions).
