@@ -177,7 +177,7 @@ def test_full_model_antiresonance_at_omega0_1():
     assert torsional.stability(P).growth_rate > 0.2
     red = torsional.simulate(P, 200.0)
     assert np.mean(red.mode[red.t > 150] == 3) > 0.2
-    assert A.free_run_regime(A.fig16_params(3.0), 150.0)["regime"] == "torsional stick-slip"
+    assert A.free_run_regime(A.fig16_params(3.0), 150.0)["regime"] == "stick_slip"
 
 
 def test_lam_is_immaterial_without_lift_off():

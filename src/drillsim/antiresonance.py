@@ -38,8 +38,10 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from .axial import NoLimitCycle, limit_cycle
+from .cycles import event_times, spacing
 from .model import simulate_fixed as simulate
 from .params import Params, _check
+from .regimes import Regime
 from .result import SimulationResult
 
 if TYPE_CHECKING:
@@ -446,8 +448,8 @@ def decay_rate(t: np.ndarray, amplitude: np.ndarray, lo: float = 1e-3, hi: float
 
 
 #: Regimes :func:`late_torsion` tells apart.
-REGIMES = ("antiresonance", "torsional stick-slip", "torsional oscillation",
-           "no axial stick-slip", "bounced")
+REGIMES = (Regime.ANTIRESONANCE, Regime.STICK_SLIP, Regime.OSCILLATION,
+           Regime.NO_AXIAL_STICK_SLIP, Regime.BOUNCING)
 
 
 def late_torsion(result: SimulationResult, last: float = 0.25, extinct: float = 0.01) -> dict:
@@ -466,9 +468,11 @@ def late_torsion(result: SimulationResult, last: float = 0.25, extinct: float = 
     Returns
     -------
     dict
-        ``regime`` (one of :data:`REGIMES`: ``"antiresonance"`` -- axial stick-slip goes on,
-        no torsional stick, torsional mode extinct; ``"torsional stick-slip"``;
-        ``"torsional oscillation"`` -- no stick but a live torsional mode), ``axial_period``
+        ``regime`` (one of :data:`REGIMES`, a :class:`~drillsim.regimes.Regime`:
+        ``"antiresonance"`` -- axial stick-slip goes on, no torsional stick, torsional mode
+        extinct; ``"stick_slip"`` -- torsional stick; ``"oscillation"`` -- no stick but a
+        live torsional mode; ``"no_axial_stick_slip"`` -- fewer than three axial sticks in
+        the window; ``"bouncing"``), ``axial_period``
         (mean time between axial sticks), ``slow_amplitude``, ``max_abs_dphi``,
         ``rms_dphi``, ``torsional_stick_fraction``, ``axial_stick_fraction``, ``mean_phi``,
         ``mean_friction`` (``lam_n <g>``), ``dominant_period`` (of ``phi'``), ``slip_up``
@@ -478,8 +482,7 @@ def late_torsion(result: SimulationResult, last: float = 0.25, extinct: float = 
     p = r.params
     t0 = r.t[-1] - last * (r.t[-1] - r.t[0])
     m = r.t >= t0
-    sticks = np.array([t for t, k in r.events if k == "axial_stick" and t >= t0])
-    period = float(np.mean(np.diff(sticks))) if sticks.size > 2 else math.nan
+    period = spacing(event_times(r, "axial_stick", t0), "mean", least=3)
     out = {"status": r.status, "slip_up": sum(k == "slip_up" for _, k in r.events),
            "axial_period": period,
            "max_abs_dphi": float(np.max(np.abs(r.dphi[m]))),
@@ -498,15 +501,15 @@ def late_torsion(result: SimulationResult, last: float = 0.25, extinct: float = 
     else:
         out["slow_amplitude"] = out["max_abs_dphi"]
     if r.bounced:
-        regime = "bounced"
+        regime = Regime.BOUNCING
     elif out["torsional_stick_fraction"] > 0:
-        regime = "torsional stick-slip"
+        regime = Regime.STICK_SLIP
     elif not math.isfinite(period):
-        regime = "no axial stick-slip"
+        regime = Regime.NO_AXIAL_STICK_SLIP
     elif out["slow_amplitude"] < extinct * p.omega0:
-        regime = "antiresonance"
+        regime = Regime.ANTIRESONANCE
     else:
-        regime = "torsional oscillation"
+        regime = Regime.OSCILLATION
     out["regime"] = regime
     return out
 
@@ -562,19 +565,22 @@ def scan_summary(scan: dict) -> dict:
         of :data:`REGIMES` to the speeds where it was found; ``window`` (lowest and highest
         speed with antiresonance from either start, ``nan`` if none); ``below`` (speeds
         under the window in torsional stick-slip from both starts); ``coexisting`` (speeds
-        where antiresonance is found from one start only).
+        where antiresonance is found from one start only).  The labels of ``scan`` may be
+        those of earlier versions (``"torsional stick-slip"``, saved gallery data): they are
+        read through :meth:`Regime.parse <drillsim.regimes.Regime.parse>`.
     """
     om = np.asarray(scan["omega0"], dtype=float)
-    default = np.asarray(scan["default_regime"])
-    other = np.asarray(scan["equilibrium_regime"])
-    out = {start: {regime: om[np.asarray(scan[f"{start}_regime"]) == regime]
-                   for regime in REGIMES} for start in ("default", "equilibrium")}
-    anti = om[(default == "antiresonance") | (other == "antiresonance")]
+    labels = {start: np.array([Regime.parse(x).value for x in scan[f"{start}_regime"]], dtype=str)
+              for start in ("default", "equilibrium")}
+    default, other = labels["default"], labels["equilibrium"]
+    out = {start: {regime: om[labels[start] == regime] for regime in REGIMES}
+           for start in ("default", "equilibrium")}
+    anti = om[(default == Regime.ANTIRESONANCE) | (other == Regime.ANTIRESONANCE)]
     out["window"] = (float(anti.min()), float(anti.max())) if anti.size else (math.nan, math.nan)
-    out["below"] = om[(om < anti.min()) & (default == "torsional stick-slip")
-                      & (other == "torsional stick-slip")] if anti.size else om[:0]
-    out["coexisting"] = om[(default != other) & ((default == "antiresonance")
-                                                 | (other == "antiresonance"))]
+    out["below"] = om[(om < anti.min()) & (default == Regime.STICK_SLIP)
+                      & (other == Regime.STICK_SLIP)] if anti.size else om[:0]
+    out["coexisting"] = om[(default != other) & ((default == Regime.ANTIRESONANCE)
+                                                 | (other == Regime.ANTIRESONANCE))]
     return out
 
 

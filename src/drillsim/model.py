@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from . import _validation as V
-from . import accuracy
+from . import accuracy, dense
 from .driver import (RunArguments, initial_state, not_drilling, record_every_value, stop_mask,
                      with_tolerance)
 from .integrator import DEFAULT_MAX_EVENTS, DEFAULT_TIME_LIMIT
@@ -205,7 +205,8 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
              delay: Callable[[ArrayLike], ArrayLike] | None = None, *, tol: float | None = None,
              progress: bool | Callable[[Progress], object] | None = None,
              time_limit: float = DEFAULT_TIME_LIMIT,
-             max_events: int = DEFAULT_MAX_EVENTS) -> SimulationResult:
+             max_events: int = DEFAULT_MAX_EVENTS,
+             t_eval: ArrayLike | None = None) -> SimulationResult:
     """Simulate the full model (2.10)-(2.12) with its stick phases and bit bouncing.
 
     Parameters
@@ -271,6 +272,11 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
     max_events : int
         Events stored at most in the result's ``events`` (all are counted in its
         ``stats``).
+    t_eval : array_like, optional
+        Sorted times in ``[0, t_end]`` where the state is wanted: the result's
+        ``t_eval`` and ``y_eval`` (``(u, u', phi, phi')``, shape ``(4, len(t_eval))``)
+        from its dense output :attr:`~drillsim.result.SimulationResult.sol`.  Needs
+        ``record_every=1``.
 
     Returns
     -------
@@ -297,6 +303,8 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
     if rotation is not None and delay is not None:
         raise ValueError("give at most one of rotation= and delay=")
     state = initial_state(params, dphi0, state0)
+    if t_eval is not None:
+        t_eval = dense.t_eval_values(t_eval, args.t_end, args.record_every)
     if (rotation is not None or delay is not None) and not math.isfinite(args.t_end):
         raise ValueError("t_end must be finite with rotation= or delay= (the imposed function "
                          "is tabulated over [0, t_end])")
@@ -317,11 +325,13 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
         return not_drilling(params, args.dt if args.dt is not None else default_dt(params),
                             state)
     try:
-        return with_tolerance(params, args, tol, build, default_tol=accuracy.DEFAULT_TOL,
-                              first_step=accuracy.initial_step)
+        result = with_tolerance(params, args, tol, build, default_tol=accuracy.DEFAULT_TOL,
+                                first_step=accuracy.initial_step)
     except KeyboardInterrupt as exc:
         attach_partial_result(exc, params, Model.FULL)
         raise
+    result.t_eval = t_eval
+    return result
 
 
 def simulate_fixed(params: Params, *args, **kwargs) -> SimulationResult:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Sequence
 from typing import TYPE_CHECKING
@@ -19,6 +20,7 @@ if TYPE_CHECKING:
     import pandas
     import xarray
     from matplotlib.figure import Figure
+    from .dense import DenseOutput
     from .export import PhysicalRun
     from .integrator import Progress
 
@@ -162,6 +164,36 @@ class SimulationResult:
         same trajectory as :meth:`continue_to` when :attr:`t_final` is on the grid).
         """
         return self._integrator.history_anchors()
+
+    # -- dense output (drillsim.dense) -----------------------------------------------------
+    #: The times given as ``simulate(..., t_eval=...)``, or None.
+    t_eval = None
+
+    @functools.cached_property
+    def sol(self) -> DenseOutput:
+        """The dense output: ``result.sol(t)`` is ``(u, u', phi, phi')`` at any time ``t``.
+
+        The cubic Hermite of the samples, as the history interpolates (:mod:`drillsim.dense`:
+        exact at the samples, ``O(dt^4)`` for ``u``, ``phi`` and ``O(dt^3)`` for their rates
+        between them, first order on the step that holds a switch).  Needs a run recorded
+        at every step (``record_every=1``).
+        """
+        from .dense import DenseOutput
+
+        return DenseOutput.from_result(self)
+
+    @property
+    def y_eval(self) -> np.ndarray | None:
+        """``(u, u', phi, phi')`` at :attr:`t_eval`, shape ``(4, len(t_eval))``, or None.
+
+        NaN at the times after the end of a run that stopped early (bounced, stopped).
+        """
+        if self.t_eval is None:
+            return None
+        out = np.full((4, self.t_eval.size), np.nan)
+        inside = self.t_eval <= self.t[-1]
+        out[:, inside] = self.sol(self.t_eval[inside])
+        return out
 
     # -- figures ----------------------------------------------------------------------------
     def summary(self) -> dict:

@@ -38,6 +38,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..regimes import Regime
 from ..sweep.classify import AXIAL_REGIMES, TORSIONAL_REGIMES
 
 if TYPE_CHECKING:
@@ -47,10 +48,12 @@ __all__ = ["FIELD_REGIMES", "DRILLING_REGIMES", "STEADY_SEVERITY", "field_regime
            "projected_severity"]
 
 #: The regimes of an operating map, in the order of the rules (their index is the stored code).
-FIELD_REGIMES = ("not_drilling", "bouncing", "stick_slip", "torsional_vibration",
-                 "axial_vibration_only", "smooth", "failed")
+FIELD_REGIMES = (Regime.NOT_DRILLING, Regime.BOUNCING, Regime.STICK_SLIP,
+                 Regime.TORSIONAL_VIBRATION, Regime.AXIAL_VIBRATION_ONLY, Regime.SMOOTH,
+                 Regime.FAILED)
 #: The regimes in which the bit drills on through the whole run.
-DRILLING_REGIMES = ("stick_slip", "torsional_vibration", "axial_vibration_only", "smooth")
+DRILLING_REGIMES = (Regime.STICK_SLIP, Regime.TORSIONAL_VIBRATION, Regime.AXIAL_VIBRATION_ONLY,
+                    Regime.SMOOTH)
 #: Largest stick-slip severity of a steady bit speed (a swing of at most +-10 % of the mean).
 STEADY_SEVERITY = 0.1
 

@@ -225,8 +225,8 @@ def fig16_verdict(data: dict) -> Verdict:
         found = scan[start]
         parts.append(f"from the {start} start, antiresonance at $\\omega_o$ = "
                      f"{_speeds(found['antiresonance'])}; torsional stick-slip at "
-                     f"{_speeds(found['torsional stick-slip'])}; a torsional oscillation "
-                     f"without stick at {_speeds(found['torsional oscillation'])}")
+                     f"{_speeds(found['stick_slip'])}; a torsional oscillation "
+                     f"without stick at {_speeds(found['oscillation'])}")
     if np.isfinite(scan["window"][0]):
         conclusion = (f" Antiresonance is found between $\\omega_o$ = {scan['window'][0]:g} and "
                       f"{scan['window'][1]:g}")

@@ -15,6 +15,10 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..cycles import event_times, spacing
+from ..dense import hermite
+from ..regimes import Regime
+
 if TYPE_CHECKING:
     from ..result import SimulationResult
 
@@ -38,10 +42,7 @@ def _refined(t, w, a, i, sign):
                                                             else np.array([]))
         for s in np.real(roots[np.isreal(roots)]):
             if 0.0 < s < 1.0:
-                s2 = s * s
-                s3 = s2 * s
-                value = ((2 * s3 - 3 * s2 + 1) * y0 + (s3 - 2 * s2 + s) * m0
-                         + (3 * s2 - 2 * s3) * y1 + (s3 - s2) * m1)
+                value = hermite(y0, y1, a[j], a[j + 1], h, s)
                 best = max(best, value) if sign > 0 else min(best, value)
     return best
 
@@ -95,8 +96,8 @@ def cycle_statistics(result: SimulationResult, t_from: float = 0.0) -> CycleStat
     A cycle runs from one torsional stick exit (event ``torsional_slip``) to the next.
     ``result`` must be recorded at every step.
     """
-    exits = np.array([t for t, kind in result.events if kind == "torsional_slip" and t >= t_from])
-    entries = np.array([t for t, kind in result.events if kind == "torsional_stick"])
+    exits = event_times(result, "torsional_slip", t_from)
+    entries = event_times(result, "torsional_stick", -np.inf)
     highs, lows, sticks = [], [], []
     for a, b in zip(exits[:-1], exits[1:]):
         inside = (result.t >= a) & (result.t <= b)
@@ -119,7 +120,8 @@ def _window_extreme(result, inside, sign):
 
 
 #: The regimes :func:`attractor` tells apart.
-REGIMES = ("stick_slip", "oscillation", "equilibrium", "bouncing", "failed")
+REGIMES = (Regime.STICK_SLIP, Regime.OSCILLATION, Regime.EQUILIBRIUM, Regime.BOUNCING,
+           Regime.FAILED)
 
 #: Longest period, in stick-slip cycles, that :func:`attractor` looks for.
 MAX_CYCLES = 8
@@ -131,7 +133,7 @@ class Attractor:
 
     Attributes
     ----------
-    regime : str
+    regime : Regime
         One of :data:`REGIMES`: ``"stick_slip"`` (the bit stopped), ``"oscillation"`` (it
         did not, but ``Theta'`` varied by more than the tolerance), ``"equilibrium"`` (it
         varied by less), ``"bouncing"`` (the run bounced), ``"failed"``.
@@ -149,7 +151,7 @@ class Attractor:
         Mean spacing of the stick exits (NaN without).
     """
 
-    regime: str
+    regime: Regime
     dtheta_max: float
     dtheta_min: float
     stick_fraction: float
@@ -178,15 +180,16 @@ def attractor(result: SimulationResult, tolerance: float = 1e-3,
     """
     nan = float("nan")
     if result.bounced:
-        return Attractor("bouncing", nan, nan, nan)
+        return Attractor(Regime.BOUNCING, nan, nan, nan)
     if not result.success:
-        return Attractor("failed", nan, nan, nan)
+        return Attractor(Regime.FAILED, nan, nan, nan)
     high, low = speed_extrema(result)
     fraction = result.summary()["torsional_stick_fraction"]
     if fraction > 0.0 or low == 0.0:
-        exits = np.array([t for t, kind in result.events if kind == "torsional_slip"])
-        period = float(np.mean(np.diff(exits))) if exits.size > 1 else nan
-        return Attractor("stick_slip", float(high), float(low), float(fraction),
+        exits = event_times(result, "torsional_slip", -np.inf)
+        period = spacing(exits, "mean")
+        return Attractor(Regime.STICK_SLIP, float(high), float(low), float(fraction),
                          _cycles(exits, cycle_tolerance), period)
-    regime = "oscillation" if high - low > tolerance * result.params.omega0 else "equilibrium"
+    regime = (Regime.OSCILLATION if high - low > tolerance * result.params.omega0
+              else Regime.EQUILIBRIUM)
     return Attractor(regime, float(high), float(low), float(fraction))

@@ -38,6 +38,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..dense import hermite, hermite_slope
 from ..params import Params
 
 if TYPE_CHECKING:
@@ -61,19 +62,9 @@ class StructureChange(ValueError):
     """A trace has a different number of kinks from the profile it is read onto."""
 
 
-def _hermite(y0, y1, m0, m1, h, s):
-    s2 = s * s
-    s3 = s2 * s
-    return ((2.0 * s3 - 3.0 * s2 + 1.0) * y0 + (s3 - 2.0 * s2 + s) * h * m0
-            + (3.0 * s2 - 2.0 * s3) * y1 + (s3 - s2) * h * m1)
-
-
 def _hermite_rate(y0, y1, m0, m1, h, s):
-    """Derivative per unit of the abscissa of :func:`_hermite` (``h > 0``)."""
-    s2 = s * s
-    safe = np.where(h > 0.0, h, 1.0)
-    return ((6.0 * s2 - 6.0 * s) * (y0 - y1) / safe + (3.0 * s2 - 4.0 * s + 1.0) * m0
-            + (3.0 * s2 - 2.0 * s) * m1)
+    """Derivative per unit of the abscissa of :func:`~drillsim.dense.hermite` (0 length: 1)."""
+    return hermite_slope(y0, y1, m0, m1, np.where(h > 0.0, h, 1.0), s)
 
 
 def _read_curve(tau, theta, x, dx, dtheta, angles):
@@ -97,7 +88,7 @@ def _read_curve(tau, theta, x, dx, dtheta, angles):
     hi = np.ones_like(angles)
     s = np.clip(np.where(span > 0.0, target / np.where(span > 0.0, span, 1.0), 1.0), lo, hi)
     for _ in range(_INVERT_STEPS):
-        f = _hermite(0.0, span, m0, m1, h, s) - target
+        f = hermite(0.0, span, m0, m1, h, s) - target
         lo = np.where(f < 0.0, s, lo)
         hi = np.where(f >= 0.0, s, hi)
         df = h * _hermite_rate(0.0, span, m0, m1, h, s)
@@ -109,7 +100,7 @@ def _read_curve(tau, theta, x, dx, dtheta, angles):
         if moved <= 1e-15:
             break
     s = np.where(span > 0.0, s, 1.0)
-    return (tau[i] + s * h, _hermite(x[i], x[i + 1], dx[i], dx[i + 1], h, s),
+    return (tau[i] + s * h, hermite(x[i], x[i + 1], dx[i], dx[i + 1], h, s),
             _hermite_rate(x[i], x[i + 1], dx[i], dx[i + 1], h, s),
             np.maximum(_hermite_rate(th0, th1, m0, m1, h, s), 0.0))
 

@@ -1,5 +1,8 @@
 """The regime rules of a stability map: pure functions of one cell's run results.
 
+The labels are members of :class:`drillsim.regimes.Regime` (each equal to its string,
+e.g. ``"stick_slip"``, the string stored in arrays, stores and netCDF files).
+
 Each cell of a sweep is one full-model run of ``revolutions`` bit revolutions,
 cut into a transient and a measured window, the window itself cut into two
 halves of equal revolutions (see :mod:`drillsim.sweep.cell`).  The functions
@@ -45,13 +48,17 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable
 
+from ..regimes import Regime
+
 __all__ = ["AXIAL_REGIMES", "TORSIONAL_REGIMES", "RMS_TOLERANCE", "AXIAL_EVENT_KINDS",
            "classify_axial", "classify_torsional", "rms_ratio"]
 
 #: Axial regime labels (their index is the code stored in arrays).
-AXIAL_REGIMES = ("not_drilling", "bouncing", "equilibrium", "limit_cycle", "failed")
+AXIAL_REGIMES = (Regime.NOT_DRILLING, Regime.BOUNCING, Regime.EQUILIBRIUM, Regime.LIMIT_CYCLE,
+                 Regime.FAILED)
 #: Torsional regime labels (their index is the code stored in arrays).
-TORSIONAL_REGIMES = ("none", "stick_slip", "quasi_limit_cycle", "stable", "growing")
+TORSIONAL_REGIMES = (Regime.NONE, Regime.STICK_SLIP, Regime.QUASI_LIMIT_CYCLE, Regime.STABLE,
+                     Regime.GROWING)
 #: Event kinds that mean axial stick-slip (stick, or loss of wearflat contact).
 AXIAL_EVENT_KINDS = ("axial_stick", "slip_up")
 #: Tolerance on the ratio of the rms of ``phi'`` between the two halves of the window.
@@ -70,7 +77,7 @@ def rms_ratio(rms_first: float, rms_second: float) -> float:
 
 
 def classify_axial(*, drilling: bool, status: str, window_events: Iterable = (),
-                   axial_stick_fraction: float = 0.0, mean_lambda_n_g: float = 0.0) -> str:
+                   axial_stick_fraction: float = 0.0, mean_lambda_n_g: float = 0.0) -> Regime:
     """The axial regime of one cell (rules in the module docstring).
 
     Parameters
@@ -87,27 +94,27 @@ def classify_axial(*, drilling: bool, status: str, window_events: Iterable = (),
 
     Returns
     -------
-    str
+    Regime
         One of :data:`AXIAL_REGIMES`.
     """
     if not drilling or status == "not_drilling":
-        return "not_drilling"
+        return Regime.NOT_DRILLING
     if status == "bounced":
-        return "bouncing"
+        return Regime.BOUNCING
     if status == "failed":
-        return "failed"
+        return Regime.FAILED
     if status not in ("finished", "stopped"):
         raise ValueError(f"status: unknown run status {status!r}")
     if any(kind in AXIAL_EVENT_KINDS for _, kind in window_events):
-        return "limit_cycle"
+        return Regime.LIMIT_CYCLE
     if axial_stick_fraction > 0.0 or mean_lambda_n_g > 0.0:
-        return "limit_cycle"
-    return "equilibrium"
+        return Regime.LIMIT_CYCLE
+    return Regime.EQUILIBRIUM
 
 
 def classify_torsional(*, axial: str, window_events: Iterable = (),
                        torsional_stick_fraction: float = 0.0, rms_first: float = 0.0,
-                       rms_second: float = 0.0, tolerance: float = RMS_TOLERANCE) -> str:
+                       rms_second: float = 0.0, tolerance: float = RMS_TOLERANCE) -> Regime:
     """The torsional regime of one cell (rules in the module docstring).
 
     Parameters
@@ -125,20 +132,20 @@ def classify_torsional(*, axial: str, window_events: Iterable = (),
 
     Returns
     -------
-    str
+    Regime
         One of :data:`TORSIONAL_REGIMES`.
     """
     if axial not in AXIAL_REGIMES:
         raise ValueError(f"axial: unknown axial regime {axial!r}; valid: {', '.join(AXIAL_REGIMES)}")
     if not 0.0 < tolerance < 1.0:
         raise ValueError(f"tolerance = {tolerance!r} is out of range; valid range: 0 < tolerance < 1")
-    if axial in ("not_drilling", "bouncing", "failed"):
-        return "none"
+    if axial in (Regime.NOT_DRILLING, Regime.BOUNCING, Regime.FAILED):
+        return Regime.NONE
     if torsional_stick_fraction > 0.0 or any(k == "torsional_stick" for _, k in window_events):
-        return "stick_slip"
+        return Regime.STICK_SLIP
     r = rms_ratio(rms_first, rms_second)
     if r > 1.0 + tolerance:
-        return "growing"
-    if axial == "equilibrium":
-        return "stable" if r < 1.0 - tolerance else "quasi_limit_cycle"
-    return "stable"
+        return Regime.GROWING
+    if axial == Regime.EQUILIBRIUM:
+        return Regime.STABLE if r < 1.0 - tolerance else Regime.QUASI_LIMIT_CYCLE
+    return Regime.STABLE

@@ -9,8 +9,9 @@ the comparisons built on :mod:`drillsim.torsional.diagnostics`:
   :func:`regime_agreement` -- ``std(phi')`` of both models along the sweeps of Figures
   12 and 13, and how well they agree;
 - :func:`peak_rate`, :func:`growth_comparison` -- growth rates of the torsional
-  oscillation, linearised, reduced and full (Figure 14);
-- :func:`stick_slip_periods`, :func:`loop_period` -- the periods of a run (Figures 11, 15).
+  oscillation, linearised, reduced and full (Figure 14).
+
+The periods of a run (Figures 11 and 15) are measured by :mod:`drillsim.cycles`.
 
 Parameters the captions leave open
 ----------------------------------
@@ -35,6 +36,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..cycles import event_times
 from ..model import default_dt, simulate_fixed as simulate_full
 from ..params import Params
 from . import diagnostics as D
@@ -44,13 +46,11 @@ from .reduced import simulate as simulate_reduced
 
 if TYPE_CHECKING:
     from collections.abc import Sequence
-    from ..result import SimulationResult
 
 __all__ = ["FIG8", "FIG9", "FIG10", "FIG12", "FIG14", "FIG15", "ANTIRESONANCE", "PANELS",
            "HORIZONS",
            "panel_params", "full_model_law", "std_sweeps", "sweep_points", "std_agreement",
-           "regime_agreement", "peak_rate", "growth_comparison", "stick_slip_periods",
-           "loop_period"]
+           "regime_agreement", "peak_rate", "growth_comparison"]
 
 #: Figures 8 and 11, drillsim's ``fig11`` preset (the caption of Figure 11, lam = 2.3 chosen).
 FIG8 = Params.preset("fig11")
@@ -299,7 +299,7 @@ def growth_comparison(params: Params, t_end: float, every: Sequence[int] = (8, 4
         step = every[1] if name == "reduced" else every[0]
         out[f"{name}_t"] = np.asarray(res.t)[::step]
         out[f"{name}_dphi"] = np.asarray(res.dphi)[::step]
-        out[f"{name}_sticks"] = int(D.stick_slip_cycles(res).size)
+        out[f"{name}_sticks"] = int(event_times(res, "torsional_stick").size)
         out[f"{name}_amp_t"], out[f"{name}_amp"] = D.torsional_amplitude(res)
     red = runs["reduced"]
     out["linear_rate"] = growth_rate(params)
@@ -312,28 +312,3 @@ def growth_comparison(params: Params, t_end: float, every: Sequence[int] = (8, 4
         out["full_rate"] = np.nan
     return out
 
-
-def stick_slip_periods(result: SimulationResult, t_from: float) -> dict:
-    """Median torsional and axial periods of a run after ``t_from`` (Figure 11).
-
-    Returns
-    -------
-    dict
-        ``torsional_period`` and ``axial_period`` (median intervals between torsional,
-        axial stick onsets; NaN with fewer than two), ``torsional_sticks``, ``axial_sticks``.
-    """
-    axial = np.array([t for t, k in result.events if k == "axial_stick" and t >= t_from])
-    torsional = D.stick_slip_cycles(result, t_from)
-    median = lambda s: float(np.median(np.diff(s))) if s.size > 1 else np.nan
-    return {"torsional_period": median(torsional), "axial_period": median(axial),
-            "torsional_sticks": int(torsional.size), "axial_sticks": int(axial.size)}
-
-
-def loop_period(result: SimulationResult) -> float:
-    """Mean time between upward zero crossings of ``phi'`` (one torsional loop; Figure 15).
-
-    NaN with fewer than three crossings.
-    """
-    d = result.dphi
-    up = np.flatnonzero((d[:-1] < 0) & (d[1:] >= 0))
-    return float(np.mean(np.diff(result.t[up]))) if up.size > 2 else np.nan

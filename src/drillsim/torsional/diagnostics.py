@@ -17,12 +17,12 @@ plotting), for Figures 8 and 10-15 and for the tests and docs that check them.
   oscillation per period and its exponential growth rate (section 5.2);
 - :func:`compare_std` -- ``std(phi')`` of the full and the reduced model from the
   same torsional initial condition (Figures 12 and 13);
-- :func:`stick_slip_cycles` -- the torsional stick-slip cycles of a run;
 - :func:`mean_friction_over_cycles`, :func:`fast_subsystem_friction` -- the mean friction
   over whole torsional periods of the full model against the fast subsystem's at the
   nominal delay (section 6.2.2, Figure 22).
 
-Conventions are those of ``docs/model.md``.  ``std(phi')`` is the paper's mean square
+The cycles of a run (its stick onsets, their spacing) are measured by
+:mod:`drillsim.cycles`.  Conventions are those of ``docs/model.md``.  ``std(phi')`` is the paper's mean square
 ``(1/T) int_0^T phi'^2``, taken from ``SimulationResult.summary()``.
 """
 
@@ -35,6 +35,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ..axial import NoLimitCycle, limit_cycle
+from ..cycles import event_times
 from ..model import simulate_fixed as simulate_full
 from ..params import Params
 from .law import G_a
@@ -46,7 +47,6 @@ if TYPE_CHECKING:
     from ..result import SimulationResult
 
 __all__ = ["FullModelStart", "settled_start", "nominal_start",
-           "stick_slip_cycles",
            "delay_comparison", "DelayComparison", "mean_torque", "MeanTorque",
            "predicted_mean_torque", "torsional_amplitude", "fit_growth", "GrowthFit",
            "compare_std", "START_KINDS", "CycleMeanFriction", "mean_friction_over_cycles",
@@ -193,17 +193,7 @@ def settled_start(params: Params, phi0: float = 0.0, dphi0: float = 0.0,
                           f"phi'(0) = {dphi0:.4g}")
 
 
-# -- torsional stick-slip cycles and the delay (Figure 8) -------------------------
-
-def stick_slip_cycles(result: SimulationResult, t_from: float = 0.0) -> np.ndarray:
-    """Start times of the torsional stick phases of ``result`` after ``t_from``.
-
-    Consecutive entries bound one stick-slip cycle (stick, then slip until the next
-    stick).  Returns an array (possibly empty).
-    """
-    return np.array([t for t, kind in result.events
-                     if kind == "torsional_stick" and t >= t_from])
-
+# -- the delay over torsional stick-slip cycles (Figure 8) ------------------------
 
 @dataclasses.dataclass(frozen=True)
 class DelayComparison:
@@ -281,7 +271,7 @@ def delay_comparison(result: SimulationResult, cycles: int = 3,
         raise ValueError(f"cycles = {cycles} is out of range; valid range: cycles >= 1")
     if t_from is None:
         t_from = 0.5 * (result.t_start + result.t_final)
-    starts = stick_slip_cycles(result, t_from)
+    starts = event_times(result, "torsional_stick", t_from)
     if starts.size < cycles + 1:
         raise ValueError(f"the run has {max(starts.size - 1, 0)} complete torsional stick-slip "
                          f"cycles after tau = {t_from:g}; {cycles} needed")

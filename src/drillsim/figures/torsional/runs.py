@@ -12,12 +12,12 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ...claims import Claim, Verdict
+from ...cycles import event_times, loop_period, stick_slip_periods
 from ...model import default_dt, simulate_fixed as simulate
 from ...torsional import linear_damping
 from ...torsional import diagnostics as D
 from ...torsional import simulate as simulate_reduced
-from ...torsional.comparison import (FIG8, FIG14, FIG15, growth_comparison, loop_period,
-                                     stick_slip_periods)
+from ...torsional.comparison import FIG8, FIG14, FIG15, growth_comparison
 from .. import GalleryEntry
 from ..notation import label
 from ..style import LEGEND_SIZE, TITLE_SIZE, finish_axes, log_ticks, new_figure, shade
@@ -105,7 +105,7 @@ def fig11_data(quick: bool = False) -> dict:
     t = res.t
     late = t >= 75.0
     m = (t >= 120.0) & (t <= 135.0)
-    first = D.stick_slip_cycles(res)
+    first = event_times(res, "torsional_stick")
     out = {
         "t": t[::8], "dphi": res.dphi[::8],
         "t_zoom": t[m], "du_zoom": res.du[m], "dphi_zoom": res.dphi[m],
@@ -258,7 +258,7 @@ def fig15_data(quick: bool = False) -> dict:
         out[f"full{i}_rate"] = D.fit_growth(tm, am, 0.0, np.inf).rate
         out[f"full{i}_amp_first"], out[f"full{i}_amp_last"] = float(am[0]), float(am[-1])
         out[f"full{i}_loop"] = loop_period(res)
-        out[f"full{i}_sticks"] = int(D.stick_slip_cycles(res).size)
+        out[f"full{i}_sticks"] = int(event_times(res, "torsional_stick").size)
         out[f"full{i}_min_speed"] = float(p.omega0 + res.dphi.min())
     for i, a in enumerate((0.5, 1.0)):
         red = simulate_reduced(p, T, state0=(0.0, a), dt=default_dt(p))
@@ -266,7 +266,7 @@ def fig15_data(quick: bool = False) -> dict:
         out[f"reduced{i}_dphi"] = red.dphi[::4]
         tm, am = D.torsional_amplitude(red)
         out[f"reduced{i}_amp_first"], out[f"reduced{i}_amp_last"] = float(am[0]), float(am[-1])
-        out[f"reduced{i}_sticks"] = int(D.stick_slip_cycles(red).size)
+        out[f"reduced{i}_sticks"] = int(event_times(red, "torsional_stick").size)
     out["linear_damping"] = linear_damping(p)
     return out
 
