@@ -29,11 +29,10 @@ from .model import simulate, default_dt
 from .result import SimulationResult
 from ._jit import NUMBA_ENABLED
 
-__version__ = "0.1.0"
-
-from . import sweep  # noqa: E402  (after __version__: the store records it); callable
-from .sweep import SweepResult  # noqa: E402
-from . import advise, axial, export, field, orbits, torsional  # noqa: E402
+from ._version import __version__
+from . import sweep  # callable
+from .sweep import SweepResult
+from . import advise, axial, export, field, orbits, torsional
 
 __all__ = ["Params", "PhysicalScales", "PRESETS", "simulate", "default_dt",
            "SimulationResult", "Mode", "Event", "EventKind", "RunStats", "NUMBA_ENABLED",

@@ -26,6 +26,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from . import _validation as V
+from ._version import __version__
 from .integrator import DEFAULT_TIME_LIMIT
 
 if TYPE_CHECKING:
@@ -725,8 +726,6 @@ def _advise(args):
 # -- entry point -------------------------------------------------------------------------
 
 def _build_parser():
-    from . import __version__
-
     parser = _Parser(prog="drillsim",
                      description="Coupled axial-torsional drill-bit dynamics (Germay et al. "
                                  "2009).")

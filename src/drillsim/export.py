@@ -75,6 +75,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ._version import __version__
 from .events import Event, EventKind, Mode
 
 if TYPE_CHECKING:
@@ -337,8 +338,6 @@ def _fast_numbers(fast):
 
 def attributes(obj: SimulationResult | FastResult) -> dict:
     """The dataset attributes of a run (see the module docstring), netCDF-ready."""
-    from . import __version__
-
     _check_result(obj, "attributes")
     run = obj.run if _is_fast(obj) else obj
     model = "fast" if _is_fast(obj) else run.model

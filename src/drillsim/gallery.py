@@ -41,6 +41,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ._version import __version__
+
 if TYPE_CHECKING:
     from collections.abc import Sequence
     from typing import TextIO
@@ -314,8 +316,6 @@ def _card(r, docs):
 
 def page(rows: Sequence[GalleryRow], quick: bool, seconds: float, docs: str | None = None) -> str:
     """The gallery's HTML for the computed ``rows`` (:class:`GalleryRow`)."""
-    from . import __version__
-
     paper = [r for r in rows if r.entry.of_the_paper]
     beyond = [r for r in rows if not r.entry.of_the_paper]
     counts = {s: sum(r.status == s for r in paper) for s in ("reproduced", "differs", "failed")}

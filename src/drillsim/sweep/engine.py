@@ -23,6 +23,7 @@ from collections.abc import Callable
 import numpy as np
 
 from .. import _validation as V
+from .._version import __version__
 from ..accuracy import initial_step
 from ..model import simulate
 from ..params import Params
@@ -320,84 +321,31 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
     -----
     Exceptions of a user's callable (``dt``, ``progress``) propagate unchanged.
     """
-    from .. import __version__
-
     grid = make_grid(base_params, axes, starts)
-    revolutions = V.real("revolutions", revolutions, gt=0)
-    if transient is None:
-        transient = revolutions / 6.0
-    transient = V.real("transient", transient, ge=0, lt=revolutions,
-                       valid=f"0 <= transient < revolutions = {revolutions:g}")
-    if dt is not None and not callable(dt):
-        V.real("dt", dt, gt=0)
-    if tol is not None:
-        if dt is not None:
-            raise ValueError("give dt (a fixed step) or tol (an accuracy), not both")
-        tol = V.real("tol", tol, gt=0, lt=1, valid="0 < tol < 1 (a relative error)")
-    if chunk_size is None:
-        chunk_size = default_chunk_size(grid.size)
-    chunk_size = V.integer("chunk_size", chunk_size, ge=1)
-    if executor is not None and not callable(getattr(executor, "submit", None)):
-        raise ValueError(f"executor must be a concurrent.futures.Executor, got {executor!r}")
-    if workers is not None:
-        workers = V.integer("workers", workers, ge=1)
-        if executor is not None:
-            raise ValueError("give at most one of executor= and workers=")
-        if workers == 1:
-            executor = SerialExecutor()
+    run = _RunSettings.validate(grid, revolutions, transient, dt, tol, chunk_size)
+    executor = _checked_executor(executor, workers)
     if not (isinstance(progress, bool) or callable(progress)):
         raise ValueError(f"progress must be True, False or a callable, got {progress!r}")
     if store is not None and (isinstance(store, bytes)
                               or not isinstance(store, (str, os.PathLike))):
         raise ValueError(f"store must be a directory path, got {store!r}")
 
-    n_params = int(np.prod(grid.param_shape, dtype=np.int64))
-    params = [grid.cell_params(flat * max(1, len(grid.starts))) for flat in range(n_params)]
-    param_dts = _cell_dts(grid, params, dt)
-    per_point = max(1, len(grid.starts))
-    cells, costs = [], np.empty(grid.size)
-    for flat in range(grid.size):
-        p, d = params[flat // per_point], float(param_dts[flat // per_point])
-        kick = grid.cell_kick(flat)
-        cells.append((p.as_dict(scales=False), None if tol is not None else d,
-                      None if kick is None else kick * p.omega0))
-        # with a tolerance: the first step it would try, and three runs (dt, 2 dt, 4 dt)
-        costs[flat] = (estimated_cost(p, d, revolutions) if tol is None else
-                       1.75 * estimated_cost(p, initial_step(p, tol), revolutions))
-    chunks = make_chunks(grid.size, chunk_size)
-    arguments = {
-        "drillsim_version": __version__,
-        "base": base_params.as_dict(scales=False),
-        "grid": [[name, axis.tolist()] for name, axis in zip(grid.dims, grid.coords)],
-        "revolutions": revolutions,
-        "transient": transient,
-        "dt": ({"rule": f"tol = {tol!r}"} if tol is not None
-               else _dt_description(dt, param_dts)),
-        "chunk_size": chunk_size,
-        "classification": {"rules_version": RULES_VERSION, "rms_tolerance": RMS_TOLERANCE},
-        "fields": list(FIELDS),
-    }
-    if grid.starts:
-        arguments["starts"] = [[name, kick] for name, kick in grid.starts]
+    cells, costs, param_dts = _cells(grid, run, dt)
+    chunks = make_chunks(grid.size, run.chunk_size)
+    arguments = _store_arguments(grid, run, dt, param_dts)
 
     columns = empty_columns(grid.size)
     info = {"scales": base_params.as_dict().get("scales")}
     st = Store.open(store, arguments, len(chunks), info=info) if store is not None else None
     try:
-        loaded = st.load(chunks, FIELDS) if st is not None else {}
-        for chunk in chunks:
-            if chunk.index in loaded:
-                for name, values in loaded[chunk.index].items():
-                    columns[name][chunk.start:chunk.stop] = values
-        todo = [c for c in chunks if c.index not in loaded]
-        chunk_cost = {c.index: float(costs[c.start:c.stop].sum()) for c in chunks}
-        todo.sort(key=lambda c: (-chunk_cost[c.index], c.index))   # costliest first
+        loaded = _load(st, chunks, columns)
+        todo, chunk_cost = _ordered_work(chunks, loaded, costs)
         reporter = _Reporter(progress, grid.size, grid.size - sum(len(c) for c in todo),
                              float(costs.sum()), sum(chunk_cost[i] for i in loaded))
         t0 = time.perf_counter()
         try:
-            lost = _compute(todo, cells, revolutions, transient, tol, executor, workers, st,
-                            columns, reporter, chunk_cost)
+            lost = _compute(todo, cells, run.revolutions, run.transient, run.tol, executor,
+                            workers, st, columns, reporter, chunk_cost)
         finally:
             reporter.close()
     finally:
@@ -406,21 +354,124 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
     stats = {"wall_time": time.perf_counter() - t0, "cells_computed": sum(len(c) for c in todo),
              "cells_loaded": sum(len(c) for c in chunks if c.index in loaded),
              "chunks": len(chunks), "chunks_lost": lost}
-    columns = finish_columns(columns)
-    dims = grid.dims + ((START_DIM,) if grid.starts else ())
-    coords = list(grid.coords) + ([[name for name, _ in grid.starts]] if grid.starts else [])
-    result = SweepResult(grid.base, dims, coords,
-                         {name: values.reshape(grid.shape) for name, values in columns.items()},
-                         attrs={"revolutions": revolutions, "transient": transient,
-                                "chunk_size": chunk_size, "key": arguments_key(arguments),
-                                "drillsim_version": __version__,
-                                "dt": arguments["dt"]["rule"]},
-                         stats=stats, starts=dict(grid.starts) if grid.starts else None)
+    result = _assemble(grid, run, columns, arguments, stats)
     failed = int(np.count_nonzero(result.data["error"] != ""))
     if failed and progress is not False:
         warnings.warn(f"sweep: {failed} of {grid.size} cells failed; result.failures() lists "
                       "them with their parameters and errors", RuntimeWarning, stacklevel=2)
     return result
+
+
+class _RunSettings(typing.NamedTuple):
+    """The validated settings of every cell's run and of the chunks."""
+
+    revolutions: float
+    transient: float
+    tol: float | None
+    chunk_size: int
+
+    @classmethod
+    def validate(cls, grid, revolutions, transient, dt, tol, chunk_size):
+        """Check ``revolutions``, ``transient``, ``dt`` (a number), ``tol``, ``chunk_size``."""
+        revolutions = V.real("revolutions", revolutions, gt=0)
+        if transient is None:
+            transient = revolutions / 6.0
+        transient = V.real("transient", transient, ge=0, lt=revolutions,
+                           valid=f"0 <= transient < revolutions = {revolutions:g}")
+        if dt is not None and not callable(dt):
+            V.real("dt", dt, gt=0)
+        if tol is not None:
+            if dt is not None:
+                raise ValueError("give dt (a fixed step) or tol (an accuracy), not both")
+            tol = V.real("tol", tol, gt=0, lt=1, valid="0 < tol < 1 (a relative error)")
+        if chunk_size is None:
+            chunk_size = default_chunk_size(grid.size)
+        return cls(revolutions, transient, tol, V.integer("chunk_size", chunk_size, ge=1))
+
+
+def _checked_executor(executor, workers):
+    """``executor`` checked against ``workers``: a :class:`SerialExecutor` for ``workers=1``."""
+    if executor is not None and not callable(getattr(executor, "submit", None)):
+        raise ValueError(f"executor must be a concurrent.futures.Executor, got {executor!r}")
+    if workers is not None:
+        workers = V.integer("workers", workers, ge=1)
+        if executor is not None:
+            raise ValueError("give at most one of executor= and workers=")
+        if workers == 1:
+            executor = SerialExecutor()
+    return executor
+
+
+def _cells(grid, run, dt):
+    """Every cell's work ``(params dict, dt, dphi0)``, its estimated cost, and the steps.
+
+    The steps are validated for every parameter point (:func:`_cell_dts`) before any work.
+    """
+    n_params = int(np.prod(grid.param_shape, dtype=np.int64))
+    params = [grid.cell_params(flat * max(1, len(grid.starts))) for flat in range(n_params)]
+    param_dts = _cell_dts(grid, params, dt)
+    per_point = max(1, len(grid.starts))
+    cells, costs = [], np.empty(grid.size)
+    for flat in range(grid.size):
+        p, d = params[flat // per_point], float(param_dts[flat // per_point])
+        kick = grid.cell_kick(flat)
+        cells.append((p.as_dict(scales=False), None if run.tol is not None else d,
+                      None if kick is None else kick * p.omega0))
+        # with a tolerance: the first step it would try, and three runs (dt, 2 dt, 4 dt)
+        costs[flat] = (estimated_cost(p, d, run.revolutions) if run.tol is None else
+                       1.75 * estimated_cost(p, initial_step(p, run.tol), run.revolutions))
+    return cells, costs, param_dts
+
+
+def _store_arguments(grid, run, dt, param_dts):
+    """What a store is keyed by: everything that decides the cells' records."""
+    arguments = {
+        "drillsim_version": __version__,
+        "base": grid.base.as_dict(scales=False),
+        "grid": [[name, axis.tolist()] for name, axis in zip(grid.dims, grid.coords)],
+        "revolutions": run.revolutions,
+        "transient": run.transient,
+        "dt": ({"rule": f"tol = {run.tol!r}"} if run.tol is not None
+               else _dt_description(dt, param_dts)),
+        "chunk_size": run.chunk_size,
+        "classification": {"rules_version": RULES_VERSION, "rms_tolerance": RMS_TOLERANCE},
+        "fields": list(FIELDS),
+    }
+    if grid.starts:
+        arguments["starts"] = [[name, kick] for name, kick in grid.starts]
+    return arguments
+
+
+def _load(st, chunks, columns):
+    """Fill ``columns`` with the chunks already in the store; returns them by chunk index."""
+    loaded = st.load(chunks, FIELDS) if st is not None else {}
+    for chunk in chunks:
+        if chunk.index in loaded:
+            for name, values in loaded[chunk.index].items():
+                columns[name][chunk.start:chunk.stop] = values
+    return loaded
+
+
+def _ordered_work(chunks, loaded, costs):
+    """The chunks still to compute, costliest first, and the estimated cost of every chunk."""
+    todo = [c for c in chunks if c.index not in loaded]
+    chunk_cost = {c.index: float(costs[c.start:c.stop].sum()) for c in chunks}
+    todo.sort(key=lambda c: (-chunk_cost[c.index], c.index))
+    return todo, chunk_cost
+
+
+def _assemble(grid, run, columns, arguments, stats):
+    """The :class:`SweepResult` of the filled ``columns``, shaped like the grid."""
+    columns = finish_columns(columns)
+    dims = grid.dims + ((START_DIM,) if grid.starts else ())
+    coords = list(grid.coords) + ([[name for name, _ in grid.starts]] if grid.starts else [])
+    return SweepResult(grid.base, dims, coords,
+                       {name: values.reshape(grid.shape) for name, values in columns.items()},
+                       attrs={"revolutions": run.revolutions, "transient": run.transient,
+                              "chunk_size": run.chunk_size, "key": arguments_key(arguments),
+                              "drillsim_version": __version__,
+                              "dt": arguments["dt"]["rule"]},
+                       stats=stats, starts=dict(grid.starts) if grid.starts else None)
 
 
 def _compute(todo, cells, revolutions, transient, tol, executor, workers, st, columns,

@@ -455,8 +455,8 @@ def predicted_mean_torque(params: Params, omegas: ArrayLike,
 
 # -- growth of the torsional oscillation (section 5.2, Figures 13 and 14) --------
 
-def torsional_amplitude(result: SimulationResult, period: float = TWO_PI,
-                        center: float | None = None) -> tuple[np.ndarray, np.ndarray]:
+def torsional_amplitude(result: SimulationResult,
+                        period: float = TWO_PI) -> tuple[np.ndarray, np.ndarray]:
     """Half the peak-to-peak excursion of ``phi`` in consecutive windows of ``period``.
 
     The torsional oscillation has period about ``2 pi`` (the linearisation has
