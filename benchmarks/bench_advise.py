@@ -40,7 +40,7 @@ import _report as R  # noqa: E402
 
 import drillsim  # noqa: E402
 from drillsim import advise, field  # noqa: E402
-from drillsim.sweep import default_workers  # noqa: E402
+from drillsim.sweeps import default_workers  # noqa: E402
 
 COMMAND = "python benchmarks/bench_advise.py"
 SECTION = "advise"

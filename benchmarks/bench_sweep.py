@@ -55,8 +55,8 @@ import _report as R  # noqa: E402
 import drillsim  # noqa: E402
 from drillsim import maps  # noqa: E402
 from drillsim.model import default_dt  # noqa: E402
-from drillsim.sweep import (AXIAL_REGIMES, MAP_STRETCHED_STEP, TORSIONAL_REGIMES,  # noqa: E402
-                            SweepResult, default_workers, run_cell)
+from drillsim.sweeps import (AXIAL_REGIMES, MAP_STRETCHED_STEP, TORSIONAL_REGIMES,  # noqa: E402
+                             SweepResult, default_workers, run_cell)
 
 COMMAND = "python benchmarks/bench_sweep.py"
 SECTION = "sweep"
@@ -70,7 +70,7 @@ TARGET_SECONDS = 30.0
 
 class MapStep:
     """The maps' step rule at the stretched step ``h``: ``h / sqrt(n psi)``, at most
-    ``tau_n0 / 20`` (``drillsim.sweep.map_dt`` at ``h = MAP_STRETCHED_STEP``,
+    ``tau_n0 / 20`` (``drillsim.sweeps.map_dt`` at ``h = MAP_STRETCHED_STEP``,
     ``drillsim.maps.fig06_dt`` at ``h = FIG06_STRETCHED_STEP``)."""
 
     def __init__(self, h):
@@ -297,7 +297,7 @@ def main(argv=None):
         f"({TRANSIENT:g} of transient), n = {p0.n}, beta = {p0.beta:g}, omega0 = {p0.omega0:g}, "
         f"psi = {p0.psi:g}; the map step h_s / sqrt(n psi) = {step.h:g} / sqrt(n psi) = "
         f"{step(p0):.5f} (`drillsim.maps.fig06_data` has h_s = {maps.FIG06_STRETCHED_STEP}, "
-        f"the other maps' `drillsim.sweep.map_dt` h_s = {MAP_STRETCHED_STEP}; "
+        f"the other maps' `drillsim.sweeps.map_dt` h_s = {MAP_STRETCHED_STEP}; "
         f"`default_dt`: 0.05 / sqrt(n psi) = {default_dt(p0):.5f}); "
         f"`ProcessPoolExecutor` with {workers} workers, chunks of "
         f"{res.attrs['chunk_size']} cells, costliest first.",

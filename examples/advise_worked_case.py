@@ -180,8 +180,8 @@ def start_table(rig, points=None, kicks=(1e-3, -0.2, -0.5, -0.8, -0.95),
                 revolutions=(advise.MAP_REVOLUTIONS, 600)) -> list:
     """Points above the axial-stability speed (default :func:`probe_points`) run from
     several starts, for the map's run length and a longer one (Markdown rows)."""
-    from drillsim.sweep import map_dt, run_cell
-    from drillsim.sweep.classify import AXIAL_REGIMES, TORSIONAL_REGIMES
+    from drillsim.sweeps import map_dt, run_cell
+    from drillsim.sweeps.classify import AXIAL_REGIMES, TORSIONAL_REGIMES
 
     head = " | ".join(f"{revs:g} revolutions: axial / torsional | severity" for revs in revolutions)
     rows = [f"| point | start: bit speed / nominal at tau = 0 | {head} |",

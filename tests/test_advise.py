@@ -11,8 +11,8 @@ import drillsim
 from drillsim import advise, field
 from drillsim.advise import FIELD_REGIMES, STEADY_SEVERITY, field_regime
 from drillsim.advise.recommend import Margin, fastest, recommend, safe_points
-from drillsim.sweep import SerialExecutor, map_dt, run_cell
-from drillsim.sweep.classify import AXIAL_REGIMES, TORSIONAL_REGIMES
+from drillsim.sweeps import SerialExecutor, map_dt, run_cell
+from drillsim.sweeps.classify import AXIAL_REGIMES, TORSIONAL_REGIMES
 from drillsim.field import bundled_rig_path
 
 from _examples import load_example

@@ -21,7 +21,7 @@ import drillsim  # noqa: E402
 import accuracy_panel as AP  # noqa: E402
 import bench_sweep as BS  # noqa: E402
 from drillsim import maps  # noqa: E402
-from drillsim.sweep import MAP_STRETCHED_STEP, map_dt  # noqa: E402
+from drillsim.sweeps import MAP_STRETCHED_STEP, map_dt  # noqa: E402
 
 
 def _points(errors):
@@ -78,7 +78,7 @@ def test_compare_maps_finds_a_changed_cell(tmp_path):
     res.save(path)
     same = BS.compare_maps(res, str(path), "map.npz")
     assert same["differ"] == [] and same["cells"] == 4
-    changed = drillsim.sweep.SweepResult.load(path)
+    changed = drillsim.sweeps.SweepResult.load(path)
     flipped = changed.data["torsional"].copy()
     flipped[0, 0] = 1 - flipped[0, 0] if flipped[0, 0] in (0, 1) else 0
     changed.data["torsional"] = flipped

@@ -190,7 +190,7 @@ def test_sweep_grid_on_the_command_line_matches_the_library(tmp_path, capsys):
     res = drillsim.SweepResult.load(out_file)
     lib = drillsim.sweep(drillsim.Params.preset("fig06"), W0=[1.0, 2.0, 3.0, 4.0],
                          lam=[1.5, 2.5], revolutions=8, progress=False,
-                         executor=drillsim.sweep.SerialExecutor())
+                         executor=drillsim.sweeps.SerialExecutor())
     assert np.array_equal(res.axial, lib.axial) and np.array_equal(res.torsional, lib.torsional)
     assert data["counts"] == lib.counts()
 
@@ -289,7 +289,7 @@ def test_sweep_errors_are_one_line_exit_2_nothing_written(args, fragment, tmp_pa
 
 
 def test_a_busy_store_is_refused_in_one_line(tmp_path, capsys):
-    from drillsim.sweep.store import Store
+    from drillsim.sweeps.store import Store
 
     busy = Store.open(tmp_path / "s", {"held": "by this test"}, 1)
     try:

@@ -11,11 +11,11 @@ import pytest
 import drillsim
 from drillsim import Params
 from drillsim import maps
-from drillsim.sweep import (AXIAL_REGIMES, TORSIONAL_REGIMES, FIELDS, SerialExecutor, SweepResult,
-                            SweepProgress, classify_axial, classify_torsional, map_dt, run_cell,
-                            sweep)
-from drillsim.sweep.classify import rms_ratio
-from drillsim.sweep.grid import default_chunk_size, make_chunks
+from drillsim.sweeps import (AXIAL_REGIMES, TORSIONAL_REGIMES, FIELDS, SerialExecutor, SweepResult,
+                             SweepProgress, classify_axial, classify_torsional, map_dt, run_cell,
+                             sweep)
+from drillsim.sweeps.classify import rms_ratio
+from drillsim.sweeps.grid import default_chunk_size, make_chunks
 
 FIG6 = Params(n=6, psi=63.1, beta=0.276, lam=2.0, W0=3.0, omega0=4.0)
 
@@ -339,7 +339,7 @@ class TestMaps:
         kw = dict(W0_range=(2.0, 8.0), lam_range=(1.0, 4.0), revolutions=300,
                   executor=SerialExecutor(), progress=False)
         coarse = maps.fig06_data(7, **kw)
-        fine = maps.fig06_data(7, dt=lambda p: drillsim.sweep.map_dt(p), **kw)
+        fine = maps.fig06_data(7, dt=lambda p: drillsim.sweeps.map_dt(p), **kw)
         assert coarse.attrs["dt"] != fine.attrs["dt"]
         assert set(coarse.axial_regime.ravel()) >= {"bouncing", "limit_cycle", "not_drilling"}
         np.testing.assert_array_equal(coarse.axial_regime, fine.axial_regime)

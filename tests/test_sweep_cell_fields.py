@@ -7,8 +7,8 @@ import pytest
 
 import drillsim
 from drillsim import Params
-from drillsim.sweep import FIELDS, map_dt, run_cell
-from drillsim.sweep.cell import _combine
+from drillsim.sweeps import FIELDS, map_dt, run_cell
+from drillsim.sweeps.cell import _combine
 
 NEW = ("mean_axial_speed", "mean_weight_on_bit", "mean_torque_on_bit", "mean_rotary_power",
        "mean_dphi", "min_dphi", "max_dphi")

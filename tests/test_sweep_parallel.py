@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from drillsim import Params
-from drillsim.sweep import FIELDS, SerialExecutor, StoreMismatchError, sweep
+from drillsim.sweeps import FIELDS, SerialExecutor, StoreMismatchError, sweep
 
 FIG6 = Params(n=6, psi=63.1, beta=0.276, lam=2.0, W0=3.0, omega0=4.0)
 # a small grid with every axial regime but "equilibrium" at omega0 = 4, and omega0 = 10 for it
@@ -133,7 +133,7 @@ def test_foreign_directory_refused(tmp_path):
 KILL_SCRIPT = textwrap.dedent("""
     import sys
     from drillsim import Params
-    from drillsim.sweep import SerialExecutor, sweep
+    from drillsim.sweeps import SerialExecutor, sweep
     base = Params(n=6, psi=63.1, beta=0.276, lam=2.0, W0=3.0, omega0=4.0)
     sweep(base, W0=[2.2, 2.6, 3.0, 3.4, 3.8, 4.2], lam=[1.8, 2.0, 2.2, 2.4], revolutions=120,
           chunk_size=1, executor=SerialExecutor(), progress=False, store=sys.argv[1])

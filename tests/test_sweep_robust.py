@@ -14,9 +14,9 @@ import pytest
 
 import drillsim
 from drillsim import Params
-from drillsim.sweep import (FIELDS, SerialExecutor, StoreBusyError, StoreError, SweepResult,
-                            run_cell, map_dt, sweep)
-from drillsim.sweep import engine
+from drillsim.sweeps import (FIELDS, SerialExecutor, StoreBusyError, StoreError, SweepResult,
+                             run_cell, map_dt, sweep)
+from drillsim.sweeps import engine
 
 FIG6 = Params(n=6, psi=63.1, beta=0.276, lam=2.0, W0=3.0, omega0=4.0)
 QUIET = dict(progress=False, executor=SerialExecutor())
@@ -64,7 +64,7 @@ def test_a_raising_cell_on_a_process_pool(tmp_path):
     script = textwrap.dedent("""
         import concurrent.futures as cf, json, sys
         from drillsim import Params
-        from drillsim.sweep import engine, sweep, run_cell
+        from drillsim.sweeps import engine, sweep, run_cell
 
         def cell(params, dt, revolutions, transient, dphi0=None):
             if params.W0 == 3.0:
@@ -111,7 +111,7 @@ def test_a_lost_chunk_is_recorded_but_not_stored(tmp_path):
 def test_the_integrator_message_is_kept_for_a_failed_run(monkeypatch):
     # a real run whose status is turned into the integrator's failure (on the paper's maps the
     # chattering failure of docs/maps.md, "Known problems", ends a run the same way)
-    from drillsim.sweep import cell as cell_module
+    from drillsim.sweeps import cell as cell_module
 
     def failing(*args, **kwargs):
         run = drillsim.simulate(*args, **kwargs)
@@ -121,7 +121,7 @@ def test_the_integrator_message_is_kept_for_a_failed_run(monkeypatch):
     monkeypatch.setattr(cell_module, "simulate", failing)
     p = Params.preset("fig11")
     rec = run_cell(p, map_dt(p), 20, 5)
-    assert rec["status"] == 3 and rec["axial"] == drillsim.sweep.AXIAL_REGIMES.index("failed")
+    assert rec["status"] == 3 and rec["axial"] == drillsim.sweeps.AXIAL_REGIMES.index("failed")
     assert rec["error"] == "failed: more than 64 mode switches (chattering)"
 
 
@@ -143,7 +143,7 @@ def test_the_failed_cells_are_announced(raising_cell):
 SLOW_SWEEP = textwrap.dedent("""
     import sys, time
     from drillsim import Params
-    from drillsim.sweep import SerialExecutor, sweep
+    from drillsim.sweeps import SerialExecutor, sweep
     base = Params(n=6, psi=63.1, beta=0.276, lam=2.0, W0=3.0, omega0=4.0)
     # half a second after every chunk: the sweep lasts long enough to be disturbed
     slow = (lambda info: time.sleep(0.5)) if len(sys.argv) > 2 else False
@@ -393,17 +393,25 @@ def test_a_store_with_starts_is_not_a_store_without(tmp_path):
 
 # -- the package, progress, scales -----------------------------------------------------------
 
-def test_drillsim_sweep_is_the_package_and_callable():
+def test_drillsim_sweep_is_the_function_and_drillsim_sweeps_its_package():
+    import importlib
     import inspect
+    import types
 
-    import drillsim.sweep as package
+    import drillsim.sweeps as package
 
-    assert package is drillsim.sweep
-    assert drillsim.sweep.SerialExecutor is SerialExecutor
-    assert callable(drillsim.sweep) and drillsim.sweep.sweep is sweep
+    # an ordinary function and an ordinary module: no module made callable
+    assert isinstance(drillsim.sweep, types.FunctionType) and drillsim.sweep is sweep
+    assert type(package) is types.ModuleType and package is drillsim.sweeps
+    assert package.sweep is drillsim.sweep and package.SerialExecutor is SerialExecutor
     assert "starts" in inspect.signature(drillsim.sweep).parameters
+    # importing a submodule does not rebind the function's name
+    importlib.import_module("drillsim.sweeps.engine")
+    assert drillsim.sweep is sweep
+    with pytest.raises(ModuleNotFoundError):
+        importlib.import_module("drillsim.sweep")
     a = drillsim.sweep(FIG6, W0=[1.5, 3.0], revolutions=5, **QUIET)
-    b = drillsim.sweep.sweep(FIG6, W0=[1.5, 3.0], revolutions=5, **QUIET)
+    b = package.sweep(FIG6, W0=[1.5, 3.0], revolutions=5, **QUIET)
     a.stats = b.stats = {}
     assert a.equals(b)
 

@@ -15,7 +15,7 @@ from drillsim._version import __version__
 from drillsim.advise.regimes import DRILLING_REGIMES, FIELD_REGIMES
 from drillsim.orbits.measure import REGIMES as ORBIT_REGIMES
 from drillsim.regimes import LEGACY_LABELS, Regime
-from drillsim.sweep.classify import (AXIAL_REGIMES, TORSIONAL_REGIMES, classify_axial,
+from drillsim.sweeps.classify import (AXIAL_REGIMES, TORSIONAL_REGIMES, classify_axial,
                                      classify_torsional)
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]

@@ -11,8 +11,8 @@ The public entry points:
 - :class:`SimulationResult` -- arrays, events, status, work counters and
   :meth:`~SimulationResult.summary`; :class:`Mode`, :class:`Event`, :class:`EventKind`;
 - :mod:`drillsim.axial` (section 4), :mod:`drillsim.torsional` (section 5),
-  :mod:`drillsim.sweep` (stability maps; the package is callable as the function
-  :func:`drillsim.sweep.sweep`), :mod:`drillsim.antiresonance` (section 6.1);
+  :func:`drillsim.sweep` (stability maps; the machinery in :mod:`drillsim.sweeps`),
+  :mod:`drillsim.antiresonance` (section 6.1);
 - :mod:`drillsim.field` -- a rig (drill string, bit, rock) to the groups and
   results back to field units;
 - :mod:`drillsim.export` -- a run as an xarray Dataset (netCDF), a pandas
@@ -30,10 +30,10 @@ from .result import SimulationResult
 from ._jit import NUMBA_ENABLED
 
 from ._version import __version__
-from . import sweep  # callable
-from .sweep import SweepResult
-from . import advise, axial, export, field, orbits, torsional
+from .sweeps import SweepResult, sweep
+from . import advise, axial, export, field, orbits, sweeps, torsional
 
 __all__ = ["Params", "PhysicalScales", "PRESETS", "simulate", "default_dt",
            "SimulationResult", "Mode", "Event", "EventKind", "RunStats", "NUMBA_ENABLED",
-           "sweep", "SweepResult", "axial", "torsional", "field", "export", "advise", "orbits"]
+           "sweep", "SweepResult", "sweeps", "axial", "torsional", "field", "export", "advise",
+           "orbits"]

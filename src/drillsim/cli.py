@@ -536,7 +536,7 @@ def _position(argv, option):
 
 def _check_outputs(settings):
     """Validate every output path and the plotted quantity before any work."""
-    from .sweep import FIELDS, TEXT_FIELDS
+    from .sweeps import FIELDS, TEXT_FIELDS
 
     if settings["out"] is not None:
         settings["out"] = V.output_file("--out", settings["out"], suffixes=_SWEEP_OUT)
@@ -554,7 +554,7 @@ def _check_outputs(settings):
 
 
 def _sweep(args):
-    from .sweep import sweep
+    from .sweeps import sweep
 
     s = _sweep_settings(args)
     _check_outputs(s)

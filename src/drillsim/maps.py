@@ -1,7 +1,7 @@
 """Stability maps of the paper: Figures 6, 7 and 21 (section 4.3 and 6.2.1).
 
 Each figure is a computation (``figNN_data``: a :func:`drillsim.sweep` over the
-figure's grid, returning a :class:`~drillsim.sweep.SweepResult`) and numbers derived
+figure's grid, returning a :class:`~drillsim.sweeps.SweepResult`) and numbers derived
 from it (:func:`bouncing_transition`, :func:`prediction_agreement`,
 :func:`equilibrium_share`, :func:`transition_shift`); the drawings are in
 :mod:`drillsim.figures.maps`.  The grids, their ranges and the choices the captions
@@ -19,7 +19,7 @@ import typing
 import numpy as np
 
 from .params import Params
-from .sweep import SweepResult, sweep
+from .sweeps import SweepResult, sweep
 
 if typing.TYPE_CHECKING:
     from collections.abc import Sequence
@@ -38,7 +38,7 @@ FIG07_BASE = Params(n=6, psi=63.1, beta=0.43, lam=4.2, W0=6.0, omega0=4.0)
 FIG21_BASE = Params(n=6, psi=63.1, beta=0.276, lam=2.3, W0=3.44, omega0=4.0)
 
 #: The stretched step ``dt sqrt(n psi)`` of Figure 6's map, above the maps' 0.15
-#: (:data:`drillsim.sweep.cell.MAP_STRETCHED_STEP`): on the 100 x 100 map every one of the
+#: (:data:`drillsim.sweeps.cell.MAP_STRETCHED_STEP`): on the 100 x 100 map every one of the
 #: 10000 cells has the regime it has at 0.15, in three quarters of the time
 #: (``benchmarks/bench_sweep.py`` checks it on every run; ``docs/maps.md``).
 FIG06_STRETCHED_STEP = 0.25

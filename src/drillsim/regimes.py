@@ -1,7 +1,7 @@
 """One vocabulary for the regime of a run: :class:`Regime`.
 
 Four analyses name what a run settled on: the stability maps
-(:mod:`drillsim.sweep.classify`: an axial and a torsional label per cell), the
+(:mod:`drillsim.sweeps.classify`: an axial and a torsional label per cell), the
 antiresonance study (:func:`drillsim.antiresonance.late_torsion`), the periodic orbits
 (:func:`drillsim.orbits.attractor`) and the operating maps of the advisor
 (:func:`drillsim.advise.field_regime`).  Each asks its own question, so each uses its

@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..sweep import START_DIM
+from ..sweeps import START_DIM
 
 if TYPE_CHECKING:
     import xarray

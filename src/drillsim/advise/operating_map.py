@@ -11,7 +11,7 @@ executor, a resumable store, progress), and converts every cell back with
 near the nominal equilibrium and with the bit nearly stopped: drillers meet a point
 both ways), and the map marks where their outcomes differ.
 
-The map's step is the sweep's (:func:`drillsim.sweep.map_dt`) and its length
+The map's step is the sweep's (:func:`drillsim.sweeps.map_dt`) and its length
 :data:`MAP_REVOLUTIONS` bit revolutions; ``docs/drillers.md`` shows on a sample that
 the regimes do not change against the paper's 300.
 """
@@ -27,8 +27,8 @@ from .. import _validation as V
 from ..field.boundaries import boundaries
 from ..field.results import field_results, not_drilling_results
 from ..field.rig import Rig
-from ..sweep import START_DIM, SweepResult, sweep
-from ..sweep.cell import STATUSES
+from ..sweeps import START_DIM, SweepResult, sweep
+from ..sweeps.cell import STATUSES
 from .regimes import (DRILLING_REGIMES, FIELD_REGIMES, STEADY_SEVERITY, field_regime,
                       projected_severity)
 
@@ -38,7 +38,7 @@ if TYPE_CHECKING:
     from collections.abc import Callable
     import xarray
     from numpy.typing import ArrayLike
-    from ..sweep.engine import SweepProgress
+    from ..sweeps.engine import SweepProgress
 
 __all__ = ["DEFAULT_STARTS", "MAP_REVOLUTIONS", "DEFAULT_RESOLUTION", "MAP_VARIABLES",
            "map_axes", "operating_sweep", "operating_map", "map_dataset", "severity",
@@ -72,8 +72,8 @@ MAP_VARIABLES = {
     "depth_of_cut_mm": ("mm", "depth drilled per bit revolution"),
     "time_simulated_s": ("s", "time simulated, transient included (up to the bounce for a "
                               "bouncing point)"),
-    "axial_regime": ("", "the sweep's axial regime (drillsim.sweep.classify)"),
-    "torsional_regime": ("", "the sweep's torsional regime (drillsim.sweep.classify)"),
+    "axial_regime": ("", "the sweep's axial regime (drillsim.sweeps.classify)"),
+    "torsional_regime": ("", "the sweep's torsional regime (drillsim.sweeps.classify)"),
     "status": ("", "status of the point's run: " + ", ".join(STATUSES)),
     "error": ("", "why the point failed; empty otherwise"),
 }
@@ -185,7 +185,7 @@ def operating_map(rig: Rig, rpm: ArrayLike | None = None, wob: ArrayLike | None 
         :data:`DEFAULT_STARTS`.
     revolutions, transient, dt
         As in :func:`drillsim.sweep` (default :data:`MAP_REVOLUTIONS`, a sixth of them,
-        :func:`~drillsim.sweep.map_dt`).
+        :func:`~drillsim.sweeps.map_dt`).
     executor, store, progress, workers
         As in :func:`drillsim.sweep`: where the points run, the directory that makes the
         map resumable, progress, processes.

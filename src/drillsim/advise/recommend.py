@@ -25,7 +25,7 @@ import numpy as np
 
 from .. import _validation as V
 from ..field.rig import Rig
-from ..sweep import START_DIM
+from ..sweeps import START_DIM
 from .operating_map import check_map_of, operating_map
 from .regimes import DRILLING_REGIMES
 

@@ -1,7 +1,7 @@
 """The regimes of an operating map, in a driller's words, from a sweep cell's record.
 
 A cell of :func:`drillsim.sweep` has an axial regime and a torsional regime
-(:mod:`drillsim.sweep.classify`); a driller asks fewer, plainer questions: does the
+(:mod:`drillsim.sweeps.classify`); a driller asks fewer, plainer questions: does the
 bit drill, does it leave the rock, does it stop turning, does its speed swing, does it
 vibrate axially?  :func:`field_regime` answers them with the first rule that applies:
 
@@ -39,7 +39,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ..regimes import Regime
-from ..sweep.classify import AXIAL_REGIMES, TORSIONAL_REGIMES
+from ..sweeps.classify import AXIAL_REGIMES, TORSIONAL_REGIMES
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
@@ -63,7 +63,7 @@ def projected_severity(severity: ArrayLike, torsional: ArrayLike, rms_ratio: Arr
     """The severity a cell counts with: its own, or, growing, what it is growing to.
 
     Where the torsional regime is ``growing`` the rms of ``phi'`` grew by the ratio ``r``
-    (:func:`~drillsim.sweep.classify.rms_ratio`) from the first half of the window to the
+    (:func:`~drillsim.sweeps.classify.rms_ratio`) from the first half of the window to the
     second.  There:
 
     - where the paper predicts an unstable torsional equilibrium (``unstable``: below
@@ -94,8 +94,8 @@ def field_regime(axial: ArrayLike, torsional: ArrayLike, severity: ArrayLike) ->
     Parameters
     ----------
     axial, torsional : array_like of str
-        The sweep's labels (:data:`~drillsim.sweep.classify.AXIAL_REGIMES`,
-        :data:`~drillsim.sweep.classify.TORSIONAL_REGIMES`), any shape.
+        The sweep's labels (:data:`~drillsim.sweeps.classify.AXIAL_REGIMES`,
+        :data:`~drillsim.sweeps.classify.TORSIONAL_REGIMES`), any shape.
     severity : array_like of float
         The severity each cell counts with (:func:`projected_severity`), same shape; read
         only where the bit drilled through the run (NaN elsewhere is fine).

@@ -31,7 +31,7 @@ if TYPE_CHECKING:
     import concurrent.futures as cf
     from collections.abc import Callable, Sequence
     from ..field.sensitivity import DesignChange
-    from ..sweep.engine import SweepProgress
+    from ..sweeps.engine import SweepProgress
 
 __all__ = ["Advice", "advise", "report_markdown", "write_report", "QUICK", "FULL",
            "REPORT_NAME", "IMAGE_NAME", "MAP_NAME"]

@@ -17,8 +17,8 @@ import numpy as np
 from .. import maps
 from ..claims import Claim, Verdict
 from ..params import Params
-from ..sweep import SweepResult
-from ..sweep.result import AXIAL_COLORS
+from ..sweeps import SweepResult
+from ..sweeps.result import AXIAL_COLORS
 from ..torsional.diagnostics import fast_subsystem_friction, mean_friction_over_cycles
 from . import GalleryEntry
 from .notation import label

@@ -265,7 +265,7 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
         Revolutions discarded before the measured window; default
         ``revolutions / 6`` (50 of 300).  ``0 <= transient < revolutions``.
     dt : float, callable or None
-        The integrator step: ``None`` for :func:`~drillsim.sweep.cell.map_dt` (the
+        The integrator step: ``None`` for :func:`~drillsim.sweeps.cell.map_dt` (the
         map default, chosen in ``docs/maps.md``); a float for every cell; or a
         callable ``dt(params) -> float`` (e.g. :func:`drillsim.default_dt`).
     tol : float, optional
@@ -275,7 +275,7 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
         estimate.  A map needs regimes more than digits: the default map step is cheaper.
     chunk_size : int, optional
         Cells per chunk (the unit of work and of the store); default from the
-        number of cells only (:func:`~drillsim.sweep.grid.default_chunk_size`).
+        number of cells only (:func:`~drillsim.sweeps.grid.default_chunk_size`).
     executor : concurrent.futures.Executor, optional
         Where chunks run.  Default: a process pool on all usable cores, created and
         shut down by this call.  A Dask cluster: ``distributed.Client(...).get_executor()``.
@@ -292,9 +292,9 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
     store : str or os.PathLike, optional
         Directory where finished chunks are written as they complete; a sweep
         started again with the same arguments resumes from it.  A store made
-        with other arguments is refused (:class:`~drillsim.sweep.store.StoreMismatchError`),
+        with other arguments is refused (:class:`~drillsim.sweeps.store.StoreMismatchError`),
         and so is a store that another sweep has open
-        (:class:`~drillsim.sweep.store.StoreBusyError`).
+        (:class:`~drillsim.sweeps.store.StoreBusyError`).
     starts : dict of str -> float, optional
         Named initial conditions: every point of the grid is run once from each,
         and the result gets a last dimension ``"start"`` with these names as

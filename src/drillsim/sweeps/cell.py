@@ -6,7 +6,7 @@
 the trajectory is one and the same), with ``record_every=0`` throughout: only
 the integrator's running integrals and the events are used.  It returns one
 record (a dict of scalars, the fields of :data:`FIELDS`) which
-:mod:`drillsim.sweep.classify` has labelled.
+:mod:`drillsim.sweeps.classify` has labelled.
 """
 
 from __future__ import annotations

@@ -5,7 +5,7 @@ e.g. ``"stick_slip"``, the string stored in arrays, stores and netCDF files).
 
 Each cell of a sweep is one full-model run of ``revolutions`` bit revolutions,
 cut into a transient and a measured window, the window itself cut into two
-halves of equal revolutions (see :mod:`drillsim.sweep.cell`).  The functions
+halves of equal revolutions (see :mod:`drillsim.sweeps.cell`).  The functions
 here turn what those runs report (status, events, summary figures) into the
 regime labels; they do no simulation, so every rule is testable on constructed
 inputs.  ``docs/maps.md`` states the same rules in prose.

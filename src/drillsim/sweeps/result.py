@@ -58,10 +58,10 @@ class SweepResult:
         The named initial kicks ``dphi0 / omega0`` of the start dimension, in order;
         None for a sweep without starts.
     axial_regime, torsional_regime, status : ndarray of str, shape ``shape``
-        Labels of :data:`~drillsim.sweep.classify.AXIAL_REGIMES`,
-        :data:`~drillsim.sweep.classify.TORSIONAL_REGIMES` and the run status.
+        Labels of :data:`~drillsim.sweeps.classify.AXIAL_REGIMES`,
+        :data:`~drillsim.sweeps.classify.TORSIONAL_REGIMES` and the run status.
     data : dict of str -> ndarray, shape ``shape``
-        Every field of :data:`~drillsim.sweep.cell.FIELDS` (codes, figures and the
+        Every field of :data:`~drillsim.sweeps.cell.FIELDS` (codes, figures and the
         ``error`` text of failed cells); each is also an attribute
         (``result.std_dphi``, ``result.t_bounce``, ``result.error``, ...).
     attrs : dict

@@ -285,7 +285,7 @@ class Store:
         return self.path / f"chunk-{index:06d}.npz"
 
     def write(self, chunk: Chunk, columns: dict) -> None:
-        """Write the records of ``chunk`` (a :class:`~drillsim.sweep.grid.Chunk`)."""
+        """Write the records of ``chunk`` (a :class:`~drillsim.sweeps.grid.Chunk`)."""
         buf = io.BytesIO()
         checksum = columns_checksum(self.key, chunk.start, chunk.stop, columns)
         np.savez(buf, _key=np.array(self.key), _start=np.int64(chunk.start),
@@ -295,7 +295,7 @@ class Store:
     def load(self, chunks: Iterable[Chunk], fields: dict) -> dict:
         """The records of the finished chunks among ``chunks``: ``{chunk index: columns}``.
 
-        ``fields`` maps each field to ``(dtype, fill, description)`` (:data:`drillsim.sweep.cell.FIELDS`).
+        ``fields`` maps each field to ``(dtype, fill, description)`` (:data:`drillsim.sweeps.cell.FIELDS`).
         A chunk file that cannot be read, or whose checksum, fields, types or length
         are wrong, is ignored with a warning (it will be recomputed); one that belongs
         to another sweep raises :class:`StoreMismatchError`; anything but a regular
