@@ -5,7 +5,7 @@ The integrator keeps the past as cubic Hermite anchors ``(t, u, u', phi, phi')``
 values and of its rates ``u'``, and so is ``phi``.  A run recorded at every step
 (``record_every=1``, the default of :func:`drillsim.simulate`) holds these very anchors
 at every grid point, and :class:`DenseOutput` interpolates them the same way, with the
-same cubic (:func:`hermite`, :func:`hermite_slope`, the history's own functions):
+same cubic (:func:`drillsim.history.hermite` and ``hermite_slope``, evaluated on arrays):
 
 - at a recorded time it returns the recorded sample exactly (to the last bit);
 - ``u`` and ``phi`` between samples are accurate to ``O(dt^4)``, the order of the RK4

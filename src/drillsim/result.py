@@ -9,6 +9,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .dense import DenseOutput
 from .events import EventKind
 from .integrator import Integrator, Segment
 from .kernel import layout as L
@@ -20,7 +21,6 @@ if TYPE_CHECKING:
     import pandas
     import xarray
     from matplotlib.figure import Figure
-    from .dense import DenseOutput
     from .export import PhysicalRun
     from .integrator import Progress
 
@@ -178,8 +178,6 @@ class SimulationResult:
         between them, first order on the step that holds a switch).  Needs a run recorded
         at every step (``record_every=1``).
         """
-        from .dense import DenseOutput
-
         return DenseOutput.from_result(self)
 
     @property
