@@ -11,8 +11,8 @@ The public entry points:
 - :class:`SimulationResult` -- arrays, events, status, work counters and
   :meth:`~SimulationResult.summary`; :class:`Mode`, :class:`Event`, :class:`EventKind`;
 - :mod:`drillsim.axial` (section 4), :mod:`drillsim.torsional` (section 5),
-  :mod:`drillsim.sweep` (stability maps; the package is callable as the function
-  :func:`drillsim.sweep.sweep`), :mod:`drillsim.antiresonance` (section 6.1);
+  :func:`drillsim.sweep` (stability maps; the machinery in :mod:`drillsim.sweeps`),
+  :mod:`drillsim.antiresonance` (section 6.1);
 - :mod:`drillsim.field` -- a rig (drill string, bit, rock) to the groups and
   results back to field units;
 - :mod:`drillsim.export` -- a run as an xarray Dataset (netCDF), a pandas
@@ -29,13 +29,11 @@ from .model import simulate, default_dt
 from .result import SimulationResult
 from ._jit import NUMBA_ENABLED
 
-__version__ = "0.1.0"
-
-from . import sweep  # noqa: E402  (after __version__: the store records it); callable
-from .sweep import SweepResult  # noqa: E402
-from . import advise, axial, export, field, orbits, torsional  # noqa: E402
+from ._version import __version__
+from .sweeps import SweepResult, sweep
+from . import advise, axial, export, field, orbits, sweeps, torsional
 
 __all__ = ["Params", "PhysicalScales", "PRESETS", "simulate", "default_dt",
            "SimulationResult", "Mode", "Model", "Status", "Event", "EventKind", "Threshold",
-           "RunStats", "NUMBA_ENABLED", "sweep", "SweepResult", "axial", "torsional", "field",
-           "export", "advise", "orbits"]
+           "RunStats", "NUMBA_ENABLED", "sweep", "SweepResult", "sweeps", "axial", "torsional",
+           "field", "export", "advise", "orbits"]

@@ -26,6 +26,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from . import _validation as V
+from ._version import __version__
 from .events import Status
 from .integrator import DEFAULT_TIME_LIMIT
 
@@ -536,7 +537,7 @@ def _position(argv, option):
 
 def _check_outputs(settings):
     """Validate every output path and the plotted quantity before any work."""
-    from .sweep import FIELDS, TEXT_FIELDS
+    from .sweeps import FIELDS, TEXT_FIELDS
 
     if settings["out"] is not None:
         settings["out"] = V.output_file("--out", settings["out"], suffixes=_SWEEP_OUT)
@@ -554,7 +555,7 @@ def _check_outputs(settings):
 
 
 def _sweep(args):
-    from .sweep import sweep
+    from .sweeps import sweep
 
     s = _sweep_settings(args)
     _check_outputs(s)
@@ -726,8 +727,6 @@ def _advise(args):
 # -- entry point -------------------------------------------------------------------------
 
 def _build_parser():
-    from . import __version__
-
     parser = _Parser(prog="drillsim",
                      description="Coupled axial-torsional drill-bit dynamics (Germay et al. "
                                  "2009).")
