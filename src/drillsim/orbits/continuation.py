@@ -470,7 +470,7 @@ def _end(branch, problem, exc, last, index, min_step, direction):
         try:
             beyond = problem.section(problem.value(last) + direction * min_step).cross(
                 last.profile)
-            theirs = switching_pattern(beyond.slip.events)
+            theirs = switching_pattern(beyond.events)
         except (NoReturn, ShootingError, ValueError):
             theirs = mine
         if theirs != mine:

@@ -35,10 +35,14 @@ if TYPE_CHECKING:
     from ..result import SimulationResult
     from .profile import Profile
 
-__all__ = ["NoReturn", "Crossing", "FullSection", "ReducedSection", "MODELS"]
+__all__ = ["NoReturn", "Crossing", "FullSection", "ReducedSection", "IteratedSection", "MODELS",
+           "MAX_CYCLES"]
 
 #: The models a section map exists for.
 MODELS = ("full", "reduced")
+
+#: Largest number of stick exits per period of an iterated section map.
+MAX_CYCLES = 16
 
 #: Longest slip allowed before the orbit is declared not to return to the section, in
 #: torsional periods ``2 pi`` (the slow time scale of section 3).
@@ -78,9 +82,13 @@ class Crossing:
     trace : Trace or None
         The profile at the arrival as the run wrote it (full model).
     slip : SimulationResult
-        The run of the slip, from the exit to the stick entry.
+        The run of the slip, from the exit to the stick entry (of the last lap).
     stick : SimulationResult
-        The run through the stick to the exit.
+        The run through the stick to the exit (of the last lap).
+    laps : tuple of Crossing
+        For an iterated map (:class:`IteratedSection`), the trips from one exit to the
+        next, in order (their ``period`` and ``stick_time`` sum to this one's); empty
+        for a single trip.
     """
 
     period: float
@@ -88,6 +96,12 @@ class Crossing:
     trace: Trace | None
     slip: object
     stick: object
+    laps: tuple = ()
+
+    @property
+    def events(self) -> list:
+        """The events of the slips of every lap, in order."""
+        return [e for lap in (self.laps or (self,)) for e in lap.slip.events]
 
 
 class FullSection:
@@ -175,6 +189,53 @@ class ReducedSection:
         stick = slip.continue_to(t_end=slip.t_final + 1e6, stop_on=("torsional_slip",))
         return Crossing(period=stick.t_final, stick_time=stick.t_final - slip.t_final,
                         trace=None, slip=slip, stick=stick)
+
+
+class IteratedSection:
+    """The return map of the full model iterated ``cycles`` times: ``cycles`` stick exits per period.
+
+    A periodic orbit that sticks ``k`` times per period (period-``k`` stick-slip: the
+    spacing of the stick exits repeats every ``k`` exits) is a fixed point of ``P^k``, not of
+    ``P``.  One evaluation is one run from the section state through ``k`` sticks: the
+    first trip by :meth:`FullSection.cross` (the history given by the state), the next
+    ones continuing the same run (:meth:`FullSection.first_crossing`), so the integrator
+    knows all of its past, as in a long simulation.
+
+    Parameters
+    ----------
+    section : FullSection
+    cycles : int
+        Stick exits per period, ``1 <= cycles <=`` :data:`MAX_CYCLES`.
+    """
+
+    model = "full"
+
+    def __init__(self, section: FullSection, cycles: int) -> None:
+        self.section = section
+        self.cycles = cycles
+        self.params = section.params
+        self.dt = section.dt
+        self.max_time = section.max_time
+
+    def cross(self, state: Profile, record_every: int = 0) -> Crossing:
+        """Run from the section state ``state`` through ``cycles`` stick exits.
+
+        The returned :class:`Crossing` holds the whole period (``period`` and
+        ``stick_time`` summed over the laps), the last lap's runs and trace, and the
+        laps themselves.
+        """
+        laps = [self.section.cross(state, record_every)]
+        for _ in range(self.cycles - 1):
+            before = laps[-1].stick
+            lap = self.section.first_crossing(before)
+            laps.append(dataclasses.replace(lap, period=lap.stick.t_final - before.t_final))
+        return Crossing(period=sum(lap.period for lap in laps),
+                        stick_time=sum(lap.stick_time for lap in laps), trace=laps[-1].trace,
+                        slip=laps[-1].slip, stick=laps[-1].stick, laps=tuple(laps))
+
+    def first_crossing(self, result: SimulationResult) -> Crossing:
+        """Continue ``result`` to its next torsional stick exit (one lap: the start of a period)."""
+        return self.section.first_crossing(result)
 
 
 def _arrival(slip, period):

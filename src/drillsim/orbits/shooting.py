@@ -40,7 +40,7 @@ from ..result import SimulationResult
 from .krylov import difference_quotient, leading_eigenvalues, newton_krylov
 from .measure import speed_extrema
 from .profile import Profile, StructureChange, Trace
-from .section import MODELS, FullSection, NoReturn, ReducedSection
+from .section import MAX_CYCLES, MODELS, FullSection, IteratedSection, NoReturn, ReducedSection
 
 if TYPE_CHECKING:
     from collections.abc import Callable, Sequence
@@ -75,9 +75,11 @@ class PeriodicOrbit:
     dt : float
         Step of the integrator.
     period : float
-        Time from a torsional stick exit to the next.
+        Time from a torsional stick exit to the same exit one period later (``cycles``
+        exits on).
     stick, slip : float
-        Durations of the torsional stick and of the slip in one period.
+        Durations of the torsional sticks and of the slips in one period (summed over
+        its ``cycles`` sticks).
     dtheta_max, dtheta_min : float
         Extremes of ``Theta'`` over the period (refined between samples,
         :func:`~drillsim.orbits.measure.speed_extrema`); ``dtheta_min = 0`` (the stick).
@@ -112,7 +114,13 @@ class PeriodicOrbit:
         ``slip_up``): the orbit's switching pattern.
     options : dict
         The section's options (``dt`` as given, or None for the default; the reduced
-        model's ``law`` and ``cutoff``), so that the orbit can be followed.
+        model's ``law`` and ``cutoff``; ``cycles``), so that the orbit can be followed.
+    cycles : int
+        Torsional stick exits per period: the orbit is a fixed point of the section map
+        iterated ``cycles`` times (period-``cycles`` stick-slip).
+    spacings, sticks : ndarray, shape (cycles,)
+        The time from each stick exit of the period to the next, and the stick that ends
+        each of these laps, in order (``spacings`` sums to ``period``).
     """
 
     params: Params
@@ -136,6 +144,9 @@ class PeriodicOrbit:
     orbit: SimulationResult
     switches: tuple = ()
     options: dict = dataclasses.field(default_factory=dict)
+    cycles: int = 1
+    spacings: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(0))
+    sticks: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(0))
 
     @property
     def leading_multiplier(self) -> complex:
@@ -150,8 +161,13 @@ class PeriodicOrbit:
 
 
 def make_section(params: Params, model: str = "full", dt: float | None = None,
-                 law: str = "analytical", cutoff: str = "omega_s") -> FullSection | ReducedSection:
-    """The section map of ``model`` for ``params`` (``law``, ``cutoff``: reduced model only)."""
+                 law: str = "analytical", cutoff: str = "omega_s",
+                 cycles: int = 1) -> FullSection | ReducedSection | IteratedSection:
+    """The section map of ``model`` for ``params``, iterated ``cycles`` times.
+
+    ``law``, ``cutoff``: reduced model only; ``cycles > 1``: full model only (the reduced
+    model's map is constant, so its only orbit crosses the section once per period).
+    """
     if not isinstance(params, Params):
         raise ValueError(f"params must be a drillsim.Params, got {type(params).__name__}")
     if model not in MODELS:
@@ -159,14 +175,23 @@ def make_section(params: Params, model: str = "full", dt: float | None = None,
     if not params.drilling:
         raise ValueError(f"W0 = {params.W0:g} <= lam = {params.lam:g}: the bit does not drill, "
                          "there is no stick-slip orbit")
+    if isinstance(cycles, bool) or not isinstance(cycles, (int, np.integer)) or \
+            not 1 <= cycles <= MAX_CYCLES:
+        raise ValueError(f"cycles must be an integer in [1, {MAX_CYCLES}], got {cycles!r}")
+    cycles = int(cycles)
+    if cycles > 1 and model != "full":
+        raise ValueError(f"cycles = {cycles} needs model = 'full': the reduced model's section "
+                         "map is constant, its only orbit has one stick per period")
     if dt is not None:
         dt = _check("dt", dt, lambda v: 0 < v < params.tau_n0 / 4,
                     f"0 < dt < tau_n0/4 = {params.tau_n0 / 4:.6g}")
     if model == "full":
         section = FullSection(params, dt)
+        if cycles > 1:
+            section = IteratedSection(section, cycles)
     else:
         section = ReducedSection(params, dt, law=law, cutoff=cutoff)
-    section.options = {"dt": dt, "law": law, "cutoff": cutoff}
+    section.options = {"dt": dt, "law": law, "cutoff": cutoff, "cycles": cycles}
     return section
 
 
@@ -353,7 +378,8 @@ def _guess_trace(section, guess, transient):
 def periodic_orbit(params: Params, guess: SimulationResult | Trace | PeriodicOrbit | None = None, *,
                    model: str = "full", dt: float | None = None, tol: float = 1e-10,
                    transient: float = 100.0, max_iter: int = 10, multipliers: int = 6,
-                   law: str = "analytical", cutoff: str = "omega_s") -> PeriodicOrbit:
+                   law: str = "analytical", cutoff: str = "omega_s",
+                   cycles: int = 1) -> PeriodicOrbit:
     """The stick-slip periodic orbit of the full or the reduced model, with its stability.
 
     Parameters
@@ -379,6 +405,12 @@ def periodic_orbit(params: Params, guess: SimulationResult | Trace | PeriodicOrb
         How many Floquet multipliers to compute (0: none, and ``stable`` is then True).
     law, cutoff : str
         The reduced model's law and cutoff (:func:`drillsim.torsional.simulate`).
+    cycles : int
+        Torsional stick exits per period (full model): the orbit is sought as a fixed
+        point of the section map iterated ``cycles`` times (period-``cycles``
+        stick-slip, e.g. 2 where a long run's stick-exit spacing alternates between two
+        values; :attr:`~drillsim.orbits.Attractor.cycles` measures it), and its
+        multipliers are those of the iterated map.
 
     Returns
     -------
@@ -394,7 +426,7 @@ def periodic_orbit(params: Params, guess: SimulationResult | Trace | PeriodicOrb
     ValueError
         For invalid arguments.
     """
-    section = make_section(params, model, dt, law, cutoff)
+    section = make_section(params, model, dt, law, cutoff, cycles)
     tol = _check("tol", tol, lambda v: v > 0, "tol > 0")
     transient = _check("transient", transient, lambda v: v > 0, "transient > 0")
     if model == "reduced":
@@ -420,8 +452,14 @@ def finish(found: dict, multipliers: int) -> PeriodicOrbit:
         values, errors = np.zeros(0, dtype=complex), np.zeros(0)
     period = crossing.period
     end = crossing.stick
-    orbit = end.continue_to(t_end=end.t_final + 2.0 * period, stop_on=("torsional_slip",),
-                            record_every=1)
+    laps = crossing.laps or (crossing,)
+    if len(laps) == 1:
+        orbit = end.continue_to(t_end=end.t_final + 2.0 * period, stop_on=("torsional_slip",),
+                                record_every=1)
+    else:
+        # through all the period's exits: its end is the exit one period on, to the orbit's
+        # residual (inside the stick, where Theta' = 0)
+        orbit = end.continue_to(t_end=end.t_final + period, stop_on=(), record_every=1)
     high, low = speed_extrema(orbit)
     params = section.params
     if section.model == "full":
@@ -435,8 +473,10 @@ def finish(found: dict, multipliers: int) -> PeriodicOrbit:
         multipliers=values, multiplier_errors=errors,
         stable=bool(np.all(np.abs(values) < 1.0)), iterations=found["iterations"],
         evaluations=runs, mean_rate_of_penetration=float(rop), profile=profile,
-        trace=crossing.trace, orbit=orbit, switches=switching_pattern(crossing.slip.events),
-        options=dict(section.options))
+        trace=crossing.trace, orbit=orbit, switches=switching_pattern(crossing.events),
+        options=dict(section.options), cycles=len(laps),
+        spacings=np.array([lap.period for lap in laps]),
+        sticks=np.array([lap.stick_time for lap in laps]))
 
 
 #: The axial mode switches of :func:`switching_pattern`.
