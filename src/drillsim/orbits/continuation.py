@@ -184,11 +184,14 @@ class Branch:
 class _Problem:
     """The section maps of one model along one parameter, and the branch coordinates.
 
-    The pseudo-arclength condition lives in the plane of three numbers every orbit has,
+    The pseudo-arclength condition lives in the space of a few numbers every orbit has,
     whatever its nodes: the period, the stick time and the parameter, each scaled by its
     value at the first orbit (``Q``).  So the secant and the predicted point need no
     common representation of two profiles, and the condition holds through a fold in the
-    parameter (where the period and the stick still change).
+    parameter (where the period and the stick still change).  For a period-``k`` orbit
+    (``k > 1``) the period is replaced by its ``k`` exit spacings (each scaled by the
+    period): near a period doubling they tell the doubled orbit from the orbit it was
+    born from, where the period and the stick barely differ.
     """
 
     def __init__(self, orbit, parameter):
@@ -197,7 +200,7 @@ class _Problem:
         self.parameter = parameter
         self.options = dict(orbit.options)
         start = float(getattr(orbit.params, parameter))
-        self.scale = np.array([orbit.period, orbit.period, abs(start) if start else 1.0])
+        self.scale = np.array([orbit.period] * (orbit.cycles + 1) + [abs(start) if start else 1.0])
 
     def section(self, value):
         params = self.base.replace(**{self.parameter: float(value)})
@@ -206,11 +209,16 @@ class _Problem:
     def value(self, orbit):
         return float(getattr(orbit.params, self.parameter))
 
-    def coordinates(self, period, stick, value):
-        return np.array([period, stick, value]) / self.scale
+    def coordinates(self, spacings, stick, value):
+        return np.array([*spacings, stick, value]) / self.scale
+
+    def crossing_q(self, crossing, value):
+        """``Q`` of a return of the section map (its laps' spacings for ``k > 1``)."""
+        spacings = [lap.period for lap in crossing.laps] if crossing.laps else [crossing.period]
+        return self.coordinates(spacings, crossing.stick_time, value)
 
     def q(self, orbit):
-        return self.coordinates(orbit.period, orbit.stick, self.value(orbit))
+        return self.coordinates(orbit.spacings, orbit.stick, self.value(orbit))
 
 
 def _corrected(problem, before, last, ds, tol, multipliers):
@@ -223,11 +231,11 @@ def _corrected(problem, before, last, ds, tol, multipliers):
     q_a, q_b = problem.q(before), problem.q(last)
     tangent = (q_b - q_a) / np.linalg.norm(q_b - q_a)
     q_pred = q_b + ds * tangent
-    p_pred = q_pred[2] * problem.scale[2]
+    p_pred = q_pred[-1] * problem.scale[-1]
     trace = None if last.profile is None else problem.section(p_pred).cross(last.profile).trace
 
     def constraint(crossing, value):
-        return tangent @ (problem.coordinates(crossing.period, crossing.stick_time, value) - q_pred)
+        return tangent @ (problem.crossing_q(crossing, value) - q_pred)
 
     found = correct(problem.section, trace, p_pred, constraint, tol=tol, max_iter=8)
     return finish(found, multipliers), found["iterations"]
@@ -274,7 +282,8 @@ def _test(kind, orbit):
 def continue_orbit(orbit: PeriodicOrbit, parameter: str, *, step: float = 0.05,
                    bounds: tuple[float, float] | None = None, max_points: int = 100,
                    min_step: float | None = None, max_step: float | None = None, tol: float = 1e-10,
-                   multipliers: int = 6, locate: bool = True) -> Branch:
+                   multipliers: int = 6, locate: bool = True,
+                   second: PeriodicOrbit | None = None) -> Branch:
     """Follow a stick-slip orbit as one parameter changes.
 
     Parameters
@@ -300,6 +309,12 @@ def continue_orbit(orbit: PeriodicOrbit, parameter: str, *, step: float = 0.05,
     locate : bool
         Locate folds and stability changes by bisection (else report them between the
         two points that bracket them).
+    second : PeriodicOrbit, optional
+        The branch's second point (the same model and ``cycles``): the branch goes on
+        along the secant from ``orbit`` through it, instead of starting with a natural
+        step of ``step`` (whose sign is then ignored).  For a branch that is not a graph
+        over the parameter where it starts, as the doubled branch at a period doubling
+        (:func:`~drillsim.orbits.doubled_branch`).
 
     Returns
     -------
@@ -327,10 +342,13 @@ def continue_orbit(orbit: PeriodicOrbit, parameter: str, *, step: float = 0.05,
     else:
         lo, hi = -math.inf, math.inf
     branch = Branch(parameter=parameter, orbits=[orbit], special=[])
+    if second is not None and (not isinstance(second, PeriodicOrbit)
+                               or second.cycles != orbit.cycles or second.model != orbit.model):
+        raise ValueError("second must be a PeriodicOrbit of the same model and cycles as orbit")
 
     # the second point by a natural step, halved until it converges
     first = step
-    while True:
+    while second is None:
         value = min(max(start + first, lo), hi)
         try:
             second = _natural(problem, orbit, value, tol, multipliers)
@@ -344,7 +362,7 @@ def continue_orbit(orbit: PeriodicOrbit, parameter: str, *, step: float = 0.05,
     branch.runs += orbit.evaluations + second.evaluations
     # arclength steps in the scaled branch coordinates Q
     ds = float(np.linalg.norm(problem.q(second) - problem.q(orbit)))
-    min_ds, max_ds = min_step / problem.scale[2], max_step / problem.scale[2]
+    min_ds, max_ds = min_step / problem.scale[-1], max_step / problem.scale[-1]
     while len(branch.orbits) < max_points:
         before, last = branch.orbits[-2], branch.orbits[-1]
         if not lo < problem.value(last) < hi:

@@ -21,7 +21,7 @@ if TYPE_CHECKING:
     from collections.abc import Callable
 
 __all__ = ["arnoldi", "gmres", "NewtonResult", "newton_krylov", "leading_eigenvalues",
-           "difference_quotient"]
+           "difference_quotient", "eigenvector_near"]
 
 
 def arnoldi(matvec: Callable[[np.ndarray], np.ndarray], start: np.ndarray, steps: int) -> tuple:
@@ -234,3 +234,25 @@ def leading_eigenvalues(matvec: Callable[[np.ndarray], np.ndarray], size: int, c
         else np.zeros(k)
     order = np.argsort(-np.abs(values))[:count]
     return values[order], errors[order]
+
+
+def eigenvector_near(matvec: Callable[[np.ndarray], np.ndarray], size: int, target: float,
+                     steps: int = 12, seed: int = 0) -> tuple:
+    """The real eigenvalue nearest ``target`` of a matrix known through products, and its vector.
+
+    Arnoldi's method from a random vector (``steps`` products); the Ritz vector of the
+    Ritz value nearest ``target`` is returned with unit 2-norm (real part: the value
+    sought is real, e.g. the multiplier -1 of a period doubling).
+
+    Returns
+    -------
+    value : float
+    vector : ndarray, shape (size,)
+    """
+    start = np.random.default_rng(seed).standard_normal(size)
+    basis, hessenberg = arnoldi(matvec, start, min(size, steps))
+    k = hessenberg.shape[1]
+    values, vectors = np.linalg.eig(hessenberg[:k, :k])
+    i = int(np.argmin(np.abs(values - target)))
+    vector = np.real(basis[:, :k] @ vectors[:, i])
+    return float(np.real(values[i])), vector / np.linalg.norm(vector)
