@@ -1,8 +1,10 @@
 """A figure beyond the paper: the bifurcation diagram of the stick-slip cycle against omega0.
 
-For a base case, over ``omega0`` from 0.5 to 12: the attractors of an upward and a
-downward sweep carrying the state (points), the branches of stick-slip periodic orbits
-(max and min of ``Theta'``; solid where stable, dashed where not), the equilibrium
+For a base case, over ``omega0`` from 0.5 to 12: every attractor reached from a family of
+starts (the sweeps carrying the state up and down, the paper's start, the nearly stopped
+bit, seeded perturbations; points, by kind), the branches of stick-slip periodic orbits
+of every period found (max and min of ``Theta'``; solid where stable, dashed where not),
+the equilibrium
 ``Theta' = omega0`` with the stability of its axial and torsional roots, and the reduced
 model's (5.7) stick-slip orbit.  The numbers come from
 :func:`drillsim.orbits.bifurcation_diagram`; this module only draws them
@@ -85,24 +87,26 @@ def diagram_figure(data: dict | None = None, base: str = "fig11", quick: bool = 
              label="equilibrium $\\Theta' = \\omega_o$ (unstable)")
     top.plot(values, data["reduced_max"], color="tab:green", lw=1.0, alpha=0.8,
              label="reduced model (5.7): stick-slip orbit, max")
-    for sweep, marker, color in (("up", "^", "tab:blue"), ("down", "v", "tab:red")):
-        for name in ("dtheta_max", "dtheta_min"):
-            top.plot(values, data[f"{sweep}_{name}"], marker, ms=3.5, color=color, alpha=0.6,
-                     ls="none", label=f"sweep {sweep}: attractor" if name == "dtheta_max"
-                     else None)
-        cycles = np.asarray(data[f"{sweep}_cycles"])
-        locked = cycles == 1
-        top.plot(values[locked], np.asarray(data[f"{sweep}_dtheta_max"])[locked], marker,
-                 ms=6, mfc="none", color=color, ls="none")
-    first = True
-    for x, high, low, stable, special in _branches(data):
+    kinds = np.asarray(data["attractor_kind"])
+    at = np.asarray(data["attractor_value"])
+    for group in _attractor_groups(kinds):
+        marker, color, label = _ATTRACTOR_STYLE.get(group, _ATTRACTOR_STYLE["period-k"])
+        chosen = kinds == group if group != "period-k" else np.array(
+            [k.startswith("period-") and k not in _ATTRACTOR_STYLE for k in kinds])
+        for name in ("attractor_max", "attractor_min"):
+            top.plot(at[chosen], np.asarray(data[name])[chosen], marker, ms=3.5, color=color,
+                     alpha=0.7, ls="none", label=label if name == "attractor_max" else None)
+    labelled = set()
+    for i, (x, high, low, stable, special) in enumerate(_branches(data)):
+        cycles = int(data.get(f"branch{i}_cycles", 1))
+        color = _BRANCH_COLORS.get(cycles, "tab:olive")
         for part, steady in _segments(x, stable):
-            style = dict(color="k", lw=1.6 if steady else 1.0, ls="-" if steady else "--")
+            style = dict(color=color, lw=1.6 if steady else 1.0, ls="-" if steady else "--")
             top.plot(x[part], high[part], **style,
-                     label=("orbit branches (solid: stable, dashed: unstable)" if first
-                            else None))
+                     label=(f"period-{cycles} orbits (solid: stable, dashed: unstable)"
+                            if cycles not in labelled else None))
             top.plot(x[part], low[part], **style)
-            first = False
+            labelled.add(cycles)
         for entry in special:
             kind, at = entry.split("@")
             if kind in ("fold", "period_doubling", "torus", "branch_point"):
@@ -110,7 +114,8 @@ def diagram_figure(data: dict | None = None, base: str = "fig11", quick: bool = 
     top.set_ylabel("$\\Theta'$: max and min over the attractor / orbit")
     p = data["params"]
     top.set_title(f"{data['base']}: n={p['n']}, psi={p['psi']:g}, beta={p['beta']:g}, "
-                  f"lam={p['lam']:g}, W0={p['W0']:g}; circles: the sweep repeats every cycle",
+                  f"lam={p['lam']:g}, W0={p['W0']:g}; points: the attractors from "
+                  f"{len(data['starts'])} starts ({', '.join(data['starts'])})",
                   fontsize=9)
     top.legend(fontsize=7, loc="upper left")
     top.grid(alpha=0.3)
@@ -129,6 +134,28 @@ def diagram_figure(data: dict | None = None, base: str = "fig11", quick: bool = 
     return fig
 
 
+#: Marker, colour and legend of each kind of attractor.
+_ATTRACTOR_STYLE = {
+    "equilibrium": ("s", "0.3", "attractor: equilibrium"),
+    "oscillation": ("o", "tab:cyan", "attractor: oscillation without stick"),
+    "period-1": ("^", "tab:blue", "attractor: period-1 stick-slip"),
+    "period-2": ("v", "tab:orange", "attractor: period-2 stick-slip"),
+    "period-k": ("D", "tab:green", "attractor: period-k stick-slip, k > 2"),
+    "irregular": ("x", "tab:red", "attractor: irregular stick-slip"),
+    "stick_slip": ("+", "tab:pink", "attractor: stick-slip, too few sticks to classify"),
+}
+
+#: Colour of the branches of period-k orbits.
+_BRANCH_COLORS = {1: "k", 2: "tab:orange", 4: "tab:green", 8: "tab:purple"}
+
+
+def _attractor_groups(kinds):
+    groups = [g for g in _ATTRACTOR_STYLE if g != "period-k" and np.any(kinds == g)]
+    if any(k.startswith("period-") and k not in _ATTRACTOR_STYLE for k in kinds):
+        groups.append("period-k")
+    return groups
+
+
 def diagram_summary(data: dict) -> str:
     """What the diagram shows that a brute-force map does not, in a few sentences."""
     values = np.asarray(data["values"])
@@ -142,6 +169,13 @@ def diagram_summary(data: dict) -> str:
     text = [f"{len(windows)} stable stick-slip orbit window(s) found by continuation: "
             + "; ".join(f"[{a:.4f}, {b:.4f}] ({', '.join(s) or 'no special point'})"
                         for a, b, s in windows) + "."]
+    kinds = list(data["attractor_kind"])
+    counts = {k: kinds.count(k) for k in sorted(set(kinds))}
+    several = [v for v in values if np.sum(np.asarray(data["attractor_value"]) == v) > 1]
+    text.append(f"From {len(data['starts'])} starts: " + ", ".join(
+        f"{n} {k}" for k, n in counts.items()) + f" attractor(s) over {values.size} values; "
+        f"more than one at {len(several)} value(s)"
+        f"{': ' + ', '.join(f'{v:g}' for v in several) if several else ''}.")
     text.append(f"The sweeps repeat every cycle at {int(np.sum(up == 1))} (up) and "
                 f"{int(np.sum(down == 1))} (down) of {values.size} values; they differ at "
                 f"{len(differs)} value(s){': ' + ', '.join(f'{v:g}' for v in differs) if differs else ''}.")
@@ -156,12 +190,15 @@ def diagram_summary(data: dict) -> str:
 def _entry(base, title):
     return GalleryEntry.beyond(
         f"orbits-{base}", title,
-        shows="Stick-slip orbits (stable and unstable), the equilibrium and the up and down "
-              "sweeps against omega0: windows, folds and coexistence.",
-        caption=f"{title}  Points: the attractors of an upward and a downward sweep that "
-                "carry the state; black: the branches of stick-slip periodic orbits (solid "
-                "stable, dashed unstable); dashed grey: the equilibrium; green: the reduced "
-                "model's orbit; below: the real parts of the equilibrium's roots.",
+        shows="Stick-slip orbits of every period found (stable and unstable), the equilibrium "
+              "and the attractors from many starts against omega0: windows, period "
+              "doublings, folds and coexistence.",
+        caption=f"{title}  Points: every attractor reached from a family of starts (the "
+                "sweeps carrying the state up and down, the paper's start, the nearly stopped "
+                "bit, seeded perturbations), by kind; lines: the branches of stick-slip "
+                "periodic orbits of each period found (solid stable, dashed unstable); dashed "
+                "grey: the equilibrium; green: the reduced model's orbit; below: the real "
+                "parts of the equilibrium's roots.",
         data=lambda quick=False, base=base: diagram_data(base, quick),
         draw=lambda data: diagram_figure(data),
         parameters=f"drillsim's base case {base!r} ({BASES[base]}); omega0 from "

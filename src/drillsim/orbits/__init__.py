@@ -16,12 +16,17 @@ objects behind what is seen:
   (:mod:`~drillsim.orbits.equilibrium`);
 - :func:`hysteresis` -- upward and downward sweeps carrying the state from point to
   point (:mod:`~drillsim.orbits.hysteresis`);
+- :func:`attractors` -- the attractors reached from a family of starts at each value,
+  classified, with the starts that reach each (:mod:`~drillsim.orbits.attractors`);
+- :func:`double_period`, :func:`doubled_branch` -- branch switching at a period
+  doubling onto the branch of twice the period (:mod:`~drillsim.orbits.switching`);
 - :func:`bifurcation_diagram` -- all of these over one parameter range
   (:mod:`~drillsim.orbits.diagram`).
 
 See ``docs/orbits.md``.
 """
 
+from .attractors import Atlas, FoundAttractor, Start, attractors, starts
 from .continuation import PARAMETERS, SPECIAL_KINDS, Branch, SpecialPoint, continue_orbit
 from .diagram import Diagram, bifurcation_diagram
 from .equilibrium import EquilibriumStability, axial_threshold, characteristic_roots
@@ -31,10 +36,12 @@ from .measure import Attractor, attractor, cycle_statistics, speed_extrema
 from .profile import Profile, Trace
 from .section import NoReturn
 from .shooting import PeriodicOrbit, ShootingError, periodic_orbit
+from .switching import double_period, doubled_branch
 
 __all__ = ["periodic_orbit", "PeriodicOrbit", "ShootingError", "NoReturn", "Profile", "Trace",
            "continue_orbit", "Branch", "SpecialPoint", "PARAMETERS", "SPECIAL_KINDS",
            "equilibrium_stability", "EquilibriumStability", "characteristic_roots",
            "axial_threshold", "hysteresis", "follow_attractor", "Hysteresis", "SweepPoint",
            "carry", "attractor", "Attractor", "speed_extrema", "cycle_statistics",
-           "bifurcation_diagram", "Diagram"]
+           "bifurcation_diagram", "Diagram", "attractors", "Atlas", "FoundAttractor", "Start",
+           "starts", "double_period", "doubled_branch"]

@@ -3,13 +3,17 @@
 :func:`bifurcation_diagram` puts on one range of a parameter (the rotary speed by
 default):
 
-1. the attractors of an upward and a downward sweep carrying the state
-   (:func:`~drillsim.orbits.hysteresis`): the extremes of ``Theta'``, the regime and, for
-   stick-slip, whether it repeats every cycle;
+1. the attractors reached from a family of starts (:func:`~drillsim.orbits.attractors`):
+   an upward and a downward sweep carrying the state (:func:`~drillsim.orbits.hysteresis`),
+   the paper's start, the nearly stopped bit and seeded perturbations; each classified
+   (equilibrium, oscillation, period-``k`` stick-slip, irregular) with the starts that
+   reach it;
 2. the branches of stick-slip periodic orbits (:func:`~drillsim.orbits.continue_orbit`),
-   each started from a sweep point whose attractor repeats every cycle (a stable orbit,
-   found by :func:`~drillsim.orbits.periodic_orbit` from that run) and followed both ways
-   until it ends (fold, switching, grazing, bound);
+   each started from an attractor that is period-``k`` stick-slip (a stable orbit of the
+   section map iterated ``k`` times, found by :func:`~drillsim.orbits.periodic_orbit` from
+   that run) and followed both ways until it ends (fold, switching, grazing, bound); at
+   each period doubling met, the doubled branch (:func:`~drillsim.orbits.doubled_branch`),
+   and so on down the cascade up to :data:`MAX_DIAGRAM_CYCLES` exits per period;
 3. the stability of nominal drilling (:mod:`~drillsim.orbits.equilibrium`): the real parts
    of the rightmost axial and torsional roots, and the speed where the axial pair
    crosses, against ``omega_s``;
@@ -25,16 +29,20 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ..params import Params
+from .attractors import attractors
 from .continuation import PARAMETERS, Branch, continue_orbit
 from .equilibrium import axial_threshold, stability
-from .hysteresis import hysteresis
 from .section import NoReturn
 from .shooting import ShootingError, periodic_orbit
+from .switching import doubled_branch
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
 
-__all__ = ["Diagram", "bifurcation_diagram"]
+__all__ = ["Diagram", "bifurcation_diagram", "MAX_DIAGRAM_CYCLES"]
+
+#: The longest period (stick exits per period) whose orbits the diagram follows.
+MAX_DIAGRAM_CYCLES = 8
 
 
 @dataclasses.dataclass
@@ -50,8 +58,11 @@ class Diagram:
         The sweep's values.
     sweeps : drillsim.orbits.hysteresis.Hysteresis
         The upward and downward sweeps.
+    atlas : drillsim.orbits.attractors.Atlas
+        Every attractor found at each value, with the starts that reach it (the sweeps
+        among them).
     branches : list of Branch
-        The orbit branches.
+        The orbit branches (period-``k`` for every ``k`` met: ``branch.orbits[0].cycles``).
     axial_real, torsional_real : ndarray
         Real parts of the rightmost axial root and of the torsional root of the
         linearisation at each value.
@@ -65,6 +76,7 @@ class Diagram:
     parameter: str
     values: np.ndarray
     sweeps: object
+    atlas: object
     branches: list
     axial_real: np.ndarray
     torsional_real: np.ndarray
@@ -86,8 +98,16 @@ class Diagram:
             cycles = self.sweeps.column(sweep, "cycles")
             out[f"{sweep}_cycles"] = np.array([-1 if c is None else c for c in cycles])
             out[f"{sweep}_regime"] = [str(r) for r in self.sweeps.column(sweep, "regime")]
+        rows = [(v, f) for v, here in zip(self.atlas.values, self.atlas.found) for f in here]
+        out["attractor_value"] = np.array([v for v, _ in rows])
+        out["attractor_kind"] = [f.kind for _, f in rows]
+        out["attractor_max"] = np.array([f.attractor.dtheta_max for _, f in rows])
+        out["attractor_min"] = np.array([f.attractor.dtheta_min for _, f in rows])
+        out["attractor_starts"] = ["+".join(f.starts) for _, f in rows]
+        out["starts"] = list(self.atlas.names)
         out["branches"] = len(self.branches)
         for i, branch in enumerate(self.branches):
+            out[f"branch{i}_cycles"] = int(branch.orbits[0].cycles)
             out[f"branch{i}_values"] = branch.values
             out[f"branch{i}_max"] = branch.dtheta_max
             out[f"branch{i}_min"] = branch.dtheta_min
@@ -99,9 +119,11 @@ class Diagram:
         return out
 
 
-def _covered(branches, value, period):
-    """Whether a branch already holds a stable orbit at ``value`` with this period."""
+def _covered(branches, value, period, cycles):
+    """Whether a branch of ``cycles`` exits per period already holds a stable orbit at ``value`` with this period."""
     for branch in branches:
+        if branch.orbits[0].cycles != cycles:
+            continue
         v, stable = branch.values, branch.stable
         if not np.any(stable):
             continue
@@ -115,7 +137,7 @@ def _covered(branches, value, period):
 def bifurcation_diagram(params: Params, values: ArrayLike, *, parameter: str = "omega0",
                         settle: float = 300.0, measure: float = 150.0, step: float | None = None,
                         max_points: int = 60, multipliers: int = 4,
-                        reduced: bool = True) -> Diagram:
+                        reduced: bool = True, seeds: int = 3) -> Diagram:
     """The bifurcation diagram of the stick-slip cycle over ``values`` of ``parameter``.
 
     Parameters
@@ -136,6 +158,9 @@ def bifurcation_diagram(params: Params, values: ArrayLike, *, parameter: str = "
         Multipliers per orbit (stability along the branches).
     reduced : bool
         Compute the reduced model's orbits too.
+    seeds : int
+        Seeded starts of the family (:func:`~drillsim.orbits.attractors`), besides the
+        sweeps, the paper's start and the nearly stopped bit.
 
     Returns
     -------
@@ -147,24 +172,31 @@ def bifurcation_diagram(params: Params, values: ArrayLike, *, parameter: str = "
         raise ValueError(f"parameter = {parameter!r} is not valid; valid values: "
                          f"{', '.join(PARAMETERS)}")
     values = np.sort(np.asarray(values, dtype=float))
-    sweeps = hysteresis(params, parameter, values, settle=settle, measure=measure)
+    atlas = attractors(params, parameter, values, seeds=seeds, settle=settle, measure=measure)
+    sweeps = atlas.sweeps
     step = (values[1] - values[0]) / 5.0 if step is None else float(step)
     bounds = (values[0], values[-1])
     branches = []
-    for point in sweeps.up + sweeps.down:
-        if point.attractor.regime != "stick_slip" or point.attractor.cycles != 1:
-            continue
-        if _covered(branches, point.value, point.attractor.period):
-            continue
-        here = params.replace(**{parameter: point.value})
-        try:
-            seed = periodic_orbit(here, guess=point.settled, multipliers=multipliers)
-        except (NoReturn, ShootingError):
-            continue
-        backward, forward = (continue_orbit(seed, parameter, step=sign * step, bounds=bounds,
-                                            max_points=max_points, multipliers=multipliers)
-                             for sign in (-1.0, 1.0))
-        branches.append(Branch.joined(backward, forward))
+    for value, here_found in zip(values, atlas.found):
+        for found in here_found:
+            cycles = found.attractor.cycles
+            if found.kind == "irregular" or found.attractor.regime != "stick_slip" or \
+                    cycles > MAX_DIAGRAM_CYCLES:
+                continue
+            if _covered(branches, value, cycles * found.attractor.period, cycles):
+                continue
+            here = params.replace(**{parameter: float(value)})
+            try:
+                seed = periodic_orbit(here, guess=found.settled, multipliers=multipliers,
+                                      cycles=cycles)
+            except (NoReturn, ShootingError):
+                continue
+            backward, forward = (continue_orbit(seed, parameter, step=sign * step,
+                                                bounds=bounds, max_points=max_points,
+                                                multipliers=multipliers)
+                                 for sign in (-1.0, 1.0))
+            branches.append(Branch.joined(backward, forward))
+    _cascades(branches, step, bounds, max_points, multipliers)
 
     axial_real = np.empty(values.size)
     torsional_real = np.empty(values.size)
@@ -190,6 +222,25 @@ def bifurcation_diagram(params: Params, values: ArrayLike, *, parameter: str = "
             reduced_max[i], reduced_min[i] = orbit.dtheta_max, orbit.dtheta_min
             reduced_period[i] = orbit.period
     return Diagram(params=params, parameter=parameter, values=values, sweeps=sweeps,
-                   branches=branches, axial_real=axial_real, torsional_real=torsional_real,
+                   atlas=atlas, branches=branches, axial_real=axial_real, torsional_real=torsional_real,
                    threshold=threshold, reduced_max=reduced_max, reduced_min=reduced_min,
                    reduced_period=reduced_period)
+
+
+def _cascades(branches, step, bounds, max_points, multipliers):
+    """Append the doubled branch of every period doubling met, and theirs in turn."""
+    queue = list(branches)
+    while queue:
+        branch = queue.pop(0)
+        if 2 * branch.orbits[0].cycles > MAX_DIAGRAM_CYCLES:
+            continue
+        for point in branch.special:
+            if point.kind != "period_doubling" or point.orbit is None:
+                continue
+            try:
+                doubled = doubled_branch(branch, point, step=step, bounds=bounds,
+                                         max_points=max_points, multipliers=multipliers)
+            except (NoReturn, ShootingError):
+                continue
+            branches.append(doubled)
+            queue.append(doubled)
