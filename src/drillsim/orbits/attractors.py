@@ -26,7 +26,13 @@ settled periodic orbit (``1e-9`` to ``1e-8`` at the default step) and well below
 differences between successive spacings of the irregular attractors met (``1e-4`` and
 more).  Runs of the same kind whose extremes of ``Theta'`` agree to
 ``SAME * omega0`` (and, for stick-slip, whose mean spacing agrees to ``SAME``
-relative) are the same attractor; which starts reach it is recorded.
+relative) are the same attractor; the irregular runs at one value count as one, and so
+do the oscillations: the extremes of a window of an irregular attractor differ by several
+per cent between runs on it, and the oscillations without stick converge slowly (about
+the unstable equilibrium, growing at the torsional pair's 3e-5 to 4e-5 above
+``omega0 = 9.16``, or modulated by the axial motion below), so their window extremes
+depend on where the start left them; telling coexisting attractors of these two kinds
+apart would need much longer runs.  Which starts reach each is recorded.
 """
 
 from __future__ import annotations
@@ -44,7 +50,7 @@ from .measure import Attractor, attractor
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
 
-__all__ = ["Start", "starts", "kind", "FoundAttractor", "Atlas", "attractors", "SAME",
+__all__ = ["Start", "starts", "kind", "ONE_PER_VALUE", "FoundAttractor", "Atlas", "attractors", "SAME",
            "PAPER_KICK", "STOPPED"]
 
 #: The paper's start: the rotary kick ``phi'(0)`` relative to ``omega0`` (``docs/model.md``).
@@ -54,6 +60,8 @@ STOPPED = -0.9
 #: Two runs reach the same attractor when their extremes of ``Theta'`` agree to this
 #: (relative to ``omega0``) and, in stick-slip, their mean exit spacing to this (relative).
 SAME = 1e-2
+#: The kinds counted as one attractor per value, whatever their measured extremes.
+ONE_PER_VALUE = ("equilibrium", "oscillation", "irregular", "bouncing", "failed")
 #: The seeded starts draw ``phi'(0) / omega0`` uniformly in this range.
 SEEDED_RANGE = (-0.95, 1.0)
 
@@ -116,7 +124,7 @@ class FoundAttractor:
         a = self.attractor
         if kind(other) != self.kind:
             return False
-        if self.kind in ("bouncing", "failed"):
+        if self.kind in ONE_PER_VALUE:
             return True
         close = (abs(a.dtheta_max - other.dtheta_max) <= SAME * omega0
                  and abs(a.dtheta_min - other.dtheta_min) <= SAME * omega0)
@@ -171,12 +179,19 @@ class Atlas:
                      self.sweeps if {"up", "down"} <= set(names) else None)
 
 
-def _add(here, found, name, settled, omega0):
+def _add(here, measured, name, settled):
+    """File the run ``measured`` (from the start ``name``) among the attractors ``here``."""
+    found = attractor(measured)
     for entry in here:
-        if entry.same(found, omega0):
+        if entry.same(found, measured.params.omega0):
             entry.starts.append(name)
             return
     here.append(FoundAttractor(kind(found), found, [name], settled))
+
+
+def _measured(run, settle, measure):
+    return run.continue_to(t_end=settle + measure, record_every=1) \
+        if run.status == "finished" else run
 
 
 def attractors(params: Params, parameter: str, values: ArrayLike, *, seeds: int = 3,
@@ -215,15 +230,13 @@ def attractors(params: Params, parameter: str, values: ArrayLike, *, seeds: int 
         names += ["up", "down"]
         for i in range(values.size):
             for name, point in (("up", swept.up[i]), ("down", swept.down[i])):
-                _add(found[i], point.attractor, name, point.settled,
-                     params.replace(**{parameter: float(values[i])}).omega0)
+                # the sweep keeps the settled run only: measured again from it
+                _add(found[i], _measured(point.settled, settle, measure), name, point.settled)
     names += [s.name for s in family]
     for i, value in enumerate(values):
         here = params.replace(**{parameter: float(value)})
         for start in family:
             run = simulate_fixed(here, t_end=settle, dt=dt, dphi0=start.kick * here.omega0,
                                  record_every=0)
-            measured = run.continue_to(t_end=settle + measure, record_every=1) \
-                if run.status == "finished" else run
-            _add(found[i], attractor(measured), start.name, run, here.omega0)
+            _add(found[i], _measured(run, settle, measure), start.name, run)
     return Atlas(parameter=parameter, values=values, found=found, names=names, sweeps=swept)

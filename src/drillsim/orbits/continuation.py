@@ -312,7 +312,8 @@ def continue_orbit(orbit: PeriodicOrbit, parameter: str, *, step: float = 0.05,
     second : PeriodicOrbit, optional
         The branch's second point (the same model and ``cycles``): the branch goes on
         along the secant from ``orbit`` through it, instead of starting with a natural
-        step of ``step`` (whose sign is then ignored).  For a branch that is not a graph
+        step of ``step``; ``|step|`` is then the first arclength step (in the scaled
+        coordinates, as ``min_step`` and ``max_step`` are).  For a branch that is not a graph
         over the parameter where it starts, as the doubled branch at a period doubling
         (:func:`~drillsim.orbits.doubled_branch`).
 
@@ -346,6 +347,7 @@ def continue_orbit(orbit: PeriodicOrbit, parameter: str, *, step: float = 0.05,
                                or second.cycles != orbit.cycles or second.model != orbit.model):
         raise ValueError("second must be a PeriodicOrbit of the same model and cycles as orbit")
 
+    given = second is not None
     # the second point by a natural step, halved until it converges
     first = step
     while second is None:
@@ -361,8 +363,9 @@ def continue_orbit(orbit: PeriodicOrbit, parameter: str, *, step: float = 0.05,
     branch.orbits.append(second)
     branch.runs += orbit.evaluations + second.evaluations
     # arclength steps in the scaled branch coordinates Q
-    ds = float(np.linalg.norm(problem.q(second) - problem.q(orbit)))
     min_ds, max_ds = min_step / problem.scale[-1], max_step / problem.scale[-1]
+    ds = float(np.linalg.norm(problem.q(second) - problem.q(orbit))) if not given else \
+        abs(step) / problem.scale[-1]
     while len(branch.orbits) < max_points:
         before, last = branch.orbits[-2], branch.orbits[-1]
         if not lo < problem.value(last) < hi:

@@ -131,8 +131,8 @@ def doubled_branch(branch: Branch, point: SpecialPoint | None = None, *, step: f
     Its first two orbits are :func:`double_period`'s at ``amplitude`` and twice that;
     the branch is followed along their secant, away from the point (to whichever side
     of it the branch lies: beyond it for a supercritical doubling, before it for a
-    subcritical one).  ``step`` sets the limits of the arclength step (``|step| / 64``
-    to ``8 |step|`` by default); ``bounds``, ``max_points``, ``tol``, ``multipliers`` and
+    subcritical one).  ``|step|`` is the first arclength step (in the parameter's
+    units; limits ``|step| / 64`` to ``8 |step|`` by default); ``bounds``, ``max_points``, ``tol``, ``multipliers`` and
     ``options`` (``min_step``, ``max_step``, ``locate``) are those of
     :func:`~drillsim.orbits.continue_orbit`.
     """
