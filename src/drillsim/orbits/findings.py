@@ -156,19 +156,22 @@ def _doubling_fig13():
     orbit = periodic_orbit(params)
     branch = continue_orbit(orbit, "omega0", step=0.002, bounds=(1.94, 1.96), max_points=20)
     point = next(s for s in branch.special if s.kind == "period_doubling")
-    doubled = doubled_branch(branch, point, step=0.002, max_points=12)
-    last = doubled.orbits[-1]
-    _, measured = long_run(last.params, settle=3000.0)
-    gap = aligned_gap(last.spacings, exit_spacings(measured))
+    last = doubled_branch(branch, point, step=0.002, max_points=12).orbits[-1]
+    settled, measured = long_run(last.params, settle=3000.0)
+    simulated = periodic_orbit(last.params, guess=settled, cycles=2)
+    gap = aligned_gap(last.spacings, simulated.spacings)
+    run_gap = aligned_gap(last.spacings, exit_spacings(measured))
     return Claim.bound(
-        "doubling-fig13", "Figures 12-13's case: the period doubling of the window below "
-        "1.95, and the doubled branch against a long run",
+        "doubling-fig13", "Figures 12-13's case: the period doubling that ends the window "
+        "below 1.953, and the doubled branch's orbit against Newton from a long run",
         paper="docs/orbits.md: a period doubling at 1.9527, the period-2 branch beyond it",
-        value=gap, upper=2e-5,
-        measured=(f"doubling at {point.value:.5f}; period-2 orbit at omega0 = "
-                  f"{last.params.omega0:.6f}, spacings "
-                  f"{', '.join(f'{s:.6f}' for s in last.spacings)}, {gap:.1e} from the run "
-                  f"after {3000:g} time units (|mu_1| = {abs(last.leading_multiplier):.3f})"))
+        value=gap, upper=1e-7,
+        measured=(f"doubling at {point.value:.5f}; the branch's period-2 orbit at omega0 = "
+                  f"{last.params.omega0:.6f} (spacings "
+                  f"{', '.join(f'{s:.6f}' for s in last.spacings)}, |mu_1| = "
+                  f"{abs(last.leading_multiplier):.3f}) is {gap:.1e} from the orbit Newton "
+                  f"finds from the run; the run itself, still converging at that multiplier, "
+                  f"{run_gap:.1e} after 3000 time units"))
 
 
 #: The findings: name -> function returning its :class:`~drillsim.claims.Claim`.
