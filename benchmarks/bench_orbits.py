@@ -10,12 +10,18 @@ In one run it measures
    method from a simulation's guess (a run of 100 time units from the default start,
    made beforehand and not timed), with its six leading multipliers: wall time (best of
    3), Newton steps, runs of the section map, residual, time per run;
-2. a 100-point continuation of that orbit in omega0 (first step 0.01, bounds 3.5 and
-   4.5): wall time, points, runs, the special points found;
-3. random parameter draws (psi log-uniform in [30, 300], beta in [0.1, 0.8], lam in
+2. one period-2 orbit: Figure 11's case at omega0 = 3.8, where the stick-exit spacing
+   alternates, by Newton's method on the section map iterated twice from a simulation's
+   guess (a run of 1500 time units, not timed), with six multipliers: wall time (best
+   of 3), runs, residual;
+3. a 100-point continuation of the first orbit in omega0 (first step 0.01, bounds 3.5
+   and 4.5): wall time, points, runs, the special points found;
+4. random parameter draws (psi log-uniform in [30, 300], beta in [0.1, 0.8], lam in
    [1, 5], W0 / lam in [1.2, 1.9], omega0 in [2, 6]): from a run of 1500 time units,
    is there a stick-slip orbit (and if not, why), and if so its residual and its period
-   and largest ``Theta'`` against the long run's own cycles.
+   and largest ``Theta'`` against the long run's own cycles.  The orbit is sought with
+   as many stick exits per period as the long run repeats after (period-k,
+   :attr:`~drillsim.orbits.Attractor.cycles`; 1 when it does not repeat).
 
 Options: ``--quick`` (one repeat, a 20-point continuation, 3 draws; implies
 ``--no-write``), ``--no-write`` (print the section instead of writing it), ``--draws N``,
@@ -36,8 +42,8 @@ import _report as R  # noqa: E402
 
 from drillsim import Params  # noqa: E402
 from drillsim.model import simulate_fixed  # noqa: E402
-from drillsim.orbits import (NoReturn, ShootingError, continue_orbit, cycle_statistics,  # noqa: E402
-                             periodic_orbit)
+from drillsim.orbits import (NoReturn, ShootingError, attractor, continue_orbit,  # noqa: E402
+                             cycle_statistics, periodic_orbit)
 from drillsim.orbits.section import FullSection  # noqa: E402
 
 COMMAND = "python benchmarks/bench_orbits.py"
@@ -54,6 +60,12 @@ def one_orbit(repeats):
         FullSection(params).cross(orbit.profile)
     per_run = (time.perf_counter() - start) / runs
     return best, orbit, per_run
+
+
+def period_two(repeats):
+    params = Params.preset("fig11").replace(omega0=3.8)
+    guess = simulate_fixed(params, t_end=1500.0, record_every=0)
+    return R.best_of(lambda: periodic_orbit(params, guess=guess, cycles=2), repeats)
 
 
 def continuation(orbit, points):
@@ -80,23 +92,26 @@ def random_draws(count, seed):
             row["outcome"] = f"the long run {run.status}"
             rows.append(row)
             continue
-        cycles = cycle_statistics(run.continue_to(t_end=1600.0, record_every=1))
+        measured = run.continue_to(t_end=1600.0, record_every=1)
+        cycles = cycle_statistics(measured)
         row["long_spread"] = float(np.ptp(cycles.periods)) if cycles.periods.size else np.nan
+        k = attractor(measured).cycles or 1
+        row["k"] = k
         start = time.perf_counter()
         try:
-            orbit = periodic_orbit(params, guess=run)
+            orbit = periodic_orbit(params, guess=run, cycles=k)
         except (NoReturn, ShootingError) as exc:
             row["outcome"] = f"{type(exc).__name__}: {str(exc).split(':')[0]}"
             row["seconds"] = time.perf_counter() - start
             rows.append(row)
             continue
         row["seconds"] = time.perf_counter() - start
-        row["outcome"] = "orbit"
+        row["outcome"] = f"period-{k} orbit"
         row["residual"] = orbit.residual
         row["mu"] = abs(orbit.leading_multiplier)
         if cycles.periods.size:
-            row["dT"] = abs(cycles.periods.mean() - orbit.period)
-            row["dmax"] = abs(cycles.dtheta_max.mean() - orbit.dtheta_max)
+            row["dT"] = abs(k * cycles.periods.mean() - orbit.period)
+            row["dmax"] = abs(cycles.dtheta_max.max() - orbit.dtheta_max)
         rows.append(row)
     return rows
 
@@ -104,6 +119,7 @@ def random_draws(count, seed):
 def body(info, quick, draws, seed):
     repeats = 1 if quick else 3
     t_orbit, orbit, per_run = one_orbit(repeats)
+    t_two, two = period_two(repeats)
     t_cont, branch = continuation(orbit, 20 if quick else 100)
     rows = random_draws(draws, seed)
     lines = [
@@ -118,6 +134,10 @@ def body(info, quick, draws, seed):
         f"the section map, residual {orbit.residual:.1e}) |",
         f"| one run of the section map (exit to exit, {orbit.period:.2f} time units) "
         f"| {1e3 * per_run:.2f} ms |",
+        f"| one period-2 orbit, Figure 11's case at omega0 = 3.8, Newton on the map iterated "
+        f"twice from a simulation's guess (best of {repeats}) | {t_two:.3f} s "
+        f"({two.evaluations} runs of the iterated map, residual {two.residual:.1e}, "
+        f"spacings {two.spacings[0]:.7f} and {two.spacings[1]:.7f}) |",
         f"| continuation in omega0, {len(branch.orbits)} points | {t_cont:.1f} s "
         f"({branch.runs} runs; {', '.join(f'{s.kind} at {s.value:.6g}' for s in branch.special)}) |",
         "",
@@ -134,9 +154,9 @@ def body(info, quick, draws, seed):
                      f"| {fmt('long_spread', '.1e')} | {row['outcome']} | {fmt('residual', '.1e')} "
                      f"| {fmt('mu', '.4f')} | {fmt('dT', '.1e')} | {fmt('dmax', '.1e')} "
                      f"| {fmt('seconds', '.2f')} |")
-    found = sum(r["outcome"] == "orbit" for r in rows)
-    lines += ["", f"{found} of {len(rows)} draws have a stick-slip orbit that Newton's method "
-              "finds from the run's state."]
+    found = sum(r["outcome"].endswith("orbit") for r in rows)
+    lines += ["", f"{found} of {len(rows)} draws have a stick-slip orbit (of the period the "
+              "long run repeats after) that Newton's method finds from the run's state."]
     return "\n".join(lines)
 
 
