@@ -18,8 +18,8 @@ In one run it measures
    and 4.5): wall time, points, runs, the special points found;
 4. random parameter draws (psi log-uniform in [30, 300], beta in [0.1, 0.8], lam in
    [1, 5], W0 / lam in [1.2, 1.9], omega0 in [2, 6]): from a run of 1500 time units,
-   is there a stick-slip orbit (and if not, why), and if so its residual and its period
-   and largest ``Theta'`` against the long run's own cycles.  The orbit is sought with
+   is there a stick-slip orbit (and if not, why), and if so its residual, and its exit
+   spacings (at the best cyclic shift) and largest ``Theta'`` against the long run's.  The orbit is sought with
    as many stick exits per period as the long run repeats after (period-k,
    :attr:`~drillsim.orbits.Attractor.cycles`; 1 when it does not repeat).
 
@@ -44,6 +44,7 @@ from drillsim import Params  # noqa: E402
 from drillsim.model import simulate_fixed  # noqa: E402
 from drillsim.orbits import (NoReturn, ShootingError, attractor, continue_orbit,  # noqa: E402
                              cycle_statistics, periodic_orbit)
+from drillsim.orbits.findings import aligned_gap  # noqa: E402
 from drillsim.orbits.section import FullSection  # noqa: E402
 
 COMMAND = "python benchmarks/bench_orbits.py"
@@ -110,7 +111,7 @@ def random_draws(count, seed):
         row["residual"] = orbit.residual
         row["mu"] = abs(orbit.leading_multiplier)
         if cycles.periods.size:
-            row["dT"] = abs(k * cycles.periods.mean() - orbit.period)
+            row["dT"] = aligned_gap(orbit.spacings, cycles.periods)
             row["dmax"] = abs(cycles.dtheta_max.max() - orbit.dtheta_max)
         rows.append(row)
     return rows
@@ -144,7 +145,7 @@ def body(info, quick, draws, seed):
         f"Random draws ({len(rows)}, seed {seed}; n = 6): from a run of 1500 time units,",
         "",
         "| psi | beta | lam | W0 | omega0 | long run: spread of the periods | outcome | "
-        "residual | abs(mu_1) | period vs long run | max Theta' vs long run | time |",
+        "residual | abs(mu_1) | exit spacings vs long run | max Theta' vs long run | time |",
         "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
     for row in rows:
