@@ -172,12 +172,15 @@ def diagram_summary(data: dict) -> str:
             + "; ".join(f"[{a:.4f}, {b:.4f}] ({', '.join(s) or 'no special point'})"
                         for a, b, s in windows) + "."]
     kinds = list(data["attractor_kind"])
+    at = np.asarray(data["attractor_value"])
     counts = {k: kinds.count(k) for k in sorted(set(kinds))}
-    several = [v for v in values if np.sum(np.asarray(data["attractor_value"]) == v) > 1]
+    several = [v for v in values if np.sum(at == v) > 1]
     text.append(f"From {len(data['starts'])} starts: " + ", ".join(
         f"{n} {k}" for k, n in counts.items()) + f" attractor(s) over {values.size} values; "
-        f"more than one at {len(several)} value(s)"
-        f"{': ' + ', '.join(f'{v:g}' for v in several) if several else ''}.")
+        f"more than one at {len(several)} value(s)" + (": " + "; ".join(
+            f"{v:g}: " + ", ".join(f"{kinds[i]} from {data['attractor_starts'][i]}"
+                                  for i in np.flatnonzero(at == v))
+            for v in several) if several else "") + ".")
     text.append(f"The sweeps repeat every cycle at {int(np.sum(up == 1))} (up) and "
                 f"{int(np.sum(down == 1))} (down) of {values.size} values; they differ at "
                 f"{len(differs)} value(s){': ' + ', '.join(f'{v:g}' for v in differs) if differs else ''}.")

@@ -25,7 +25,7 @@ from .shooting import periodic_orbit
 from .switching import doubled_branch
 
 __all__ = ["FINDINGS", "SLOW", "finding", "verdict", "FIG11", "FIG13", "SETTLE", "MEASURE",
-           "long_run", "exit_spacings", "aligned_gap", "measured_multipliers"]
+           "long_run", "exit_spacings", "aligned_gap", "measured_decay"]
 
 #: Figure 11's case and Figures 12-13's (as in :mod:`drillsim.figures.orbits`).
 FIG11 = Params.preset("fig11")
@@ -54,22 +54,29 @@ def aligned_gap(orbit_spacings: np.ndarray, measured: np.ndarray) -> float:
                      for s in range(k)))
 
 
-def measured_multipliers(orbit, eps: float = 1e-4, periods: int = 11) -> np.ndarray:
-    """The two leading multipliers of ``orbit`` measured in a run started off it.
+def measured_decay(orbit, eps: float = 1e-3, periods: int = 16, settled: float = 1e-3,
+                   floor: float = 1e-7) -> float:
+    """The leading multiplier of ``orbit`` (real) measured in a run started off it.
 
-    The profile is scaled by ``1 + eps``; the differences of the successive periods
-    (every ``orbit.cycles`` stick exits) then decay like the multipliers' powers, and a
-    two-term linear recurrence fitted to them gives their roots.
+    The profile is scaled by ``1 + eps``; the deviations ``d_i`` of the successive
+    periods (every ``orbit.cycles`` stick exits) from the orbit's then decay like the
+    powers of the multipliers.  Once the small ones have died out the ratio
+    ``d_{i+1} / d_i`` is the leading one: the first ratio within ``settled`` of the one
+    before is returned, using only deviations above ``floor`` (100 times the cycle-to-
+    cycle noise of a settled run's period).  NaN when none settles.
     """
     trace = dataclasses.replace(orbit.trace, x=orbit.trace.x * (1.0 + eps))
     state0, history = trace.history(orbit.params)
-    run = simulate_fixed(orbit.params, t_end=periods * orbit.period * 1.2, state0=state0,
+    run = simulate_fixed(orbit.params, t_end=periods * orbit.period, state0=state0,
                          history=history, dt=orbit.dt, record_every=0)
     exits = np.array([t for t, k in run.events if k == "torsional_slip"])
     ends = np.concatenate([[0.0], exits[orbit.cycles - 1::orbit.cycles]])
-    e = np.diff(np.diff(ends))[1:]
-    (a1, a2), *_ = np.linalg.lstsq(np.column_stack([e[1:-1], e[:-2]]), e[2:], rcond=None)
-    return np.roots([1.0, -a1, -a2])
+    d = np.diff(ends) - orbit.period
+    ratios = [d[i + 1] / d[i] for i in range(d.size - 1) if abs(d[i + 1]) > floor]
+    for before, ratio in zip(ratios, ratios[1:]):
+        if abs(ratio - before) < settled:
+            return float(ratio)
+    return float("nan")
 
 
 def _period_k(omega0, k):
@@ -93,18 +100,16 @@ def _period_k(omega0, k):
         holds=bool(cycles == k and gap < 1e-6 and orbit.stable), value=gap)
 
 
-def _multiplier_period_2():
-    params = FIG11.replace(omega0=3.8)
+def _multiplier_period_k(omega0, k):
+    params = FIG11.replace(omega0=omega0)
     settled, _ = long_run(params)
-    orbit = periodic_orbit(params, guess=settled, cycles=2)
-    measured = measured_multipliers(orbit)
-    lead = measured[np.argmax(np.abs(measured))]
+    orbit = periodic_orbit(params, guess=settled, cycles=k)
     mu = orbit.leading_multiplier
     return Claim.compare(
-        "multiplier-period-2-at-3.8", "omega0 = 3.8: leading multiplier of the period-2 "
-        "orbit (Jacobian of P^2) against the decay measured in a run",
+        f"multiplier-period-{k}-at-{omega0:g}", f"omega0 = {omega0:g}: leading multiplier of "
+        f"the period-{k} orbit (Jacobian of P^{k}) against the decay measured in a run",
         paper=f"docs/orbits.md: {mu.real:.4f} from the Jacobian",
-        value=float(np.real(lead)), target=float(np.real(mu)), abs=3e-3)
+        value=measured_decay(orbit), target=float(np.real(mu)), abs=3e-3)
 
 
 def _irregular_at_4_3():
@@ -180,7 +185,10 @@ FINDINGS = {
     "period-2-at-3.8": lambda: _period_k(3.8, 2),
     "period-2-at-4.75": lambda: _period_k(4.75, 2),
     "period-4-at-5.5": lambda: _period_k(5.5, 4),
-    "multiplier-period-2-at-3.8": _multiplier_period_2,
+    "multiplier-period-2-at-3.8": lambda: _multiplier_period_k(3.8, 2),
+    "multiplier-period-2-at-3.4": lambda: _multiplier_period_k(3.4, 2),
+    "multiplier-period-2-at-4.75": lambda: _multiplier_period_k(4.75, 2),
+    "multiplier-period-4-at-5.5": lambda: _multiplier_period_k(5.5, 4),
     "irregular-at-4.3": _irregular_at_4_3,
     "coexistence-at-1": _coexistence_at_1,
     "period-2-at-1": _period_2_at_1,
@@ -188,7 +196,7 @@ FINDINGS = {
 }
 
 #: The findings that take more than a few seconds.
-SLOW = ("doubling-fig13",)
+SLOW = ("doubling-fig13", "multiplier-period-4-at-5.5")
 
 
 def finding(name: str) -> Claim:
