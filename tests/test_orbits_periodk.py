@@ -46,9 +46,9 @@ def test_period_two_orbit_holds_its_two_laps(orbit38):
     # the orbit record is one whole period: two stick exits, back to the start
     exits = [t for t, k in orbit38.orbit.events if k == "torsional_slip"]
     assert len(exits) == 2
-    assert orbit38.orbit.t[-1] - orbit38.orbit.t[0] == pytest.approx(orbit38.period, abs=1e-8)
     assert exits[0] - orbit38.orbit.t[0] == pytest.approx(orbit38.spacings[0], abs=1e-8)
-    assert exits[1] == pytest.approx(orbit38.orbit.t[-1], abs=1e-8)
+    assert exits[1] - orbit38.orbit.t[0] == pytest.approx(orbit38.period, abs=1e-8)
+    assert 0 < orbit38.orbit.t[-1] - exits[1] < 2e-6 * orbit38.period
 
 
 def test_iterated_map_of_the_period_one_orbit_squares_its_multipliers():

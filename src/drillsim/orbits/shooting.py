@@ -53,6 +53,8 @@ __all__ = ["PeriodicOrbit", "periodic_orbit", "ShootingError", "make_section", "
 FD_SCALE = 1e-6
 #: Rounds of Newton's method on a renewed structure before giving up.
 MAX_ROUNDS = 8
+#: A period-k orbit's record runs this share of a period past its last exit.
+PAST_THE_EXIT = 1e-6
 #: Plain iterations of the map before Newton, from a simulation's guess: until successive
 #: profiles differ by less than this ...
 SETTLE_TOL = 1e-5
@@ -108,7 +110,9 @@ class PeriodicOrbit:
     orbit : SimulationResult
         One period from the stick exit to the next, recorded at every step: the second
         period of a run from the section state, so that the integrator knows all of the
-        orbit's past (its clock runs from ``period`` to ``2 period``).
+        orbit's past (its clock runs from ``period`` to ``2 period``).  For ``cycles > 1``
+        it holds the period's ``cycles`` exits and ends ``PAST_THE_EXIT`` of a period
+        after the last.
     switches : tuple of str
         The axial mode switches of one period, in order (``axial_stick``, ``slip_down``,
         ``slip_up``): the orbit's switching pattern.
@@ -457,9 +461,10 @@ def finish(found: dict, multipliers: int) -> PeriodicOrbit:
         orbit = end.continue_to(t_end=end.t_final + 2.0 * period, stop_on=("torsional_slip",),
                                 record_every=1)
     else:
-        # through all the period's exits: its end is the exit one period on, to the orbit's
-        # residual (inside the stick, where Theta' = 0)
-        orbit = end.continue_to(t_end=end.t_final + period, stop_on=(), record_every=1)
+        # through all the period's exits, a hair past the last (which the orbit's residual
+        # places to ~1e-9), so that the record holds it
+        orbit = end.continue_to(t_end=end.t_final + (1.0 + PAST_THE_EXIT) * period,
+                                stop_on=(), record_every=1)
     high, low = speed_extrema(orbit)
     params = section.params
     if section.model == "full":
