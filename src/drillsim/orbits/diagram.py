@@ -180,8 +180,7 @@ def bifurcation_diagram(params: Params, values: ArrayLike, *, parameter: str = "
     for value, here_found in zip(values, atlas.found):
         for found in here_found:
             cycles = found.attractor.cycles
-            if found.kind == "irregular" or found.attractor.regime != "stick_slip" or \
-                    cycles > MAX_DIAGRAM_CYCLES:
+            if not found.kind.startswith("period-") or cycles > MAX_DIAGRAM_CYCLES:
                 continue
             if _covered(branches, value, cycles * found.attractor.period, cycles):
                 continue
