@@ -37,11 +37,14 @@ BASES = {
 #: The range of omega0.
 OMEGA_RANGE = (0.5, 12.0)
 
-#: Sweep spacing, settle and measure times, points per branch direction, and seeded
-#: starts besides the sweeps, the paper's start and the nearly stopped bit; full and quick.
+#: Sweep spacing, settle and measure times, points per branch direction, seeded starts
+#: besides the sweeps, the paper's start and the nearly stopped bit, and the longest
+#: period (stick exits) whose branches are followed; full and quick.
 RESOLUTION = {
-    False: dict(spacing=0.1, settle=300.0, measure=150.0, max_points=80, seeds=3),
-    True: dict(spacing=0.5, settle=150.0, measure=80.0, max_points=12, seeds=0),
+    False: dict(spacing=0.1, settle=300.0, measure=150.0, max_points=80, seeds=3,
+                max_cycles=8),
+    True: dict(spacing=0.5, settle=150.0, measure=80.0, max_points=12, seeds=0,
+               max_cycles=1),
 }
 
 
@@ -54,7 +57,7 @@ def diagram_data(base: str = "fig11", quick: bool = False) -> dict:
     values = np.round(np.arange(lo, hi + 1e-9, res["spacing"]), 10)
     diagram = bifurcation_diagram(BASES[base], values, settle=res["settle"],
                                   measure=res["measure"], max_points=res["max_points"],
-                                  seeds=res["seeds"])
+                                  seeds=res["seeds"], max_cycles=res["max_cycles"])
     data = diagram.as_dict()
     data["base"] = base
     data["quick"] = bool(quick)

@@ -137,7 +137,8 @@ def _covered(branches, value, period, cycles):
 def bifurcation_diagram(params: Params, values: ArrayLike, *, parameter: str = "omega0",
                         settle: float = 300.0, measure: float = 150.0, step: float | None = None,
                         max_points: int = 60, multipliers: int = 4,
-                        reduced: bool = True, seeds: int = 3) -> Diagram:
+                        reduced: bool = True, seeds: int = 3,
+                        max_cycles: int = MAX_DIAGRAM_CYCLES) -> Diagram:
     """The bifurcation diagram of the stick-slip cycle over ``values`` of ``parameter``.
 
     Parameters
@@ -161,6 +162,9 @@ def bifurcation_diagram(params: Params, values: ArrayLike, *, parameter: str = "
     seeds : int
         Seeded starts of the family (:func:`~drillsim.orbits.attractors`), besides the
         sweeps, the paper's start and the nearly stopped bit.
+    max_cycles : int
+        Follow the branches of orbits with at most this many stick exits per period
+        (at most :data:`MAX_DIAGRAM_CYCLES`; the attractors are all kept).
 
     Returns
     -------
@@ -171,6 +175,10 @@ def bifurcation_diagram(params: Params, values: ArrayLike, *, parameter: str = "
     if parameter not in PARAMETERS:
         raise ValueError(f"parameter = {parameter!r} is not valid; valid values: "
                          f"{', '.join(PARAMETERS)}")
+    if isinstance(max_cycles, bool) or not isinstance(max_cycles, int) or \
+            not 1 <= max_cycles <= MAX_DIAGRAM_CYCLES:
+        raise ValueError(f"max_cycles must be an integer in [1, {MAX_DIAGRAM_CYCLES}], got "
+                         f"{max_cycles!r}")
     values = np.sort(np.asarray(values, dtype=float))
     atlas = attractors(params, parameter, values, seeds=seeds, settle=settle, measure=measure)
     sweeps = atlas.sweeps
@@ -180,7 +188,7 @@ def bifurcation_diagram(params: Params, values: ArrayLike, *, parameter: str = "
     for value, here_found in zip(values, atlas.found):
         for found in here_found:
             cycles = found.attractor.cycles
-            if not found.kind.startswith("period-") or cycles > MAX_DIAGRAM_CYCLES:
+            if not found.kind.startswith("period-") or cycles > max_cycles:
                 continue
             if _covered(branches, value, cycles * found.attractor.period, cycles):
                 continue
@@ -195,7 +203,7 @@ def bifurcation_diagram(params: Params, values: ArrayLike, *, parameter: str = "
                                                 multipliers=multipliers)
                                  for sign in (-1.0, 1.0))
             branches.append(Branch.joined(backward, forward))
-    _cascades(branches, step, bounds, max_points, multipliers)
+    _cascades(branches, step, bounds, max_points, multipliers, max_cycles)
 
     axial_real = np.empty(values.size)
     torsional_real = np.empty(values.size)
@@ -226,12 +234,12 @@ def bifurcation_diagram(params: Params, values: ArrayLike, *, parameter: str = "
                    reduced_period=reduced_period)
 
 
-def _cascades(branches, step, bounds, max_points, multipliers):
+def _cascades(branches, step, bounds, max_points, multipliers, max_cycles):
     """Append the doubled branch of every period doubling met, and theirs in turn."""
     queue = list(branches)
     while queue:
         branch = queue.pop(0)
-        if 2 * branch.orbits[0].cycles > MAX_DIAGRAM_CYCLES:
+        if 2 * branch.orbits[0].cycles > max_cycles:
             continue
         for point in branch.special:
             if point.kind != "period_doubling" or point.orbit is None:
