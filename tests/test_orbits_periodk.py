@@ -166,3 +166,9 @@ def test_doubled_branch_continues_away_from_the_doubling():
     assert abs(doubled.spacings[0] - doubled.spacings[1]) > 1e-4
     # at the doubling the doubled orbit's multiplier is the square of -1
     assert abs(doubled.leading_multiplier - 1.0) < 1e-2
+
+
+@pytest.mark.parametrize("max_cycles", [0, 9, 2.0])
+def test_diagram_max_cycles_checked_before_work(max_cycles):
+    with pytest.raises(ValueError, match="max_cycles"):
+        bifurcation_diagram(FIG11, [1.0, 1.05], max_cycles=max_cycles)
