@@ -26,8 +26,8 @@ settled periodic orbit (``1e-9`` to ``1e-8`` at the default step) and well below
 differences between successive spacings of the irregular attractors met (``1e-4`` and
 more).  Runs of the same kind whose extremes of ``Theta'`` agree to
 ``SAME * omega0`` (and, for stick-slip, whose mean spacing agrees to ``SAME``
-relative) are the same attractor; the irregular runs at one value count as one, and so
-do the oscillations: the extremes of a window of an irregular attractor differ by several
+relative) are the same attractor; the irregular runs at one value count as one (and the
+unclassified stick-slip), and so do the oscillations: the extremes of a window of an irregular attractor differ by several
 per cent between runs on it, and the oscillations without stick converge slowly (about
 the unstable equilibrium, growing at the torsional pair's 3e-5 to 4e-5 above
 ``omega0 = 9.16``, or modulated by the axial motion below), so their window extremes
@@ -61,7 +61,7 @@ STOPPED = -0.9
 #: (relative to ``omega0``) and, in stick-slip, their mean exit spacing to this (relative).
 SAME = 1e-2
 #: The kinds counted as one attractor per value, whatever their measured extremes.
-ONE_PER_VALUE = ("equilibrium", "oscillation", "irregular", "bouncing", "failed")
+ONE_PER_VALUE = ("equilibrium", "oscillation", "irregular", "stick_slip", "bouncing", "failed")
 #: The seeded starts draw ``phi'(0) / omega0`` uniformly in this range.
 SEEDED_RANGE = (-0.95, 1.0)
 
