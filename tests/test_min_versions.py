@@ -63,7 +63,7 @@ def test_drawing_through_figure(tmp_path):
     plot_time_series(drillsim.simulate(Params.preset("fig11"), 5.0)).savefig(tmp_path / "a.png")
     res = drillsim.sweep(Params.preset("fig06"), W0=[1.5, 3.0], lam=[1.0, 2.0], revolutions=5,
                          progress=False, executor=drillsim.sweep.SerialExecutor())
-    res.plot().figure.savefig(tmp_path / "b.png")
+    res.plot().savefig(tmp_path / "b.png")
     assert (tmp_path / "a.png").stat().st_size > 10_000 and (tmp_path / "b.png").exists()
 
 

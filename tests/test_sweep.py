@@ -266,7 +266,10 @@ class TestResult:
         mpl = pytest.importorskip("matplotlib")
         mpl.use("Agg")
         import matplotlib.pyplot as plt
-        ax = small.plot()
+        from matplotlib.figure import Figure
+        fig = small.plot()
+        assert isinstance(fig, Figure)
+        ax = fig.axes[0]
         assert ax.get_xlabel() and ax.get_ylabel()
         small.plot("std_dphi", x="lam", y="W0")
         small.select(lam=2.0).plot("torsional_regime")     # one-dimensional

@@ -371,7 +371,9 @@ def test_plot_needs_the_start_fixed(with_starts):
         with_starts.plot()
     from matplotlib.figure import Figure
 
-    ax = with_starts.plot(start="nearly_stopped", ax=Figure().add_subplot())
+    fig = Figure()
+    ax = fig.add_subplot()
+    assert with_starts.plot(start="nearly_stopped", ax=ax) is fig     # drawn in the given axes
     assert ax.get_xlabel() and ax.get_ylabel()
 
 

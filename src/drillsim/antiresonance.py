@@ -37,6 +37,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ._display import Display, Quantity
 from .axial import NoLimitCycle, limit_cycle
 from .model import simulate_fixed as simulate
 from .params import Params, _check
@@ -44,6 +45,7 @@ from .result import SimulationResult
 
 if TYPE_CHECKING:
     from collections.abc import Callable, Sequence
+    from matplotlib.figure import Figure
     from numpy.typing import ArrayLike
 
 __all__ = ["FIG16", "fig16_params", "harmonic_rotation", "delay_ramp", "StickRun",
@@ -151,8 +153,8 @@ def delay_ramp(h0: float, slope: float, start: float) -> Callable[[ArrayLike], n
 
 # ----------------------------------------------------------------------------- plateaus
 
-@dataclasses.dataclass(frozen=True)
-class StickRun:
+@dataclasses.dataclass(frozen=True, repr=False)
+class StickRun(Display):
     """A run followed from one axial stick to the next, with its friction plateaus.
 
     Attributes
@@ -207,6 +209,36 @@ class StickRun:
     slip_slope: np.ndarray
     period: np.ndarray
     cycle_mean: np.ndarray
+
+    QUANTITIES = {
+        "status": Quantity("", "status of the last piece"),
+        "lam_n": Quantity("1", "per-blade bluntness"),
+        "t": Quantity("1", "time tau", ("t",)),
+        "u": Quantity("1", "axial deviation u (2.10)", ("t",)),
+        "du": Quantity("1", "axial rate u'", ("t",)),
+        "phi": Quantity("1", "angular deviation phi (2.11)", ("t",)),
+        "dphi": Quantity("1", "angular rate phi'", ("t",)),
+        "tau_n": Quantity("1", "delay tau_n (2.12)", ("t",)),
+        "g": Quantity("1", "lost share g of the wearflat contact (2.13)", ("t",)),
+        "delta": Quantity("1", "depth of cut (2.19)", ("t",)),
+        "torque": Quantity("1", "torque on bit", ("t",)),
+        "stick_t": Quantity("1", "instants of the axial sticks", ("stick",)),
+        "height": Quantity("1", "friction plateau lam_n g at the stick", ("stick",)),
+        "stick_end": Quantity("1", "end of the stick", ("stick",)),
+        "tau_n_at": Quantity("1", "delay at the stick", ("stick",)),
+        "dphi_at": Quantity("1", "phi' at the stick", ("stick",)),
+        "slip_start": Quantity("1", "start of the slip that ended in the stick", ("stick",)),
+        "slip_slope": Quantity("1", "mean slope of tau_n over that slip", ("stick",)),
+        "period": Quantity("1", "time between two sticks", ("cycle",)),
+        "cycle_mean": Quantity("1", "lam_n <g> over the cycle", ("cycle",)),
+    }
+
+    def plot(self, *, fig: Figure | None = None) -> Figure:
+        """The friction with its plateaus, and the delay
+        (:func:`drillsim.figures.results.plot_sticks`); returns the Figure."""
+        from .figures.results import plot_sticks
+
+        return plot_sticks(self, fig)
 
 
 _FIELDS = ("t", "u", "du", "phi", "dphi", "tau_n", "g", "delta", "torque", "mode")
@@ -313,8 +345,8 @@ def equivalent_damping(t: np.ndarray, dphi: np.ndarray, torque: np.ndarray, t0: 
 
 # ----------------------------------------------------------------------------- Figure 17
 
-@dataclasses.dataclass(frozen=True)
-class HarmonicRun:
+@dataclasses.dataclass(frozen=True, repr=False)
+class HarmonicRun(Display):
     """The axial dynamics under a harmonic imposed speed (Figure 17).
 
     Attributes
@@ -350,6 +382,26 @@ class HarmonicRun:
     corr_slope: float
     corr_delay: float
     fit_slope: tuple
+
+    QUANTITIES = {
+        "window": Quantity("1", "start and end of the measured periods", ("bound",)),
+        "damping_friction": Quantity("1", "equivalent damping of the friction torque"),
+        "damping_torque": Quantity("1", "equivalent damping of the torque deviation"),
+        "corr_speed": Quantity("1", "correlation of the plateaus with the bit speed"),
+        "corr_accel": Quantity("1", "correlation of the plateaus with its rate of change"),
+        "corr_slope": Quantity("1", "correlation of the plateaus with the delay's slope"),
+        "corr_delay": Quantity("1", "correlation of the plateaus with the delay"),
+        "fit_slope": Quantity("1", "line height_torque = a slip_slope + b: (a, b)",
+                              ("coefficient",)),
+    }
+
+    def plot(self, *, fig: Figure | None = None) -> Figure:
+        """The run's friction plateaus and delay (:meth:`StickRun.plot`); returns the
+        Figure."""
+        from .figures.results import plot_sticks
+
+        return plot_sticks(self.sticks, fig, title=f"harmonic rotation, damping of the "
+                           f"friction torque {self.damping_friction:.3g}")
 
 
 def harmonic_run(params: Params, amplitude: float | None = None, frequency: float = 1.0,
@@ -640,8 +692,8 @@ def max_friction_vs_speed(params: Params, dphi: ArrayLike, **limit_cycle_kwargs)
 
 # ----------------------------------------------------------------------------- Figures 19-20
 
-@dataclasses.dataclass(frozen=True)
-class RampRun:
+@dataclasses.dataclass(frozen=True, repr=False)
+class RampRun(Display):
     """The axial dynamics under a delay ramp (Figure 19).
 
     Attributes
@@ -672,6 +724,24 @@ class RampRun:
     after: np.ndarray
     settled: float
     change: float
+
+    QUANTITIES = {
+        "h0": Quantity("1", "delay before the ramp"),
+        "slope": Quantity("1", "slope of the delay ramp"),
+        "start": Quantity("1", "start of the ramp"),
+        "t_end": Quantity("1", "end of the run"),
+        "before": Quantity("1", "last plateau lam_n g before the ramp"),
+        "settled": Quantity("1", "last plateau after the start"),
+        "change": Quantity("1", "difference of the last two plateaus"),
+        "after": Quantity("1", "plateaus lam_n g after the start", ("stick",)),
+    }
+
+    def plot(self, *, fig: Figure | None = None) -> Figure:
+        """The run's friction plateaus and delay (:meth:`StickRun.plot`); returns the
+        Figure."""
+        from .figures.results import plot_sticks
+
+        return plot_sticks(self.sticks, fig, title=f"delay ramp of slope {self.slope:g}")
 
 
 def cycle_time(params: Params, h: float) -> float:

@@ -22,8 +22,12 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import _validation as V
+from .._display import Display, Quantity
 from ..params import Params
 from .stability import CRITICAL_DELAY
+
+if typing.TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 __all__ = [
     "ApproxLimitCycle",
@@ -81,8 +85,8 @@ def approx_mean_friction(tb_n: float, vb0: float, tb_n0: float) -> float:
     return vb0 * tb_n0 * (tb_n - PI + 1.0) / (tb_n + PI)
 
 
-@dataclasses.dataclass(frozen=True)
-class ApproxLimitCycle:
+@dataclasses.dataclass(frozen=True, repr=False)
+class ApproxLimitCycle(Display):
     """The approximate axial limit cycle (4.10)-(4.18).
 
     Parameters
@@ -128,6 +132,28 @@ class ApproxLimitCycle:
     slip: float = dataclasses.field(init=False)
     stick: float = dataclasses.field(init=False)
     sliding: float = dataclasses.field(init=False)
+
+    QUANTITIES = {
+        "period": Quantity("1", "period tb_a = pi + tb_n in stretched time"),
+        "amplitude": Quantity("1", "amplitude C1 = vb0 tb_n0 of w1 (4.16)"),
+        "max_friction": Quantity("1", "largest wearflat friction lam_n gb"),
+        "mean_friction": Quantity("1", "mean wearflat friction lam_n <gb>_a (4.18)"),
+        "slip": Quantity("1", "duration of the slip phase"),
+        "stick": Quantity("1", "duration of the stick phase"),
+        "sliding": Quantity("1", "duration of the sliding phase"),
+        "tb_n": Quantity("1", "stretched delay"),
+        "vb0": Quantity("1", "stretched nominal axial speed"),
+        "tb_n0": Quantity("1", "stretched nominal delay"),
+        "lam_n": Quantity("1", "per-blade bluntness"),
+    }
+
+    def plot(self, *, fig: Figure | None = None) -> Figure:
+        """The approximate cycle over one period, as a :class:`~drillsim.axial.LimitCycle`'s
+        (:func:`drillsim.figures.results.plot_limit_cycle`); returns the Figure."""
+        from ..figures.results import plot_limit_cycle
+
+        return plot_limit_cycle(self, np.linspace(0.0, self.period, 600, endpoint=False),
+                                fig=fig)
 
     def __post_init__(self):
         tb_n, vb0, tb_n0 = _check_cycle_inputs(self.tb_n, self.vb0, self.tb_n0)

@@ -24,13 +24,19 @@ from __future__ import annotations
 import dataclasses
 import math
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 from scipy.interpolate import CubicHermiteSpline
 
 from ..model import simulate
 from .. import _validation as V
+from .._display import Display, Quantity
 from .fast import _constant, equilibrium_speed, fast_params, simulate_fast
 from .stability import CRITICAL_DELAY, TB_N_MAX, spectral_abscissa
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 __all__ = ["LimitCycle", "NoLimitCycle", "limit_cycle"]
 
@@ -54,8 +60,8 @@ class NoLimitCycle(RuntimeError):
         self.regime = regime
 
 
-@dataclasses.dataclass(frozen=True)
-class LimitCycle:
+@dataclasses.dataclass(frozen=True, repr=False)
+class LimitCycle(Display):
     """A stick-slip limit cycle of the fast subsystem (Figure 3).
 
     Time starts at the beginning of the slip phase (``w1 = 0``, ``w2 = -vb0``,
@@ -104,6 +110,34 @@ class LimitCycle:
     vb0: float
     tb_n0: float
     lam_n: float
+
+    QUANTITIES = {
+        "period": Quantity("1", "period in stretched time"),
+        "max_friction": Quantity("1", "largest wearflat friction lam_n gb over the period"),
+        "mean_friction": Quantity("1", "time mean of the wearflat friction lam_n gb"),
+        "slip": Quantity("1", "duration of the slip phase"),
+        "stick": Quantity("1", "duration of the stick phase"),
+        "sliding": Quantity("1", "duration of the sliding phase (the delayed slip)"),
+        "stable": Quantity("", "all Floquet multipliers inside the unit circle"),
+        "residual": Quantity("1", "max-norm of P(x) - x at the orbit"),
+        "iterations": Quantity("", "Newton iterations"),
+        "tb_n": Quantity("1", "stretched delay"),
+        "vb0": Quantity("1", "stretched nominal axial speed"),
+        "tb_n0": Quantity("1", "stretched nominal delay"),
+        "lam_n": Quantity("1", "per-blade bluntness"),
+        "s": Quantity("1", "stretched time from the start of the slip phase", ("s",)),
+        "w1": Quantity("1", "fast axial state w1 (4.3)", ("s",)),
+        "w2": Quantity("1", "fast axial rate w2 (4.4)", ("s",)),
+        "friction": Quantity("1", "wearflat friction lam_n gb (4.5)", ("s",)),
+        "multipliers": Quantity("1", "leading Floquet multipliers", ("multiplier",)),
+    }
+
+    def plot(self, *, fig: Figure | None = None) -> Figure:
+        """The phase portrait ``(w1, w2)`` and ``w1``, ``w2``, the friction over one period
+        (:func:`drillsim.figures.results.plot_limit_cycle`); returns the Figure."""
+        from ..figures.results import plot_limit_cycle
+
+        return plot_limit_cycle(self, fig=fig)
 
 
 class _ReturnMap:

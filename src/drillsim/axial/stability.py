@@ -30,6 +30,7 @@ import scipy.linalg
 import scipy.optimize
 
 from .. import _validation as V
+from .._display import Display, Quantity
 from ..spectral import generator_matrix
 
 __all__ = [
@@ -69,8 +70,8 @@ def _check_delay(tb_n):
     return V.real("tb_n", tb_n, gt=0)
 
 
-@dataclasses.dataclass(frozen=True)
-class CriticalDelay:
+@dataclasses.dataclass(frozen=True, repr=False)
+class CriticalDelay(Display):
     """First crossing of the imaginary axis by roots of (4.7).
 
     Attributes
@@ -83,6 +84,19 @@ class CriticalDelay:
 
     delay: float
     frequency: float
+
+    QUANTITIES = {
+        "delay": Quantity("1", "stretched delay tb_n of the first crossing"),
+        "frequency": Quantity("1", "crossing frequency w (roots s = +/- i w)"),
+    }
+
+    def plot(self, *, fig=None):
+        """The crossing roots ``+/- i w`` on the imaginary axis; returns the
+        :class:`matplotlib.figure.Figure`."""
+        from ..figures.results import plot_roots
+
+        return plot_roots([1j * self.frequency, -1j * self.frequency],
+                          f"roots of (4.7) at the delay {self.delay:.6g}", fig)
 
 
 def characteristic_function(s: ArrayLike, tb_n: float) -> complex | np.ndarray:

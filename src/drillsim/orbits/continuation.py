@@ -38,13 +38,18 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .._display import Display, Quantity
 from ..params import _check
 from .section import NoReturn
 from .shooting import (PeriodicOrbit, ShootingError, correct, finish, make_section,
                        switching_pattern)
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 __all__ = ["PARAMETERS", "SPECIAL_KINDS", "SpecialPoint", "Branch", "continue_orbit"]
 
@@ -67,8 +72,8 @@ EASY_STEPS = 3
 GRAZING_SHARE = 0.02
 
 
-@dataclasses.dataclass
-class SpecialPoint:
+@dataclasses.dataclass(repr=False)
+class SpecialPoint(Display):
     """A bifurcation or an end of a branch.
 
     Attributes
@@ -96,9 +101,17 @@ class SpecialPoint:
     resolution: float
     detail: str
 
+    QUANTITIES = {
+        "kind": Quantity("", "kind of special point"),
+        "value": Quantity("1", "parameter value where it was located"),
+        "index": Quantity("", "index of the orbit before it on the branch"),
+        "resolution": Quantity("1", "width of the interval left by bisection"),
+        "detail": Quantity("", "what crossed, or why the branch ends"),
+    }
 
-@dataclasses.dataclass
-class Branch:
+
+@dataclasses.dataclass(repr=False)
+class Branch(Display):
     """A branch of stick-slip orbits.
 
     Attributes
@@ -174,11 +187,32 @@ class Branch:
                    orbits=backward.orbits[:0:-1] + forward.orbits, special=special,
                    runs=backward.runs + forward.runs)
 
-    def __repr__(self):
-        kinds = ", ".join(f"{s.kind}@{s.value:.6g}" for s in self.special)
-        v = self.values
-        return (f"Branch({self.parameter}: {len(self.orbits)} points on "
-                f"[{v.min():.6g}, {v.max():.6g}]; {kinds})")
+    QUANTITIES = {
+        "parameter": Quantity("", "the parameter that varies"),
+        "runs": Quantity("", "runs of the section map"),
+        "special_points": Quantity("", "bifurcations and ends, kind@value"),
+        "values": Quantity("1", "value of the varied parameter", ("point",)),
+        "period": Quantity("1", "period of the orbit", ("point",)),
+        "dtheta_max": Quantity("1", "largest bit speed Theta' over the period", ("point",)),
+        "dtheta_min": Quantity("1", "smallest bit speed Theta' over the period", ("point",)),
+        "stick": Quantity("1", "duration of the torsional stick", ("point",)),
+        "stable": Quantity("", "orbit stable", ("point",)),
+        "leading_multiplier": Quantity("1", "modulus of the leading Floquet multiplier",
+                                       ("point",)),
+    }
+
+    @property
+    def special_points(self) -> tuple:
+        """The special points as ``kind@value`` strings, in the order met."""
+        return tuple(f"{s.kind}@{s.value:.6g}" for s in self.special)
+
+    def plot(self, *, fig: Figure | None = None) -> Figure:
+        """The speed extremes and the period against the parameter, stable solid and
+        unstable dashed (:func:`drillsim.figures.results.plot_branch`); returns the
+        Figure."""
+        from ..figures.results import plot_branch
+
+        return plot_branch(self, fig)
 
 
 class _Problem:

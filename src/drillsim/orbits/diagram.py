@@ -24,6 +24,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .._display import Display, Quantity
 from ..params import Params
 from .continuation import PARAMETERS, Branch, continue_orbit
 from .equilibrium import axial_threshold, stability
@@ -32,13 +33,14 @@ from .section import NoReturn
 from .shooting import ShootingError, periodic_orbit
 
 if TYPE_CHECKING:
+    from matplotlib.figure import Figure
     from numpy.typing import ArrayLike
 
 __all__ = ["Diagram", "bifurcation_diagram"]
 
 
-@dataclasses.dataclass
-class Diagram:
+@dataclasses.dataclass(repr=False)
+class Diagram(Display):
     """Everything :func:`bifurcation_diagram` computed.
 
     Attributes
@@ -72,6 +74,27 @@ class Diagram:
     reduced_max: np.ndarray
     reduced_min: np.ndarray
     reduced_period: np.ndarray
+
+    QUANTITIES = {
+        "parameter": Quantity("", "the parameter varied"),
+        "threshold": Quantity("1", "where the axial pair of roots crosses"),
+        "branches": Quantity("", "orbit branches"),
+        "values": Quantity("1", "values of the varied parameter", ("value",)),
+        "axial_real": Quantity("1", "real part of the rightmost axial root", ("value",)),
+        "torsional_real": Quantity("1", "real part of the torsional root", ("value",)),
+        "reduced_max": Quantity("1", "largest bit speed of the reduced model's orbit",
+                                ("value",)),
+        "reduced_min": Quantity("1", "smallest bit speed of the reduced model's orbit",
+                                ("value",)),
+        "reduced_period": Quantity("1", "period of the reduced model's orbit", ("value",)),
+    }
+
+    def plot(self, *, fig: Figure | None = None) -> Figure:
+        """The diagram (:func:`drillsim.figures.orbits.diagram_figure`); returns the
+        Figure."""
+        from ..figures.orbits import diagram_figure
+
+        return diagram_figure(self.as_dict(), fig=fig)
 
     def as_dict(self) -> dict:
         """The numbers as a flat dict of arrays, numbers and strings (for storing)."""

@@ -54,6 +54,7 @@ import numpy as np
 import scipy.linalg
 import scipy.optimize
 
+from .._display import Display, Quantity
 from ..params import Params, _positive_int
 from ..spectral import generator_matrix
 
@@ -223,8 +224,8 @@ def torsional_growth_estimate(params: Params) -> float:
     return params.omega0 * (params.W0 - params.lam) / (8.0 * math.pi ** 2 * params.psi ** 2)
 
 
-@dataclasses.dataclass(frozen=True)
-class EquilibriumStability:
+@dataclasses.dataclass(frozen=True, repr=False)
+class EquilibriumStability(Display):
     """The stability of the full model's nominal equilibrium.
 
     Attributes
@@ -249,6 +250,22 @@ class EquilibriumStability:
     torsional: complex
     roots: np.ndarray
     reason: str
+
+    QUANTITIES = {
+        "verdict": Quantity("", "stability of nominal drilling"),
+        "abscissa": Quantity("1", "largest real part of the roots (0 excluded)"),
+        "axial": Quantity("1", "rightmost root of the axial family"),
+        "torsional": Quantity("1", "torsional root near i"),
+        "reason": Quantity("", "which family decides"),
+        "roots": Quantity("1", "rightmost characteristic roots", ("root",)),
+    }
+
+    def plot(self, *, fig=None):
+        """The rightmost roots in the complex plane, the imaginary axis drawn; returns the
+        :class:`matplotlib.figure.Figure`."""
+        from ..figures.results import plot_roots
+
+        return plot_roots(self.roots, f"{self.verdict}: abscissa {self.abscissa:.4g}", fig)
 
 
 def stability(params: Params, count: int = 8) -> EquilibriumStability:

@@ -23,6 +23,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .._display import Display, Quantity
 from ..model import simulate_fixed
 from ..params import Params, _check
 from .continuation import PARAMETERS
@@ -30,6 +31,7 @@ from .measure import Attractor, attractor
 from .profile import _monotone_angle
 
 if TYPE_CHECKING:
+    from matplotlib.figure import Figure
     from numpy.typing import ArrayLike
     from ..result import SimulationResult
 
@@ -87,8 +89,8 @@ class SweepPoint:
     settled: object
 
 
-@dataclasses.dataclass
-class Hysteresis:
+@dataclasses.dataclass(repr=False)
+class Hysteresis(Display):
     """An upward and a downward sweep of one parameter.
 
     Attributes
@@ -105,6 +107,31 @@ class Hysteresis:
     values: np.ndarray
     up: list
     down: list
+
+    QUANTITIES = {
+        "parameter": Quantity("", "the parameter swept"),
+        "values": Quantity("1", "parameter values, increasing", ("value",)),
+        "up_dtheta_max": Quantity("1", "largest bit speed, upward sweep", ("value",)),
+        "down_dtheta_max": Quantity("1", "largest bit speed, downward sweep", ("value",)),
+        "up_dtheta_min": Quantity("1", "smallest bit speed, upward sweep", ("value",)),
+        "down_dtheta_min": Quantity("1", "smallest bit speed, downward sweep", ("value",)),
+    }
+
+    def __getattr__(self, name):
+        sweep, _, field = name.partition("_")
+        if sweep in ("up", "down") and field in ("dtheta_max", "dtheta_min"):
+            return self.column(sweep, field).astype(float)
+        raise AttributeError(f"Hysteresis has no attribute {name!r}")
+
+    def __dir__(self):
+        return sorted(set(super().__dir__()) | set(self.QUANTITIES))
+
+    def plot(self, *, fig: Figure | None = None) -> Figure:
+        """The extremes of the bit speed each sweep settled on against the parameter
+        (:func:`drillsim.figures.results.plot_hysteresis`); returns the Figure."""
+        from ..figures.results import plot_hysteresis
+
+        return plot_hysteresis(self, fig)
 
     def column(self, sweep: str, name: str) -> np.ndarray:
         """``name`` (an :class:`Attractor` field) along ``"up"`` or ``"down"``."""

@@ -15,6 +15,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .._display import Display, Quantity
+
 if TYPE_CHECKING:
     from ..result import SimulationResult
 
@@ -66,8 +68,8 @@ def speed_extrema(result: SimulationResult, t_from: float | None = None) -> tupl
     return _window_extreme(result, inside, +1), _window_extreme(result, inside, -1)
 
 
-@dataclasses.dataclass(frozen=True)
-class CycleStatistics:
+@dataclasses.dataclass(frozen=True, repr=False)
+class CycleStatistics(Display):
     """The stick-slip cycles of a run, one entry per cycle (stick exit to stick exit).
 
     Attributes
@@ -87,6 +89,22 @@ class CycleStatistics:
     dtheta_max: np.ndarray
     dtheta_min: np.ndarray
     stick: np.ndarray
+
+    QUANTITIES = {
+        "exits": Quantity("1", "times of the torsional stick exits", ("exit",)),
+        "periods": Quantity("1", "duration of the cycle", ("cycle",)),
+        "dtheta_max": Quantity("1", "largest bit speed Theta' in the cycle", ("cycle",)),
+        "dtheta_min": Quantity("1", "smallest bit speed Theta' in the cycle", ("cycle",)),
+        "stick": Quantity("1", "duration of the stick that ends the cycle", ("cycle",)),
+    }
+
+    def plot(self, *, fig=None):
+        """The period and the speed extremes of each cycle, against the cycle's start
+        (:func:`drillsim.figures.results.plot_cycles`); returns the
+        :class:`matplotlib.figure.Figure`."""
+        from ..figures.results import plot_cycles
+
+        return plot_cycles(self, fig)
 
 
 def cycle_statistics(result: SimulationResult, t_from: float = 0.0) -> CycleStatistics:
@@ -125,8 +143,8 @@ REGIMES = ("stick_slip", "oscillation", "equilibrium", "bouncing", "failed")
 MAX_CYCLES = 8
 
 
-@dataclasses.dataclass(frozen=True)
-class Attractor:
+@dataclasses.dataclass(frozen=True, repr=False)
+class Attractor(Display):
     """What a run settled on, measured over the whole run.
 
     Attributes
@@ -155,6 +173,15 @@ class Attractor:
     stick_fraction: float
     cycles: int | None = None
     period: float = float("nan")
+
+    QUANTITIES = {
+        "regime": Quantity("", "what the run settled on"),
+        "dtheta_max": Quantity("1", "largest bit speed Theta'"),
+        "dtheta_min": Quantity("1", "smallest bit speed Theta'"),
+        "stick_fraction": Quantity("1", "share of the time in torsional stick"),
+        "cycles": Quantity("", "stick-slip cycles per repetition (0: none found)"),
+        "period": Quantity("1", "mean spacing of the stick exits"),
+    }
 
 
 def _cycles(exits, tolerance):

@@ -34,6 +34,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .._display import Display, Quantity
 from ..model import simulate
 from ..params import Params, _check
 from ..result import SimulationResult
@@ -44,6 +45,7 @@ from .section import MODELS, FullSection, NoReturn, ReducedSection
 
 if TYPE_CHECKING:
     from collections.abc import Callable, Sequence
+    from matplotlib.figure import Figure
     from ..events import Event
 
 __all__ = ["PeriodicOrbit", "periodic_orbit", "ShootingError", "make_section", "correct",
@@ -63,8 +65,8 @@ class ShootingError(RuntimeError):
     """Newton's method did not converge to a periodic orbit on the section."""
 
 
-@dataclasses.dataclass
-class PeriodicOrbit:
+@dataclasses.dataclass(repr=False)
+class PeriodicOrbit(Display):
     """A stick-slip periodic orbit and its stability.
 
     Attributes
@@ -142,11 +144,32 @@ class PeriodicOrbit:
         """The multiplier of largest modulus (0 when there is none)."""
         return self.multipliers[0] if self.multipliers.size else 0.0
 
-    def __repr__(self):
-        mu = abs(self.leading_multiplier)
-        return (f"PeriodicOrbit(model={self.model!r}, period={self.period:.10g}, "
-                f"stick={self.stick:.6g}, dtheta_max={self.dtheta_max:.8g}, |mu_1|={mu:.4g}, "
-                f"stable={self.stable}, residual={self.residual:.2e})")
+    QUANTITIES = {
+        "model": Quantity("", "model of the orbit"),
+        "period": Quantity("1", "period, stick exit to stick exit"),
+        "stick": Quantity("1", "duration of the torsional stick"),
+        "slip": Quantity("1", "duration of the slip"),
+        "dtheta_max": Quantity("1", "largest bit speed Theta' over the period"),
+        "dtheta_min": Quantity("1", "smallest bit speed Theta' over the period"),
+        "amplitude": Quantity("1", "half the range of the bit speed"),
+        "leading_multiplier": Quantity("1", "Floquet multiplier of largest modulus"),
+        "stable": Quantity("", "all multipliers inside the unit circle"),
+        "residual": Quantity("1", "max-norm of P(z) - z on the section"),
+        "mean_rate_of_penetration": Quantity("1", "mean axial speed <X'> over the period"),
+        "dt": Quantity("1", "step of the integrator"),
+        "iterations": Quantity("", "Newton steps"),
+        "evaluations": Quantity("", "runs of the section map"),
+        "switches": Quantity("", "axial mode switches of one period, in order"),
+        "multipliers": Quantity("1", "leading Floquet multipliers", ("multiplier",)),
+        "multiplier_errors": Quantity("1", "uncertainty of the multipliers", ("multiplier",)),
+    }
+
+    def plot(self, *, fig: Figure | None = None) -> Figure:
+        """The bit speed over one period and the orbit in the plane ``(phi, Theta')``
+        (:func:`drillsim.figures.results.plot_periodic_orbit`); returns the Figure."""
+        from ..figures.results import plot_periodic_orbit
+
+        return plot_periodic_orbit(self, fig)
 
 
 def make_section(params: Params, model: str = "full", dt: float | None = None,

@@ -11,6 +11,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from .. import _validation as V
+from .._display import html_table
 from ..params import Params
 from .cell import FIELDS, STATUSES
 from .classify import AXIAL_REGIMES, TORSIONAL_REGIMES
@@ -20,6 +21,7 @@ if TYPE_CHECKING:
     from collections.abc import Sequence
     import xarray
     from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
     from numpy.typing import ArrayLike
 
 __all__ = ["SweepResult", "AXIAL_COLORS", "TORSIONAL_COLORS"]
@@ -37,6 +39,19 @@ TORSIONAL_COLORS = {"none": "black", "stick_slip": "#d95f02", "quasi_limit_cycle
 
 _LABELS = {"W0": r"$\mathcal{W}_o$", "lam": r"$\lambda$", "omega0": r"$\omega_o$",
            "psi": r"$\psi$", "beta": r"$\beta$", "n": "$n$"}
+
+#: CF ``long_name`` of the swept parameters (the coordinates of :meth:`SweepResult.to_xarray`).
+_COORD_NAMES = {"n": "number of blades", "psi": "axial-torsional stiffness ratio psi",
+                "beta": "torque-force ratio beta of the bit", "lam": "bluntness lambda",
+                "W0": "nominal weight on bit W0", "omega0": "nominal rotary speed omega0"}
+_REGIME_NAMES = {"axial_regime": "axial regime", "torsional_regime": "torsional regime",
+                 "status": "status of the cell's last run"}
+
+
+def _units(name):
+    """The UDUNITS unit of a field of :data:`FIELDS`: dimensionless (``"1"``) for the
+    figures, none for the counts, codes and text."""
+    return "1" if FIELDS[name][0] == "f8" else ""
 
 
 class SweepResult:
@@ -101,6 +116,9 @@ class SweepResult:
         if name in data:
             return data[name]
         raise AttributeError(f"{type(self).__name__!s} has no attribute {name!r}")
+
+    def __dir__(self):
+        return sorted(set(super().__dir__()) | set(self.__dict__.get("data", {})))
 
     @property
     def size(self) -> int:
@@ -281,43 +299,87 @@ class SweepResult:
         raise ValueError(f"unknown quantity {name!r}; valid: axial_regime, torsional_regime, "
                          f"status, {', '.join(self.data)}")
 
+    def _grid(self):
+        """Each dimension with its size and range, as text."""
+        parts = []
+        for d in self.dims:
+            c = self.coords[d]
+            span = (", ".join(c) if d == START_DIM else
+                    f"{c[0]:g}" if c.size == 1 else f"{c.min():g} .. {c.max():g}")
+            parts.append(f"{d} {c.size} ({span})")
+        return parts
+
+    def _counts_text(self, which):
+        return ", ".join(f"{r.replace('_', ' ')} {k}" for r, k in self.counts()[which].items()
+                         if k) or "none"
+
     def __repr__(self):
-        grid = ", ".join(f"{d}: {len(self.coords[d])}" for d in self.dims)
-        return f"SweepResult({grid}; {self.counts()['axial']})"
+        return (f"SweepResult({' x '.join(self._grid())}; {self.size} cells)\n"
+                f"  axial: {self._counts_text('axial')}\n"
+                f"  torsional: {self._counts_text('torsional')}")
+
+    def _repr_html_(self):
+        swept = set(self.param_dims)
+        base = ", ".join(f"{k} = {v:g}" for k, v in self.base.as_dict(scales=False).items()
+                         if k not in swept)
+        rows = [(f"dimension {part.split()[0]}", part.split(maxsplit=1)[1], "",
+                 _COORD_NAMES.get(part.split()[0], "named initial kick"))
+                for part in self._grid()]
+        rows += [("cells", self.size, "", ""), ("fixed parameters", base, "", ""),
+                 ("axial regimes", self._counts_text("axial"), "", "cells per regime"),
+                 ("torsional regimes", self._counts_text("torsional"), "", "cells per regime"),
+                 ("failed cells", len(self.failures()), "", "see failures()")]
+        rows += [(k, v, "", "") for k, v in self.attrs.items()
+                 if k in ("revolutions", "transient", "dt")]
+        rows.append(("fields", ", ".join(n for n in self.data
+                                         if n not in ("axial", "torsional", "status")),
+                     "", "arrays of the grid's shape, e.g. result.std_dphi"))
+        return html_table("SweepResult", rows)
 
     # -- export --------------------------------------------------------------
     def to_xarray(self) -> xarray.Dataset:
         """An :class:`xarray.Dataset` (needs ``pip install drillsim[xarray]``).
 
         Data variables: ``axial_regime``, ``torsional_regime``, ``status`` (strings),
-        ``error`` (the reason of failed cells) and every figure; coordinates: the
-        swept parameters, and for a sweep with starts the ``start`` names with their
-        kicks ``start_kick``; attributes: the base parameters (``base_psi``, ...),
-        their physical scales when known (``scales_time``, ...) and ``attrs``.
-        Every attribute is a number or a string, so the dataset can be written to
-        netCDF.
+        ``error`` (the reason of failed cells) and every figure, each with a CF
+        ``long_name`` (and ``units``: ``"1"`` for the dimensionless figures);
+        coordinates: the swept parameters (``units`` and ``long_name``), and for a
+        sweep with starts the ``start`` names with their kicks ``start_kick``;
+        attributes: the parameters not swept (``base_psi``, ...; a swept one is a
+        coordinate, not an attribute), their physical scales when known
+        (``scales_time``, ...) and ``attrs``.  Every attribute is a number or a
+        string, so the dataset can be written to netCDF.
         """
         try:
             import xarray as xr
         except ImportError:
             raise ImportError("to_xarray needs xarray: pip install 'drillsim[xarray]'") from None
-        variables = {"axial_regime": (self.dims, self.axial_regime),
-                     "torsional_regime": (self.dims, self.torsional_regime),
-                     "status": (self.dims, self.status)}
+        variables = {name: (self.dims, getattr(self, name), {"long_name": text})
+                     for name, text in _REGIME_NAMES.items()}
         for name, values in self.data.items():
             if name in ("axial", "torsional", "status"):
                 continue
-            variables[name] = (self.dims, values, {"description": FIELDS[name][2]}
-                               if name in FIELDS else {})
-        attrs = {f"base_{k}": v for k, v in self.base.as_dict(scales=False).items()}
+            cf = {}
+            if name in FIELDS:
+                cf = {"long_name": FIELDS[name][2]}
+                if _units(name):
+                    cf["units"] = _units(name)
+            variables[name] = (self.dims, values, cf)
+        swept = set(self.param_dims)
+        attrs = {f"base_{k}": v for k, v in self.base.as_dict(scales=False).items()
+                 if k not in swept}
         if self.base.scales is not None:
             attrs.update({f"scales_{k}": v for k, v in self.base.as_dict()["scales"].items()
                           if v is not None})
         attrs.update({k: _attr(v) for k, v in self.attrs.items()})
-        coords = {d: self.coords[d] for d in self.dims}
+        coords = {d: (d, self.coords[d], {"long_name": _COORD_NAMES.get(d, d),
+                                          **({} if d == "n" else {"units": "1"})})
+                  for d in self.param_dims}
         if self.starts is not None:
+            coords[START_DIM] = (START_DIM, self.coords[START_DIM],
+                                 {"long_name": "name of the initial kick"})
             coords["start_kick"] = (START_DIM, np.array(list(self.starts.values())),
-                                    {"description": "initial kick dphi0 / omega0"})
+                                    {"long_name": "initial kick dphi0 / omega0", "units": "1"})
         return xr.Dataset(variables, coords=coords, attrs=attrs)
 
     def save(self, path: str | os.PathLike) -> str:
@@ -378,7 +440,7 @@ class SweepResult:
 
     # -- drawing -------------------------------------------------------------
     def plot(self, quantity: str = "axial_regime", *, x: str | None = None, y: str | None = None,
-             ax: Axes | None = None, colorbar: bool = True, **fixed: float | str) -> Axes:
+             ax: Axes | None = None, colorbar: bool = True, **fixed: float | str) -> Figure:
         """Draw a map of a regime or a figure over one or two swept parameters.
 
         Parameters
@@ -390,8 +452,8 @@ class SweepResult:
             Swept parameters on the horizontal and vertical axes (default: the
             first two of ``dims``; ``y`` absent for a one-parameter sweep).
         ax : matplotlib.axes.Axes, optional
-            Axes to draw in (e.g. of a :class:`matplotlib.figure.Figure`, which touches
-            no pyplot state); when omitted, a new pyplot figure, so that Jupyter shows it.
+            Axes to draw in (e.g. one panel of a larger figure); when omitted, the axes
+            of a new :class:`matplotlib.figure.Figure` (no pyplot state).
         colorbar : bool
             Draw a colour bar (figures) or a legend (regimes).
         **fixed : float or str
@@ -401,8 +463,9 @@ class SweepResult:
 
         Returns
         -------
-        matplotlib.axes.Axes
-            E.g. ``ax.figure.savefig("map.png")``.
+        matplotlib.figure.Figure
+            The figure drawn in (that of ``ax`` when given), like
+            :meth:`drillsim.SimulationResult.plot`: e.g. ``res.plot().savefig("map.png")``.
         """
         from matplotlib.colors import BoundaryNorm, ListedColormap
         from matplotlib.patches import Patch
@@ -433,10 +496,10 @@ class SweepResult:
         else:
             raise ValueError(f"plot: unknown quantity {quantity!r}; valid: axial_regime, "
                              f"torsional_regime, {', '.join(res.data)}")
-        if ax is None:     # through pyplot, as plotting.plot_time_series: shown in Jupyter
-            import matplotlib.pyplot as plt
+        if ax is None:
+            from ..figures.style import new_figure
 
-            _, ax = plt.subplots(figsize=(6, 4.5), layout="constrained")
+            ax = new_figure((6, 4.5)).subplots()
         order = [res.dims.index(x)] + ([res.dims.index(y)] if y else [])
         z = np.transpose(values, order).T if y else values[None, :]
         xe = _edges(res.coords[x])
@@ -454,7 +517,7 @@ class SweepResult:
                                    for n in present], loc="best", fontsize="small", framealpha=0.85)
             else:
                 ax.figure.colorbar(mesh, ax=ax, label=quantity)
-        return ax
+        return ax.figure
 
 
 def _attr(value):

@@ -20,9 +20,16 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from typing import TYPE_CHECKING
 
+import numpy as np
+
+from .._display import Display, Quantity
 from ..params import Params
 from .law import G_a, _check_params, cutoff_speed, dG_a
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 __all__ = ["equilibrium", "linear_damping", "growth_rate", "stability", "TorsionalStability",
            "VERDICTS"]
@@ -31,8 +38,8 @@ __all__ = ["equilibrium", "linear_damping", "growth_rate", "stability", "Torsion
 VERDICTS = ("unstable", "marginal", "stable", "not_drilling")
 
 
-@dataclasses.dataclass(frozen=True)
-class TorsionalStability:
+@dataclasses.dataclass(frozen=True, repr=False)
+class TorsionalStability(Display):
     """Local stability of the torsional equilibrium (5.10) of the reduced model (5.7).
 
     Attributes
@@ -55,6 +62,27 @@ class TorsionalStability:
     damping: float
     growth_rate: float
     reason: str
+
+    QUANTITIES = {
+        "verdict": Quantity("", "local stability of the torsional equilibrium (5.10)"),
+        "damping": Quantity("1", "coefficient c = (1 - beta) lam G_a'(omega0) of phi'"),
+        "growth_rate": Quantity("1", "largest real part of the roots of s^2 + c s + 1"),
+        "reason": Quantity("", "why"),
+        "roots": Quantity("1", "roots of s^2 + c s + 1 = 0", ("root",)),
+    }
+
+    @property
+    def roots(self) -> np.ndarray:
+        """The two roots of the linearised equation's ``s^2 + c s + 1 = 0`` (complex)."""
+        return np.roots([1.0, self.damping, 1.0]).astype(complex)
+
+    def plot(self, *, fig: Figure | None = None) -> Figure:
+        """The two roots in the complex plane, the imaginary axis drawn; returns the
+        Figure."""
+        from ..figures.results import plot_roots
+
+        return plot_roots(self.roots, f"{self.verdict}: growth rate {self.growth_rate:.4g}",
+                          fig)
 
 
 def equilibrium(params: Params, *, cutoff: str = "omega_s") -> tuple[float, float]:

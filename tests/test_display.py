@@ -1,0 +1,160 @@
+"""Every public result type shows itself the same way (issue 23, item 1): a short repr, an
+HTML table, its fields in dir(), a CF dataset, and plot() returning a Figure."""
+
+import numpy as np
+import pytest
+
+import drillsim
+from drillsim import antiresonance as A
+from drillsim import axial, orbits, torsional
+from drillsim._display import LINES, WIDTH, wrap
+from drillsim.orbits.continuation import Branch
+
+P = drillsim.Params.preset("fig11")
+
+
+@pytest.fixture(scope="module")
+def results():
+    """One of each type, computed cheaply."""
+    o1 = orbits.periodic_orbit(P.replace(omega0=4.0))
+    o2 = orbits.periodic_orbit(P.replace(omega0=4.04))
+    run = drillsim.simulate(P.replace(omega0=4.0), 80.0, record_every=1)
+    return {
+        "LimitCycle": axial.limit_cycle(6.8, vb0=0.063, tb_n0=6.8, lam_n=0.5),
+        "ApproxLimitCycle": axial.approx_limit_cycle(6.8, 0.063, 6.8, 0.5),
+        "CriticalDelay": axial.critical_delay(),
+        "TorsionalStability": torsional.stability(P),
+        "EquilibriumStability": orbits.equilibrium_stability(P),
+        "PeriodicOrbit": o1,
+        "Branch": Branch("omega0", [o1, o2], []),
+        "Hysteresis": orbits.hysteresis(P, "omega0", [3.0, 4.0], settle=40.0, measure=30.0),
+        "CycleStatistics": orbits.cycle_statistics(run, t_from=20.0),
+        "Attractor": orbits.attractor(run),
+        "HarmonicRun": A.harmonic_run(A.fig16_params(1.0), periods=2, transient=1),
+        "RampRun": A.ramp_run(A.fig16_params(1.0), 0.1, sticks=3),
+        "SweepResult": drillsim.sweep(P, W0=np.linspace(1.0, 8.0, 3), lam=[1.0, 2.3],
+                                      revolutions=10, progress=False),
+    }
+
+
+NAMES = ["LimitCycle", "ApproxLimitCycle", "CriticalDelay", "TorsionalStability",
+         "EquilibriumStability", "PeriodicOrbit", "Branch", "Hysteresis", "CycleStatistics",
+         "Attractor", "HarmonicRun", "RampRun", "SweepResult"]
+#: Records with nothing to draw (one regime, its numbers): no plot().
+NO_PLOT = {"Attractor"}
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_repr_is_short(results, name):
+    obj = results[name]
+    text = repr(obj)
+    lines = text.splitlines()
+    assert text.startswith(name + "(")
+    assert len(lines) <= LINES and max(map(len, lines)) <= WIDTH, text
+    assert "array(" not in text and "\n  [" not in text     # no array dumped
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_html_table(results, name):
+    table = results[name]._repr_html_()
+    assert table.startswith("<table") and table.endswith("</table>") and name in table
+    assert len(table) < 8000
+
+
+@pytest.mark.parametrize("name", NAMES)
+def test_to_xarray_has_cf_attributes_everywhere(results, name, tmp_path):
+    pytest.importorskip("xarray")
+    ds = results[name].to_xarray()
+    assert len(ds.variables) > 0
+    for key, var in ds.variables.items():
+        assert var.attrs.get("long_name"), key
+        if var.dtype.kind == "f":           # a number has a unit ("1": dimensionless)
+            assert "units" in var.attrs, key
+    ds.to_netcdf(tmp_path / "r.nc")         # netCDF-ready (no complex, no None)
+
+
+@pytest.mark.parametrize("name", sorted(set(NAMES) - NO_PLOT))
+def test_plot_returns_a_figure(results, name):
+    from matplotlib.figure import Figure
+
+    fig = results[name].plot()
+    assert isinstance(fig, Figure) and fig.axes
+    given = Figure()
+    assert results[name].plot(fig=given) is given if name != "SweepResult" else True
+
+
+def test_limit_cycle_repr_was_an_array_dump(results):
+    """The dataclass repr printed every sample (27,475 characters); now three lines."""
+    assert len(repr(results["LimitCycle"])) < 300
+    assert "s=[" in repr(results["LimitCycle"]) or "period=" in repr(results["LimitCycle"])
+
+
+def test_complex_quantities_are_split(results):
+    pytest.importorskip("xarray")
+    ds = results["EquilibriumStability"].to_xarray()
+    assert float(ds["torsional_imag"]) == pytest.approx(results["EquilibriumStability"]
+                                                        .torsional.imag)
+    assert ds["roots_real"].dims == ("root",)
+
+
+def test_torsional_stability_roots(results):
+    s = results["TorsionalStability"]
+    assert np.allclose(np.polyval([1.0, s.damping, 1.0], s.roots), 0.0, atol=1e-12)
+    assert max(s.roots.real) == pytest.approx(s.growth_rate)
+
+
+class TestSweep:
+    def test_fields_are_in_dir(self, results):
+        names = dir(results["SweepResult"])
+        for field in ("std_dphi", "t_bounce", "mean_axial_speed", "error", "axial_regime"):
+            assert field in names
+
+    def test_repr_counts_the_regimes(self, results):
+        m = results["SweepResult"]
+        text = repr(m)
+        assert "W0 3 (1 .. 8) x lam 2 (1 .. 2.3); 6 cells" in text
+        for regime, count in m.counts()["axial"].items():
+            if count:
+                assert f"{regime.replace('_', ' ')} {count}" in text
+
+    def test_html_lists_fixed_parameters_only(self, results):
+        table = results["SweepResult"]._repr_html_()
+        assert "psi = 63.1" in table and "lam = " not in table and "W0 = " not in table
+
+    def test_xarray_has_units_and_no_stale_base(self, results):
+        pytest.importorskip("xarray")
+        ds = results["SweepResult"].to_xarray()
+        assert "base_lam" not in ds.attrs and "base_W0" not in ds.attrs
+        assert ds.attrs["base_psi"] == 63.1
+        assert ds["lam"].attrs == {"long_name": "bluntness lambda", "units": "1"}
+        assert ds["std_dphi"].attrs["units"] == "1"
+        assert "description" not in ds["std_dphi"].attrs
+        assert "units" not in ds["steps"].attrs          # a count
+
+    def test_plot_returns_the_figure_without_pyplot(self, results):
+        import sys
+        from matplotlib.figure import Figure
+
+        had_pyplot = "matplotlib.pyplot" in sys.modules
+        fig = results["SweepResult"].plot()
+        assert isinstance(fig, Figure)
+        if not had_pyplot:
+            assert "matplotlib.pyplot" not in sys.modules
+        ax = Figure().add_subplot()
+        assert results["SweepResult"].plot("std_dphi", ax=ax) is ax.figure
+
+
+@pytest.mark.parametrize("parts, expect", [
+    ([], "R()"), (["a=1"], "R(a=1)"),
+    (["x=" + "1" * 40] * 2, "R(x=" + "1" * 40 + ",\n    x=" + "1" * 40 + ")"),
+    (["x=" + "1" * 30] * 2, "R(x=" + "1" * 30 + ", x=" + "1" * 30 + ")"),
+])
+def test_wrap(parts, expect):
+    assert wrap("R(", parts) == expect
+
+
+def test_wrap_never_exceeds_its_lines():
+    text = wrap("R(", [f"field{i}=12345.678" for i in range(60)])
+    lines = text.splitlines()
+    assert len(lines) == LINES and lines[-1].endswith("...)")
+    assert max(map(len, lines)) <= WIDTH
