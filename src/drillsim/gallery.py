@@ -94,7 +94,8 @@ def docs_url() -> str | None:
 
 
 #: The extra of ``pyproject.toml`` that installs an optional package (by import name).
-EXTRAS = {"xarray": "xarray", "dask": "dask", "numba": "fast", "tqdm": "fast"}
+EXTRAS = {"xarray": "xarray", "dask": "dask", "numba": "fast", "tqdm": "progress",
+          "ipywidgets": "notebook"}
 
 
 class GalleryRow:

@@ -520,13 +520,14 @@ class _ProgressReporter:
         self.clock = time.perf_counter()
         self.last_print = self.clock
         self.bar = None
+        # the bar counts revolutions for a run that ends on them, else the time tau
+        self.in_revolutions = revolutions is not None and not math.isfinite(t_end)
         if self.enabled and self.callback is None:
-            try:
-                from tqdm.auto import tqdm
-            except ImportError:
-                tqdm = None
-            if tqdm is not None:
-                self.bar = tqdm(total=1000, desc="drillsim", unit="‰", leave=False)
+            from ._progress import progress_bar
+
+            total = revolutions if self.in_revolutions else t_end - t_start
+            self.bar = progress_bar(total, unit="rev" if self.in_revolutions else "tau",
+                                    desc="drillsim", decimals=1, leave=False)
 
     def fraction(self, t, theta):
         done = []
@@ -548,7 +549,9 @@ class _ProgressReporter:
                                    revolutions=(theta - self.theta0) / (2.0 * math.pi),
                                    fraction=fraction, elapsed=elapsed, eta=eta))
         elif self.bar is not None:
-            self.bar.n = int(1000 * fraction) if fraction == fraction else 0
+            done = ((theta - self.theta0) / (2.0 * math.pi) if self.in_revolutions
+                    else t - self.t_start)
+            self.bar.n = min(done, self.bar.total)
             self.bar.refresh()
         elif now - self.last_print > PRINT_SECONDS:
             self.last_print = now

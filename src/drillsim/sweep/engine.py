@@ -164,7 +164,8 @@ def _dt_description(dt, dts):
 class _Reporter:
     """Progress: a tqdm bar (a widget in Jupyter) or a plain line on stderr, or a callable.
 
-    ``progress=True`` uses ``tqdm.auto`` when tqdm is installed, and otherwise
+    ``progress=True`` uses a tqdm bar when tqdm is installed (a widget in Jupyter with
+    ipywidgets, :mod:`drillsim._progress`), and otherwise
     writes a line to stderr every 5 s (an updating line on a terminal).
     """
 
@@ -220,13 +221,12 @@ class _Reporter:
 
 
 def _tqdm_bar(total, done):
-    """A ``tqdm.auto.tqdm`` bar over the cells, or None when tqdm is not installed."""
-    try:
-        from tqdm.auto import tqdm
-    except ImportError:
-        return None
-    return tqdm(total=total, initial=done, unit="cell", desc="sweep", smoothing=0.1,
-                file=sys.stderr)
+    """A tqdm bar over the cells (:func:`drillsim._progress.progress_bar`), or None when
+    tqdm is not installed."""
+    from .._progress import progress_bar
+
+    return progress_bar(total, initial=done, unit="cells", desc="sweep", smoothing=0.1,
+                        file=sys.stderr)
 
 
 def _duration(seconds):
@@ -284,9 +284,9 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
         :func:`default_workers`); ``1`` runs in this process (:class:`SerialExecutor`).
         Not with ``executor``.
     progress : bool or callable
-        ``True``: a ``tqdm.auto`` bar where tqdm is installed (a widget in
-        Jupyter), otherwise a line on stderr with the cells done, the rate and the
-        time left; ``False``: silent; a callable receives a :class:`SweepProgress`
+        ``True``: a tqdm bar counting cells where tqdm is installed (a widget in
+        Jupyter with the ``notebook`` extra, the text bar without ipywidgets),
+        otherwise a line on stderr with the cells done, the rate and the time left; ``False``: silent; a callable receives a :class:`SweepProgress`
         after every chunk.
     store : str or os.PathLike, optional
         Directory where finished chunks are written as they complete; a sweep
