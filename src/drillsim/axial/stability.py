@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -32,6 +33,9 @@ import scipy.optimize
 from .. import _validation as V
 from .._display import Display, Quantity
 from ..spectral import generator_matrix
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 __all__ = [
     "CRITICAL_DELAY",
@@ -90,7 +94,7 @@ class CriticalDelay(Display):
         "frequency": Quantity("1", "crossing frequency w (roots s = +/- i w)"),
     }
 
-    def plot(self, *, fig=None):
+    def plot(self, *, fig: Figure | None = None) -> Figure:
         """The crossing roots ``+/- i w`` on the imaginary axis; returns the
         :class:`matplotlib.figure.Figure`."""
         from ..figures.results import plot_roots

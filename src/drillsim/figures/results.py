@@ -16,6 +16,10 @@ from .style import LEGEND_SIZE, finish_axes, new_figure
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
+    from numpy.typing import ArrayLike
+    from ..antiresonance import StickRun
+    from ..axial import ApproxLimitCycle, LimitCycle
+    from ..orbits import Branch, CycleStatistics, Hysteresis, PeriodicOrbit
 
 __all__ = ["plot_limit_cycle", "plot_roots", "plot_periodic_orbit", "plot_branch",
            "plot_hysteresis", "plot_sticks", "plot_cycles"]
@@ -29,7 +33,8 @@ def _figure(fig, size, title=None):
     return fig
 
 
-def plot_limit_cycle(cycle, s=None, fig: Figure | None = None) -> Figure:
+def plot_limit_cycle(cycle: LimitCycle | ApproxLimitCycle, s: ArrayLike | None = None,
+                     fig: Figure | None = None) -> Figure:
     """An axial limit cycle of the fast subsystem (Figure 3's style): the phase portrait
     ``(w1, w2)`` and ``w1``, ``w2`` and the friction over one period.
 
@@ -55,7 +60,7 @@ def plot_limit_cycle(cycle, s=None, fig: Figure | None = None) -> Figure:
     return fig
 
 
-def plot_roots(roots, title: str, fig: Figure | None = None) -> Figure:
+def plot_roots(roots: ArrayLike, title: str, fig: Figure | None = None) -> Figure:
     """Roots of a characteristic equation in the complex plane, the imaginary axis (the
     stability boundary) drawn."""
     roots = np.atleast_1d(np.asarray(roots, dtype=complex))
@@ -70,7 +75,7 @@ def plot_roots(roots, title: str, fig: Figure | None = None) -> Figure:
     return fig
 
 
-def plot_periodic_orbit(orbit, fig: Figure | None = None) -> Figure:
+def plot_periodic_orbit(orbit: PeriodicOrbit, fig: Figure | None = None) -> Figure:
     """A stick-slip periodic orbit: the bit speed over one period and the orbit in the
     plane ``(phi, omega0 + phi')``."""
     run = orbit.orbit
@@ -98,7 +103,7 @@ def _segments(x, stable):
             zip(bounds[:-1], bounds[1:])]
 
 
-def plot_branch(branch, fig: Figure | None = None) -> Figure:
+def plot_branch(branch: Branch, fig: Figure | None = None) -> Figure:
     """A branch of stick-slip orbits: the speed extremes and the period against the
     parameter, stable solid and unstable dashed, the special points marked."""
     from .notation import SYMBOLS
@@ -126,7 +131,7 @@ def plot_branch(branch, fig: Figure | None = None) -> Figure:
     return fig
 
 
-def plot_hysteresis(sweeps, fig: Figure | None = None) -> Figure:
+def plot_hysteresis(sweeps: Hysteresis, fig: Figure | None = None) -> Figure:
     """The upward and downward sweeps: the extremes of the bit speed each settled on."""
     from .notation import SYMBOLS
 
@@ -145,7 +150,7 @@ def plot_hysteresis(sweeps, fig: Figure | None = None) -> Figure:
     return fig
 
 
-def plot_cycles(cycles, fig: Figure | None = None) -> Figure:
+def plot_cycles(cycles: CycleStatistics, fig: Figure | None = None) -> Figure:
     """The stick-slip cycles of a run: each one's period and bit-speed extremes against
     the time it starts (a periodic attractor draws flat lines)."""
     fig = _figure(fig, (7, 4.4), f"{cycles.periods.size} stick-slip cycles")
@@ -162,7 +167,7 @@ def plot_cycles(cycles, fig: Figure | None = None) -> Figure:
     return fig
 
 
-def plot_sticks(sticks, fig: Figure | None = None, title: str | None = None) -> Figure:
+def plot_sticks(sticks: StickRun, fig: Figure | None = None, title: str | None = None) -> Figure:
     """A run followed from stick to stick: the friction ``lam_n g`` with its plateaus
     marked, and the delay."""
     fig = _figure(fig, (8, 4.4), title)

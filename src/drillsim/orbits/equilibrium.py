@@ -49,6 +49,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 import scipy.linalg
@@ -57,6 +58,9 @@ import scipy.optimize
 from .._display import Display, Quantity
 from ..params import Params, _positive_int
 from ..spectral import generator_matrix
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 __all__ = ["linearisation", "characteristic_function", "characteristic_roots",
            "torsional_root", "torsional_growth_estimate", "EquilibriumStability", "stability",
@@ -260,7 +264,7 @@ class EquilibriumStability(Display):
         "roots": Quantity("1", "rightmost characteristic roots", ("root",)),
     }
 
-    def plot(self, *, fig=None):
+    def plot(self, *, fig: Figure | None = None) -> Figure:
         """The rightmost roots in the complex plane, the imaginary axis drawn; returns the
         :class:`matplotlib.figure.Figure`."""
         from ..figures.results import plot_roots

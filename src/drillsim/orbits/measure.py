@@ -18,6 +18,7 @@ import numpy as np
 from .._display import Display, Quantity
 
 if TYPE_CHECKING:
+    from matplotlib.figure import Figure
     from ..result import SimulationResult
 
 __all__ = ["speed_extrema", "CycleStatistics", "cycle_statistics", "Attractor", "attractor",
@@ -98,7 +99,7 @@ class CycleStatistics(Display):
         "stick": Quantity("1", "duration of the stick that ends the cycle", ("cycle",)),
     }
 
-    def plot(self, *, fig=None):
+    def plot(self, *, fig: Figure | None = None) -> Figure:
         """The period and the speed extremes of each cycle, against the cycle's start
         (:func:`drillsim.figures.results.plot_cycles`); returns the
         :class:`matplotlib.figure.Figure`."""
