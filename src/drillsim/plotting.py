@@ -10,7 +10,12 @@ if TYPE_CHECKING:
     from .axial.fast import FastResult
     from .result import SimulationResult
 
-__all__ = ["plot_time_series", "DEFAULT_QUANTITIES"]
+__all__ = ["plot_time_series", "DEFAULT_QUANTITIES", "ENVELOPE_BINS"]
+
+#: Bins across a panel: a series with more oscillations than a quarter of this (u' over
+#: 100 tau of Figure 11: about 250; phi': about 17) is drawn as its envelope, the range over each bin, and its mean
+#: over each bin, instead of a line that would fill the panel as a solid block.
+ENVELOPE_BINS = 300
 
 #: The panels drawn when none are asked, by kind of run.
 DEFAULT_QUANTITIES = {
@@ -27,6 +32,29 @@ _WORDS = {"delta": r"depth of cut $\delta$", "wob": "weight on bit", "torque": "
           "mode": "mode", "bit_speed": "bit speed (rpm)", "rate_of_penetration": "ROP (m/h)",
           "weight_on_bit": "WOB (kN)", "torque_on_bit": "torque (kN m)",
           "depth_of_cut": "depth of cut (mm/rev)"}
+
+
+def _oscillations(y):
+    """Oscillations of ``y``: half its crossings of its median."""
+    import numpy as np
+
+    y = np.asarray(y, dtype=float)
+    side = np.sign(y - np.nanmedian(y))
+    return int(np.count_nonzero(side[1:] != side[:-1])) // 2
+
+
+def _envelope(ax, x, y):
+    """``y`` as its range and its mean over each of :data:`ENVELOPE_BINS` bins of ``x``."""
+    import numpy as np
+
+    y = np.asarray(y, dtype=float)
+    edges = np.linspace(0, y.size, ENVELOPE_BINS + 1).astype(int)
+    lo = np.minimum.reduceat(y, edges[:-1])
+    hi = np.maximum.reduceat(y, edges[:-1])
+    mean = np.add.reduceat(y, edges[:-1]) / np.diff(edges)
+    mid = np.asarray(x, dtype=float)[(edges[:-1] + edges[1:] - 1) // 2]
+    ax.fill_between(mid, lo, hi, color="C0", alpha=0.25, lw=0, label="range")
+    ax.plot(mid, mean, lw=0.9, color="C0", label="mean")
 
 
 def plot_time_series(result: SimulationResult | FastResult, fig: Figure | None = None,
@@ -95,14 +123,18 @@ def plot_time_series(result: SimulationResult | FastResult, fig: Figure | None =
     axes = fig.subplots(len(quantities), 1, sharex=True, squeeze=False)[:, 0]
     for ax, name in zip(axes, quantities):
         series = available[name]
+        enveloped = not series.flags and _oscillations(series.values) > ENVELOPE_BINS // 4
         if series.flags:
             ax.step(x, series.values, where="post", lw=0.7)
             ax.set_yticks([v for v, _ in series.flags], [n for _, n in series.flags],
                           fontsize="small")
+        elif enveloped:
+            _envelope(ax, x, series.values)
         else:
             ax.plot(x, series.values, lw=0.7)
         symbol = "mean_g" if (name == "g" and model == "reduced") else _SYMBOLS.get(name)
-        ax.set_ylabel(label(symbol) if symbol else _WORDS.get(name, name))
+        ax.set_ylabel((label(symbol) if symbol else _WORDS.get(name, name))
+                      + ("\n(range and mean)" if enveloped else ""))
         finish_axes(ax)
     run = result.run if fast else result
     to_x = (lambda t: run.params.scales.to_field("time", t, "s")) if field else (lambda t: t)

@@ -18,6 +18,7 @@ import numpy as np
 from ..orbits import bifurcation_diagram
 from ..params import Params
 from . import GalleryEntry
+from .notation import label
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -34,6 +35,10 @@ BASES = {
 
 #: The range of omega0.
 OMEGA_RANGE = (0.5, 12.0)
+
+#: Smallest real part drawn apart from 0 on the roots' axis (symmetric log scale): the
+#: labelled decades are ``+-LINTHRESH ... +-1``, two apart.
+LINTHRESH = 1e-4
 
 #: Sweep spacing, settle and measure times, and points per branch direction, full and quick.
 RESOLUTION = {
@@ -73,14 +78,36 @@ def _segments(x, stable):
             start = i
 
 
-def diagram_figure(data: dict | None = None, base: str = "fig11", quick: bool = False) -> Figure:
+def _root_ticks(ax, real_parts):
+    """Labelled ticks at 0 and at every second decade from :data:`LINTHRESH` up to the
+    largest ``|Re|`` drawn, written as powers of ten (mathtext)."""
+    from matplotlib.ticker import FixedLocator, FuncFormatter, NullLocator
+
+    top = np.nanmax(np.abs(real_parts)) if np.any(np.isfinite(real_parts)) else 1.0
+    decades = np.arange(np.log10(LINTHRESH), max(np.ceil(np.log10(max(top, LINTHRESH))), -3) + 1,
+                        2)
+    ticks = [-(10.0 ** d) for d in decades[::-1]] + [0.0] + [10.0 ** d for d in decades]
+
+    def text(v, _):
+        if v == 0:
+            return "$0$"
+        return f"${'-' if v < 0 else ''}10^{{{int(round(np.log10(abs(v))))}}}$"
+
+    ax.yaxis.set_major_locator(FixedLocator(ticks))
+    ax.yaxis.set_major_formatter(FuncFormatter(text))
+    ax.yaxis.set_minor_locator(NullLocator())
+
+
+def diagram_figure(data: dict | None = None, base: str = "fig11", quick: bool = False,
+                   fig: Figure | None = None) -> Figure:
     """Draw the diagram (computing it when ``data`` is not given); returns a ``Figure``."""
     from matplotlib.figure import Figure
+    from matplotlib.lines import Line2D
 
     data = diagram_data(base, quick) if data is None else data
     values = np.asarray(data["values"])
-    fig = Figure(figsize=(9.0, 7.0), layout="constrained")
-    top, bottom = fig.subplots(2, 1, sharex=True, height_ratios=[3, 1])
+    fig = Figure(figsize=(9.0, 7.5), layout="constrained") if fig is None else fig
+    top, bottom = fig.subplots(2, 1, sharex=True, height_ratios=[2.4, 1.3])
     top.plot(values, values, color="0.35", ls="--", lw=1.0,
              label="equilibrium $\\Theta' = \\omega_o$ (unstable)")
     top.plot(values, data["reduced_max"], color="tab:green", lw=1.0, alpha=0.8,
@@ -109,21 +136,26 @@ def diagram_figure(data: dict | None = None, base: str = "fig11", quick: bool = 
                 top.axvline(float(at), color="tab:purple", lw=0.5, alpha=0.5)
     top.set_ylabel("$\\Theta'$: max and min over the attractor / orbit")
     p = data["params"]
-    top.set_title(f"{data['base']}: n={p['n']}, psi={p['psi']:g}, beta={p['beta']:g}, "
-                  f"lam={p['lam']:g}, W0={p['W0']:g}; circles: the sweep repeats every cycle",
-                  fontsize=9)
-    top.legend(fontsize=7, loc="upper left")
+    case = ", ".join(f"{label(k)} = {p[k]:g}" for k in ("n", "psi", "beta", "lam", "W0"))
+    top.set_title(f"{data['base']}: {case}" if data.get("base") else case, fontsize=9)
+    handles, texts = top.get_legend_handles_labels()
+    handles.append(Line2D([], [], marker="^", ms=6, mfc="none", color="0.3", ls="none"))
+    texts.append("large open marker: the sweep repeats every cycle")
+    top.legend(handles, texts, fontsize=7, loc="upper left")
     top.grid(alpha=0.3)
     bottom.plot(values, data["axial_real"], color="tab:orange", label="axial pair")
     bottom.plot(values, data["torsional_real"], color="tab:brown", label="torsional pair")
     bottom.axhline(0.0, color="k", lw=0.6)
-    bottom.axvline(data["omega_s"], color="0.5", ls=":", label="$\\omega_s = 2\\sqrt{2\\psi/n}$")
+    bottom.axvline(data["omega_s"], color="0.5", ls=":",
+                   label=f"{label('omega_s')} $= 2\\sqrt{{2\\psi/n}}$")
     if np.isfinite(data["threshold"]):
         bottom.axvline(data["threshold"], color="tab:orange", ls="--", lw=0.8,
                        label=f"axial crossing {data['threshold']:.4f}")
-    bottom.set_yscale("symlog", linthresh=1e-5)
-    bottom.set_ylabel("Re of the roots")
-    bottom.set_xlabel("$\\omega_o$")
+    bottom.set_yscale("symlog", linthresh=LINTHRESH, linscale=1.0)
+    _root_ticks(bottom, np.concatenate([np.asarray(data["axial_real"], dtype=float),
+                                        np.asarray(data["torsional_real"], dtype=float)]))
+    bottom.set_ylabel(r"$\mathrm{Re}\, s$ of the roots")
+    bottom.set_xlabel(label("omega0"))
     bottom.legend(fontsize=7, ncol=2)
     bottom.grid(alpha=0.3)
     return fig

@@ -18,7 +18,8 @@ if TYPE_CHECKING:
     from matplotlib.figure import Figure
     from numpy.typing import ArrayLike
 
-__all__ = ["new_figure", "finish_axes", "shade", "log_ticks", "TITLE_SIZE", "LEGEND_SIZE",
+__all__ = ["new_figure", "finish_axes", "shade", "log_ticks", "legend_in_empty_space",
+           "points_under", "TITLE_SIZE", "LEGEND_SIZE",
            "STICK_GREY"]
 
 #: Font size of axes titles and of the figure's title.
@@ -75,3 +76,36 @@ def log_ticks(ax: Axes, axis: str = "y", subs: Sequence[float] = (1.0,),
     target.set_minor_formatter(NullFormatter())
     if plain:
         target.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+
+
+#: The corners :func:`legend_in_empty_space` tries, in order of preference.
+CORNERS = ("upper left", "upper right", "lower left", "lower right")
+
+
+def points_under(ax: Axes, box) -> int:
+    """How many data points of the lines of ``ax`` lie inside ``box`` (display units)."""
+    count = 0
+    for line in ax.get_lines():
+        xy = ax.transData.transform(np.asarray(line.get_xydata(), dtype=float))
+        inside = ((xy[:, 0] >= box.x0) & (xy[:, 0] <= box.x1)
+                  & (xy[:, 1] >= box.y0) & (xy[:, 1] <= box.y1))
+        count += int(np.count_nonzero(inside))
+    return count
+
+
+def legend_in_empty_space(ax: Axes, **options) -> None:
+    """A legend in the corner of ``ax`` that covers the fewest data points (the first of
+    :data:`CORNERS` among equals); ``options`` go to :meth:`~matplotlib.axes.Axes.legend`.
+
+    matplotlib's ``loc="best"`` weighs the lines' vertices too, but it also takes the
+    middle positions and draws over a dense trace when every place is taken; here the
+    corners are compared on the drawn figure.
+    """
+    best = None
+    for corner in CORNERS:
+        legend = ax.legend(loc=corner, **options)
+        ax.figure.draw_without_rendering()
+        covered = points_under(ax, legend.get_window_extent())
+        if best is None or covered < best[0]:
+            best = (covered, corner)
+    ax.legend(loc=best[1], **options)

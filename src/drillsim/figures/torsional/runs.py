@@ -20,7 +20,8 @@ from ...torsional.comparison import (FIG8, FIG14, FIG15, growth_comparison, loop
                                      stick_slip_periods)
 from .. import GalleryEntry
 from ..notation import label
-from ..style import LEGEND_SIZE, TITLE_SIZE, finish_axes, log_ticks, new_figure, shade
+from ..style import (LEGEND_SIZE, TITLE_SIZE, finish_axes, legend_in_empty_space, log_ticks,
+                     new_figure, shade)
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -198,7 +199,7 @@ def fig14(data: dict | None = None, quick: bool = False) -> Figure:
                 label=_RUN_NAMES["reduced"])
         ax.set_ylabel(label("dphi"))
         ax.set_title(rf"({tag}) $\beta$ = {d[f'{tag}_beta']:g}", fontsize=TITLE_SIZE)
-        ax.legend(fontsize=LEGEND_SIZE, loc="upper left")
+        legend_in_empty_space(ax, fontsize=LEGEND_SIZE)
         for name, style in (("nominal", "k-"), ("settled", "b-"), ("reduced", "r-")):
             ax2.semilogy(d[f"{tag}_{name}_amp_t"], d[f"{tag}_{name}_amp"], style, lw=0.9,
                          label=_RUN_NAMES[name])
