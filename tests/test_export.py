@@ -400,7 +400,9 @@ def test_plot_returns_the_standard_panel(run, reduced, fast):
 
     fig = run.plot()
     assert isinstance(fig, Figure) and len(fig.axes) == 3
-    assert [ax.get_ylabel() for ax in fig.axes] == [r"$\dot u$", r"$\dot\varphi$", r"$\tau_n$"]
+    # u' over 100 tau is drawn as its range and mean over bins (issue 23), and says so
+    assert [ax.get_ylabel() for ax in fig.axes] == ["$\\dot u$\n(range, mean)", r"$\dot\varphi$",
+                                                    r"$\tau_n$"]
     fig = run.plot(field=True)
     assert fig.axes[-1].get_xlabel() == "time (s)"
     assert fig.axes[1].get_lines()[0].get_ydata() == pytest.approx(run.to_physical().bit_speed_rpm)

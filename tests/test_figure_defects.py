@@ -74,7 +74,7 @@ def test_run_plot_draws_fast_oscillations_as_an_envelope():
     du, dphi, tau_n = r.plot().axes
     assert any(isinstance(c, PolyCollection) for c in du.collections)   # the range
     assert du.get_lines()[0].get_xydata().shape[0] == ENVELOPE_BINS      # the mean
-    assert "range and mean" in du.get_ylabel()
+    assert du.get_ylabel() == "$\\dot u$\n(range, mean)"
     # the slower series stay lines through every sample
     assert dphi.get_lines()[0].get_xydata().shape[0] == r.t.size
     assert not any(isinstance(c, PolyCollection) for c in dphi.collections)

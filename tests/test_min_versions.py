@@ -4,8 +4,10 @@ Each test exercises what one floor of ``pyproject.toml`` is there for: ``numpy.t
 (numpy >= 2.0), ``scipy.integrate.cumulative_simpson`` (scipy >= 1.12; 1.13 is the first
 SciPy built for numpy 2), the first matplotlib built for numpy 2 (3.8.4) drawing through
 ``matplotlib.figure.Figure``, numba 0.60 (the first for numpy 2) compiling the kernel,
-TOML (``tomllib``, or ``tomli`` on Python 3.10) and tqdm's progress bar.  They also run in
-the normal suite.  ``pytest -m mindeps`` selects them.
+TOML (``tomllib``, or ``tomli`` on Python 3.10) and tqdm's progress bar; and one test per
+extra: export through xarray and pandas (netCDF, a data frame), a sweep on a Dask cluster
+(distributed), the notebook's progress widget (ipywidgets) and a result's CF dataset.  They
+also run in the normal suite.  ``pytest -m mindeps`` selects them.
 """
 
 import math
@@ -76,3 +78,48 @@ def test_the_command_line_with_toml_and_a_gallery_figure(tmp_path, capsys):
     assert main(["figures", "--quick", "--only", "9", "--out", str(tmp_path / "g")]) == 0
     capsys.readouterr()
     assert (tmp_path / "g" / "fig09.png").exists()
+
+
+def test_export_through_xarray_and_pandas(tmp_path):
+    xr = pytest.importorskip("xarray")
+    pytest.importorskip("pandas")
+    r = drillsim.simulate(Params.preset("fig11"), 10.0)
+    ds = r.to_xarray()
+    ds.to_netcdf(tmp_path / "r.nc")
+    with xr.open_dataset(tmp_path / "r.nc") as back:
+        assert back["dphi"].attrs["units"] == "1"
+        assert np.array_equal(back["dphi"].values, r.dphi)
+    df = r.to_dataframe()
+    assert df.index.name == "t" and str(df["mode"].dtype) == "category"
+    cycle = drillsim.axial.limit_cycle(6.8, 0.063, 6.8, 0.5)
+    cycle.to_xarray().to_netcdf(tmp_path / "c.nc")
+
+
+def test_a_sweep_on_a_dask_cluster():
+    distributed = pytest.importorskip("distributed")
+    base = Params.preset("fig06")
+    with distributed.Client(n_workers=1, threads_per_worker=1, processes=False,
+                            dashboard_address=None) as client:
+        res = drillsim.sweep(base, W0=[1.5, 3.0], lam=[2.0], revolutions=5, progress=False,
+                             executor=client.get_executor())
+    serial = drillsim.sweep(base, W0=[1.5, 3.0], lam=[2.0], revolutions=5, progress=False,
+                            executor=drillsim.sweep.SerialExecutor())
+    assert res.equals(serial)
+
+
+def test_the_notebook_progress_widget(monkeypatch):
+    pytest.importorskip("ipywidgets")
+    import warnings
+
+    from tqdm import TqdmWarning
+    from tqdm.notebook import tqdm
+
+    from drillsim import _progress
+
+    monkeypatch.setattr(_progress, "in_notebook", lambda: True)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", TqdmWarning)
+        bar = _progress.progress_bar(10, unit="cells", desc="sweep")
+    assert isinstance(bar, tqdm)
+    bar.update(10)
+    bar.close()

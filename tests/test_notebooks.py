@@ -25,5 +25,12 @@ def test_tutorial_notebook_executes():
     # a result's table (SimulationResult._repr_html_), in field units for the rig's run
     assert sum("drillsim-result" in page for page in pages) >= 2
     assert any("in field units" in page for page in pages)
+    # issue 23: the sweep and the limit cycle show their tables too, the sweep ran with its
+    # progress bar and without a TqdmWarning
+    assert any("<b>SweepResult</b>" in page for page in pages)
+    assert any("<b>TorsionalStability</b>" in page for page in pages)
+    streams = "".join(o.get("text", "") for c in nb.cells for o in c.get("outputs", [])
+                      if o.get("output_type") == "stream")
+    assert "TqdmWarning" not in streams
     errors = [o for c in nb.cells for o in c.get("outputs", []) if o.get("output_type") == "error"]
     assert not errors

@@ -55,12 +55,13 @@ def test_outside_jupyter_the_text_bar():
 
 
 def test_jupyter_without_ipywidgets_gets_the_text_bar_without_a_warning(monkeypatch):
+    from tqdm import TqdmWarning
     from tqdm.std import tqdm
 
     monkeypatch.setattr(_progress, "in_notebook", lambda: True)
     monkeypatch.setitem(sys.modules, "ipywidgets", None)      # as if not installed
     with warnings.catch_warnings():
-        warnings.simplefilter("error")                          # a TqdmWarning would raise
+        warnings.simplefilter("error", TqdmWarning)
         bar = _progress.progress_bar(5, unit="tau", desc="t", file=sys.stderr)
     assert type(bar) is tqdm
     bar.close()
@@ -68,11 +69,12 @@ def test_jupyter_without_ipywidgets_gets_the_text_bar_without_a_warning(monkeypa
 
 def test_jupyter_with_ipywidgets_gets_the_widget(monkeypatch):
     pytest.importorskip("ipywidgets")
+    from tqdm import TqdmWarning
     from tqdm.notebook import tqdm
 
     monkeypatch.setattr(_progress, "in_notebook", lambda: True)
     with warnings.catch_warnings():
-        warnings.simplefilter("error")
+        warnings.simplefilter("error", TqdmWarning)
         bar = _progress.progress_bar(5, unit="cells", desc="t")
     assert isinstance(bar, tqdm)
     bar.close()

@@ -79,6 +79,8 @@ def brief(value: object) -> str:
             shape = "x".join(map(str, value.shape))
             return f"[{shape} values in {np.min(finite):.4g} .. {np.max(finite):.4g}]"
         return f"[{value.size} {value.dtype.kind}]"
+    if isinstance(value, Display):
+        return value.one_line()
     if isinstance(value, (list, tuple)):
         if len(value) <= 3 and all(isinstance(v, (str, int, float)) for v in value):
             return "(" + ", ".join(brief(v) for v in value) + ")"
@@ -147,6 +149,13 @@ class Display:
         """``(name, value, quantity)`` of every declared quantity."""
         return [(name, getattr(self, name), q) for name, q in self.QUANTITIES.items()]
 
+    def one_line(self) -> str:
+        """The class and its scalar quantities on one line (a result inside another's
+        repr)."""
+        return (f"{type(self).__name__}(" + ", ".join(
+            f"{name}={brief(value)}" for name, value, q in self._values()
+            if not q.dims and _is_scalar(value)) + ")")
+
     def __repr__(self):
         values = self._values()     # the scalars first, then the arrays by size and range
         parts = [f"{name}={brief(value)}" for name, value, q in values
@@ -184,8 +193,8 @@ class Display:
         attrs = {"Conventions": "CF-1.8", "title": f"drillsim: a {type(self).__name__}",
                  "source": f"drillsim {__version__}", "references": REFERENCE}
         for name, value, q in self._values():
-            if value is None:
-                continue
+            if value is None or isinstance(value, Display):
+                continue        # a nested result: in the table, not in the dataset
             if isinstance(value, (str, bool, np.bool_)):
                 attrs[name] = _netcdf_attr(value)
                 continue

@@ -134,7 +134,7 @@ def plot_time_series(result: SimulationResult | FastResult, fig: Figure | None =
             ax.plot(x, series.values, lw=0.7)
         symbol = "mean_g" if (name == "g" and model == "reduced") else _SYMBOLS.get(name)
         ax.set_ylabel((label(symbol) if symbol else _WORDS.get(name, name))
-                      + ("\n(range and mean)" if enveloped else ""))
+                      + ("\n(range, mean)" if enveloped else ""))
         finish_axes(ax)
     run = result.run if fast else result
     to_x = (lambda t: run.params.scales.to_field("time", t, "s")) if field else (lambda t: t)

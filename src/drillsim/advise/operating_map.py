@@ -56,14 +56,14 @@ DEFAULT_RESOLUTION = 50
 #: The variables of an operating map, name -> (unit, description).
 MAP_VARIABLES = {
     "regime": ("", "regime of drillsim.advise.regimes: " + ", ".join(FIELD_REGIMES)),
-    "severity": ("", "stick-slip severity (max - min) / (2 mean) of the bit speed over the "
+    "severity": ("1", "stick-slip severity (max - min) / (2 mean) of the bit speed over the "
                      "measured window"),
-    "severity_projected": ("", "the severity counted: the severity, or for a growing "
+    "severity_projected": ("1", "the severity counted: the severity, or for a growing "
                                "oscillation what it grows to (inf: on until it sticks; "
                                "drillsim.advise.regimes.projected_severity)"),
-    "rms_ratio": ("", "rms of phi' over the window's second half / over its first (the "
+    "rms_ratio": ("1", "rms of phi' over the window's second half / over its first (the "
                       "sweep's growth test)"),
-    "torsional_stick_fraction": ("", "share of the measured window with the bit stopped"),
+    "torsional_stick_fraction": ("1", "share of the measured window with the bit stopped"),
     "rop_m_per_h": ("m/h", "rate of penetration, the bit's mean axial speed"),
     "mean_torque_kn_m": ("kN m", "mean torque on bit"),
     "mean_wob_kn": ("kN", "mean weight on bit (the rock's reaction)"),
@@ -79,6 +79,15 @@ MAP_VARIABLES = {
 }
 _FIGURES = ("severity", "torsional_stick_fraction", "rop_m_per_h", "mean_torque_kn_m",
             "mean_wob_kn", "mse_mpa", "bit_speed_rpm", "depth_of_cut_mm")
+
+
+def _cf(units, text):
+    """CF attributes: ``long_name`` (and ``description``, its older name here), ``units``
+    unless there is none (a label)."""
+    out = {"long_name": text, "description": text}
+    if units:
+        out["units"] = units
+    return out
 
 
 def _axis(name, values, unit):
@@ -324,12 +333,11 @@ def map_dataset(rig: Rig, result: SweepResult, *, rpm: ArrayLike | None = None,
               "rms_ratio": np.where(drilled, ratio, np.nan),
               "axial_regime": result.axial_regime, "torsional_regime": result.torsional_regime,
               "status": result.status, "error": result.data["error"]}
-    variables = {name: (dims, values[name], {"units": MAP_VARIABLES[name][0],
-                                             "description": MAP_VARIABLES[name][1]})
+    variables = {name: (dims, values[name], _cf(*MAP_VARIABLES[name]))
                  for name in MAP_VARIABLES}
     differ = ~np.all(regime == regime[..., :1], axis=-1)
     variables["starts_differ"] = (dims[:2], differ.astype(bool),
-                                  {"description": "the starts' regimes differ at this point"})
+                                  _cf("", "the starts' regimes differ at this point"))
     b = boundaries(rig)
     attrs = {"rig_name": rig.name, "rig_source": rig.source,
              **{f"group_{k}": getattr(groups, k) for k in ("n", "psi", "beta", "lam")},
@@ -339,15 +347,13 @@ def map_dataset(rig: Rig, result: SweepResult, *, rpm: ArrayLike | None = None,
              "steady_severity": STEADY_SEVERITY,
              **{f"sweep_{k}": (v if isinstance(v, (int, float, str)) else str(v))
                 for k, v in result.attrs.items()}}
-    xcoords = {"rpm": ("rpm", coords["rpm"], {"units": "rpm",
-                                              "description": "surface rotary speed"}),
-               "wob_kn": ("wob_kn", coords["wob_kn"], {"units": "kN",
-                                                       "description": "weight on bit"}),
-               START_DIM: (START_DIM, result.coords[START_DIM]),
+    xcoords = {"rpm": ("rpm", coords["rpm"], _cf("rpm", "surface rotary speed")),
+               "wob_kn": ("wob_kn", coords["wob_kn"], _cf("kN", "weight on bit")),
+               START_DIM: (START_DIM, result.coords[START_DIM], _cf("", "name of the start")),
                "start_kick": (START_DIM, np.array(list(result.starts.values())),
-                              {"description": "initial kick dphi0 / omega0"}),
-               "omega0": ("rpm", result.coords["omega0"], {"description": "the group omega0"}),
-               "W0": ("wob_kn", result.coords["W0"], {"description": "the group W0"})}
+                              _cf("1", "initial kick dphi0 / omega0")),
+               "omega0": ("rpm", result.coords["omega0"], _cf("1", "the group omega0")),
+               "W0": ("wob_kn", result.coords["W0"], _cf("1", "the group W0"))}
     return xr.Dataset(variables, coords=xcoords, attrs=attrs)
 
 

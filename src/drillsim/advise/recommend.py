@@ -24,6 +24,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from .. import _validation as V
+from .._display import Display, Quantity
 from ..field.rig import Rig
 from ..sweep import START_DIM
 from .operating_map import check_map_of, operating_map
@@ -40,8 +41,8 @@ __all__ = ["OperatingPoint", "Margin", "Recommendation", "recommend", "safe_poin
 DEFAULT_SEVERITY_LIMIT = 0.5
 
 
-@dataclasses.dataclass(frozen=True)
-class OperatingPoint:
+@dataclasses.dataclass(frozen=True, repr=False)
+class OperatingPoint(Display):
     """One point of the map and what it gives (the worst over the starts considered)."""
 
     rpm: float
@@ -51,6 +52,15 @@ class OperatingPoint:
     mse_mpa: float
     mean_torque_kn_m: float
     regimes: dict
+
+    QUANTITIES = {
+        "rpm": Quantity("rpm", "surface rotary speed"),
+        "wob_kn": Quantity("kN", "weight on bit"),
+        "rop_m_per_h": Quantity("m/h", "rate of penetration"),
+        "severity": Quantity("1", "stick-slip severity"),
+        "mse_mpa": Quantity("MPa", "mechanical specific energy"),
+        "mean_torque_kn_m": Quantity("kN m", "mean torque on bit"),
+    }
 
     def as_dict(self) -> dict:
         return dataclasses.asdict(self)
@@ -77,8 +87,8 @@ class Margin:
         return f"{bound}{self.value:.3g} {unit} ({self.beyond})"
 
 
-@dataclasses.dataclass(frozen=True)
-class Recommendation:
+@dataclasses.dataclass(frozen=True, repr=False)
+class Recommendation(Display):
     """The outcome of :func:`recommend` (module docstring).
 
     Attributes
@@ -119,6 +129,16 @@ class Recommendation:
     margins: list
     margins_by_start: dict
     line_margins: dict
+
+    QUANTITIES = {
+        "best": Quantity("", "the safe point of the highest rate of penetration"),
+        "safe_share": Quantity("1", "share of the map's points that are safe"),
+        "severity_limit": Quantity("1", "largest stick-slip severity counted safe"),
+        "starts": Quantity("", "the starts considered"),
+        "rpm": Quantity("rpm", "surface rotary speed", ("rpm",)),
+        "wob_kn": Quantity("kN", "weight on bit", ("wob_kn",)),
+        "safe": Quantity("", "safe from every start", ("rpm", "wob_kn")),
+    }
 
     @property
     def safe_share(self) -> float:

@@ -19,6 +19,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from .. import _validation as V
+from .._display import Display, Quantity
 from ..field.boundaries import boundaries
 from ..field.rig import Rig
 from ..field.sensitivity import DEFAULT_CHANGES
@@ -30,6 +31,8 @@ from .sensitivity import design_sensitivity, design_table
 if TYPE_CHECKING:
     import concurrent.futures as cf
     from collections.abc import Callable, Sequence
+    import xarray
+    from matplotlib.figure import Figure
     from ..field.sensitivity import DesignChange
     from ..sweep.engine import SweepProgress
 
@@ -46,8 +49,8 @@ FULL = {"resolution": (DEFAULT_RESOLUTION, DEFAULT_RESOLUTION), "design_resoluti
 QUICK = {"resolution": (16, 12), "design_resolution": (8, 6), "revolutions": 100}
 
 
-@dataclasses.dataclass(frozen=True)
-class Advice:
+@dataclasses.dataclass(frozen=True, repr=False)
+class Advice(Display):
     """Everything :func:`advise` computed: the rig, the maps, the recommendation, the designs."""
 
     rig: Rig
@@ -55,6 +58,37 @@ class Advice:
     recommendation: object
     designs: list
     settings: dict
+
+    QUANTITIES = {
+        "rig_name": Quantity("", "the rig"),
+        "best": Quantity("", "the safe point of the highest rate of penetration"),
+        "safe_share": Quantity("1", "share of the map's points that are safe"),
+        "designs": Quantity("", "rows of the design sensitivity table"),
+    }
+
+    @property
+    def rig_name(self) -> str:
+        return self.rig.name
+
+    @property
+    def best(self):
+        return self.recommendation.best
+
+    @property
+    def safe_share(self) -> float:
+        return self.recommendation.safe_share
+
+    def to_xarray(self) -> xarray.Dataset:
+        """The operating map (:func:`~drillsim.advise.operating_map`), with CF ``units`` and
+        ``long_name`` on its variables and coordinates."""
+        return self.map
+
+    def plot(self, *, fig: Figure | None = None) -> Figure:
+        """The operating map with the safe window
+        (:func:`drillsim.figures.operating_map.plot_operating_map`); returns the Figure."""
+        from ..figures.operating_map import plot_operating_map
+
+        return plot_operating_map(self.map, self.settings["severity_limit"], fig=fig)
 
 
 def _axes(rig, shape):
