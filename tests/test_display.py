@@ -6,11 +6,13 @@ import pytest
 
 import drillsim
 from drillsim import antiresonance as A
-from drillsim import axial, orbits, torsional
+from drillsim import advise, axial, field, orbits, torsional
+from drillsim.torsional import diagnostics
 from drillsim._display import LINES, WIDTH, wrap
 from drillsim.orbits.continuation import Branch
 
 P = drillsim.Params.preset("fig11")
+Q5 = drillsim.Params(n=6, psi=63.1, beta=0.3, lam=4.0, W0=6.6, omega0=3.0)
 
 
 @pytest.fixture(scope="module")
@@ -19,7 +21,29 @@ def results():
     o1 = orbits.periodic_orbit(P.replace(omega0=4.0))
     o2 = orbits.periodic_orbit(P.replace(omega0=4.04))
     run = drillsim.simulate(P.replace(omega0=4.0), 80.0, record_every=1)
+    t = np.linspace(0.0, 10.0, 40)
+    with pytest.MonkeyPatch.context() as mp:       # a coarse advice: 3 x 3 points
+        from drillsim.advise import report
+
+        mp.setitem(report.QUICK, "resolution", (3, 3))
+        mp.setitem(report.QUICK, "design_resolution", (2, 2))
+        mp.setitem(report.QUICK, "revolutions", 20)
+        rig = field.load_rig("well-b-pdc-8.5in")
+        advice = advise.advise(rig, quick=True, executor=drillsim.sweep.SerialExecutor(),
+                               progress=False, severity_limit=1.5, designs=False)
     return {
+        # a law of the shape numerical_law returns (computing one takes half a minute)
+        "NumericalLaw": torsional.NumericalLaw(np.linspace(0.0, 6.0, 7),
+                                               np.linspace(0.3, 0.0, 7) ** 2, 6.0),
+        "DelayComparison": diagnostics.delay_comparison(drillsim.simulate(P, 130.0),
+                                                        cycles=2, t_from=90.0),
+        "MeanTorque": diagnostics.mean_torque(P, [3.0, 4.0], t_transient=10.0, revolutions=2),
+        "GrowthFit": diagnostics.fit_growth(t, 1e-3 * np.exp(0.3 * t), 1e-3, 1.0),
+        "CycleMeanFriction": diagnostics.mean_friction_over_cycles(P, 5, 3),
+        "FullModelStart": diagnostics.nominal_start(P),
+        "Advice": advice,
+        "Recommendation": advice.recommendation,
+        "OperatingPoint": advice.recommendation.best,
         "LimitCycle": axial.limit_cycle(6.8, vb0=0.063, tb_n0=6.8, lam_n=0.5),
         "ApproxLimitCycle": axial.approx_limit_cycle(6.8, 0.063, 6.8, 0.5),
         "CriticalDelay": axial.critical_delay(),
@@ -39,9 +63,13 @@ def results():
 
 NAMES = ["LimitCycle", "ApproxLimitCycle", "CriticalDelay", "TorsionalStability",
          "EquilibriumStability", "PeriodicOrbit", "Branch", "Hysteresis", "CycleStatistics",
-         "Attractor", "HarmonicRun", "RampRun", "SweepResult"]
-#: Records with nothing to draw (one regime, its numbers): no plot().
-NO_PLOT = {"Attractor"}
+         "Attractor", "HarmonicRun", "RampRun", "SweepResult", "NumericalLaw",
+         "DelayComparison", "MeanTorque", "GrowthFit", "CycleMeanFriction", "FullModelStart",
+         "Advice", "Recommendation", "OperatingPoint"]
+#: Records of a few numbers with nothing to draw: no plot() (a recommendation is drawn on
+#: its map, Advice.plot).
+NO_PLOT = {"Attractor", "GrowthFit", "CycleMeanFriction", "FullModelStart", "Recommendation",
+           "OperatingPoint"}
 
 
 @pytest.mark.parametrize("name", NAMES)

@@ -149,12 +149,17 @@ class Display:
         """``(name, value, quantity)`` of every declared quantity."""
         return [(name, getattr(self, name), q) for name, q in self.QUANTITIES.items()]
 
-    def one_line(self) -> str:
-        """The class and its scalar quantities on one line (a result inside another's
-        repr)."""
-        return (f"{type(self).__name__}(" + ", ".join(
-            f"{name}={brief(value)}" for name, value, q in self._values()
-            if not q.dims and _is_scalar(value)) + ")")
+    def one_line(self, width: int = 56) -> str:
+        """The class and its first scalar quantities in at most ``width`` characters (a
+        result inside another's repr)."""
+        text = f"{type(self).__name__}("
+        parts = [f"{name}={brief(value)}" for name, value, q in self._values()
+                 if not q.dims and _is_scalar(value)]
+        for i, part in enumerate(parts):
+            if len(text) + len(part) + 6 > width:
+                return text + "...)"
+            text += part + (", " if i < len(parts) - 1 else "")
+        return text + ")"
 
     def __repr__(self):
         values = self._values()     # the scalars first, then the arrays by size and range

@@ -20,9 +20,12 @@ if TYPE_CHECKING:
     from ..antiresonance import StickRun
     from ..axial import ApproxLimitCycle, LimitCycle
     from ..orbits import Branch, CycleStatistics, Hysteresis, PeriodicOrbit
+    from ..torsional import NumericalLaw
+    from ..torsional.diagnostics import DelayComparison, MeanTorque
 
 __all__ = ["plot_limit_cycle", "plot_roots", "plot_periodic_orbit", "plot_branch",
-           "plot_hysteresis", "plot_sticks", "plot_cycles"]
+           "plot_hysteresis", "plot_sticks", "plot_cycles", "plot_law", "plot_mean_torque",
+           "plot_delay_comparison"]
 
 
 def _figure(fig, size, title=None):
@@ -180,4 +183,46 @@ def plot_sticks(sticks: StickRun, fig: Figure | None = None, title: str | None =
     b.set_ylabel(label("tau_n"))
     b.set_xlabel(label("tau"))
     finish_axes(a, b)
+    return fig
+
+
+def plot_law(law: NumericalLaw, fig: Figure | None = None) -> Figure:
+    """The numerical velocity-weakening law: its interpolant, its computed speeds and the
+    cutoff."""
+    fig = _figure(fig, (6, 3.6))
+    ax = fig.subplots()
+    speeds = np.linspace(0.0, max(float(law.omega[-1]), law.cutoff) * 1.05, 400)
+    ax.plot(speeds, law(speeds), lw=1, label="interpolant")
+    ax.plot(law.omega, law.gbar, "o", ms=4, label="mean of the exact cycle")
+    ax.axvline(law.cutoff, color="0.5", ls=":", label="cutoff")
+    ax.set_xlabel(label("speed"))
+    ax.set_ylabel(label("mean_g"))
+    ax.legend(fontsize=LEGEND_SIZE, loc="best")
+    finish_axes(ax)
+    return fig
+
+
+def plot_mean_torque(mean: MeanTorque, fig: Figure | None = None) -> Figure:
+    """The mean torque on bit (per time and per angle turned) against ``omega0``."""
+    fig = _figure(fig, (6, 3.6))
+    ax = fig.subplots()
+    ax.plot(mean.omega0, mean.torque, "o-", ms=3, lw=1, label="time mean")
+    ax.plot(mean.omega0, mean.torque_per_angle, "s--", ms=3, lw=1, label="per angle turned")
+    ax.set_xlabel(label("omega0"))
+    ax.set_ylabel("mean torque on bit")
+    ax.legend(fontsize=LEGEND_SIZE, loc="best")
+    finish_axes(ax)
+    return fig
+
+
+def plot_delay_comparison(comparison: DelayComparison, fig: Figure | None = None) -> Figure:
+    """The true delay (2.12) and its approximation (5.5) over the chosen cycles."""
+    fig = _figure(fig, (8, 3.4))
+    ax = fig.subplots()
+    ax.plot(comparison.t, comparison.tau_n, lw=1, label=label("tau_n") + " (2.12)")
+    ax.plot(comparison.t, comparison.approx, lw=1, ls="--", label="approximation (5.5)")
+    ax.set_xlabel(label("tau"))
+    ax.set_ylabel(label("tau_n"))
+    ax.legend(fontsize=LEGEND_SIZE, loc="best")
+    finish_axes(ax)
     return fig

@@ -34,6 +34,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .._display import Display, Quantity
 from ..axial import NoLimitCycle, limit_cycle
 from ..model import simulate_fixed as simulate_full
 from ..params import Params
@@ -42,6 +43,7 @@ from .reduced import numerical_law, simulate as _simulate_reduced
 
 if TYPE_CHECKING:
     from collections.abc import Sequence
+    from matplotlib.figure import Figure
     from numpy.typing import ArrayLike
     from ..result import SimulationResult
 
@@ -76,8 +78,8 @@ def _positive(name, value):
 
 # -- initial data for the full model ---------------------------------------------
 
-@dataclasses.dataclass(frozen=True)
-class FullModelStart:
+@dataclasses.dataclass(frozen=True, repr=False)
+class FullModelStart(Display):
     """Initial data for :func:`drillsim.simulate`: ``simulate(p, T, **start.kwargs())``.
 
     Attributes
@@ -101,6 +103,13 @@ class FullModelStart:
     mean_g: float
     t_settle: float
     description: str
+
+    QUANTITIES = {
+        "description": Quantity("", "how the start was made"),
+        "state0": Quantity("1", "(u, u', phi, phi') at tau = 0", ("state",)),
+        "mean_g": Quantity("1", "mean lost share of wearflat contact <g> of the start"),
+        "t_settle": Quantity("1", "length of the settling run"),
+    }
 
     def kwargs(self) -> dict:
         """``dict(state0=..., history=...)`` for :func:`drillsim.simulate`."""
@@ -205,8 +214,8 @@ def stick_slip_cycles(result: SimulationResult, t_from: float = 0.0) -> np.ndarr
                      if kind == "torsional_stick" and t >= t_from])
 
 
-@dataclasses.dataclass(frozen=True)
-class DelayComparison:
+@dataclasses.dataclass(frozen=True, repr=False)
+class DelayComparison(Display):
     """The true delay of a full-model run against the approximation (5.5).
 
     Attributes
@@ -246,6 +255,29 @@ class DelayComparison:
     fast_error: float
     max_stick_delay: float
     stick_fraction: float
+
+    QUANTITIES = {
+        "tau_n0": Quantity("1", "nominal delay 2 pi / (n omega0)"),
+        "median_error": Quantity("1", "median relative error of (5.5) in slip"),
+        "p90_error": Quantity("1", "90th percentile of the relative error of (5.5) in slip"),
+        "fraction_within_5pc": Quantity("1", "share of the slip time within 5 %"),
+        "fast_error": Quantity("1", "largest relative error at speeds >= omega0"),
+        "max_stick_delay": Quantity("1", "largest true delay, in units of tau_n0"),
+        "stick_fraction": Quantity("1", "share of the cycles' time in torsional stick"),
+        "t": Quantity("1", "time tau", ("t",)),
+        "tau_n": Quantity("1", "true delay tau_n (2.12)", ("t",)),
+        "approx": Quantity("1", "approximate delay 2 pi / (n (omega0 + phi')) (5.5)", ("t",)),
+        "speed": Quantity("1", "bit speed omega0 + phi'", ("t",)),
+        "sticking": Quantity("", "in torsional stick", ("t",)),
+        "boundaries": Quantity("1", "start times of the stick phases bounding the cycles",
+                               ("boundary",)),
+    }
+
+    def plot(self, *, fig: Figure | None = None) -> Figure:
+        """The true delay and the approximation (5.5) over the cycles (:func:`drillsim.figures.results.plot_delay_comparison`); returns the Figure."""
+        from ..figures.results import plot_delay_comparison
+
+        return plot_delay_comparison(self, fig)
 
 
 def delay_comparison(result: SimulationResult, cycles: int = 3,
@@ -313,8 +345,8 @@ def delay_comparison(result: SimulationResult, cycles: int = 3,
 
 # -- mean torque against the rotary speed (Figure 10) ----------------------------
 
-@dataclasses.dataclass(frozen=True)
-class MeanTorque:
+@dataclasses.dataclass(frozen=True, repr=False)
+class MeanTorque(Display):
     """Torque on bit averaged over whole bit revolutions, one value per rotary speed.
 
     Attributes
@@ -352,6 +384,25 @@ class MeanTorque:
     window: np.ndarray
     status: list
     constant_rotation: bool
+
+    QUANTITIES = {
+        "constant_rotation": Quantity("", "rotation held at omega0"),
+        "status": Quantity("", "status of each run"),
+        "omega0": Quantity("1", "rotary speed omega0", ("omega0",)),
+        "torque": Quantity("1", "time mean of the torque on bit", ("omega0",)),
+        "torque_per_angle": Quantity("1", "work on the rock per radian turned", ("omega0",)),
+        "mean_g": Quantity("1", "time mean of the lost share of contact <g>", ("omega0",)),
+        "std_dphi": Quantity("1", "(1/T) int phi'^2 over the window", ("omega0",)),
+        "torsional_stick_fraction": Quantity("1", "share of the window with the bit stopped",
+                                             ("omega0",)),
+        "window": Quantity("1", "length of the averaging window", ("omega0",)),
+    }
+
+    def plot(self, *, fig: Figure | None = None) -> Figure:
+        """The mean torque against the rotary speed (:func:`drillsim.figures.results.plot_mean_torque`); returns the Figure."""
+        from ..figures.results import plot_mean_torque
+
+        return plot_mean_torque(self, fig)
 
 
 def mean_torque(params: Params, omegas: ArrayLike, t_transient: float = 60.0,
@@ -493,8 +544,8 @@ def torsional_amplitude(result: SimulationResult, period: float = TWO_PI,
     return np.array(mids), np.array(amps)
 
 
-@dataclasses.dataclass(frozen=True)
-class GrowthFit:
+@dataclasses.dataclass(frozen=True, repr=False)
+class GrowthFit(Display):
     """An exponential fit ``amplitude ~ A exp(rate t)``.
 
     Attributes
@@ -514,6 +565,14 @@ class GrowthFit:
     t1: float
     points: int
     residual: float
+
+    QUANTITIES = {
+        "rate": Quantity("1", "fitted growth rate"),
+        "t0": Quantity("1", "start of the fitted time range"),
+        "t1": Quantity("1", "end of the fitted time range"),
+        "points": Quantity("", "amplitudes fitted"),
+        "residual": Quantity("1", "largest deviation of log(amplitude) from the line"),
+    }
 
 
 def fit_growth(t: np.ndarray, amplitude: np.ndarray, lo: float, hi: float) -> GrowthFit:
@@ -605,8 +664,8 @@ def compare_std(params: Params, t_end: float, phi0: float = 0.0, dphi0: float = 
 
 # -- mean friction over a torsional limit cycle (section 6.2.2, Figure 22) -----------
 
-@dataclasses.dataclass(frozen=True)
-class CycleMeanFriction:
+@dataclasses.dataclass(frozen=True, repr=False)
+class CycleMeanFriction(Display):
     """The full model's mean friction over whole torsional periods, after a transient.
 
     Attributes
@@ -624,6 +683,12 @@ class CycleMeanFriction:
     mean_friction: float
     peak_speed: float
     averaged_over: str
+
+    QUANTITIES = {
+        "mean_friction": Quantity("1", "lam_n <g> over the averaging window"),
+        "peak_speed": Quantity("1", "largest bit speed omega0 + phi' in the window"),
+        "averaged_over": Quantity("", "whole periods, the whole window, or the run's status"),
+    }
 
 
 def mean_friction_over_cycles(params: Params, transient_revolutions: int = 100,

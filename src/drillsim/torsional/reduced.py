@@ -20,6 +20,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from .. import _validation as V
+from .._display import Display, Quantity
 from ..driver import RunArguments, initial_state, not_drilling, with_tolerance
 from ..kernel import Model
 from ..accuracy import DEFAULT_TOL, initial_step
@@ -31,6 +32,7 @@ from .law import G_a, cutoff_speed, dG_a
 
 if TYPE_CHECKING:
     from collections.abc import Callable, Iterable, Sequence
+    from matplotlib.figure import Figure
     from numpy.typing import ArrayLike
     from ..integrator import Progress
     from ..result import SimulationResult
@@ -58,7 +60,7 @@ def analytical_law_table(params: Params, cutoff: str = "omega_s", points: int = 
     return HermiteTable(0.0, omega[1] - omega[0], values, slopes), speed
 
 
-class NumericalLaw:
+class NumericalLaw(Display):
     """The numerical velocity-weakening law ``<g>(omega)`` of one parameter set.
 
     Attributes
@@ -74,6 +76,12 @@ class NumericalLaw:
         The table the core interpolates.
     """
 
+    QUANTITIES = {
+        "cutoff": Quantity("1", "speed from which no axial limit cycle exists"),
+        "omega": Quantity("1", "speed at which the limit cycle was computed", ("omega",)),
+        "gbar": Quantity("1", "mean of gb over one period of the cycle", ("omega",)),
+    }
+
     def __init__(self, omega: np.ndarray, gbar: np.ndarray, cutoff: float) -> None:
         self.omega = omega
         self.gbar = gbar
@@ -86,6 +94,13 @@ class NumericalLaw:
         omega = np.asarray(omega, dtype=float)
         out = np.where(omega >= self.cutoff, 0.0, self.table(omega))
         return out if out.ndim else float(out)
+
+    def plot(self, *, fig: Figure | None = None) -> Figure:
+        """The law between and at its computed speeds, the cutoff marked
+        (:func:`drillsim.figures.results.plot_law`); returns the Figure."""
+        from ..figures.results import plot_law
+
+        return plot_law(self, fig)
 
 
 @functools.lru_cache(maxsize=32)
