@@ -645,6 +645,12 @@ def _add_figures(sub):
     figs.add_argument("--only", type=_figure_list, metavar="N,M,...",
                       help="only these figures: numbers of the paper's (e.g. 6,11) and keys of "
                            "the entries beyond the paper (e.g. operating-map)")
+    figs.add_argument("--format", choices=("png", "svg", "pdf"), default="png",
+                      help="picture format (default: %(default)s; a PDF comes with a PNG for "
+                           "the page)")
+    figs.add_argument("--redraw", action="store_true",
+                      help="redraw from the data of a previous build in --out (DIR/data), "
+                           "without computing")
 
 
 _FIGURE_KEY = re.compile(r"^[a-z0-9][a-z0-9-]*$")
@@ -672,7 +678,8 @@ def _figures(args):
             raise ValueError(f"--only: no figure {', '.join(map(str, unknown))} in the gallery; "
                              "available: " + ", ".join(str(e.number) if e.number is not None
                                                        else e.key for e in entries))
-    failed = build_gallery(out, quick=args.quick, only=args.only, log=sys.stdout)
+    failed = build_gallery(out, quick=args.quick, only=args.only, log=sys.stdout,
+                           fmt=args.format, redraw=args.redraw)
     if failed:
         print(f"drillsim: {failed} figure(s) failed; see the gallery for the tracebacks",
               file=sys.stderr)

@@ -7,7 +7,9 @@ per figure with the paper's caption, drillsim's parameters, the claims of its ve
 as a table (:class:`drillsim.claims.Verdict`), the figure (a click opens it full size)
 and a link to the docs page of its section.  Entries that are not figures of the paper
 have their own part of the summary table.  The data of every figure is kept in
-``DIR/data/<key>.npz`` so a picture can be redrawn without recomputing.
+``DIR/data/<key>.npz`` so a picture can be redrawn without recomputing
+(``redraw=True``, ``drillsim figures --redraw``); the pictures are PNG, or SVG or PDF
+(:data:`FORMATS`; a PDF comes with a PNG for the page).
 
 The page is self-contained and reads offline: its mathematics (captions, claims) is
 plain HTML made by :func:`drillsim.figures.notation.tex_to_html` (Unicode letters and
@@ -47,7 +49,11 @@ if TYPE_CHECKING:
     from .claims import Verdict
     from .figures import GalleryEntry
 
-__all__ = ["build_gallery", "save_data", "load_data", "docs_url", "page", "GalleryRow"]
+__all__ = ["build_gallery", "save_data", "load_data", "docs_url", "page", "GalleryRow",
+           "FORMATS"]
+
+#: The picture formats of :func:`build_gallery`.
+FORMATS = ("png", "svg", "pdf")
 
 
 def save_data(path: str | os.PathLike, data: dict) -> None:
@@ -112,12 +118,19 @@ class GalleryRow:
 
     @property
     def status(self) -> str:
-        """``"reproduced"``, ``"differs"``, ``"failed"``, ``"skipped"`` or ``"shown"``."""
+        """``"failed"``, ``"skipped"``, or how the entry stands: a figure of the paper
+        ``"reproduced"`` or ``"differs"`` (its verdict); an entry beyond the paper, which
+        has no paper to differ from, ``"checked"`` when the claims drillsim checks on it
+        hold, ``"unconfirmed"`` when one does not, ``"shown"`` without claims."""
         if self.error is not None:
             return "failed"
         if self.skipped is not None:
             return "skipped"
-        return self.verdict.status if self.verdict is not None else "shown"
+        if self.verdict is None:
+            return "shown"
+        if self.entry.of_the_paper:
+            return self.verdict.status
+        return "checked" if all(c.holds for c in self.verdict.claims) else "unconfirmed"
 
 
 def missing_packages(entry: GalleryEntry) -> str | None:
@@ -133,7 +146,7 @@ def missing_packages(entry: GalleryEntry) -> str | None:
 
 def build_gallery(out: str | os.PathLike, quick: bool = False,
                   only: Sequence[int | str] | None = None, log: TextIO | None = sys.stdout,
-                  docs: str | None = None) -> int:
+                  docs: str | None = None, fmt: str = "png", redraw: bool = False) -> int:
     """Compute, draw and describe the figures; returns the number that failed.
 
     Parameters
@@ -148,6 +161,13 @@ def build_gallery(out: str | os.PathLike, quick: bool = False,
         Where progress lines go (``None``: nowhere).
     docs : str, optional
         Address of the docs site for the links (default :func:`docs_url`).
+    fmt : {"png", "svg", "pdf"}
+        Format of the pictures (:data:`FORMATS`); a PDF is written beside a PNG, which
+        the page shows.
+    redraw : bool
+        Draw from the data a previous build saved in ``out/data`` instead of computing
+        it (the verdicts too are taken from that data); an entry without saved data
+        fails, saying so.
 
     Returns
     -------
@@ -155,8 +175,10 @@ def build_gallery(out: str | os.PathLike, quick: bool = False,
         The number of entries whose computation or drawing raised an exception (their
         cards show the traceback).
     """
+    from . import _validation as V
     from .figures import gallery
 
+    fmt = V.choice("fmt", fmt, FORMATS)
     out = Path(out)
     (out / "data").mkdir(parents=True, exist_ok=True)
     entries = gallery()
@@ -179,10 +201,21 @@ def build_gallery(out: str | os.PathLike, quick: bool = False,
             if log is not None:
                 print(f"{_label(entry):>10s}: skipped ({skipped})", file=log, flush=True)
             continue
+        saved = out / "data" / f"{entry.key}.npz"
         try:
-            data = entry.data(quick=quick)
-            save_data(out / "data" / f"{entry.key}.npz", data)
-            entry.draw(data).savefig(out / f"{entry.key}.png", dpi=120)
+            if redraw:
+                if not saved.exists():
+                    raise FileNotFoundError(f"--redraw: no saved data {saved}; build the "
+                                            "gallery once without --redraw")
+                data = load_data(saved)
+            else:
+                data = entry.data(quick=quick)
+                save_data(saved, data)
+            fig = entry.draw(data)
+            if fmt != "svg":            # the page shows a PNG beside a PDF
+                fig.savefig(out / f"{entry.key}.png", dpi=120)
+            if fmt != "png":
+                fig.savefig(out / f"{entry.key}.{fmt}")
             if entry.verdict is not None:
                 verdict = entry.verdict(data)
         except Exception:
@@ -195,7 +228,8 @@ def build_gallery(out: str | os.PathLike, quick: bool = False,
         rows.append(row)
     index = out / "index.html"
     index.write_text(page(rows, quick, time.perf_counter() - total,
-                          docs if docs is not None else docs_url()), encoding="utf-8")
+                          docs if docs is not None else docs_url(), fmt=fmt),
+                     encoding="utf-8")
     if log is not None:
         print(f"wrote {index.resolve()}", file=log)
     return failed
@@ -224,8 +258,9 @@ th,td{border:1px solid var(--line);padding:.25rem .5rem;text-align:left;vertical
 th{background:#f6f8fa}
 table.summary td:nth-child(4){text-align:right;white-space:nowrap}
 table.claims{font-size:13.5px;width:100%}
-.reproduced,.pass{color:var(--ok);font-weight:600}
-.differs,.differ{color:var(--no);font-weight:600}
+.reproduced,.pass,.checked{color:var(--ok);font-weight:600}
+.differs,.differ,.unconfirmed{color:var(--no);font-weight:600}
+.shown{color:#0969da;font-weight:600}
 .failed{color:var(--bad);font-weight:600}
 .skipped{color:#666;font-weight:600}
 .card{border-top:2px solid #444;padding:1rem 0 .5rem;scroll-margin-top:.5rem}
@@ -285,7 +320,7 @@ def _claims_table(verdict):
     return "\n".join(out)
 
 
-def _card(r, docs):
+def _card(r, docs, fmt="png"):
     e = r.entry
     from .figures.notation import strip_math
 
@@ -304,17 +339,21 @@ def _card(r, docs):
         parts.append(f"<p class='skipped'><b>Not made here.</b> {html.escape(r.skipped)}</p>")
     else:
         alt = html.escape(f"{e.title}: {strip_math(e.shows)}")
-        parts.append(f"<figure><a href='{e.key}.png' title='open full size'>"
-                     f"<img src='{e.key}.png' alt='{alt}' loading='lazy'></a>"
-                     f"<figcaption>Click to open full size.</figcaption></figure>")
+        picture = f"{e.key}.{'svg' if fmt == 'svg' else 'png'}"
+        vector = (f" <a href='{e.key}.pdf'>{e.key}.pdf</a> (vector)." if fmt == "pdf" else "")
+        parts.append(f"<figure><a href='{picture}' title='open full size'>"
+                     f"<img src='{picture}' alt='{alt}' loading='lazy'></a>"
+                     f"<figcaption>Click to open full size.{vector}</figcaption></figure>")
     link = _docs_link(e, docs, "the docs page of this section")
     parts.append(f"<p class='meta'>{r.seconds:.1f} s; data: <a href='data/{e.key}.npz'>"
                  f"data/{e.key}.npz</a>" + (f"; {link}" if link else "") + "</p></section>")
     return "\n".join(parts)
 
 
-def page(rows: Sequence[GalleryRow], quick: bool, seconds: float, docs: str | None = None) -> str:
-    """The gallery's HTML for the computed ``rows`` (:class:`GalleryRow`)."""
+def page(rows: Sequence[GalleryRow], quick: bool, seconds: float, docs: str | None = None,
+         fmt: str = "png") -> str:
+    """The gallery's HTML for the computed ``rows`` (:class:`GalleryRow`), their pictures
+    in the format ``fmt`` (:data:`FORMATS`)."""
     from . import __version__
 
     paper = [r for r in rows if r.entry.of_the_paper]
@@ -353,7 +392,13 @@ def page(rows: Sequence[GalleryRow], quick: bool, seconds: float, docs: str | No
         _summary_table(paper, docs),
     ]
     if beyond:
-        body += ["<h2 id='beyond'>Beyond the paper</h2>", _summary_table(beyond, docs)]
-    body += [_card(r, docs) for r in rows]
+        body += ["<h2 id='beyond'>Beyond the paper</h2>",
+                 "<p class='meta'>An entry beyond the paper has no paper to differ from: it is "
+                 "<span class='checked'>checked</span> when the claims drillsim checks on it "
+                 "(against the paper's analytical lines or another model) hold, "
+                 "<span class='unconfirmed'>unconfirmed</span> when one does not, and "
+                 "<span class='shown'>shown</span> when it has none.</p>",
+                 _summary_table(beyond, docs)]
+    body += [_card(r, docs, fmt) for r in rows]
     body.append("</main></body></html>")
     return "\n".join(body)
