@@ -34,6 +34,7 @@ if TYPE_CHECKING:
     import xarray
     from matplotlib.figure import Figure
     from ..field.sensitivity import DesignChange
+    from .recommend import OperatingPoint
     from ..sweep.engine import SweepProgress
 
 __all__ = ["Advice", "advise", "report_markdown", "write_report", "QUICK", "FULL",
@@ -71,7 +72,7 @@ class Advice(Display):
         return self.rig.name
 
     @property
-    def best(self):
+    def best(self) -> OperatingPoint | None:
         return self.recommendation.best
 
     @property

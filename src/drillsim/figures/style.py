@@ -16,6 +16,7 @@ if TYPE_CHECKING:
     from collections.abc import Sequence
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
+    from matplotlib.transforms import Bbox
     from numpy.typing import ArrayLike
 
 __all__ = ["new_figure", "finish_axes", "shade", "log_ticks", "legend_in_empty_space",
@@ -82,7 +83,7 @@ def log_ticks(ax: Axes, axis: str = "y", subs: Sequence[float] = (1.0,),
 CORNERS = ("upper left", "upper right", "lower left", "lower right")
 
 
-def points_under(ax: Axes, box) -> int:
+def points_under(ax: Axes, box: Bbox) -> int:
     """How many data points of the lines of ``ax`` lie inside ``box`` (display units)."""
     count = 0
     for line in ax.get_lines():
