@@ -223,9 +223,9 @@ class Display:
                 target[f"{name}_imag"] = (q.dims, value.imag, {**cf, "long_name":
                                                                f"imaginary part of {q.long_name}"})
             elif value.dtype.kind == "b":
-                target[name] = (q.dims, value.astype(np.int8),
-                                {"long_name": q.long_name, "flag_values": np.array([0, 1], np.int8),
-                                 "flag_meanings": "false true"})
+                flags = {"long_name": q.long_name, "flag_values": np.array([0, 1], np.int8),
+                         "flag_meanings": "false true"}
+                target[name] = (q.dims, value.astype(np.int8), flags)
             else:
                 target[name] = (q.dims, value, cf)
         params = getattr(self, "params", None)

@@ -265,7 +265,8 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
     progress : bool or callable, optional
         ``True``: a progress bar counting the time ``tau`` (the revolutions for a run
         that ends on them) with tqdm when installed (a widget in Jupyter with the
-        ``notebook`` extra), else a line on stderr; a callable receives a :class:`~drillsim.integrator.Progress` about every 0.02 s.
+        ``notebook`` extra), else a line on stderr; a callable receives a
+        :class:`~drillsim.integrator.Progress` about every 0.02 s.
     time_limit : float
         A run whose estimated duration exceeds this many seconds (default one hour) is
         refused before it starts, with the estimate; raise it for a longer run.

@@ -13,8 +13,9 @@ if TYPE_CHECKING:
 __all__ = ["plot_time_series", "DEFAULT_QUANTITIES", "ENVELOPE_BINS"]
 
 #: Bins across a panel: a series with more oscillations than a quarter of this (u' over
-#: 100 tau of Figure 11: about 250; phi': about 17) is drawn as its envelope, the range over each bin, and its mean
-#: over each bin, instead of a line that would fill the panel as a solid block.
+#: 100 tau of Figure 11: about 250; phi': about 17) is drawn as its envelope, its range
+#: and its mean over each bin, instead of a line that would fill the panel as a solid
+#: block.
 ENVELOPE_BINS = 300
 
 #: The panels drawn when none are asked, by kind of run.

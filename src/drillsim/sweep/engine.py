@@ -165,7 +165,7 @@ class _Reporter:
     """Progress: a tqdm bar (a widget in Jupyter) or a plain line on stderr, or a callable.
 
     ``progress=True`` uses a tqdm bar when tqdm is installed (a widget in Jupyter with
-    ipywidgets, :mod:`drillsim._progress`), and otherwise
+    ipywidgets, ``drillsim._progress``), and otherwise
     writes a line to stderr every 5 s (an updating line on a terminal).
     """
 
@@ -221,7 +221,7 @@ class _Reporter:
 
 
 def _tqdm_bar(total, done):
-    """A tqdm bar over the cells (:func:`drillsim._progress.progress_bar`), or None when
+    """A tqdm bar over the cells (``drillsim._progress.progress_bar``), or None when
     tqdm is not installed."""
     from .._progress import progress_bar
 
@@ -286,8 +286,9 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
     progress : bool or callable
         ``True``: a tqdm bar counting cells where tqdm is installed (a widget in
         Jupyter with the ``notebook`` extra, the text bar without ipywidgets),
-        otherwise a line on stderr with the cells done, the rate and the time left; ``False``: silent; a callable receives a :class:`SweepProgress`
-        after every chunk.
+        otherwise a line on stderr with the cells done, the rate and the time left;
+        ``False``: silent; a callable receives a :class:`SweepProgress` after every
+        chunk.
     store : str or os.PathLike, optional
         Directory where finished chunks are written as they complete; a sweep
         started again with the same arguments resumes from it.  A store made
