@@ -31,7 +31,10 @@ def results():
         rig = field.load_rig("well-b-pdc-8.5in")
         advice = advise.advise(rig, quick=True, executor=drillsim.sweep.SerialExecutor(),
                                progress=False, severity_limit=1.5, designs=False)
+    physical = drillsim.simulate(field.load_rig("pdc-8.5in-5in-dp").params(rpm=60, wob_kn=25),
+                                 20.0).to_physical()
     return {
+        "FieldResults": physical.summary,
         # a law of the shape numerical_law returns (computing one takes half a minute)
         "NumericalLaw": torsional.NumericalLaw(np.linspace(0.0, 6.0, 7),
                                                np.linspace(0.3, 0.0, 7) ** 2, 6.0),
@@ -44,6 +47,7 @@ def results():
         "Advice": advice,
         "Recommendation": advice.recommendation,
         "OperatingPoint": advice.recommendation.best,
+        "PhysicalRun": physical,
         "LimitCycle": axial.limit_cycle(6.8, vb0=0.063, tb_n0=6.8, lam_n=0.5),
         "ApproxLimitCycle": axial.approx_limit_cycle(6.8, 0.063, 6.8, 0.5),
         "CriticalDelay": axial.critical_delay(),
@@ -65,11 +69,11 @@ NAMES = ["LimitCycle", "ApproxLimitCycle", "CriticalDelay", "TorsionalStability"
          "EquilibriumStability", "PeriodicOrbit", "Branch", "Hysteresis", "CycleStatistics",
          "Attractor", "HarmonicRun", "RampRun", "SweepResult", "NumericalLaw",
          "DelayComparison", "MeanTorque", "GrowthFit", "CycleMeanFriction", "FullModelStart",
-         "Advice", "Recommendation", "OperatingPoint"]
+         "Advice", "Recommendation", "OperatingPoint", "PhysicalRun", "FieldResults"]
 #: Records of a few numbers with nothing to draw: no plot() (a recommendation is drawn on
 #: its map, Advice.plot).
 NO_PLOT = {"Attractor", "GrowthFit", "CycleMeanFriction", "FullModelStart", "Recommendation",
-           "OperatingPoint"}
+           "OperatingPoint", "FieldResults", "PhysicalRun"}   # a run in field units: r.plot(field=True)
 
 
 @pytest.mark.parametrize("name", NAMES)

@@ -75,6 +75,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ._display import Display, Quantity
 from .events import Event, EventKind, Mode
 
 if TYPE_CHECKING:
@@ -551,8 +552,8 @@ def write_csv(obj: SimulationResult | FastResult, path: str | os.PathLike) -> Pa
 
 # -- field units --------------------------------------------------------------------------
 
-@dataclasses.dataclass(frozen=True)
-class PhysicalRun:
+@dataclasses.dataclass(frozen=True, repr=False)
+class PhysicalRun(Display):
     """A run in field units: its summary and its recorded quantities.
 
     Attributes
@@ -584,6 +585,16 @@ class PhysicalRun:
     wob_kn: np.ndarray
     torque_kn_m: np.ndarray
     depth_of_cut_mm: np.ndarray
+
+    QUANTITIES = {
+        "summary": Quantity("", "the operating point's figures in field units"),
+        "time_s": Quantity("s", "time", ("time_s",)),
+        "bit_speed_rpm": Quantity("rpm", "bit speed", ("time_s",)),
+        "rop_m_per_h": Quantity("m/h", "rate of penetration", ("time_s",)),
+        "wob_kn": Quantity("kN", "weight on bit", ("time_s",)),
+        "torque_kn_m": Quantity("kN m", "torque on bit", ("time_s",)),
+        "depth_of_cut_mm": Quantity("mm", "depth of cut per bit revolution", ("time_s",)),
+    }
 
 
 def to_physical(result: SimulationResult, start: float | None = None) -> PhysicalRun:

@@ -41,6 +41,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .._display import Display, Quantity
 from ..params import Params
 
 if TYPE_CHECKING:
@@ -51,8 +52,8 @@ __all__ = ["FieldResults", "field_results", "not_drilling_results", "run_means",
            "result_in_field_units", "mechanical_specific_energy", "results_table"]
 
 
-@dataclasses.dataclass(frozen=True)
-class FieldResults:
+@dataclasses.dataclass(frozen=True, repr=False)
+class FieldResults(Display):
     """One operating point's results in field units (see the module docstring)."""
 
     rpm: float
@@ -68,6 +69,22 @@ class FieldResults:
     duration_s: float
     drilling: bool = True
     bounced: bool = False
+
+    QUANTITIES = {
+        "rpm": Quantity("rpm", "surface rotary speed"),
+        "wob_kn": Quantity("kN", "nominal weight on bit"),
+        "bit_speed_rpm": Quantity("rpm", "mean bit speed"),
+        "rop_m_per_h": Quantity("m/h", "rate of penetration"),
+        "depth_of_cut_mm": Quantity("mm", "depth of cut per bit revolution"),
+        "mean_wob_kn": Quantity("kN", "mean weight on bit"),
+        "mean_torque_kn_m": Quantity("kN m", "mean torque on bit"),
+        "mse_mpa": Quantity("MPa", "mechanical specific energy"),
+        "torsional_stick_fraction": Quantity("1", "share of the time with the bit stopped"),
+        "severity": Quantity("1", "stick-slip severity"),
+        "duration_s": Quantity("s", "time averaged over"),
+        "drilling": Quantity("", "the bit drills"),
+        "bounced": Quantity("", "the run bounced"),
+    }
 
     def as_dict(self) -> dict:
         """The fields as a plain dict."""
