@@ -54,7 +54,7 @@ def test_progress_reaches_a_callable_in_order(monkeypatch):
 
 
 def test_progress_without_tqdm_is_a_line_on_stderr(monkeypatch, capsys):
-    monkeypatch.setitem(sys.modules, "tqdm.auto", None)         # as if tqdm were absent
+    monkeypatch.setitem(sys.modules, "tqdm.std", None)          # as if tqdm were absent
     monkeypatch.setattr(integrator, "CHUNK_SECONDS", 0.01)
     monkeypatch.setattr(integrator, "PRINT_SECONDS", 0.0)
     drillsim.simulate(FIG11, 2000.0, dt=0.002, record_every=0, progress=True)

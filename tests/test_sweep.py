@@ -295,7 +295,7 @@ class TestProgress:
         assert seen[-1].eta == 0.0 and seen[-1].rate > 0
 
     def test_stderr_and_silence(self, capsys, monkeypatch):
-        monkeypatch.setitem(__import__("sys").modules, "tqdm.auto", None)   # the plain line
+        monkeypatch.setitem(__import__("sys").modules, "tqdm.std", None)    # the plain line
         sweep(FIG6, W0=[1.0, 3.0], revolutions=10, executor=SerialExecutor())
         err = capsys.readouterr().err
         assert "2/2 cells" in err and "cells/s" in err

@@ -417,10 +417,11 @@ def test_progress_uses_tqdm_where_installed(capsys):
     assert "sweep" in err and "2/2" in err and "cell" in err
 
 
-def test_progress_goes_through_tqdm_auto(monkeypatch, capsys):
-    # issue 12: in a notebook the plain line was a pink stderr block every 5 s; tqdm.auto
-    # chooses the widget there (the test above cannot tell the bar from the plain line)
-    import types
+def test_progress_goes_through_a_tqdm_bar(monkeypatch, capsys):
+    # issue 12: in a notebook the plain line was a pink stderr block every 5 s; a tqdm bar
+    # is the widget there (drillsim._progress chooses it; the test above cannot tell the
+    # bar from the plain line)
+    from drillsim import _progress
 
     bars = []
 
@@ -435,16 +436,16 @@ def test_progress_goes_through_tqdm_auto(monkeypatch, capsys):
         def close(self):
             self.closed = True
 
-    monkeypatch.setitem(sys.modules, "tqdm.auto", types.SimpleNamespace(tqdm=Bar))
+    monkeypatch.setattr(_progress, "_bar_class", lambda: Bar)
     sweep(FIG6, W0=[1.5, 3.0], revolutions=5, executor=SerialExecutor())
     [bar] = bars
     assert (bar.total, bar.n, bar.closed) == (2, 2, True)
-    assert bar.kwargs["unit"] == "cell"
+    assert bar.kwargs["unit"] == "cells"
     assert capsys.readouterr().err == ""                  # no plain line beside the bar
 
 
 def test_progress_is_a_plain_line_without_tqdm(monkeypatch, capsys):
-    monkeypatch.setitem(sys.modules, "tqdm.auto", None)       # import fails
+    monkeypatch.setitem(sys.modules, "tqdm.std", None)        # import fails
     sweep(FIG6, W0=[1.5, 3.0], revolutions=5, executor=SerialExecutor())
     err = capsys.readouterr().err
     assert "sweep: 2/2 cells (100.0%)" in err and "cells/s" in err
