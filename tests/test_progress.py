@@ -99,3 +99,13 @@ def test_the_notebook_extra_and_floors_for_every_extra():
     for extra in ("fast", "progress", "notebook", "dask", "xarray"):
         for requirement in EXTRAS[extra]:
             assert ">=" in requirement, f"{extra}: {requirement} has no floor"
+
+
+def test_the_extras_table_of_the_docs_matches_pyproject():
+    """docs/getting-started.md lists each runtime extra with the floors pyproject declares."""
+    text = (Path(__file__).resolve().parents[1] / "docs" / "getting-started.md").read_text()
+    for extra in ("fast", "progress", "notebook", "xarray", "dask"):
+        row = next(line for line in text.splitlines() if line.startswith(f"| `{extra}` |"))
+        for requirement in EXTRAS[extra]:
+            name, floor = re.split(r"\s*>=\s*", requirement)
+            assert f"{name} >= {floor}" in row, (extra, requirement, row)
