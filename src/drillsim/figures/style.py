@@ -16,11 +16,11 @@ if TYPE_CHECKING:
     from collections.abc import Sequence
     from matplotlib.axes import Axes
     from matplotlib.figure import Figure
-    from matplotlib.transforms import Bbox
+    import matplotlib.transforms
     from numpy.typing import ArrayLike
 
 __all__ = ["new_figure", "finish_axes", "shade", "log_ticks", "legend_in_empty_space",
-           "points_under", "TITLE_SIZE", "LEGEND_SIZE",
+           "points_under", "CORNERS", "TITLE_SIZE", "LEGEND_SIZE",
            "STICK_GREY"]
 
 #: Font size of axes titles and of the figure's title.
@@ -83,7 +83,7 @@ def log_ticks(ax: Axes, axis: str = "y", subs: Sequence[float] = (1.0,),
 CORNERS = ("upper left", "upper right", "lower left", "lower right")
 
 
-def points_under(ax: Axes, box: Bbox) -> int:
+def points_under(ax: Axes, box: matplotlib.transforms.Bbox) -> int:
     """How many data points of the lines of ``ax`` lie inside ``box`` (display units)."""
     count = 0
     for line in ax.get_lines():
