@@ -28,6 +28,8 @@ __all__ = ["Quantity", "Display", "brief", "html_table", "wrap"]
 #: The longest ``repr``, in lines of :data:`WIDTH` characters.
 LINES = 3
 WIDTH = 88
+#: The indent of the continuation lines.
+INDENT = "    "
 
 
 @dataclasses.dataclass(frozen=True)
@@ -106,19 +108,19 @@ def wrap(head: str, parts: list) -> str:
     """``head`` and the ``parts`` joined by commas and closed by ``)``, in lines of at most
     :data:`WIDTH` characters broken between parts, at most :data:`LINES` of them (the
     parts that do not fit are left out, ``...`` says so)."""
-    lines, line = [], head
+    lines, line, fresh = [], head, True
     for i, part in enumerate(parts):
         last = i == len(parts) - 1
         piece = part + (")" if last else ",")
-        room = WIDTH - (5 if len(lines) == LINES - 1 and not last else 0)    # for " ...)"
-        if len(line) + len(piece) + 1 > room and line != head:
+        # on the last line, room for " ...)" unless this is the last part
+        room = WIDTH - (5 if len(lines) == LINES - 1 and not last else 0)
+        if not fresh and len(line) + 1 + len(piece) > room:
             if len(lines) == LINES - 1:
                 return "\n".join(lines + [line + " ...)"])
             lines.append(line)
-            line = "   "
-        line += ("" if line in (head, "   ") else " ") + piece
-        if line == "   " + piece:
-            line = "    " + piece
+            line, fresh = INDENT, True
+        line += piece if fresh else " " + piece
+        fresh = False
     return "\n".join(lines + [line if parts else head + ")"])
 
 
