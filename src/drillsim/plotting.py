@@ -12,8 +12,8 @@ if TYPE_CHECKING:
 
 __all__ = ["plot_time_series", "DEFAULT_QUANTITIES", "ENVELOPE_BINS"]
 
-#: Bins across a panel: a series with more oscillations than a quarter of this (u' over
-#: 100 tau of Figure 11: about 250; phi': about 17) is drawn as its envelope, its range
+#: Bins across a panel.  A series with more oscillations than a quarter of this (about
+#: 250 for u' over 100 tau of Figure 11, 17 for phi') is drawn as its envelope, its range
 #: and its mean over each bin, instead of a line that would fill the panel as a solid
 #: block.
 ENVELOPE_BINS = 300
