@@ -87,3 +87,31 @@ def test_the_command_line_options(one_entry, tmp_path, capsys):
     assert {"cheap.svg", "cheap.pdf", "cheap.png"} <= {p.name for p in tmp_path.iterdir()}
     assert one_entry == [False]
     capsys.readouterr()
+
+
+def test_docs_beside_the_gallery_are_linked_relatively(one_entry, tmp_path, capsys):
+    site = tmp_path / "site"
+    site.mkdir()
+    (site / "index.html").write_text("<html></html>")
+    out = tmp_path / "gallery"
+    assert G.docs_address(site, out) == "../site"
+    from drillsim.cli import main
+
+    assert main(["figures", "--out", str(out), "--docs", str(site)]) == 0
+    text = (out / "index.html").read_text()
+    assert "href='../site/maps.html#cheap'" in text and "href='../site/index.html'" in text
+
+
+def test_docs_address():
+    assert G.docs_address("https://example.org/docs/", "out") == "https://example.org/docs"
+    assert G.docs_address("", "out") == ""
+    with pytest.raises(ValueError, match="no index.html"):
+        G.docs_address("/nonexistent/site", "out")
+
+
+def test_the_command_line_refuses_a_docs_directory_without_a_site(one_entry, tmp_path, capsys):
+    from drillsim.cli import main
+
+    assert main(["figures", "--out", str(tmp_path / "g"), "--docs", str(tmp_path)]) == 2
+    assert "no index.html" in capsys.readouterr().err
+    assert one_entry == []                                # refused before computing

@@ -648,6 +648,10 @@ def _add_figures(sub):
     figs.add_argument("--format", choices=("png", "svg", "pdf"), default="png",
                       help="picture format (default: %(default)s; a PDF comes with a PNG for "
                            "the page)")
+    figs.add_argument("--docs", metavar="ADDRESS",
+                      help="where the cards link to the docs: a URL, or the directory of a "
+                           "built site (linked relatively; default: $DRILLSIM_DOCS_URL, or "
+                           "docs/_build/html of a source checkout)")
     figs.add_argument("--redraw", action="store_true",
                       help="redraw from the data of a previous build in --out (DIR/data), "
                            "without computing")
@@ -667,7 +671,7 @@ def _figure_list(text):
 
 def _figures(args):
     from .figures import gallery
-    from .gallery import build_gallery
+    from .gallery import build_gallery, docs_address
 
     out = V.output_directory("--out", args.out)
     if args.only is not None:
@@ -678,8 +682,9 @@ def _figures(args):
             raise ValueError(f"--only: no figure {', '.join(map(str, unknown))} in the gallery; "
                              "available: " + ", ".join(str(e.number) if e.number is not None
                                                        else e.key for e in entries))
+    docs = docs_address(args.docs, out)       # a directory without a site: refused here
     failed = build_gallery(out, quick=args.quick, only=args.only, log=sys.stdout,
-                           fmt=args.format, redraw=args.redraw)
+                           fmt=args.format, redraw=args.redraw, docs=docs)
     if failed:
         print(f"drillsim: {failed} figure(s) failed; see the gallery for the tracebacks",
               file=sys.stderr)

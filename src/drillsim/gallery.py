@@ -49,8 +49,8 @@ if TYPE_CHECKING:
     from .claims import Verdict
     from .figures import GalleryEntry
 
-__all__ = ["build_gallery", "save_data", "load_data", "docs_url", "page", "GalleryRow",
-           "FORMATS"]
+__all__ = ["build_gallery", "save_data", "load_data", "docs_url", "docs_address", "page",
+           "GalleryRow", "FORMATS"]
 
 #: The picture formats of :func:`build_gallery`.
 FORMATS = ("png", "svg", "pdf")
@@ -97,6 +97,31 @@ def docs_url() -> str | None:
         return url.rstrip("/")
     built = Path(__file__).resolve().parents[2] / "docs" / "_build" / "html"
     return built.as_uri() if (built / "index.html").exists() else None
+
+
+def docs_address(docs: str | os.PathLike | None, out: str | os.PathLike) -> str | None:
+    """The address of the docs for a gallery written into ``out``.
+
+    ``None``: :func:`docs_url`; a URL (``https://...``, ``file:...``) as it is; ``""``: no
+    links; otherwise the directory of a built site (with its ``index.html``), linked by
+    a path relative to ``out``, so that the gallery and the site beside it can be moved
+    or served together (a pip install has no site of its own: build it, or point to one).
+
+    Raises
+    ------
+    ValueError
+        If the directory holds no ``index.html``.
+    """
+    if docs is None:
+        return docs_url()
+    text = os.fspath(docs)
+    if text == "" or "://" in text or text.startswith("file:"):
+        return text.rstrip("/")
+    site = Path(text)
+    if not (site / "index.html").is_file():
+        raise ValueError(f"docs = {text!r}: no index.html there; give the address of the "
+                         "docs (https://...) or the directory of a built site")
+    return Path(os.path.relpath(site.resolve(), Path(out).resolve())).as_posix()
 
 
 #: The extra of ``pyproject.toml`` that installs an optional package (by import name).
@@ -160,7 +185,9 @@ def build_gallery(out: str | os.PathLike, quick: bool = False,
     log : io.TextIOBase or None
         Where progress lines go (``None``: nowhere).
     docs : str, optional
-        Address of the docs site for the links (default :func:`docs_url`).
+        Address of the docs site for the links, as the links write it (a URL, or a
+        path relative to ``out``: :func:`docs_address` makes one from a directory);
+        ``""`` for none; default :func:`docs_url`.
     fmt : {"png", "svg", "pdf"}
         Format of the pictures (:data:`FORMATS`); a PDF is written beside a PNG, which
         the page shows.
