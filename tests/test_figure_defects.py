@@ -56,6 +56,11 @@ def test_diagram_labels_are_mathtext_and_the_legend_names_the_open_markers(diagr
     assert any("open marker" in t for t in texts)
 
 
+def test_diagram_roots_legend_covers_no_data(diagram):
+    bottom = diagram.axes[1]
+    assert points_under(bottom, bottom.get_legend().get_window_extent()) == 0
+
+
 def test_figure14b_legend_covers_no_data():
     from drillsim.figures.torsional import runs
 

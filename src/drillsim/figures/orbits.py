@@ -19,6 +19,7 @@ from ..orbits import bifurcation_diagram
 from ..params import Params
 from . import GalleryEntry
 from .notation import label
+from .style import legend_in_empty_space
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -156,8 +157,8 @@ def diagram_figure(data: dict | None = None, base: str = "fig11", quick: bool = 
                                         np.asarray(data["torsional_real"], dtype=float)]))
     bottom.set_ylabel(r"$\mathrm{Re}\, s$ of the roots")
     bottom.set_xlabel(label("omega0"))
-    bottom.legend(fontsize=7, ncol=2)
     bottom.grid(alpha=0.3)
+    legend_in_empty_space(bottom, fontsize=7, ncol=2)
     return fig
 
 
