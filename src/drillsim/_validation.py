@@ -212,6 +212,8 @@ def _as_path(name, value):
     if isinstance(value, (str, os.PathLike)) and not isinstance(value, bytes):
         text = os.fspath(value)
         if isinstance(text, str) and text.strip():
+            if "\0" in text:
+                raise ValueError(f"{name} = {text!r} holds a NUL byte; give a path")
             return Path(text)
     raise ValueError(f"{name} must be a path, got {value!r}")
 
@@ -270,10 +272,12 @@ def output_directory(name: str, value: Any) -> Path:
 
 
 def input_file(name: str, value: Any) -> Path:
-    """An existing, readable regular file."""
+    """An existing, readable regular file (not a directory, a device or a FIFO)."""
     path = _as_path(name, value)
     if not path.is_file():
-        state = "is a directory" if path.is_dir() else "does not exist"
+        state = ("is a directory" if path.is_dir() else
+                 "is not a regular file (a device or a FIFO?)" if path.exists() else
+                 "does not exist")
         raise ValueError(f"{name} = {os.fspath(value)!r} {state}; give an existing file")
     if not os.access(path, os.R_OK):
         raise ValueError(f"{name} = {os.fspath(value)!r} is not readable")

@@ -431,15 +431,13 @@ _CONFIG_KEYS = ("preset", "params", "axes", "starts", "revolutions", "transient"
 
 def _read_config(path):
     """The sweep's TOML file as a dict (keys checked; paths made relative to its folder)."""
-    try:
-        import tomllib
-    except ImportError:                      # Python 3.10
-        import tomli as tomllib
+    from ._untrusted import loads_toml, read_text
+
     path = V.input_file("--config", path)
     try:
-        config = tomllib.loads(path.read_text())
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
-        raise ValueError(f"--config {str(path)!r}: not valid TOML ({exc})") from None
+        config = loads_toml(read_text(path))
+    except ValueError as exc:
+        raise ValueError(f"--config {str(path)!r}: {exc}") from None
     unknown = sorted(set(config) - set(_CONFIG_KEYS))
     if unknown:
         raise ValueError(f"--config {str(path)!r}: unknown key(s) {', '.join(unknown)}; valid: "
@@ -499,6 +497,8 @@ def _sweep_settings(args):
     starts = dict(config.get("starts", {}))
     for item in args.start or ():
         name, sep, kick = item.partition("=")
+        if name.strip() in starts and sep:
+            raise ValueError(f"--start: the start {name.strip()!r} is given twice")
         try:
             starts[name.strip()] = float(kick) if sep else None
         except ValueError:
@@ -672,6 +672,11 @@ def _figures(args):
             raise ValueError(f"--only: no figure {', '.join(map(str, unknown))} in the gallery; "
                              "available: " + ", ".join(str(e.number) if e.number is not None
                                                        else e.key for e in entries))
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:     # e.g. under /proc, which says it is writable
+        raise ValueError(f"--out {str(out)!r}: cannot create the directory "
+                         f"({exc.strerror})") from None
     failed = build_gallery(out, quick=args.quick, only=args.only, log=sys.stdout)
     if failed:
         print(f"drillsim: {failed} figure(s) failed; see the gallery for the tracebacks",

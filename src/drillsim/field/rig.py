@@ -48,11 +48,12 @@ from __future__ import annotations
 import dataclasses
 import difflib
 import os
-import sys
+import unicodedata
 from importlib import resources
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from .._untrusted import MAX_TEXT_BYTES, loads_toml, path_of, read_bytes
 from . import units
 from ._checks import check_range
 from .bit import Bit, Rock
@@ -61,11 +62,6 @@ from .string import DrillString, Segment
 
 if TYPE_CHECKING:
     from ..params import Params
-
-if sys.version_info >= (3, 11):
-    import tomllib
-else:  # pragma: no cover - exercised on Python 3.10 only
-    import tomli as tomllib
 
 __all__ = ["Rig", "OperatingRange", "load_rig", "loads_rig", "RigFileError", "bundled_rigs",
            "bundled_rig_path", "is_bundled_name"]
@@ -139,6 +135,8 @@ class Rig:
             if not isinstance(getattr(self, name), cls):
                 raise ValueError(f"{name} must be a drillsim.field.{cls.__name__}, got "
                                  f"{type(getattr(self, name)).__name__}")
+        for key in ("name", "source"):
+            _check_text(key, getattr(self, key), one_line=key == "name")
         if self.operating is not None and not isinstance(self.operating, OperatingRange):
             raise ValueError("operating must be a drillsim.field.OperatingRange or None")
         widest = max(s.outer_diameter for s in self.string.segments)
@@ -196,6 +194,20 @@ class Rig:
     def replace(self, **changes) -> "Rig":
         """A copy with some fields changed (validated again)."""
         return dataclasses.replace(self, **changes)
+
+
+def _check_text(key, value, one_line):
+    """A rig's ``name`` (one line) or ``source`` (lines allowed): text without control
+    characters, so that it cannot rewrite the report it goes into (its title, a heading)."""
+    if not isinstance(value, str):
+        raise ValueError(f"{key} must be a string, got {value!r}")
+    allowed = "" if one_line else "\n\t"
+    bad = [c for c in value if (unicodedata.category(c) in ("Cc", "Zl", "Zp")
+                                and c not in allowed)]
+    if bad:
+        what = "one line of text" if one_line else "text"
+        raise ValueError(f"{key} must be {what} without control characters, got {value!r} "
+                         f"(holds {bad[0]!r})")
 
 
 # -- reading a rig file -------------------------------------------------------
@@ -280,8 +292,10 @@ class _Reader:
                           "missing [[segment]] tables (the drill string, top to bottom)")
         info = self.table(data["rig"], "rig")
         for key in info:
-            if not isinstance(info[key], str):
-                self.fail("[rig]", f"{key} must be a string, got {info[key]!r}")
+            try:
+                _check_text(key, info[key], one_line=key == "name")
+            except ValueError as err:
+                self.fail("[rig]", str(err))
         steel = self.table(data["steel"], "steel")
         steel = {k: self.quantity(steel, "steel", k, "[steel]") for k in steel}
         return self.build("[bit] and [[segment]]", Rig,
@@ -349,10 +363,13 @@ def loads_rig(text: str, origin: str = "<rig>") -> Rig:
     RigFileError
         A ``ValueError`` naming ``origin``, the table and the key at fault.
     """
+    if not isinstance(text, str):
+        raise RigFileError(f"{origin}: the text of a rig file must be a str, got "
+                           f"{type(text).__name__}")
     try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as err:
-        raise RigFileError(f"{origin}: not valid TOML: {err}") from None
+        data = loads_toml(text)
+    except ValueError as err:
+        raise RigFileError(f"{origin}: {err}") from None
     return _Reader(origin).rig(data)
 
 
@@ -418,17 +435,20 @@ def load_rig(source: str | os.PathLike) -> Rig:
     >>> rig.bit.blades
     6
     """
-    path = bundled_rig_path(source) if is_bundled_name(source) else source
     try:
-        with open(path, "rb") as fh:
-            raw = fh.read()
-    except OSError as err:
+        path = (bundled_rig_path(source) if is_bundled_name(source)
+                else path_of("load_rig: source", source))
+    except ValueError as err:
+        raise RigFileError(str(err)) from None
+    try:
+        raw = read_bytes(path, MAX_TEXT_BYTES)
+    except ValueError as err:
         hint = ""
-        if isinstance(source, str) and Path(source).name == source:
+        if isinstance(source, str) and Path(source).name == source and not path.exists():
             hint = f"; the rigs that come with drillsim: {', '.join(bundled_rigs())}"
-        raise RigFileError(f"{path}: cannot read the rig file: {err.strerror}{hint}") from None
+        raise RigFileError(f"{path}: cannot read the rig file: {err}{hint}") from None
     try:
-        text = raw.decode("utf-8")
+        text = raw.decode("utf-8-sig")
     except UnicodeDecodeError:
         raise RigFileError(f"{path}: not a UTF-8 text file") from None
     return loads_rig(text, origin=str(path))

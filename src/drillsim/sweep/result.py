@@ -27,6 +27,8 @@ __all__ = ["SweepResult", "AXIAL_COLORS", "TORSIONAL_COLORS"]
 RESULT_FORMAT = "drillsim-sweep-result"
 #: 2: the base parameters may carry ``scales``, the result a start dimension and ``error``.
 RESULT_VERSION = 2
+#: The most bytes :meth:`SweepResult.load` reads by default (its ``max_bytes``).
+MAX_LOAD_BYTES = 4 << 30
 
 #: Colours of the axial regimes (Figure 6's black / dark grey / light grey, plus equilibrium).
 AXIAL_COLORS = {"not_drilling": "black", "bouncing": "dimgray", "equilibrium": "#9ecae1",
@@ -335,25 +337,48 @@ class SweepResult:
         return str(path)
 
     @classmethod
-    def load(cls, path: str | os.PathLike) -> "SweepResult":
+    def load(cls, path: str | os.PathLike, *, max_bytes: int = MAX_LOAD_BYTES) -> "SweepResult":
         """Read a result written by :meth:`save`.
+
+        Parameters
+        ----------
+        path : str or os.PathLike
+            A regular file.
+        max_bytes : int
+            The most bytes its arrays may hold together (default 4 GiB, a grid of about
+            ten million cells); a file whose arrays declare more is refused before they
+            are read.
 
         Raises
         ------
         ValueError
-            If the file does not exist, is not an ``.npz`` archive, holds Python
-            objects, or is not a complete drillsim sweep result (the message says
-            what is wrong).  Nothing is ever unpickled.
+            If the file does not exist, is not a regular file or not an ``.npz`` archive,
+            holds Python objects, declares more than ``max_bytes`` or arrays of a size
+            other than their data, or is not a complete drillsim sweep result (the
+            message says what is wrong).  Nothing is ever unpickled, and only the
+            members a result has are read.
         """
-        from .store import read_npz
+        from .._untrusted import NpzReader, loads_json, path_of
 
-        where = f"SweepResult.load: {os.fspath(path)!r}"
+        path = path_of("SweepResult.load: path", path)
+        max_bytes = V.integer("max_bytes", max_bytes, ge=0)
+        where = f"SweepResult.load: {str(path)!r}"
         try:
-            z = read_npz(path)
-        except ValueError as exc:
+            with NpzReader(path, max_bytes) as z:
+                return cls._read(z, where, loads_json)
+        except KeyError as exc:
+            raise ValueError(f"{where} is incomplete: {exc.args[0]} is missing") from None
+        except (ValueError, TypeError) as exc:
+            if str(exc).startswith(where):
+                raise
             raise ValueError(f"{where} cannot be read: {exc}") from None
+
+    @classmethod
+    def _read(cls, z, where, loads_json):
+        """The result in the open archive ``z`` (a :class:`drillsim._untrusted.NpzReader`)."""
+        text = z.array("_meta") if "_meta" in z else None
         try:
-            meta = json.loads(str(z["_meta"])) if "_meta" in z else None
+            meta = loads_json(str(text)) if text is not None and text.ndim == 0 else None
         except ValueError:
             meta = None
         if not isinstance(meta, dict) or meta.get("format") != RESULT_FORMAT:
@@ -362,18 +387,29 @@ class SweepResult:
             raise ValueError(f"{where} has version {meta.get('version')!r}; this drillsim "
                              f"reads 1 and {RESULT_VERSION}")
         try:
+            if not isinstance(meta.get("dims"), list):
+                raise ValueError("its dims are not a list")
             dims = [str(d) for d in meta["dims"]]
-            coords = [z[f"coord_{d}"] for d in dims]
-            data = {k[5:]: z[k] for k in z if k.startswith("data_")}
+            coords = []
+            for d in dims:
+                if len(z.header(f"coord_{d}")[0]) != 1:
+                    raise ValueError(f"coord_{d} is not a one-dimensional array")
+                coords.append(z.array(f"coord_{d}"))
+            shape = tuple(len(c) for c in coords)
+            names = [k for k in z.files if k.startswith("data_")]
             for name in ("axial", "torsional", "status"):
-                if name not in data:
+                if f"data_{name}" not in names:
                     raise KeyError(f"data_{name}")
+            for k in names:     # every header before any data
+                if z.header(k)[0] != shape:
+                    raise ValueError(f"{k} has shape {z.header(k)[0]}, expected {shape}")
+            data = {k[5:]: z.array(k) for k in names}
             base = Params.from_dict(meta["base"])
             return cls(base, dims, coords, data, attrs=meta.get("attrs"),
                        starts=meta.get("starts"))
         except KeyError as exc:
             raise ValueError(f"{where} is incomplete: {exc.args[0]} is missing") from None
-        except (ValueError, TypeError) as exc:
+        except (ValueError, TypeError, AttributeError) as exc:
             raise ValueError(f"{where} is not a valid sweep result: {exc}") from None
 
     # -- drawing -------------------------------------------------------------

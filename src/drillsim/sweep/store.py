@@ -42,11 +42,12 @@ import os
 import socket
 import time
 import warnings
-import zipfile
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
+
+from .._untrusted import NpzReader, loads_json, path_of, read_text
 
 if TYPE_CHECKING:
     from collections.abc import Iterable
@@ -86,43 +87,26 @@ def columns_checksum(key: str, start: int, stop: int, columns: dict) -> str:
     return h.hexdigest()
 
 
-class _NotAnArchive(Exception):
-    pass
+#: The most bytes the arrays of one chunk file may hold (a chunk of 64 cells holds ~20 kB).
+MAX_CHUNK_BYTES = 64 << 20
+#: The largest manifest read (it holds the grid's axes): 64 MiB.
+MAX_MANIFEST_BYTES = 64 << 20
 
 
-def read_npz(path: str | os.PathLike) -> dict:
-    """All arrays of an ``.npz`` file, or a :class:`ValueError` saying why it cannot be read.
+def read_npz(path: str | os.PathLike, names: Iterable[str] | None = None, *,
+             max_bytes: int = MAX_CHUNK_BYTES) -> dict:
+    """The arrays ``names`` (default: all) of an ``.npz`` file, or a :class:`ValueError`
+    saying why it cannot be read.
 
-    Never unpickles (a file holding Python objects is refused as "not written by
-    drillsim"), and never lets numpy's own messages (``allow_pickle``, ``BadZipFile``)
-    reach the user.
+    Only a regular file is read, only the members named, each one's declared shape and
+    type checked against its size before its data is read, and at most ``max_bytes``
+    of arrays (:class:`drillsim._untrusted.NpzReader`).  Never unpickles (a file holding
+    Python objects is refused as "not written by drillsim"); a member named but absent
+    is left out of the result.
     """
-    try:
-        with open(os.fspath(path), "rb") as f:
-            magic = f.read(6)
-        if magic.startswith(b"\x93NUMPY"):
-            raise _NotAnArchive("it is a single .npy array, not an .npz archive")
-        if not magic.startswith(b"PK"):
-            raise _NotAnArchive("it is not an .npz archive (not a zip file)")
-        z = np.load(os.fspath(path), allow_pickle=False)
-        if not hasattr(z, "files"):
-            raise _NotAnArchive("it is a single .npy array, not an .npz archive")
-        with z:
-            return {name: z[name] for name in z.files}
-    except _NotAnArchive as exc:
-        raise ValueError(str(exc)) from None
-    except IsADirectoryError:
-        raise ValueError("it is a directory") from None
-    except FileNotFoundError:
-        raise ValueError("it does not exist") from None
-    except PermissionError:
-        raise ValueError("it is not readable") from None
-    except ValueError as exc:
-        if "allow_pickle" in str(exc) or "pickle" in str(exc).lower():
-            raise ValueError("it holds Python objects: not a file written by drillsim") from None
-        raise ValueError(f"it is not a valid .npz archive ({exc})") from None
-    except (OSError, EOFError, zipfile.BadZipFile, KeyError) as exc:
-        raise ValueError(f"it is not a valid .npz archive ({type(exc).__name__}: {exc})") from None
+    with NpzReader(path, max_bytes) as z:
+        return {name: z.array(name) for name in (z.files if names is None else names)
+                if name in z}
 
 
 def arguments_key(arguments: dict) -> str:
@@ -165,7 +149,11 @@ def _differences(stored: dict, wanted: dict) -> list:
 
 def _lock(path: Path):
     """Open ``path/.lock`` and take an exclusive, non-blocking lock on it; returns the file."""
-    f = open(path / LOCK, "a+")
+    try:
+        f = open(path / LOCK, "a+")
+    except OSError as exc:     # a directory or a FIFO in its place, a read-only folder
+        raise StoreError(f"store: cannot open its lock file {str(path / LOCK)!r} "
+                         f"({exc.strerror}); remove it if it is not a regular file") from None
     try:
         try:
             import fcntl
@@ -192,8 +180,8 @@ def _lock(path: Path):
 
 def _read_manifest(path: Path, manifest: Path) -> dict:
     try:
-        stored = json.loads(manifest.read_text())
-    except (OSError, ValueError) as exc:
+        stored = loads_json(read_text(manifest, MAX_MANIFEST_BYTES))
+    except ValueError as exc:
         raise StoreError(f"store: cannot read {str(manifest)!r}: {exc}") from None
     if not isinstance(stored, dict) or stored.get("format") != FORMAT:
         raise StoreMismatchError(f"store: {str(path)!r} is not a drillsim sweep store "
@@ -228,7 +216,10 @@ class Store:
         ``info`` is written into a new manifest beside the arguments (e.g. the
         physical scales of the base parameters), without being part of the key.
         """
-        path = Path(os.fspath(path))
+        try:
+            path = path_of("store", path)
+        except ValueError as exc:
+            raise StoreError(str(exc)) from None
         key = arguments_key(arguments)
         manifest = path / MANIFEST
         if path.exists() and not path.is_dir():
@@ -323,22 +314,25 @@ class Store:
         return out
 
     def _read_chunk(self, p, chunk, fields):
-        z = read_npz(p)
-        missing = [k for k in ("_key", "_start", "_stop", "_sha256", *fields) if k not in z]
-        if missing:
-            raise ValueError(f"missing {', '.join(missing)}")
-        if str(z["_key"]) != self.key or (int(z["_start"]), int(z["_stop"])) != \
-                (chunk.start, chunk.stop):
-            raise StoreMismatchError(f"store: chunk file {str(p)!r} does not belong to this "
-                                     "sweep; refusing to mix results")
-        columns = {name: z[name] for name in fields}
-        for name, (dtype, _, _) in fields.items():
-            values = columns[name]
-            if values.shape != (len(chunk),):
-                raise ValueError(f"{name} has shape {values.shape}, expected ({len(chunk)},)")
-            if values.dtype.kind != np.dtype(dtype).kind or (
-                    dtype != "U" and values.dtype != np.dtype(dtype)):
-                raise ValueError(f"{name} has type {values.dtype}, expected {dtype}")
-        if columns_checksum(self.key, chunk.start, chunk.stop, columns) != str(z["_sha256"]):
+        with NpzReader(p, MAX_CHUNK_BYTES) as z:
+            missing = [k for k in ("_key", "_start", "_stop", "_sha256", *fields) if k not in z]
+            if missing:
+                raise ValueError(f"missing {', '.join(missing)}")
+            ident = {k: z.array(k, ()) for k in ("_key", "_start", "_stop", "_sha256")}
+            if ident["_start"].dtype.kind not in "iu" or ident["_stop"].dtype.kind not in "iu":
+                raise ValueError("its _start and _stop are not integers")
+            if str(ident["_key"]) != self.key or (int(ident["_start"]), int(ident["_stop"])) \
+                    != (chunk.start, chunk.stop):
+                raise StoreMismatchError(f"store: chunk file {str(p)!r} does not belong to "
+                                         "this sweep; refusing to mix results")
+            for name, (dtype, _, _) in fields.items():     # every header before any data
+                shape, found = z.header(name)
+                if shape != (len(chunk),):
+                    raise ValueError(f"{name} has shape {shape}, expected ({len(chunk)},)")
+                if found.kind != np.dtype(dtype).kind or (
+                        dtype != "U" and found != np.dtype(dtype)):
+                    raise ValueError(f"{name} has type {found}, expected {dtype}")
+            columns = {name: z.array(name) for name in fields}
+        if columns_checksum(self.key, chunk.start, chunk.stop, columns) != str(ident["_sha256"]):
             raise ValueError("its checksum does not match its records (damaged)")
         return columns
