@@ -177,7 +177,10 @@ class SimulationResult:
             ``status``, ``message``, ``bounced``, ``t_bounce``, ``t_start``,
             ``averaged_until``, ``steps`` and ``events`` (counts), ``dt``,
             ``error_estimate`` (the largest relative error estimate of the values below
-            when the step was chosen for a tolerance, else None), and the time averages:
+            when the step was chosen for a tolerance, else None; None too where the
+            estimate is undefined, so that the summary is strict JSON),
+            ``error_estimate_note`` (why the estimate may be unreliable or is undefined;
+            ``""`` when it is reliable, None without an estimate), and the time averages:
 
             - ``std_dphi``: the paper's ``(1/T) int phi'^2`` (a mean square, section 5.3);
             - ``rms_dphi``: its root;
@@ -208,8 +211,7 @@ class SimulationResult:
             "steps": stats.steps,
             "events": stats.events,
             "dt": self.dt,
-            "error_estimate": (None if self.error_estimate is None
-                               else self.error_estimate.value),
+            **_estimate_entries(self.error_estimate),
         }
         keys = ("std_dphi", "rms_dphi", "mean_lambda_n_g", "axial_stick_fraction",
                 "torsional_stick_fraction", "mean_depth_of_cut", "mean_weight_on_bit",
@@ -363,3 +365,19 @@ class SimulationResult:
                 f"t=[{self.t_start:g}, {self.t_final:g}], dt={self.dt:.4g}, "
                 f"samples={self.t.size}, events={self.stats.events})")
 
+
+
+def _estimate_entries(estimate) -> dict:
+    """``error_estimate`` and ``error_estimate_note`` of a summary: finite numbers or None.
+
+    An infinite estimate (the runs at ``dt`` and ``2 dt`` end differently, or a value
+    exists in one of them only, :func:`drillsim.accuracy.estimate`) is undefined: None,
+    with the reason in the note.
+    """
+    if estimate is None:
+        return {"error_estimate": None, "error_estimate_note": None}
+    if math.isfinite(estimate.value):
+        return {"error_estimate": estimate.value, "error_estimate_note": estimate.note}
+    return {"error_estimate": None,
+            "error_estimate_note": "undefined: " + (estimate.note or
+                                                    f"{estimate.worst} exists in one run only")}

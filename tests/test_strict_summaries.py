@@ -1,0 +1,34 @@
+"""Summaries are strict JSON (issue 24, item 4): an undefined error estimate is None, with
+its reason, never inf."""
+
+import json
+import math
+
+import pytest
+
+from drillsim import Params, simulate
+from drillsim.accuracy import ToleranceWarning
+
+
+def test_an_undefined_error_estimate_is_none_with_a_reason():
+    # the example of the issue: the run at 2 dt fails, so the estimate is undefined
+    p = Params(n=343, psi=1.0, beta=0.0, lam=33.803806402674816, W0=80.08708323988046,
+               omega0=2.369173526965394)
+    with pytest.warns(ToleranceWarning):
+        run = simulate(p, 6.088229455983639, record_every=6, dphi0=2.369173526965394 * p.omega0)
+    assert math.isinf(run.error_estimate.value)      # the estimate object keeps its inf
+    summary = run.summary()
+    json.dumps(summary, allow_nan=False)
+    assert summary["error_estimate"] is None
+    assert summary["error_estimate_note"].startswith("undefined: ")
+    assert "end differently" in summary["error_estimate_note"]
+
+
+def test_a_defined_estimate_is_reported_with_its_note():
+    run = simulate(Params.preset("fig11"), 5.0, record_every=0)
+    summary = run.summary()
+    assert summary["error_estimate"] == run.error_estimate.value
+    assert summary["error_estimate_note"] == run.error_estimate.note
+    json.dumps(summary, allow_nan=False)
+    fixed = simulate(Params.preset("fig11"), 5.0, dt=1e-3, record_every=0).summary()
+    assert fixed["error_estimate"] is None and fixed["error_estimate_note"] is None
