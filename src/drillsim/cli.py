@@ -43,6 +43,8 @@ _GROUP_HELP = {
     "omega0": "rotary speed omega0 > 0",
 }
 _SWEEP_OUT = (".nc", ".npz")
+#: The most values of one START:STOP:NUM axis (a grid is also limited by --max-cells).
+MAX_AXIS_VALUES = 10 ** 6
 
 
 class _Parser(argparse.ArgumentParser):
@@ -179,7 +181,7 @@ def _linspace(name, start, stop, num, text=None):
 
     start = V.real(f"{name} axis start", start)
     stop = V.real(f"{name} axis stop", stop)
-    num = V.integer(f"{name} axis NUM", num, ge=1)
+    num = V.integer(f"{name} axis NUM", num, ge=1, le=MAX_AXIS_VALUES)
     text = f"{start:g}:{stop:g}:{num}" if text is None else text
     values = [float(v) for v in np.round(np.linspace(start, stop, num), 12)]
     if name == "n":
@@ -392,8 +394,9 @@ def _add_sweep(sub):
     )
     sw.add_argument("--config", metavar="FILE.toml",
                     help="a TOML file with the sweep (keys: preset, params, axes, starts, "
-                         "revolutions, transient, dt, chunk_size, workers, store, out, plot, "
-                         "quantity; see docs/maps.md); its paths are relative to its folder")
+                         "revolutions, transient, dt, chunk_size, workers, max_cells, store, "
+                         "out, plot, quantity; see docs/maps.md); its paths are relative to "
+                         "its folder")
     _add_param_options(sw, sweep=True)
     run = sw.add_argument_group("the sweep")
     run.add_argument("--revolutions", type=float, metavar="N",
@@ -413,6 +416,9 @@ def _add_sweep(sub):
                      help="processes (default: every usable core; 1: in this process)")
     run.add_argument("--store", metavar="DIR",
                      help="keep finished chunks in DIR and resume from it")
+    run.add_argument("--max-cells", type=int, metavar="N",
+                     help="the largest grid run (default 1000000); a larger one is refused "
+                          "before its set-up")
     out = sw.add_argument_group("output")
     out.add_argument("--out", metavar="FILE",
                      help="write the result: FILE.nc (netCDF, needs xarray; otherwise a "
@@ -426,7 +432,7 @@ def _add_sweep(sub):
 
 
 _CONFIG_KEYS = ("preset", "params", "axes", "starts", "revolutions", "transient", "dt",
-                "chunk_size", "workers", "store", "out", "plot", "quantity")
+                "chunk_size", "workers", "store", "out", "plot", "quantity", "max_cells")
 
 
 def _read_config(path):
@@ -517,6 +523,7 @@ def _sweep_settings(args):
         "chunk_size": getattr(args, "chunk_size") if args.chunk_size is not None
         else config.get("chunk_size"),
         "workers": pick("workers"),
+        "max_cells": pick("max_cells"),
         "store": pick("store"),
         "out": pick("out"),
         "plot": pick("plot"),
@@ -557,8 +564,8 @@ def _sweep(args):
 
     s = _sweep_settings(args)
     _check_outputs(s)
-    kwargs = {k: s[k] for k in ("transient", "dt", "chunk_size", "workers", "store")
-              if s[k] is not None}
+    kwargs = {k: s[k] for k in ("transient", "dt", "chunk_size", "workers", "store",
+                                "max_cells") if s[k] is not None}
     if s["revolutions"] is not None:
         kwargs["revolutions"] = s["revolutions"]
     result = sweep(s["base"], progress=not args.quiet, starts=s["starts"], **kwargs,

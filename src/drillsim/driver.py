@@ -32,7 +32,8 @@ if TYPE_CHECKING:
     from .tables import HermiteTable
 
 __all__ = ["RunArguments", "simulate_with", "with_tolerance", "stability_limit", "step_value",
-           "not_drilling", "stop_mask", "record_every_value", "initial_state", "STOPPABLE"]
+           "not_drilling", "stop_mask", "record_every_value", "initial_state", "STOPPABLE",
+           "tolerance_steps"]
 
 #: The event kinds a run can be stopped on (``stop_on=``).
 STOPPABLE = tuple(k.value for k in EventKind)
@@ -191,15 +192,22 @@ def with_tolerance(params: Params, args: RunArguments, tol: float | None,
         return run(args.dt, True, None)
     tol = default_tol if tol is None else V.real("tol", tol, gt=0, lt=1,
                                                  valid="0 < tol < 1 (a relative error)")
-    # the coarsest companion runs at 4 dt: keep it inside the valid steps
-    limit = 0.999 * min(stability_limit(params), params.tau_n0 / 4)
-    dt0 = min(first_step(params, tol), limit / 4.0)
+    dt0, limit = tolerance_steps(params, tol, first_step)
     check_duration(span, dt0, args.time_limit)
     build(dt0)      # a bad imposed function or history is refused before any run starts
     fine, middle, coarse, est = accuracy.solve(run, params, tol, dt0, limit)
     fine.error_estimate = est
     fine._companions = (middle, coarse)
     return fine
+
+
+def tolerance_steps(params: Params, tol: float,
+                    first_step: Callable[[Params, float], float]) -> tuple[float, float]:
+    """``(dt0, limit)``: the first step a tolerance search tries, and the largest step any
+    of its runs may take (the coarsest companion runs at ``4 dt``, kept inside the valid
+    steps of :func:`step_value`)."""
+    limit = 0.999 * min(stability_limit(params), params.tau_n0 / 4)
+    return min(first_step(params, tol), limit / 4.0), limit
 
 
 def not_drilling(params: Params, dt: float, state: Sequence[float],

@@ -24,6 +24,8 @@ import numpy as np
 
 from .. import _validation as V
 from ..accuracy import initial_step
+from ..driver import step_value, tolerance_steps
+from ..integrator import DEFAULT_TIME_LIMIT, check_duration, run_span
 from ..model import simulate
 from ..params import Params
 from .cell import (FIELDS, MAP_STRETCHED_STEP, empty_columns, failed_record, finish_columns,
@@ -37,6 +39,11 @@ __all__ = ["sweep", "SerialExecutor", "SweepProgress", "default_workers"]
 
 #: Bumped whenever a classification rule changes (part of a store's key).
 RULES_VERSION = 1
+#: The largest grid :func:`sweep` accepts unless ``max_cells`` is raised.
+DEFAULT_MAX_CELLS = 10 ** 6
+#: Rough memory of one cell during a sweep's set-up and in its result (its parameters,
+#: its step, its records), for the message of a grid refused by ``max_cells``.
+SETUP_BYTES_PER_CELL = 1000
 
 
 class SweepProgress(typing.NamedTuple):
@@ -129,22 +136,41 @@ def _failed_chunk(cells, exc):
     return finish_columns(columns)
 
 
-def _cell_dts(grid, params, dt):
-    """The step of every parameter cell, validated (``0 < dt < tau_n0 / 4``) before any work.
+def _cell_dts(grid, params, dt, tol, revolutions, transient):
+    """The step of every parameter cell, validated as :func:`~drillsim.simulate` validates
+    it, before any work.
 
-    A callable ``dt`` is called once per cell; what it raises propagates unchanged.
+    Each step passes :func:`~drillsim.driver.step_value` (``0 < dt < tau_n0 / 4`` and
+    within the stability limit), and the longest run of a drilling cell (its transient
+    or half its window, :func:`~drillsim.sweep.cell.run_cell`) passes simulate's duration
+    guard at its default ``time_limit``.  With ``tol``, the step is the first one the
+    tolerance search would try.  A callable ``dt`` is called once per cell; what it
+    raises propagates unchanged.
     """
+    longest = max(transient, 0.5 * (revolutions - transient))
     out = np.empty(len(params))
     for flat, p in enumerate(params):
-        if dt is None:
+        if tol is not None:
+            value = tolerance_steps(p, tol, initial_step)[0]
+        elif dt is None:
             value = map_dt(p)
         elif callable(dt):
             value = dt(p)
         else:
             value = dt
-        out[flat] = V.real("dt", value, gt=0, lt=p.tau_n0 / 4.0,
-                           valid=f"0 < dt < tau_n0/4 = {p.tau_n0 / 4:.6g} for the cell "
-                                 f"{grid.cell_values(flat)}")
+        cell = f"the cell {grid.cell_values(flat)}"
+        try:
+            value = step_value(p, value)
+        except ValueError as exc:
+            raise ValueError(f"{exc} ({cell})") from None
+        try:
+            if p.drilling:
+                check_duration(run_span(p, math.inf, longest), value, DEFAULT_TIME_LIMIT)
+        except ValueError as exc:
+            raise ValueError(f"{exc} ({cell}; a sweep's cells run with simulate's "
+                             f"time_limit = {DEFAULT_TIME_LIMIT:g} s: fewer revolutions, or "
+                             "a larger dt)") from None
+        out[flat] = value
     return out
 
 
@@ -247,7 +273,8 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
           executor: cf.Executor | None = None, workers: int | None = None,
           progress: bool | Callable[[SweepProgress], object] = True,
           store: str | os.PathLike | None = None, starts: dict | None = None,
-          tol: float | None = None, **axes) -> SweepResult:
+          tol: float | None = None, max_cells: int = DEFAULT_MAX_CELLS,
+          **axes) -> SweepResult:
     """Run the full model on every cell of a parameter grid and classify each cell.
 
     Parameters
@@ -303,6 +330,11 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
         the bit at rest), a finite number ``>= -1``.  Without ``starts`` every cell
         runs from the default start and the result has no start dimension.
 
+    max_cells : int
+        The largest grid accepted (default one million cells, a 1000 x 1000 map); a
+        larger one is refused before its set-up (which alone needs about 1 kB of
+        memory per cell), with its size: raise it to run one.
+
     Returns
     -------
     SweepResult
@@ -314,7 +346,9 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
     Raises
     ------
     ValueError
-        For an invalid argument (named), before any work is done.
+        For an invalid argument (named), before any work is done: what
+        :func:`drillsim.simulate` refuses for a cell (a step beyond the stability
+        limit, a run longer than its duration guard allows) is refused for the sweep.
 
     Notes
     -----
@@ -322,7 +356,13 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
     """
     from .. import __version__
 
+    max_cells = V.integer("max_cells", max_cells, ge=1)
     grid = make_grid(base_params, axes, starts)
+    if grid.size > max_cells:
+        raise ValueError(f"the grid has {grid.size:.4g} cells ({' x '.join(map(str, grid.shape))})"
+                         f", more than max_cells = {max_cells:g}; its set-up alone would need "
+                         f"about {grid.size * SETUP_BYTES_PER_CELL / 2 ** 30:.3g} GiB of memory: "
+                         "use coarser axes, or raise max_cells")
     revolutions = V.real("revolutions", revolutions, gt=0)
     if transient is None:
         transient = revolutions / 6.0
@@ -353,7 +393,7 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
 
     n_params = int(np.prod(grid.param_shape, dtype=np.int64))
     params = [grid.cell_params(flat * max(1, len(grid.starts))) for flat in range(n_params)]
-    param_dts = _cell_dts(grid, params, dt)
+    param_dts = _cell_dts(grid, params, dt, tol, revolutions, transient)
     per_point = max(1, len(grid.starts))
     cells, costs = [], np.empty(grid.size)
     for flat in range(grid.size):
