@@ -102,7 +102,14 @@ def characteristic_function(s: ArrayLike, tb_n: float) -> complex | np.ndarray:
         near the root ``s = 0``.
     """
     tb_n = _check_delay(tb_n)
-    s = np.asarray(s, dtype=complex)
+    try:
+        values = None if isinstance(s, (str, bytes)) else np.asarray(s)
+    except ValueError:          # a ragged sequence
+        values = None
+    if values is None or values.dtype.kind not in "iufc":
+        raise ValueError(f"s must be a complex number or an array of complex numbers, "
+                         f"got {s!r}")
+    s = values.astype(complex)
     return s * s - np.expm1(-s * tb_n)
 
 

@@ -41,10 +41,11 @@ import math
 
 import numpy as np
 
+from .. import _validation as V
 from ..params import _check
 from .section import NoReturn
 from .shooting import (PeriodicOrbit, ShootingError, correct, finish, make_section,
-                       switching_pattern)
+                       multipliers_value, switching_pattern)
 
 __all__ = ["PARAMETERS", "SPECIAL_KINDS", "SpecialPoint", "Branch", "continue_orbit"]
 
@@ -311,8 +312,12 @@ def continue_orbit(orbit: PeriodicOrbit, parameter: str, *, step: float = 0.05,
         raise ValueError(f"parameter = {parameter!r} is not valid; valid values: "
                          f"{', '.join(PARAMETERS)}")
     step = _check("step", step, lambda v: v != 0.0, "step != 0")
-    if isinstance(max_points, bool) or not isinstance(max_points, int) or max_points < 2:
-        raise ValueError(f"max_points must be an integer >= 2, got {max_points!r}")
+    max_points = V.integer("max_points", max_points, ge=2)
+    tol = _check("tol", tol, lambda v: v > 0, "tol > 0")
+    multipliers = multipliers_value(multipliers)
+    locate = V.instance("locate", locate, bool, "True or False")
+    if bounds is not None:
+        lo, hi = V.real_vector("bounds", bounds, 2, labels=("lo", "hi"))
     min_step = abs(step) / 64.0 if min_step is None else _check(
         "min_step", min_step, lambda v: 0 < v <= abs(step), f"0 < min_step <= |step| = {abs(step):g}")
     max_step = 8.0 * abs(step) if max_step is None else _check(
@@ -320,7 +325,6 @@ def continue_orbit(orbit: PeriodicOrbit, parameter: str, *, step: float = 0.05,
     problem = _Problem(orbit, parameter)
     start = problem.value(orbit)
     if bounds is not None:
-        lo, hi = (float(b) for b in bounds)
         if not lo < hi or not lo <= start <= hi:
             raise ValueError(f"bounds = {bounds!r} must be (lo, hi) with lo < hi around the "
                              f"orbit's {parameter} = {start:g}")

@@ -15,6 +15,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .. import _validation as V
+
 if TYPE_CHECKING:
     from ..result import SimulationResult
 
@@ -62,8 +64,29 @@ def speed_extrema(result: SimulationResult, t_from: float | None = None) -> tupl
         ``max Theta'`` and ``min Theta'``, each refined between samples (see the module
         docstring); 0 exactly while the bit sticks.
     """
-    inside = np.ones(result.t.size, bool) if t_from is None else result.t >= t_from
+    _check_run(result)
+    if t_from is None:
+        inside = np.ones(result.t.size, bool)
+    else:
+        t_from = V.real("t_from", t_from, lt=float(result.t[-1]),
+                        valid=f"t_from < the run's end {float(result.t[-1]):g}")
+        inside = result.t >= t_from
     return _window_extreme(result, inside, +1), _window_extreme(result, inside, -1)
+
+
+#: The fewest samples a run needs to be measured (its extremes refined between samples).
+MIN_SAMPLES = 3
+
+
+def _check_run(result):
+    """A :class:`~drillsim.result.SimulationResult` with at least :data:`MIN_SAMPLES` samples."""
+    from ..result import SimulationResult
+
+    V.instance("result", result, SimulationResult, "a drillsim SimulationResult")
+    if result.t.size < MIN_SAMPLES:
+        raise ValueError(f"result: the run has {result.t.size} sample(s), too few to measure "
+                         f"(at least {MIN_SAMPLES}); run it longer, recorded at every step "
+                         "(record_every=1)")
 
 
 @dataclasses.dataclass(frozen=True)
@@ -95,6 +118,8 @@ def cycle_statistics(result: SimulationResult, t_from: float = 0.0) -> CycleStat
     A cycle runs from one torsional stick exit (event ``torsional_slip``) to the next.
     ``result`` must be recorded at every step.
     """
+    _check_run(result)
+    t_from = V.real("t_from", t_from)
     exits = np.array([t for t, kind in result.events if kind == "torsional_slip" and t >= t_from])
     entries = np.array([t for t, kind in result.events if kind == "torsional_stick"])
     highs, lows, sticks = [], [], []
@@ -176,11 +201,17 @@ def attractor(result: SimulationResult, tolerance: float = 1e-3,
     ``tolerance * omega0`` counts as the equilibrium.  ``cycle_tolerance`` is relative to
     the mean spacing of the stick exits, for :attr:`Attractor.cycles`.
     """
+    from ..result import SimulationResult
+
+    V.instance("result", result, SimulationResult, "a drillsim SimulationResult")
+    tolerance = V.real("tolerance", tolerance, gt=0)
+    cycle_tolerance = V.real("cycle_tolerance", cycle_tolerance, gt=0)
     nan = float("nan")
     if result.bounced:
         return Attractor("bouncing", nan, nan, nan)
     if not result.success:
         return Attractor("failed", nan, nan, nan)
+    _check_run(result)
     high, low = speed_extrema(result)
     fraction = result.summary()["torsional_stick_fraction"]
     if fraction > 0.0 or low == 0.0:

@@ -34,8 +34,11 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .. import _validation as V
 from ..model import simulate
 from ..params import Params, _check
+from ..torsional.law import CUTOFFS
+from ..torsional.reduced import LAWS
 from ..result import SimulationResult
 from .krylov import difference_quotient, leading_eigenvalues, newton_krylov
 from .measure import speed_extrema
@@ -154,8 +157,13 @@ def make_section(params: Params, model: str = "full", dt: float | None = None,
     """The section map of ``model`` for ``params`` (``law``, ``cutoff``: reduced model only)."""
     if not isinstance(params, Params):
         raise ValueError(f"params must be a drillsim.Params, got {type(params).__name__}")
-    if model not in MODELS:
-        raise ValueError(f"model = {model!r} is not valid; valid values: {', '.join(MODELS)}")
+    V.choice("model", model, MODELS)
+    V.choice("law", law, LAWS)
+    V.choice("cutoff", cutoff, CUTOFFS)
+    if model == "full" and (law, cutoff) != ("analytical", "omega_s"):
+        raise ValueError(f"law = {law!r} and cutoff = {cutoff!r} are options of the reduced "
+                         "model; the full model has no law to choose (give model='reduced', "
+                         "or leave them out)")
     if not params.drilling:
         raise ValueError(f"W0 = {params.W0:g} <= lam = {params.lam:g}: the bit does not drill, "
                          "there is no stick-slip orbit")
@@ -397,6 +405,8 @@ def periodic_orbit(params: Params, guess: SimulationResult | Trace | PeriodicOrb
     section = make_section(params, model, dt, law, cutoff)
     tol = _check("tol", tol, lambda v: v > 0, "tol > 0")
     transient = _check("transient", transient, lambda v: v > 0, "transient > 0")
+    max_iter = V.integer("max_iter", max_iter, ge=1)
+    multipliers = multipliers_value(multipliers)
     if model == "reduced":
         return finish(correct(lambda v: section, None, 0.0), 0)
     trace, from_simulation = _guess_trace(section, guess, transient)
@@ -406,6 +416,15 @@ def periodic_orbit(params: Params, guess: SimulationResult | Trace | PeriodicOrb
     found = correct(lambda v: section, trace, 0.0, tol=tol, max_iter=max_iter)
     found["runs"] += settled
     return finish(found, multipliers)
+
+
+#: The most Floquet multipliers computed (each costs about one run of the section map).
+MAX_MULTIPLIERS = 64
+
+
+def multipliers_value(value: int) -> int:
+    """The number of Floquet multipliers asked for: an integer ``0 <= m <= 64``."""
+    return V.integer("multipliers", value, ge=0, le=MAX_MULTIPLIERS)
 
 
 def finish(found: dict, multipliers: int) -> PeriodicOrbit:

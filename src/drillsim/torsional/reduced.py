@@ -181,8 +181,7 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
     args = RunArguments.validate(params, t_end, dt, record_every, revolutions, stop_on,
                                  progress=progress, time_limit=time_limit,
                                  max_events=max_events, default_dt=None)
-    if law not in LAWS:
-        raise ValueError(f"law = {law!r} is not valid; valid values: {', '.join(LAWS)}")
+    V.choice("law", law, LAWS)
     if state0 is not None:
         state0 = _phase_state(state0)
     state = initial_state(params, dphi0, state0)
