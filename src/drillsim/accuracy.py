@@ -24,8 +24,13 @@ inside the steps, order 4) and chooses the step:
 3. **Refinement.**  If the largest relative estimate exceeds ``tol``, the step is
    halved once or twice (as the estimate and its order ask), so that the runs already
    made are the new companions, at most :data:`MAX_REFINEMENTS` times, and not again
-   when a smaller step did not reduce the estimate (chaos); if the estimate still
-   exceeds ``tol`` a :class:`ToleranceWarning` says which value and why.
+   when a smaller step did not reduce the estimate (chaos), when meeting ``tol`` would
+   need more halvings than the refinements left can make (at the observed order, or,
+   where the runs show no convergence, at the order shown by the estimate's fall since
+   the last attempt), or when the next refinement's runs would end past ``time_limit``
+   (the duration guard covers the whole search: the first attempt with its companions
+   before any run, each refinement before it starts); if the estimate still exceeds
+   ``tol`` a :class:`ToleranceWarning` says which value and why.
 
 The values reported are those of the run at ``dt`` (not extrapolated), with their
 estimates in :attr:`~drillsim.result.SimulationResult.error_estimate`.  A relative
@@ -40,6 +45,7 @@ import dataclasses
 import math
 import os
 import threading
+import time
 import warnings
 from typing import TYPE_CHECKING
 
@@ -265,8 +271,14 @@ def _in_parallel(main, companions):
     return first, future.result()
 
 
+#: The work of one attempt in runs at its step: the run at ``dt`` and its companions at
+#: ``2 dt`` and ``4 dt``.
+ATTEMPT_WORK = 1.0 + 0.5 + 0.25
+
+
 def solve(run: Callable[..., SimulationResult], params: Params, tol: float, dt0: float,
-          dt_max: float) -> tuple:
+          dt_max: float, *, seconds: Callable[[float], float] | None = None,
+          time_limit: float = math.inf) -> tuple:
     """Run at the step that meets ``tol``; returns ``(fine, middle, coarse, estimate)``.
 
     Parameters
@@ -282,12 +294,24 @@ def solve(run: Callable[..., SimulationResult], params: Params, tol: float, dt0:
     dt_max : float
         The largest step allowed (the companions run at up to ``4 dt``, so ``dt`` is at
         most ``dt_max / 4``).
+    seconds : callable, optional
+        ``seconds(dt)``: the estimated duration of one run at ``dt``
+        (:func:`drillsim.integrator.estimated_seconds`).
+    time_limit : float
+        The duration guard of the whole search: a refinement whose new runs would end
+        after ``time_limit`` seconds from the start of the search is not made (with
+        ``seconds``).
 
     Notes
     -----
     A refinement halves the step once or twice (as many times as the estimate and its
     observed order say are needed), so that the runs already made serve as the new
     companions: after the first attempt, most refinements cost one new run.
+
+    The search gives up early, with a :class:`ToleranceWarning` saying why, when
+    refining cannot pay: when meeting ``tol`` at the observed order needs more
+    halvings than the refinements left can make (each makes at most two), or when the
+    next refinement's runs would exceed ``time_limit``.
     """
     dt = min(dt0, dt_max / 4.0)
     made = {}                          # halvings of dt -> result (dt * 2**-k)
@@ -308,7 +332,11 @@ def solve(run: Callable[..., SimulationResult], params: Params, tol: float, dt0:
         made.update(extra)
         return made[fine_k], made[middle_k], made[coarse_k]
 
-    k, previous, attempt = 0, math.inf, 0
+    def stopped(est, why):
+        return dataclasses.replace(est, note="; ".join(filter(None, [est.note, why])))
+
+    start = time.perf_counter()
+    k, previous, previous_k, attempt = 0, math.inf, 0, 0
     while True:
         attempt += 1
         fine, middle, coarse = runs_at(k)
@@ -317,16 +345,38 @@ def solve(run: Callable[..., SimulationResult], params: Params, tol: float, dt0:
             break
         if est.value >= previous:
             # a smaller step did not help: chaos, or an error that does not converge
-            est = dataclasses.replace(est, note="; ".join(filter(None, [
-                est.note, "a smaller step did not reduce the estimate: refinement stopped"])))
+            est = stopped(est, "a smaller step did not reduce the estimate: refinement stopped")
             break
-        previous = est.value
         q = est.quantities.get(est.worst)
-        order = q.observed_order if q is not None and q.observed_order == q.observed_order \
-            else 4.0
-        order = min(max(order, 1.0), 4.0)
+        observed = q is not None and q.observed_order == q.observed_order
+        order = min(max(q.observed_order if observed else 4.0, 1.0), 4.0)
+        basis = "the observed order" if observed else "the assumed order"
+        if not observed and k > 0 and previous < math.inf:
+            # no order seen (the runs show no convergence): the estimate's fall per halving
+            # since the last attempt is all the evidence of what refining buys
+            fall = math.log2(previous / est.value) / (k - previous_k)
+            if fall < order:
+                order, basis = fall, "the order shown by the estimate's fall,"
+        previous, previous_k = est.value, k
         halvings = math.log2(est.value / tol) / order if est.value < math.inf else 2.0
-        k += 1 if halvings <= 1.0 else 2
+        left = MAX_REFINEMENTS + 1 - attempt
+        if halvings > 2 * left + 0.5:
+            est = stopped(est, f"refinement cannot pay: at {basis} {order:.2g}, meeting tol "
+                               f"needs a step about {2.0 ** halvings:.3g} times smaller, more "
+                               f"than the {left} refinement(s) left can make: refinement "
+                               "stopped (give a larger tol, or a fixed dt)")
+            break
+        step = 1 if halvings <= 1.0 else 2
+        if seconds is not None:
+            new = [j for j in (k + step, k + step - 1, k + step - 2) if j not in made]
+            needed = sum(seconds(dt * 2.0 ** -j) for j in new)
+            elapsed = time.perf_counter() - start
+            if elapsed + needed > time_limit:
+                est = stopped(est, f"refinement stopped by time_limit = {time_limit:g} s: the "
+                                   f"next step's runs would take about {needed:.3g} s more "
+                                   f"after {elapsed:.3g} s")
+                break
+        k += step
     if not est.met:
         _warn(est)
     return fine, middle, coarse, est

@@ -19,7 +19,7 @@ import numpy as np
 from . import _validation as V
 from .events import EventKind, RunStats
 from .integrator import (DEFAULT_MAX_EVENTS, DEFAULT_TIME_LIMIT, Integrals, Integrator, Segment,
-                         check_duration, run_span)
+                         check_duration, estimated_seconds, run_span)
 from .kernel import layout as L
 from .params import Params
 from .result import SimulationResult
@@ -33,7 +33,7 @@ if TYPE_CHECKING:
 
 __all__ = ["RunArguments", "simulate_with", "with_tolerance", "stability_limit", "step_value",
            "not_drilling", "stop_mask", "record_every_value", "initial_state", "STOPPABLE",
-           "tolerance_steps"]
+           "tolerance_steps", "check_first_attempt"]
 
 #: The event kinds a run can be stopped on (``stop_on=``).
 STOPPABLE = tuple(k.value for k in EventKind)
@@ -193,9 +193,11 @@ def with_tolerance(params: Params, args: RunArguments, tol: float | None,
     tol = default_tol if tol is None else V.real("tol", tol, gt=0, lt=1,
                                                  valid="0 < tol < 1 (a relative error)")
     dt0, limit = tolerance_steps(params, tol, first_step)
-    check_duration(span, dt0, args.time_limit)
+    check_first_attempt(span, dt0, args.time_limit)
     build(dt0)      # a bad imposed function or history is refused before any run starts
-    fine, middle, coarse, est = accuracy.solve(run, params, tol, dt0, limit)
+    fine, middle, coarse, est = accuracy.solve(
+        run, params, tol, dt0, limit, seconds=lambda dt: estimated_seconds(span, dt),
+        time_limit=args.time_limit)
     fine.error_estimate = est
     fine._companions = (middle, coarse)
     return fine
@@ -208,6 +210,20 @@ def tolerance_steps(params: Params, tol: float,
     steps of :func:`step_value`)."""
     limit = 0.999 * min(stability_limit(params), params.tau_n0 / 4)
     return min(first_step(params, tol), limit / 4.0), limit
+
+
+def check_first_attempt(span: float, dt0: float, time_limit: float) -> None:
+    """The duration guard of a tolerance search's first attempt: its run at ``dt0`` and
+    the companions at ``2 dt0`` and ``4 dt0`` together (:func:`check_duration`); the
+    refinements are guarded by :func:`drillsim.accuracy.solve` itself."""
+    from .accuracy import ATTEMPT_WORK
+
+    try:
+        check_duration(span * ATTEMPT_WORK, dt0, time_limit)
+    except ValueError as exc:
+        raise ValueError(f"{exc} (a tolerance's first attempt: the run at dt and its two "
+                         f"companion runs at 2 dt and 4 dt, {ATTEMPT_WORK:g} times the work "
+                         "of one run)") from None
 
 
 def not_drilling(params: Params, dt: float, state: Sequence[float],

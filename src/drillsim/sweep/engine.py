@@ -24,7 +24,7 @@ import numpy as np
 
 from .. import _validation as V
 from ..accuracy import initial_step
-from ..driver import step_value, tolerance_steps
+from ..driver import check_first_attempt, step_value, tolerance_steps
 from ..integrator import DEFAULT_TIME_LIMIT, check_duration, run_span
 from ..model import simulate
 from ..params import Params
@@ -165,7 +165,8 @@ def _cell_dts(grid, params, dt, tol, revolutions, transient):
             raise ValueError(f"{exc} ({cell})") from None
         try:
             if p.drilling:
-                check_duration(run_span(p, math.inf, longest), value, DEFAULT_TIME_LIMIT)
+                (check_duration if tol is None else check_first_attempt)(
+                    run_span(p, math.inf, longest), value, DEFAULT_TIME_LIMIT)
         except ValueError as exc:
             raise ValueError(f"{exc} ({cell}; a sweep's cells run with simulate's "
                              f"time_limit = {DEFAULT_TIME_LIMIT:g} s: fewer revolutions, or "
