@@ -26,7 +26,6 @@ from .. import _validation as V
 from ..accuracy import initial_step
 from ..driver import check_first_attempt, step_value, tolerance_steps
 from ..integrator import DEFAULT_TIME_LIMIT, check_duration, run_span
-from ..model import simulate
 from ..params import Params
 from .cell import (FIELDS, MAP_STRETCHED_STEP, empty_columns, failed_record, finish_columns,
                    map_dt, run_cell)
@@ -35,7 +34,7 @@ from .grid import START_DIM, default_chunk_size, estimated_cost, make_chunks, ma
 from .result import SweepResult
 from .store import Store, arguments_key
 
-__all__ = ["sweep", "SerialExecutor", "SweepProgress", "default_workers"]
+__all__ = ["sweep", "SerialExecutor", "SweepProgress", "default_workers", "pool_context"]
 
 #: Bumped whenever a classification rule changes (part of a store's key).
 RULES_VERSION = 1
@@ -90,19 +89,64 @@ def default_workers() -> int:
         return os.cpu_count() or 1
 
 
-def _exit_with_parent(parent_pid):
-    """Pool initializer: end this worker when the sweep's process has gone (e.g. kill -9).
+def pool_context():
+    """The start method of the default pool: ``forkserver`` where there is one, else ``spawn``.
 
-    Without it, the idle workers of a killed sweep would wait forever on their queue.
+    Never ``fork``: a forked worker would inherit the parent's threads' locks (the
+    tolerance's companion thread, a user's) and the open files, among them the lock of
+    a store, which it would then hold after a ``kill -9`` of the sweep; and the same
+    method on every Python from 3.10 (3.14 no longer forks by default).  The fork
+    server imports drillsim and loads the compiled kernels once
+    (:mod:`drillsim.sweep._warm`), so that every worker it forks starts warm.
+    """
+    import multiprocessing
+
+    if "forkserver" not in multiprocessing.get_all_start_methods():
+        return multiprocessing.get_context("spawn")
+    ctx = multiprocessing.get_context("forkserver")
+    ctx.set_forkserver_preload(["drillsim.sweep._warm"])
+    return ctx
+
+
+def _start_pool_server() -> None:
+    """Start the fork server now (it imports drillsim while the sweep sets its cells up)."""
+    if pool_context().get_start_method() == "forkserver":
+        from multiprocessing import forkserver
+
+        forkserver.ensure_running()
+
+
+def _check_not_bootstrapping() -> None:
+    """Refuse a sweep started by a worker of another sweep as it imports the main script."""
+    import multiprocessing
+
+    if getattr(multiprocessing.current_process(), "_inheriting", False):
+        raise RuntimeError(
+            "drillsim.sweep was called while a worker of a sweep was starting: the script "
+            "calls it when it is imported; put the call under `if __name__ == \"__main__\":` "
+            "(the sweep's workers are started by a fork server, which imports the main "
+            "script; docs/maps.md)")
+
+
+def _exit_with_driver(alive):
+    """Pool initializer: end this worker as soon as the sweep's process has gone.
+
+    ``alive`` is the reading end of a pipe whose only writer is the sweep's process: it
+    reads end-of-file when that process ends, even by ``kill -9``, and the worker then
+    ends at once, busy or idle (the compiled kernels release the GIL), instead of
+    computing a chunk nobody will read, or waiting forever on its queue.  (The workers'
+    parent is the fork server, which lives as long as they do: watching it would not do.)
     """
     import threading
 
     def watch():
-        while os.getppid() == parent_pid:
-            time.sleep(1.0)
+        try:
+            alive.recv_bytes()
+        except (EOFError, OSError):
+            pass
         os._exit(1)
 
-    threading.Thread(target=watch, name="drillsim-sweep-parent-watch", daemon=True).start()
+    threading.Thread(target=watch, name="drillsim-sweep-driver-watch", daemon=True).start()
 
 
 def _run_chunk(cells, revolutions, transient, tol=None):
@@ -305,7 +349,10 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
         number of cells only (:func:`~drillsim.sweep.grid.default_chunk_size`).
     executor : concurrent.futures.Executor, optional
         Where chunks run.  Default: a process pool on all usable cores, created and
-        shut down by this call.  A Dask cluster: ``distributed.Client(...).get_executor()``.
+        shut down by this call, its workers started by a fork server (spawned where
+        there is none; never forked, :func:`pool_context`): a script that sweeps needs
+        the ``if __name__ == "__main__":`` guard.  A Dask cluster:
+        ``distributed.Client(...).get_executor()``.
         :class:`SerialExecutor` runs in this process.
     workers : int, optional
         Processes of the default pool (default: every usable core,
@@ -357,6 +404,7 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
     """
     from .. import __version__
 
+    _check_not_bootstrapping()
     max_cells = V.integer("max_cells", max_cells, ge=1)
     grid = make_grid(base_params, axes, starts)
     if grid.size > max_cells:
@@ -392,6 +440,8 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
                               or not isinstance(store, (str, os.PathLike))):
         raise ValueError(f"store must be a directory path, got {store!r}")
 
+    if executor is None:
+        _start_pool_server()
     n_params = int(np.prod(grid.param_shape, dtype=np.int64))
     params = [grid.cell_params(flat * max(1, len(grid.starts))) for flat in range(n_params)]
     param_dts = _cell_dts(grid, params, dt, tol, revolutions, transient)
@@ -474,11 +524,12 @@ def _compute(todo, cells, revolutions, transient, tol, executor, workers, st, co
     """
     own = executor is None and len(todo) > 0
     if own:
-        simulate(Params.preset("fig11"), revolutions=0.01, dt=1e-3, record_every=0)   # JIT
+        context = pool_context()
+        alive, alive_writer = context.Pipe(duplex=False)
         executor = cf.ProcessPoolExecutor(max_workers=max(1, min(workers or default_workers(),
                                                                  len(todo))),
-                                          initializer=_exit_with_parent,
-                                          initargs=(os.getpid(),))
+                                          mp_context=context, initializer=_exit_with_driver,
+                                          initargs=(alive,))
     futures, lost = {}, 0
     try:
         for c in todo:
@@ -504,4 +555,6 @@ def _compute(todo, cells, revolutions, transient, tol, executor, workers, st, co
     finally:
         if own:
             executor.shutdown(wait=True, cancel_futures=True)
+            alive_writer.close()
+            alive.close()
     return lost
