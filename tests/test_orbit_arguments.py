@@ -7,8 +7,7 @@ import numpy as np
 import pytest
 
 from drillsim import Params, axial, simulate, torsional
-from drillsim.orbits import attractor, continue_orbit, periodic_orbit, speed_extrema
-from drillsim.orbits import shooting
+from drillsim.orbits import attractor, continue_orbit, periodic_orbit, shooting, speed_extrema
 
 FIG11 = Params.preset("fig11")
 

@@ -76,5 +76,5 @@ def test_a_converging_estimate_keeps_refining(monkeypatch):
     monkeypatch.setattr(accuracy, "estimate", _chaotic([1e-3, 4e-6]))
     with warnings.catch_warnings():
         warnings.simplefilter("error", ToleranceWarning)
-        fine, _, _, est = accuracy.solve(lambda dt, r, s: _Run(dt), FIG11, 1e-5, 1e-3, 1.0)
+        _, _, _, est = accuracy.solve(lambda dt, r, s: _Run(dt), FIG11, 1e-5, 1e-3, 1.0)
     assert est.met and est.attempts == 2

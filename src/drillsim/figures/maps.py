@@ -414,7 +414,6 @@ def run_map_example(number: int, name: str, doc: str, argv: Sequence[str] | None
     and ``NAME.png`` into ``--out``.
     """
     import argparse
-    import concurrent.futures as cf
     from pathlib import Path
 
     from . import verdict_text
@@ -434,12 +433,7 @@ def run_map_example(number: int, name: str, doc: str, argv: Sequence[str] | None
     if args.load:
         result = SweepResult.load(args.load)
     else:
-        executor = cf.ProcessPoolExecutor(args.workers) if args.workers else None
-        try:
-            result = _map_data(number, args.quick, executor=executor, store=args.store)
-        finally:
-            if executor is not None:
-                executor.shutdown()
+        result = _map_data(number, args.quick, workers=args.workers, store=args.store)
         print(f"wrote {Path(result.save(out / f'{name}.npz')).resolve()}")
     entry = next(e for e in GALLERY if e.number == number)
     print(verdict_text(entry, entry.verdict(_pack(result))))
