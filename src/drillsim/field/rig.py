@@ -41,6 +41,13 @@ wrong kind (``"5 kN"`` for a diameter) is caught.  Every error names the table
 and the key: a missing key, an unknown one (with the nearest valid name), a bad
 value, or values that contradict each other (an inner diameter not smaller than
 the outer one, a string wider than the hole the bit drills, an empty range).
+
+A rig file is read as a file drillsim did not write (:mod:`drillsim._untrusted`): a
+regular file of at most 1 MiB (a FIFO, a device or a directory is a
+:class:`RigFileError`, and never blocks), UTF-8 with or without a byte-order mark,
+nested at most 32 deep; the ``name`` is one line without control characters (it is
+the title of the advice report), the ``source`` text without control characters
+other than newlines and tabs.
 """
 
 from __future__ import annotations

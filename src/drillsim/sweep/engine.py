@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import concurrent.futures as cf
 import math
+import multiprocessing
 import os
 import sys
 import time
@@ -89,7 +90,7 @@ def default_workers() -> int:
         return os.cpu_count() or 1
 
 
-def pool_context():
+def pool_context() -> multiprocessing.context.BaseContext:
     """The start method of the default pool: ``forkserver`` where there is one, else ``spawn``.
 
     Never ``fork``: a forked worker would inherit the parent's threads' locks (the
@@ -99,8 +100,6 @@ def pool_context():
     server imports drillsim and loads the compiled kernels once
     (:mod:`drillsim.sweep._warm`), so that every worker it forks starts warm.
     """
-    import multiprocessing
-
     if "forkserver" not in multiprocessing.get_all_start_methods():
         return multiprocessing.get_context("spawn")
     ctx = multiprocessing.get_context("forkserver")
@@ -118,8 +117,6 @@ def _start_pool_server() -> None:
 
 def _check_not_bootstrapping() -> None:
     """Refuse a sweep started by a worker of another sweep as it imports the main script."""
-    import multiprocessing
-
     if getattr(multiprocessing.current_process(), "_inheriting", False):
         raise RuntimeError(
             "drillsim.sweep was called while a worker of a sweep was starting: the script "
