@@ -45,6 +45,8 @@ _GROUP_HELP = {
     "omega0": "rotary speed omega0 > 0",
 }
 _SWEEP_OUT = (".nc", ".npz")
+#: The most values of one START:STOP:NUM axis (a grid is also limited by --max-cells).
+MAX_AXIS_VALUES = 10 ** 6
 
 
 class _Parser(argparse.ArgumentParser):
@@ -181,7 +183,7 @@ def _linspace(name, start, stop, num, text=None):
 
     start = V.real(f"{name} axis start", start)
     stop = V.real(f"{name} axis stop", stop)
-    num = V.integer(f"{name} axis NUM", num, ge=1)
+    num = V.integer(f"{name} axis NUM", num, ge=1, le=MAX_AXIS_VALUES)
     text = f"{start:g}:{stop:g}:{num}" if text is None else text
     values = [float(v) for v in np.round(np.linspace(start, stop, num), 12)]
     if name == "n":
@@ -394,8 +396,9 @@ def _add_sweep(sub):
     )
     sw.add_argument("--config", metavar="FILE.toml",
                     help="a TOML file with the sweep (keys: preset, params, axes, starts, "
-                         "revolutions, transient, dt, chunk_size, workers, store, out, plot, "
-                         "quantity; see docs/maps.md); its paths are relative to its folder")
+                         "revolutions, transient, dt, chunk_size, workers, max_cells, store, "
+                         "out, plot, quantity; see docs/maps.md); its paths are relative to "
+                         "its folder")
     _add_param_options(sw, sweep=True)
     run = sw.add_argument_group("the sweep")
     run.add_argument("--revolutions", type=float, metavar="N",
@@ -415,6 +418,9 @@ def _add_sweep(sub):
                      help="processes (default: every usable core; 1: in this process)")
     run.add_argument("--store", metavar="DIR",
                      help="keep finished chunks in DIR and resume from it")
+    run.add_argument("--max-cells", type=int, metavar="N",
+                     help="the largest grid run (default 1000000); a larger one is refused "
+                          "before its set-up")
     out = sw.add_argument_group("output")
     out.add_argument("--out", metavar="FILE",
                      help="write the result: FILE.nc (netCDF, needs xarray; otherwise a "
@@ -428,20 +434,18 @@ def _add_sweep(sub):
 
 
 _CONFIG_KEYS = ("preset", "params", "axes", "starts", "revolutions", "transient", "dt",
-                "chunk_size", "workers", "store", "out", "plot", "quantity")
+                "chunk_size", "workers", "store", "out", "plot", "quantity", "max_cells")
 
 
 def _read_config(path):
     """The sweep's TOML file as a dict (keys checked; paths made relative to its folder)."""
-    try:
-        import tomllib
-    except ImportError:                      # Python 3.10
-        import tomli as tomllib
+    from ._untrusted import loads_toml, read_text
+
     path = V.input_file("--config", path)
     try:
-        config = tomllib.loads(path.read_text())
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
-        raise ValueError(f"--config {str(path)!r}: not valid TOML ({exc})") from None
+        config = loads_toml(read_text(path))
+    except ValueError as exc:
+        raise ValueError(f"--config {str(path)!r}: {exc}") from None
     unknown = sorted(set(config) - set(_CONFIG_KEYS))
     if unknown:
         raise ValueError(f"--config {str(path)!r}: unknown key(s) {', '.join(unknown)}; valid: "
@@ -501,6 +505,8 @@ def _sweep_settings(args):
     starts = dict(config.get("starts", {}))
     for item in args.start or ():
         name, sep, kick = item.partition("=")
+        if name.strip() in starts and sep:
+            raise ValueError(f"--start: the start {name.strip()!r} is given twice")
         try:
             starts[name.strip()] = float(kick) if sep else None
         except ValueError:
@@ -519,6 +525,7 @@ def _sweep_settings(args):
         "chunk_size": getattr(args, "chunk_size") if args.chunk_size is not None
         else config.get("chunk_size"),
         "workers": pick("workers"),
+        "max_cells": pick("max_cells"),
         "store": pick("store"),
         "out": pick("out"),
         "plot": pick("plot"),
@@ -559,8 +566,8 @@ def _sweep(args):
 
     s = _sweep_settings(args)
     _check_outputs(s)
-    kwargs = {k: s[k] for k in ("transient", "dt", "chunk_size", "workers", "store")
-              if s[k] is not None}
+    kwargs = {k: s[k] for k in ("transient", "dt", "chunk_size", "workers", "store",
+                                "max_cells") if s[k] is not None}
     if s["revolutions"] is not None:
         kwargs["revolutions"] = s["revolutions"]
     result = sweep(s["base"], progress=not args.quiet, starts=s["starts"], **kwargs,
@@ -684,6 +691,11 @@ def _figures(args):
             raise ValueError(f"--only: no figure {', '.join(map(str, unknown))} in the gallery; "
                              "available: " + ", ".join(str(e.number) if e.number is not None
                                                        else e.key for e in entries))
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:     # e.g. under /proc, which says it is writable
+        raise ValueError(f"--out {str(out)!r}: cannot create the directory "
+                         f"({exc.strerror})") from None
     docs = docs_address(args.docs, out)       # a directory without a site: refused here
     failed = build_gallery(out, quick=args.quick, only=args.only, log=sys.stdout,
                            fmt=args.format, redraw=args.redraw, docs=docs)

@@ -20,7 +20,7 @@ import numpy as np
 from . import _validation as V
 from .events import EventKind, Model, RunStats, Status, Threshold
 from .integrator import (DEFAULT_MAX_EVENTS, DEFAULT_TIME_LIMIT, Integrals, Integrator, Segment,
-                         check_duration, run_span)
+                         check_duration, estimated_seconds, run_span)
 from .kernel import layout as L
 from .params import Params
 from .result import SimulationResult
@@ -33,7 +33,7 @@ if TYPE_CHECKING:
 
 __all__ = ["RunArguments", "simulate_with", "with_tolerance", "stability_limit", "step_value",
            "not_drilling", "stop_mask", "thresholds_of", "record_every_value", "initial_state",
-           "STOPPABLE"]
+           "STOPPABLE", "tolerance_steps", "check_first_attempt"]
 
 #: The event kinds a run can be stopped on (``stop_on=``).
 STOPPABLE = tuple(k.value for k in EventKind)
@@ -231,15 +231,38 @@ def with_tolerance(params: Params, args: RunArguments, tol: float | None,
         return run(args.dt, True, None)
     tol = default_tol if tol is None else V.real("tol", tol, gt=0, lt=1,
                                                  valid="0 < tol < 1 (a relative error)")
-    # the coarsest companion runs at 4 dt: keep it inside the valid steps
-    limit = 0.999 * min(stability_limit(params), params.tau_n0 / 4)
-    dt0 = min(first_step(params, tol), limit / 4.0)
-    check_duration(span, dt0, args.time_limit)
+    dt0, limit = tolerance_steps(params, tol, first_step)
+    check_first_attempt(span, dt0, args.time_limit)
     build(dt0)      # a bad imposed function or history is refused before any run starts
-    fine, middle, coarse, est = accuracy.solve(run, params, tol, dt0, limit)
+    fine, middle, coarse, est = accuracy.solve(
+        run, params, tol, dt0, limit, seconds=lambda dt: estimated_seconds(span, dt),
+        time_limit=args.time_limit)
     fine.error_estimate = est
     fine._companions = (middle, coarse)
     return fine
+
+
+def tolerance_steps(params: Params, tol: float,
+                    first_step: Callable[[Params, float], float]) -> tuple[float, float]:
+    """``(dt0, limit)``: the first step a tolerance search tries, and the largest step any
+    of its runs may take (the coarsest companion runs at ``4 dt``, kept inside the valid
+    steps of :func:`step_value`)."""
+    limit = 0.999 * min(stability_limit(params), params.tau_n0 / 4)
+    return min(first_step(params, tol), limit / 4.0), limit
+
+
+def check_first_attempt(span: float, dt0: float, time_limit: float) -> None:
+    """The duration guard of a tolerance search's first attempt: its run at ``dt0`` and
+    the companions at ``2 dt0`` and ``4 dt0`` together (:func:`check_duration`); the
+    refinements are guarded by :func:`drillsim.accuracy.solve` itself."""
+    from .accuracy import ATTEMPT_WORK
+
+    try:
+        check_duration(span * ATTEMPT_WORK, dt0, time_limit)
+    except ValueError as exc:
+        raise ValueError(f"{exc} (a tolerance's first attempt: the run at dt and its two "
+                         f"companion runs at 2 dt and 4 dt, {ATTEMPT_WORK:g} times the work "
+                         "of one run)") from None
 
 
 def not_drilling(params: Params, dt: float, state: Sequence[float],

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import concurrent.futures as cf
 import math
+import multiprocessing
 import os
 import sys
 import time
@@ -25,7 +26,8 @@ import numpy as np
 from .. import _validation as V
 from .._version import __version__
 from ..accuracy import initial_step
-from ..model import simulate
+from ..driver import check_first_attempt, step_value, tolerance_steps
+from ..integrator import DEFAULT_TIME_LIMIT, check_duration, run_span
 from ..params import Params
 from .cell import (FIELDS, MAP_STRETCHED_STEP, empty_columns, failed_record, finish_columns,
                    map_dt, run_cell)
@@ -34,10 +36,15 @@ from .grid import START_DIM, default_chunk_size, estimated_cost, make_chunks, ma
 from .result import SweepResult
 from .store import Store, arguments_key
 
-__all__ = ["sweep", "SerialExecutor", "SweepProgress", "default_workers"]
+__all__ = ["sweep", "SerialExecutor", "SweepProgress", "default_workers", "pool_context"]
 
 #: Bumped whenever a classification rule changes (part of a store's key).
 RULES_VERSION = 1
+#: The largest grid :func:`sweep` accepts unless ``max_cells`` is raised.
+DEFAULT_MAX_CELLS = 10 ** 6
+#: Rough memory of one cell during a sweep's set-up and in its result (its parameters,
+#: its step, its records), for the message of a grid refused by ``max_cells``.
+SETUP_BYTES_PER_CELL = 1000
 
 
 class SweepProgress(typing.NamedTuple):
@@ -84,19 +91,60 @@ def default_workers() -> int:
         return os.cpu_count() or 1
 
 
-def _exit_with_parent(parent_pid):
-    """Pool initializer: end this worker when the sweep's process has gone (e.g. kill -9).
+def pool_context() -> multiprocessing.context.BaseContext:
+    """The start method of the default pool: ``forkserver`` where there is one, else ``spawn``.
 
-    Without it, the idle workers of a killed sweep would wait forever on their queue.
+    Never ``fork``: a forked worker would inherit the parent's threads' locks (the
+    tolerance's companion thread, a user's) and the open files, among them the lock of
+    a store, which it would then hold after a ``kill -9`` of the sweep; and the same
+    method on every Python from 3.10 (3.14 no longer forks by default).  The fork
+    server imports drillsim and loads the compiled kernels once
+    (:mod:`drillsim.sweep._warm`), so that every worker it forks starts warm.
+    """
+    if "forkserver" not in multiprocessing.get_all_start_methods():
+        return multiprocessing.get_context("spawn")
+    ctx = multiprocessing.get_context("forkserver")
+    ctx.set_forkserver_preload(["drillsim.sweep._warm"])
+    return ctx
+
+
+def _start_pool_server() -> None:
+    """Start the fork server now (it imports drillsim while the sweep sets its cells up)."""
+    if pool_context().get_start_method() == "forkserver":
+        from multiprocessing import forkserver
+
+        forkserver.ensure_running()
+
+
+def _check_not_bootstrapping() -> None:
+    """Refuse a sweep started by a worker of another sweep as it imports the main script."""
+    if getattr(multiprocessing.current_process(), "_inheriting", False):
+        raise RuntimeError(
+            "drillsim.sweep was called while a worker of a sweep was starting: the script "
+            "calls it when it is imported; put the call under `if __name__ == \"__main__\":` "
+            "(the sweep's workers are started by a fork server, which imports the main "
+            "script; docs/maps.md)")
+
+
+def _exit_with_driver(alive):
+    """Pool initializer: end this worker as soon as the sweep's process has gone.
+
+    ``alive`` is the reading end of a pipe whose only writer is the sweep's process: it
+    reads end-of-file when that process ends, even by ``kill -9``, and the worker then
+    ends at once, busy or idle (the compiled kernels release the GIL), instead of
+    computing a chunk nobody will read, or waiting forever on its queue.  (The workers'
+    parent is the fork server, which lives as long as they do: watching it would not do.)
     """
     import threading
 
     def watch():
-        while os.getppid() == parent_pid:
-            time.sleep(1.0)
+        try:
+            alive.recv_bytes()
+        except (EOFError, OSError):
+            pass
         os._exit(1)
 
-    threading.Thread(target=watch, name="drillsim-sweep-parent-watch", daemon=True).start()
+    threading.Thread(target=watch, name="drillsim-sweep-driver-watch", daemon=True).start()
 
 
 def _run_chunk(cells, revolutions, transient, tol=None):
@@ -130,22 +178,42 @@ def _failed_chunk(cells, exc):
     return finish_columns(columns)
 
 
-def _cell_dts(grid, params, dt):
-    """The step of every parameter cell, validated (``0 < dt < tau_n0 / 4``) before any work.
+def _cell_dts(grid, params, dt, tol, revolutions, transient):
+    """The step of every parameter cell, validated as :func:`~drillsim.simulate` validates
+    it, before any work.
 
-    A callable ``dt`` is called once per cell; what it raises propagates unchanged.
+    Each step passes :func:`~drillsim.driver.step_value` (``0 < dt < tau_n0 / 4`` and
+    within the stability limit), and the longest run of a drilling cell (its transient
+    or half its window, :func:`~drillsim.sweeps.cell.run_cell`) passes simulate's duration
+    guard at its default ``time_limit``.  With ``tol``, the step is the first one the
+    tolerance search would try.  A callable ``dt`` is called once per cell; what it
+    raises propagates unchanged.
     """
+    longest = max(transient, 0.5 * (revolutions - transient))
     out = np.empty(len(params))
     for flat, p in enumerate(params):
-        if dt is None:
+        if tol is not None:
+            value = tolerance_steps(p, tol, initial_step)[0]
+        elif dt is None:
             value = map_dt(p)
         elif callable(dt):
             value = dt(p)
         else:
             value = dt
-        out[flat] = V.real("dt", value, gt=0, lt=p.tau_n0 / 4.0,
-                           valid=f"0 < dt < tau_n0/4 = {p.tau_n0 / 4:.6g} for the cell "
-                                 f"{grid.cell_values(flat)}")
+        cell = f"the cell {grid.cell_values(flat)}"
+        try:
+            value = step_value(p, value)
+        except ValueError as exc:
+            raise ValueError(f"{exc} ({cell})") from None
+        try:
+            if p.drilling:
+                (check_duration if tol is None else check_first_attempt)(
+                    run_span(p, math.inf, longest), value, DEFAULT_TIME_LIMIT)
+        except ValueError as exc:
+            raise ValueError(f"{exc} ({cell}; a sweep's cells run with simulate's "
+                             f"time_limit = {DEFAULT_TIME_LIMIT:g} s: fewer revolutions, or "
+                             "a larger dt)") from None
+        out[flat] = value
     return out
 
 
@@ -248,7 +316,8 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
           executor: cf.Executor | None = None, workers: int | None = None,
           progress: bool | Callable[[SweepProgress], object] = True,
           store: str | os.PathLike | None = None, starts: dict | None = None,
-          tol: float | None = None, **axes) -> SweepResult:
+          tol: float | None = None, max_cells: int = DEFAULT_MAX_CELLS,
+          **axes) -> SweepResult:
     """Run the full model on every cell of a parameter grid and classify each cell.
 
     Parameters
@@ -278,7 +347,10 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
         number of cells only (:func:`~drillsim.sweeps.grid.default_chunk_size`).
     executor : concurrent.futures.Executor, optional
         Where chunks run.  Default: a process pool on all usable cores, created and
-        shut down by this call.  A Dask cluster: ``distributed.Client(...).get_executor()``.
+        shut down by this call, its workers started by a fork server (spawned where
+        there is none; never forked, :func:`pool_context`): a script that sweeps needs
+        the ``if __name__ == "__main__":`` guard.  A Dask cluster:
+        ``distributed.Client(...).get_executor()``.
         :class:`SerialExecutor` runs in this process.
     workers : int, optional
         Processes of the default pool (default: every usable core,
@@ -305,6 +377,11 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
         the bit at rest), a finite number ``>= -1``.  Without ``starts`` every cell
         runs from the default start and the result has no start dimension.
 
+    max_cells : int
+        The largest grid accepted (default one million cells, a 1000 x 1000 map); a
+        larger one is refused before its set-up (which alone needs about 1 kB of
+        memory per cell), with its size: raise it to run one.
+
     Returns
     -------
     SweepResult
@@ -316,13 +393,22 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
     Raises
     ------
     ValueError
-        For an invalid argument (named), before any work is done.
+        For an invalid argument (named), before any work is done: what
+        :func:`drillsim.simulate` refuses for a cell (a step beyond the stability
+        limit, a run longer than its duration guard allows) is refused for the sweep.
 
     Notes
     -----
     Exceptions of a user's callable (``dt``, ``progress``) propagate unchanged.
     """
+    _check_not_bootstrapping()
+    max_cells = V.integer("max_cells", max_cells, ge=1)
     grid = make_grid(base_params, axes, starts)
+    if grid.size > max_cells:
+        raise ValueError(f"the grid has {grid.size:.4g} cells ({' x '.join(map(str, grid.shape))})"
+                         f", more than max_cells = {max_cells:g}; its set-up alone would need "
+                         f"about {grid.size * SETUP_BYTES_PER_CELL / 2 ** 30:.3g} GiB of memory: "
+                         "use coarser axes, or raise max_cells")
     run = _RunSettings.validate(grid, revolutions, transient, dt, tol, chunk_size)
     executor = _checked_executor(executor, workers)
     if not (isinstance(progress, bool) or callable(progress)):
@@ -331,6 +417,8 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
                               or not isinstance(store, (str, os.PathLike))):
         raise ValueError(f"store must be a directory path, got {store!r}")
 
+    if executor is None:
+        _start_pool_server()
     cells, costs, param_dts = _cells(grid, run, dt)
     chunks = make_chunks(grid.size, run.chunk_size)
     arguments = _store_arguments(grid, run, dt, param_dts)
@@ -410,7 +498,7 @@ def _cells(grid, run, dt):
     """
     n_params = int(np.prod(grid.param_shape, dtype=np.int64))
     params = [grid.cell_params(flat * max(1, len(grid.starts))) for flat in range(n_params)]
-    param_dts = _cell_dts(grid, params, dt)
+    param_dts = _cell_dts(grid, params, dt, run.tol, run.revolutions, run.transient)
     per_point = max(1, len(grid.starts))
     cells, costs = [], np.empty(grid.size)
     for flat in range(grid.size):
@@ -485,11 +573,12 @@ def _compute(todo, cells, revolutions, transient, tol, executor, workers, st, co
     """
     own = executor is None and len(todo) > 0
     if own:
-        simulate(Params.preset("fig11"), revolutions=0.01, dt=1e-3, record_every=0)   # JIT
+        context = pool_context()
+        alive, alive_writer = context.Pipe(duplex=False)
         executor = cf.ProcessPoolExecutor(max_workers=max(1, min(workers or default_workers(),
                                                                  len(todo))),
-                                          initializer=_exit_with_parent,
-                                          initargs=(os.getpid(),))
+                                          mp_context=context, initializer=_exit_with_driver,
+                                          initargs=(alive,))
     futures, lost = {}, 0
     try:
         for c in todo:
@@ -515,4 +604,6 @@ def _compute(todo, cells, revolutions, transient, tol, executor, workers, st, co
     finally:
         if own:
             executor.shutdown(wait=True, cancel_futures=True)
+            alive_writer.close()
+            alive.close()
     return lost
