@@ -130,7 +130,7 @@ def _worked_text():
     ('diameter = "8.5 in"', 'diameter = "6 in"',
      "[bit] and [[segment]]: the string (outer diameter up to 0.17145 m) does not fit"),
     ('name = ', 'title = ', "[rig]: unknown key 'title'"),
-    ('density = "7850 kg/m^3"', 'density = "7850 kg/m3"', "valid units: kg/m^3, g/cm^3"),
+    ('density = "7850 kg/m^3"', 'density = "7850 kg/m2"', "valid units: kg/m^3, g/cm^3"),
 ])
 def test_rig_file_errors_name_the_table_and_the_key(old, new, fragment):
     text = _worked_text()
