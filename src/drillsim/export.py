@@ -610,6 +610,7 @@ def to_physical(result: SimulationResult, start: float | None = None) -> Physica
         When ``result.params.scales`` is None (the message says how to get scales),
         or there is nothing to average.
     """
+    from .field.growth import run_growth
     from .field.results import field_results, result_in_field_units
     from .result import SimulationResult
 
@@ -623,7 +624,9 @@ def to_physical(result: SimulationResult, start: float | None = None) -> Physica
         if start is not None or result.status == "not_drilling":
             summary = result_in_field_units(result, 0.0 if start is None else start)
         else:
-            summary = field_results(result.params, **_exact_means(result))
+            means = _exact_means(result)
+            summary = field_results(result.params, **means,
+                                    growth=run_growth(result, severity=means["severity"]))
     elif start is not None:
         raise ValueError(f"to_physical(start=...): a summary in field units is for the full "
                          f"model only (this run is of the {result.model!r} model)")

@@ -60,7 +60,7 @@ MAP_VARIABLES = {
                      "measured window"),
     "severity_projected": ("", "the severity counted: the severity, or for a growing "
                                "oscillation what it grows to (inf: on until it sticks; "
-                               "drillsim.advise.regimes.projected_severity)"),
+                               "drillsim.field.growth.projected_severity)"),
     "rms_ratio": ("", "rms of phi' over the window's second half / over its first (the "
                       "sweep's growth test)"),
     "torsional_stick_fraction": ("", "share of the measured window with the bit stopped"),

@@ -12,7 +12,8 @@ vibrate axially?  :func:`field_regime` answers them with the first rule that app
 4. ``stick_slip``: torsional ``stick_slip`` (the bit stopped turning in the window).
 5. ``torsional_vibration``: the bit never stopped but its speed swings: the stick-slip
    severity ``(max - min) / (2 mean)`` of the bit speed over the window exceeds
-   :data:`STEADY_SEVERITY`, or will (:func:`projected_severity`: an oscillation still
+   :data:`STEADY_SEVERITY`, or will (:func:`~drillsim.field.growth.projected_severity`,
+   the projection of every summary in field units too: an oscillation still
    growing below the axial-stability speed ``omega_s`` with ``beta < 1`` counts as
    unbounded, one growing above it by the severity it would reach at its measured rate
    for as long again as the window).  A steady bit speed needs the severity because the
@@ -38,6 +39,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..field.growth import projected_severity
 from ..sweep.classify import AXIAL_REGIMES, TORSIONAL_REGIMES
 
 if TYPE_CHECKING:
@@ -53,36 +55,6 @@ FIELD_REGIMES = ("not_drilling", "bouncing", "stick_slip", "torsional_vibration"
 DRILLING_REGIMES = ("stick_slip", "torsional_vibration", "axial_vibration_only", "smooth")
 #: Largest stick-slip severity of a steady bit speed (a swing of at most +-10 % of the mean).
 STEADY_SEVERITY = 0.1
-
-
-def projected_severity(severity: ArrayLike, torsional: ArrayLike, rms_ratio: ArrayLike,
-                       unstable: ArrayLike) -> np.ndarray:
-    """The severity a cell counts with: its own, or, growing, what it is growing to.
-
-    Where the torsional regime is ``growing`` the rms of ``phi'`` grew by the ratio ``r``
-    (:func:`~drillsim.sweep.classify.rms_ratio`) from the first half of the window to the
-    second.  There:
-
-    - where the paper predicts an unstable torsional equilibrium (``unstable``: below
-      ``omega_s`` with ``beta < 1``, section 5.2: ``G_a' < 0`` gives negative damping),
-      the oscillation grows on until the stick or the nonlinearity stops it: ``inf``;
-    - elsewhere (above ``omega_s`` the reduced model is marginal; the full model shows
-      the slow amplification of section 5.4): the severity it would reach if it kept
-      growing for as long again as the window (two halves), ``severity * r**2``.
-
-    Elsewhere the severity itself.  All inputs of one shape.
-
-    Returns
-    -------
-    ndarray of float
-    """
-    severity = np.asarray(severity, dtype=float)
-    growing = np.asarray(torsional, dtype=str) == "growing"
-    rms_ratio = np.where(growing, np.asarray(rms_ratio, dtype=float), 1.0)
-    unstable = np.broadcast_to(np.asarray(unstable, dtype=bool), severity.shape)
-    with np.errstate(invalid="ignore"):
-        return np.where(growing & unstable, np.inf,
-                        np.where(growing, severity * rms_ratio ** 2, severity))
 
 
 def field_regime(axial: ArrayLike, torsional: ArrayLike, severity: ArrayLike) -> np.ndarray:

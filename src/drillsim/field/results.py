@@ -30,7 +30,15 @@ averages from a :class:`~drillsim.SimulationResult`.  What each output means:
 - ``severity``: stick-slip severity ``(max - min) / (2 mean)`` of the bit speed
   (0 for smooth rotation, 1 or more when the bit stops and spins back up to
   twice its mean speed or beyond);
+- ``growing`` and ``severity_projected``: whether the oscillation was still growing
+  at the end of the window, and the severity counted, what it grows to
+  (:mod:`drillsim.field.growth`, the projection of the operating map: ``inf`` below
+  the axial-stability speed);
 - ``duration_s``: the time simulated (the averaging window).
+
+:meth:`FieldResults.converted` gives the same figures in a unit system of
+:data:`drillsim.field.units.SYSTEMS` (``"si"`` or ``"imperial"``: klbf, ft lbf,
+ft/h, in, psi), and :func:`results_table` tabulates them in it.
 """
 
 from __future__ import annotations
@@ -42,6 +50,8 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from ..params import Params
+from . import units as U
+from .growth import Growth, run_growth
 
 if TYPE_CHECKING:
     from collections.abc import Iterable
@@ -68,10 +78,57 @@ class FieldResults:
     duration_s: float
     drilling: bool = True
     bounced: bool = False
+    growing: bool = False
+    severity_projected: float | None = None
+
+    def __post_init__(self):
+        if self.severity_projected is None:
+            object.__setattr__(self, "severity_projected", self.severity)
 
     def as_dict(self) -> dict:
         """The fields as a plain dict."""
         return dataclasses.asdict(self)
+
+    def converted(self, units: str = "si") -> dict:
+        """The dimensional figures in a unit system: ``{field: (value, unit)}``.
+
+        Parameters
+        ----------
+        units : str
+            ``"si"`` (RPM, kN, kN m, m/h, mm, MPa, s) or ``"imperial"`` (RPM, klbf,
+            ft lbf, ft/h, in, psi, s): :data:`drillsim.field.units.SYSTEMS`.
+
+        Examples
+        --------
+        >>> f = FieldResults(rpm=120, wob_kn=44.482216152605, bit_speed_rpm=120,
+        ...                  rop_m_per_h=30.48, depth_of_cut_mm=25.4, mean_wob_kn=44.482216152605,
+        ...                  mean_torque_kn_m=1.3558179483314004, mse_mpa=100,
+        ...                  torsional_stick_fraction=0, severity=0, duration_s=60)
+        >>> {k: f"{v:.4g} {u}" for k, (v, u) in f.converted("imperial").items()}["rop_m_per_h"]
+        '100 ft/h'
+        """
+        system = U.check_system(units)
+        return {name: U.to_display(kind, getattr(self, name), system, unit)
+                for name, kind, unit in _QUANTITIES}
+
+    def notes(self) -> str:
+        """What to read with care: bounced, not drilling, or still growing (empty if none)."""
+        if self.bounced:
+            return "bounced"
+        if not self.drilling:
+            return "not drilling"
+        if self.growing:
+            return ("growing: on until it sticks" if math.isinf(self.severity_projected) else
+                    f"growing: severity {self.severity_projected:.2f} if it grows as long again")
+        return ""
+
+
+#: The dimensional fields of :class:`FieldResults`: (field, kind of SYSTEMS, unit stored).
+_QUANTITIES = (("rpm", "rotary_speed", "rpm"), ("wob_kn", "force", "kN"),
+               ("bit_speed_rpm", "rotary_speed", "rpm"), ("rop_m_per_h", "axial_speed", "m/h"),
+               ("depth_of_cut_mm", "depth_of_cut", "mm"), ("mean_wob_kn", "force", "kN"),
+               ("mean_torque_kn_m", "torque", "kN m"), ("mse_mpa", "stress", "MPa"),
+               ("duration_s", "time", "s"))
 
 
 def mechanical_specific_energy(*, wob: float, torque: float, bit_speed: float, rop: float,
@@ -122,7 +179,8 @@ def _scales_of(params):
 def field_results(params: Params, *, mean_axial_speed: float, mean_wob: float, mean_torque: float,
                   duration: float, mean_bit_speed: float | None = None,
                   torsional_stick_fraction: float = 0.0, severity: float = 0.0,
-                  bounced: bool = False, mean_rotary_power: float | None = None) -> FieldResults:
+                  bounced: bool = False, mean_rotary_power: float | None = None,
+                  growth: Growth | None = None) -> FieldResults:
     """Dimensionless time averages of one run -> field units.
 
     Parameters
@@ -146,6 +204,9 @@ def field_results(params: Params, *, mean_axial_speed: float, mean_wob: float, m
         ``<(delta + beta lam c) Theta'>``, the mean rate of work of the torque on bit
         (a summary key of :meth:`~drillsim.SimulationResult.summary`); when given, the
         MSE's rotary term is the work the torque did (module docstring).
+    growth : drillsim.field.growth.Growth, optional
+        The window's growth test (:func:`~drillsim.field.growth.run_growth`): sets
+        ``growing`` and ``severity_projected``.
 
     Returns
     -------
@@ -187,6 +248,8 @@ def field_results(params: Params, *, mean_axial_speed: float, mean_wob: float, m
         duration_s=s.seconds(duration),
         drilling=True,
         bounced=bool(bounced),
+        growing=growth is not None and growth.growing,
+        severity_projected=None if growth is None else growth.severity_projected,
     )
 
 
@@ -200,7 +263,8 @@ def run_means(result: SimulationResult, start: float = 0.0) -> dict:
     ``record_every=1``, the default); the severity uses the sampled extremes of
     the bit speed.  The torsional stick fraction is the integrator's own when the
     window is the whole run, else the trapezoidal average of the recorded modes.
-    A run that bounced is averaged up to the bouncing time.
+    A run that bounced is averaged up to the bouncing time.  The growth test of the
+    window (:func:`drillsim.field.growth.run_growth`) comes with them.
 
     Parameters
     ----------
@@ -240,6 +304,7 @@ def run_means(result: SimulationResult, start: float = 0.0) -> dict:
     else:
         stuck = result.mode[keep] == result.MODE_NAMES.index("torsional_stick")
         stick = float(np.sum(0.5 * (stuck[1:] + stuck[:-1]) * np.diff(t)) / T)
+    severity = float((speed.max() - speed.min()) / (2.0 * mean_speed))
     return dict(
         mean_axial_speed=float(p.v0 + (u[-1] - u[0]) / T),
         mean_bit_speed=float(mean_speed),
@@ -247,8 +312,9 @@ def run_means(result: SimulationResult, start: float = 0.0) -> dict:
         mean_torque=mean(result.torque),
         duration=float(T),
         torsional_stick_fraction=float(stick),
-        severity=float((speed.max() - speed.min()) / (2.0 * mean_speed)),
+        severity=severity,
         bounced=bool(result.bounced),
+        growth=run_growth(result, start, severity),
     )
 
 
@@ -283,28 +349,53 @@ def not_drilling_results(params: Params) -> FieldResults:
         drilling=False)
 
 
-_COLUMNS = (("RPM", "rpm", "{:.0f}"), ("WOB (kN)", "wob_kn", "{:.1f}"),
-            ("bit speed (RPM)", "bit_speed_rpm", "{:.1f}"), ("ROP (m/h)", "rop_m_per_h", "{:.1f}"),
-            ("depth of cut (mm/rev)", "depth_of_cut_mm", "{:.2f}"),
-            ("torque (kN m)", "mean_torque_kn_m", "{:.2f}"), ("MSE (MPa)", "mse_mpa", "{:.1f}"),
+_COLUMNS = (("RPM", "rpm", "{:.0f}"), ("WOB", "wob_kn", "{:.1f}"),
+            ("bit speed", "bit_speed_rpm", "{:.1f}"), ("ROP", "rop_m_per_h", "{:.1f}"),
+            ("depth of cut", "depth_of_cut_mm", None),
+            ("torque", "mean_torque_kn_m", None), ("MSE", "mse_mpa", None),
             ("stick fraction", "torsional_stick_fraction", "{:.3f}"),
-            ("severity", "severity", "{:.2f}"), ("time (s)", "duration_s", "{:.1f}"))
+            ("severity", "severity", "{:.2f}"), ("time", "duration_s", "{:.1f}"))
+#: Formats of the columns whose digits depend on the unit.
+_BY_UNIT = {"mm": "{:.2f}", "in": "{:.3f}", "kN m": "{:.2f}", "ft lbf": "{:.0f}",
+            "MPa": "{:.1f}", "psi": "{:.0f}"}
 
 
-def results_table(points: Iterable) -> str:
-    """:class:`FieldResults` as a Markdown table, one row per point.
+_KIND_OF = {name: kind for name, kind, _ in _QUANTITIES}
 
-    A point that bounced is marked (its figures are up to the bounce), and one that
-    does not drill shows its infinite MSE as ``inf``.
+
+def _head(name, key, system):
+    """A column's heading with the unit of ``system`` (``RPM`` for the speeds)."""
+    if key == "rpm" or key not in _KIND_OF:
+        return name
+    unit = U.display_unit(_KIND_OF[key], system)
+    unit = "RPM" if unit == "rpm" else unit
+    return f"{name} ({unit}/rev)" if key == "depth_of_cut_mm" else f"{name} ({unit})"
+
+
+def results_table(points: Iterable, units: str = "si") -> str:
+    """:class:`FieldResults` as a Markdown table, one row per point, in a unit system.
+
+    Parameters
+    ----------
+    points : iterable of FieldResults
+    units : str
+        ``"si"`` or ``"imperial"`` (:meth:`FieldResults.converted`).
+
+    A point that bounced is marked (its figures are up to the bounce), one that
+    does not drill shows its infinite MSE as ``inf``, and one whose oscillation was
+    still growing says what it grows to.
     """
     points = list(points)
+    system = U.check_system(units)
     if not all(isinstance(p, FieldResults) for p in points):
         raise ValueError("points must be FieldResults")
-    head = "| " + " | ".join(name for name, _, _ in _COLUMNS) + " | note |"
+    heads = [_head(name, key, system) for name, key, _ in _COLUMNS]
+    formats = [fmt or _BY_UNIT[U.display_unit(_KIND_OF[key], system)] for _, key, fmt in _COLUMNS]
+    head = "| " + " | ".join(heads) + " | note |"
     rule = "|" + " --- |" * (len(_COLUMNS) + 1)
     body = []
     for p in points:
-        note = "bounced" if p.bounced else ("not drilling" if not p.drilling else "")
-        cells = [fmt.format(getattr(p, key)) for _, key, fmt in _COLUMNS]
-        body.append("| " + " | ".join(cells) + f" | {note} |")
+        values = {**p.as_dict(), **{k: v for k, (v, _) in p.converted(system).items()}}
+        cells = [fmt.format(values[key]) for (_, key, _), fmt in zip(_COLUMNS, formats)]
+        body.append("| " + " | ".join(cells) + f" | {p.notes()} |")
     return "\n".join([head, rule] + body)
