@@ -4,6 +4,7 @@ the paper."""
 
 import csv
 import json
+import math
 import sys
 from pathlib import Path
 
@@ -43,6 +44,9 @@ def test_a_rig_and_an_operating_point_in_field_units(capsys):
     assert data["params"]["scales"] == {k: getattr(p.scales, k) for k in data["params"]["scales"]}
     assert data["rig"]["name"] == RIG.name and data["rig"]["rpm"] == 60
     expected = drillsim.simulate(p, 20.0).to_physical().summary.as_dict()
+    projected = data["field"].pop("severity_projected")       # JSON has no inf: null
+    counted = expected.pop("severity_projected")
+    assert projected == (None if math.isinf(counted) else pytest.approx(counted, rel=1e-14))
     assert data["field"] == pytest.approx(expected, rel=1e-14)
     assert data["field"]["rpm"] == pytest.approx(60.0, rel=1e-12)
     assert data["field"]["wob_kn"] == pytest.approx(25.0, rel=1e-12)

@@ -80,15 +80,23 @@ def _add_field_options(parser):
     group = parser.add_argument_group(
         "field units", "A rig file (drill string, bit, rock; docs/units.md, e.g. "
         "the bundled pdc-8.5in-5in-dp) and the operating point give the six groups "
-        "and the physical scales, so that the summary and --out are in field units too. "
-        "--t-end stays dimensionless (tau); --revolutions is the same in both.")
+        "and the physical scales, so that the summary, --plot and --out are in field units "
+        "too. --duration takes seconds, minutes or revolutions (60s, 2min, 300rev); --t-end "
+        "stays dimensionless (tau).")
     group.add_argument("--rig", metavar="FILE.toml", help="rig file (TOML, values with units)")
-    group.add_argument("--rpm", type=float, help="surface rotary speed [rev/min] (needs --rig)")
-    group.add_argument("--wob", type=float, help="weight on bit [kN] (needs --rig)")
+    group.add_argument("--rpm", metavar="SPEED",
+                       help="surface rotary speed: RPM, or with a unit (120rpm, '12 rad/s'; "
+                            "needs --rig)")
+    group.add_argument("--wob", metavar="WEIGHT",
+                       help="weight on bit: kN, or with a unit (20klbf, '200 daN'; needs --rig)")
+    group.add_argument("--units", choices=("si", "imperial"), default="si",
+                       help="units of the summary in field units: si (kN, kN m, m/h, mm) or "
+                            "imperial (klbf, ft lbf, ft/h, in); default %(default)s")
 
 
 def _simulate_params(args):
-    """The run's :class:`~drillsim.Params`: from ``--rig --rpm --wob``, or the groups."""
+    """The run's :class:`~drillsim.Params`, its rig and ``(rpm, wob_kn)``: from ``--rig --rpm
+    --wob`` (in RPM and kN, or with their units), or from the groups (rig and point None)."""
     given = [f"--{k}" for k in GROUPS if getattr(args, k) is not None]
     given += ["--preset"] if args.preset is not None else []
     if args.rig is None:
@@ -97,7 +105,7 @@ def _simulate_params(args):
                              "of a rig: give --rig FILE.toml (or the name of a rig that "
                              "comes with drillsim, e.g. pdc-8.5in-5in-dp), or the "
                              "dimensionless --omega0 and --W0 instead")
-        return _base_params(args.preset, {k: getattr(args, k) for k in GROUPS}), None
+        return _base_params(args.preset, {k: getattr(args, k) for k in GROUPS}), None, None
     if given:
         raise ValueError(f"--rig gives the six groups; {', '.join(given)} cannot be given with "
                          "it (set the operating point with --rpm and --wob)")
@@ -105,15 +113,27 @@ def _simulate_params(args):
     if missing:
         raise ValueError(f"--rig needs the operating point: give {' and '.join(missing)} (e.g. "
                          "--rpm 60 --wob 25, in rev/min and kN)")
-    rpm = V.real("--rpm", args.rpm, gt=0, valid="--rpm > 0 (rev/min)")
-    wob = V.real("--wob", args.wob, ge=0, valid="--wob >= 0 (kN)")
     from .field import load_rig
+    from .field.run import operating_value
+
+    rpm = V.real("--rpm", operating_value("--rpm", _number_or_text(args.rpm), "rotary_speed",
+                                          "rpm"), gt=0, valid="--rpm > 0 (rev/min)")
+    wob = V.real("--wob", operating_value("--wob", _number_or_text(args.wob), "force", "kN"),
+                 ge=0, valid="--wob >= 0 (kN)")
 
     rig = load_rig(_rig_source("--rig", args.rig))
     try:
-        return rig.params(rpm=rpm, wob_kn=wob), rig
+        return rig.params(rpm=rpm, wob_kn=wob), rig, (rpm, wob)
     except ValueError as exc:
         raise ValueError(f"--rpm {rpm:g} --wob {wob:g} with the rig {args.rig!r}: {exc}") from None
+
+
+def _number_or_text(text):
+    """An option's value: a number (in the option's default unit), else the text with its unit."""
+    try:
+        return float(text)
+    except ValueError:
+        return text
 
 
 def _base_params(preset, values):
@@ -220,6 +240,9 @@ def _add_simulate(sub):
     run = sim.add_argument_group("the run")
     run.add_argument("--t-end", type=float,
                      help="end time tau (default: 100, or no limit with --revolutions)")
+    run.add_argument("--duration", metavar="TIME|REVS",
+                     help="how long to drill, with its unit: 60s, 2min, 1h (needs --rig) or "
+                          "300rev; instead of --t-end and --revolutions")
     run.add_argument("--revolutions", type=float,
                      help="run until the bit has turned this many revolutions (and stop at "
                           "--t-end only if that is given too)")
@@ -274,14 +297,22 @@ def _simulate_outputs(args):
 def _simulate(args):
     from .model import simulate
 
-    params, rig = _simulate_params(args)
+    params, rig, point = _simulate_params(args)
     plot, out = _simulate_outputs(args)
-    t_end = args.t_end
-    if t_end is None and args.revolutions is None:
+    t_end, revolutions = args.t_end, args.revolutions
+    if args.duration is not None:
+        from .field.run import parse_duration
+
+        if t_end is not None or revolutions is not None:
+            raise ValueError("--duration sets the run's length: give it, or --t-end and "
+                             "--revolutions, not both")
+        length = parse_duration(params, args.duration, "--duration")
+        t_end, revolutions = length.get("t_end"), length.get("revolutions")
+    if t_end is None and revolutions is None:
         t_end = 100.0
     result = simulate(params, t_end, dt=args.dt, tol=args.tol, dphi0=args.dphi0,
                       state0=args.state0, record_every=args.record_every,
-                      revolutions=args.revolutions, time_limit=args.time_limit)
+                      revolutions=revolutions, time_limit=args.time_limit)
     for option, path in (("--plot", plot), ("--out", out)):
         if path is not None and result.t.size < 2:
             raise ValueError(f"{option}: nothing to {'plot' if option == '--plot' else 'write'}, "
@@ -295,13 +326,19 @@ def _simulate(args):
                     "revolutions": reached, "summary": summary}
         if rig is not None:
             document["rig"] = {"file": str(Path(args.rig).resolve()), "name": rig.name,
-                               "rpm": args.rpm, "wob_kn": args.wob}
+                               "rpm": point[0], "wob_kn": point[1]}
             document["field"] = None if field is None else field.as_dict()
+            if field is not None and args.units != "si":
+                document["field_" + args.units] = {
+                    k: {"value": v, "unit": u} for k, (v, u) in field.converted(args.units).items()}
         print(json.dumps(_json_safe(document), indent=2))
     else:
         print(f"drillsim: {params}")
         if rig is not None:
-            print(f"  rig {rig.name!r} at {args.rpm:g} rpm and {args.wob:g} kN")
+            from .field.units import to_display
+
+            wob, unit = to_display("force", point[1], args.units, "kN")
+            print(f"  rig {rig.name!r} at {point[0]:g} rpm and {wob:.6g} {unit}")
         print(f"  dt = {result.dt:.6g}, {summary['steps']} steps, {summary['events']} mode "
               f"switches; {result.message}")
         est = result.error_estimate
@@ -309,9 +346,9 @@ def _simulate(args):
             print(f"  error estimate {est.value:.2g} of {est.worst} (tol {est.tol:g})"
                   + ("" if est.met else f"; not met: {est.note}"))
         line = f"  {'revolutions':25s} {reached:.6g}"
-        if args.revolutions is not None:
-            line += f" of {args.revolutions:g} asked"
-            if reached < args.revolutions * (1 - 1e-9) and result.status == "finished":
+        if revolutions is not None:
+            line += f" of {revolutions:g} asked"
+            if reached < revolutions * (1 - 1e-9) and result.status == "finished":
                 line += f" (stopped at --t-end {t_end:g})"
         print(line)
         for key in ("std_dphi", "rms_dphi", "mean_lambda_n_g", "axial_stick_fraction",
@@ -320,9 +357,13 @@ def _simulate(args):
                 print(f"  {key:25s} {summary[key]:.6g}{_SUMMARY_NOTES.get(key, '')}")
         if field is not None:
             print(f"  in field units, over {field.duration_s:.4g} s:")
-            for text, key, unit in _FIELD_LINES:
-                print(f"  {text:25s} {getattr(field, key):.4g} {unit}".rstrip())
-    written = _write_run(result, plot, out)
+            converted = field.converted(args.units)
+            for text, key in _FIELD_LINES:
+                value, unit = converted.get(key, (getattr(field, key), ""))
+                print(f"  {text:25s} {value:.4g} {unit}".rstrip())
+            if field.notes():
+                print(f"  {'note':25s} {field.notes()}")
+    written = _write_run(result, plot, out, field=rig is not None)
     for path in written:
         print(f"wrote {path}", file=sys.stderr if args.json else sys.stdout)
     return 0 if result.success else 1
@@ -330,13 +371,11 @@ def _simulate(args):
 
 _RUN_OUT = (".nc", ".csv")
 #: The field summary lines of ``simulate`` (text, FieldResults field, unit).
-_FIELD_LINES = (("rate of penetration", "rop_m_per_h", "m/h"),
-                ("bit speed (mean)", "bit_speed_rpm", "rpm"),
-                ("depth of cut", "depth_of_cut_mm", "mm/rev"),
-                ("weight on bit (mean)", "mean_wob_kn", "kN"),
-                ("torque on bit (mean)", "mean_torque_kn_m", "kN m"),
-                ("MSE", "mse_mpa", "MPa"),
-                ("stick-slip severity", "severity", ""))
+_FIELD_LINES = (("rate of penetration", "rop_m_per_h"), ("bit speed (mean)", "bit_speed_rpm"),
+                ("depth of cut (per rev)", "depth_of_cut_mm"),
+                ("weight on bit (mean)", "mean_wob_kn"),
+                ("torque on bit (mean)", "mean_torque_kn_m"), ("MSE", "mse_mpa"),
+                ("stick-slip severity", "severity"))
 
 
 def _json_safe(value):
@@ -350,11 +389,12 @@ def _json_safe(value):
     return value
 
 
-def _write_run(result, plot, out):
-    """Write ``--plot`` and ``--out`` (each complete or not at all); returns the paths."""
+def _write_run(result, plot, out, field=False):
+    """Write ``--plot`` (in field units with a rig) and ``--out`` (each complete or not at
+    all); returns the paths."""
     written = []
     if plot is not None:
-        result.plot().savefig(plot, dpi=130)
+        result.plot(field=field).savefig(plot, dpi=130)
         written.append(plot.resolve())
     if out is not None:
         if out.suffix.lower() == ".nc":

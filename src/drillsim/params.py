@@ -122,6 +122,15 @@ class Params:
         set_(self, "omega0", V.real("omega0", self.omega0, gt=0))
         set_(self, "scales", _scales(self.scales))
 
+    def __repr__(self) -> str:
+        """The groups, each rounded to 12 significant digits (``beta=0.72``, not
+        ``0.7200000000000001``) in the shortest form that reads back as that rounded value:
+        ``eval(repr(p))`` is ``p`` to 5e-12, relative (the scales are not shown)."""
+        def short(v):
+            return repr(float(f"{v:.12g}"))
+        return (f"Params(n={self.n}, psi={short(self.psi)}, beta={short(self.beta)}, "
+                f"lam={short(self.lam)}, W0={short(self.W0)}, omega0={short(self.omega0)})")
+
     # -- derived quantities (docs/model.md) ---------------------------------
     @property
     def drilling(self) -> bool:

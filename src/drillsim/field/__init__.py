@@ -13,7 +13,10 @@
   penetration, weight and torque on bit, depth of cut, mechanical specific energy);
 - :mod:`~drillsim.field.boundaries`: the paper's analytical boundaries as a weight
   on bit or a rotary speed;
-- :mod:`~drillsim.field.sensitivity`: design steps and the groups they give.
+- :mod:`~drillsim.field.sensitivity`: design steps and the groups they give;
+- :mod:`~drillsim.field.growth`: whether a run's oscillation still grows, and to what;
+- :mod:`~drillsim.field.run`: :func:`simulate`, a run of a rig's operating point for a
+  duration with its unit (``"60 s"``, ``"300 rev"``).
 
 See ``docs/units.md`` and ``docs/drillers.md``.
 """
@@ -21,10 +24,12 @@ See ``docs/units.md`` and ``docs/drillers.md``.
 from .bit import Bit, Rock
 from .boundaries import FieldBoundaries, boundaries
 from .groups import RANGES, from_physical
+from .growth import Growth, run_growth
 from .results import (FieldResults, field_results, mechanical_specific_energy,
                       not_drilling_results, result_in_field_units, results_table, run_means)
 from .rig import (OperatingRange, Rig, RigFileError, bundled_rig_path, bundled_rigs,
                   is_bundled_name, load_rig, loads_rig)
+from .run import parse_duration, simulate
 from .scales import PhysicalScales
 from .sensitivity import (DEFAULT_CHANGES, DesignChange, SensitivityRow, sensitivity,
                           sensitivity_table)
@@ -36,4 +41,5 @@ __all__ = ["Bit", "Rock", "FieldBoundaries", "boundaries", "RANGES", "from_physi
            "load_rig", "loads_rig", "bundled_rigs", "bundled_rig_path",
            "is_bundled_name", "PhysicalScales", "DEFAULT_CHANGES", "DesignChange",
            "SensitivityRow", "sensitivity", "sensitivity_table", "results_table", "STEEL_DENSITY",
-           "STEEL_SHEAR_MODULUS", "DrillString", "Segment", "polar_moment"]
+           "STEEL_SHEAR_MODULUS", "DrillString", "Segment", "polar_moment", "Growth",
+           "run_growth", "parse_duration", "simulate"]
