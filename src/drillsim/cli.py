@@ -731,9 +731,12 @@ def _add_advise(sub):
     )
     adv.add_argument("rig", help="a rig file (TOML; see docs/drillers.md), or the name of a "
                      "rig that comes with drillsim (drillsim.field.bundled_rigs())")
-    adv.add_argument("--severity", type=float, default=0.5, metavar="LIMIT",
+    adv.add_argument("--severity", type=float, metavar="LIMIT",
                      help="largest stick-slip severity (max-min)/(2 mean) of the bit speed "
-                          "allowed (default: %(default)s)")
+                          "allowed (default: the rig's [limits] severity, else 0.5)")
+    adv.add_argument("--units", choices=("si", "imperial"), default="si",
+                     help="units of the report and the picture: si (kN, kN m, m/h, MPa) or "
+                          "imperial (klbf, ft lbf, ft/h, psi); default %(default)s")
     adv.add_argument("--out", default="advice", metavar="DIR",
                      help="output directory, created if needed (default: %(default)s)")
     adv.add_argument("--quick", action="store_true",
@@ -748,14 +751,19 @@ def _advise(args):
     from .field import load_rig
 
     out = V.output_directory("--out", args.out)
-    limit = V.real("--severity", args.severity, gt=0)
+    from .field.units import to_display
+
+    limit = None if args.severity is None else V.real("--severity", args.severity, gt=0)
     rig = load_rig(_rig_source("rig", args.rig))
     advice = advise(rig, severity_limit=limit, quick=args.quick, workers=args.workers,
                     progress=not args.quiet)
-    path = write_report(advice, out)
+    path = write_report(advice, out, units=args.units)
     best = advice.recommendation.best
+    if best:
+        wob, w_unit = to_display("force", best.wob_kn, args.units, "kN")
+        rop, r_unit = to_display("axial_speed", best.rop_m_per_h, args.units, "m/h")
     print(f"drillsim advise: {rig.name or args.rig}: " + (
-        f"fastest safe point {best.rpm:.0f} RPM, {best.wob_kn:.1f} kN, {best.rop_m_per_h:.1f} m/h"
+        f"fastest safe point {best.rpm:.0f} RPM, {wob:.1f} {w_unit}, {rop:.1f} {r_unit}"
         if best else "no point is safe from every start (the report says what each start "
                      "allows)"))
     print(f"wrote {path} (with {IMAGE_NAME} and {MAP_NAME} beside it)")

@@ -25,6 +25,7 @@ import numpy as np
 
 from .. import _validation as V
 from ..field.boundaries import boundaries
+from ..field.limits import Limits
 from ..field.results import field_results, not_drilling_results
 from ..field.rig import Rig
 from ..sweep import START_DIM, SweepResult, sweep
@@ -42,7 +43,7 @@ if TYPE_CHECKING:
 
 __all__ = ["DEFAULT_STARTS", "MAP_REVOLUTIONS", "DEFAULT_RESOLUTION", "MAP_VARIABLES",
            "map_axes", "operating_sweep", "operating_map", "map_dataset", "severity",
-           "check_map_of"]
+           "check_map_of", "limits_exceeded"]
 
 #: The starts of every point, the kick ``dphi0 / omega0`` near the nominal equilibrium
 #: (drillsim's default start), and the bit turning at 5 % of its nominal speed.
@@ -69,6 +70,9 @@ MAP_VARIABLES = {
     "mean_wob_kn": ("kN", "mean weight on bit (the rock's reaction)"),
     "mse_mpa": ("MPa", "mechanical specific energy W/A + <T Omega>/(A v) (Teale 1965)"),
     "bit_speed_rpm": ("rpm", "the bit's mean rotary speed over the window"),
+    "max_bit_speed_rpm": ("rpm", "the bit's peak rotary speed over the window"),
+    "limit_exceeded": ("", "the first of the rig's [limits] the point exceeds (a field of "
+                           "drillsim.field.Limits; empty: within every limit, or none given)"),
     "depth_of_cut_mm": ("mm", "depth drilled per bit revolution"),
     "time_simulated_s": ("s", "time simulated, transient included (up to the bounce for a "
                               "bouncing point)"),
@@ -316,12 +320,16 @@ def map_dataset(rig: Rig, result: SweepResult, *, rpm: ArrayLike | None = None,
         cell = _cell_figures(result.params_at(index), rec, regime[index])
         for name, value in cell.items():
             figures[name][index] = value
+    figures["max_bit_speed_rpm"] = np.where(
+        drilled, scales.rpm(omega0 + np.asarray(raw["max_dphi"], dtype=float)), np.nan)
+    limits = rig.limits
+    exceeded = limits_exceeded(limits, coords["rpm"], coords["wob_kn"], figures)
     dims = ("rpm", "wob_kn", START_DIM)
     time_s = scales.seconds(np.where(np.isfinite(result.data["t_final"]), result.data["t_final"],
                                      np.nan))
     values = {"regime": regime, **figures, "time_simulated_s": time_s,
               "severity_projected": np.where(drilled, projected, np.nan),
-              "rms_ratio": np.where(drilled, ratio, np.nan),
+              "rms_ratio": np.where(drilled, ratio, np.nan), "limit_exceeded": exceeded,
               "axial_regime": result.axial_regime, "torsional_regime": result.torsional_regime,
               "status": result.status, "error": result.data["error"]}
     variables = {name: (dims, values[name], {"units": MAP_VARIABLES[name][0],
@@ -337,6 +345,8 @@ def map_dataset(rig: Rig, result: SweepResult, *, rpm: ArrayLike | None = None,
              **{f"boundary_{k}": (int(v) if isinstance(v, bool) else float(v))
                 for k, v in b.as_dict().items()},
              "steady_severity": STEADY_SEVERITY,
+             **{f"limit_{k}": (list(v) if isinstance(v, tuple) else v)
+                for k, v in ({} if limits is None else limits.given()).items()},
              **{f"sweep_{k}": (v if isinstance(v, (int, float, str)) else str(v))
                 for k, v in result.attrs.items()}}
     xcoords = {"rpm": ("rpm", coords["rpm"], {"units": "rpm",
@@ -349,6 +359,34 @@ def map_dataset(rig: Rig, result: SweepResult, *, rpm: ArrayLike | None = None,
                "omega0": ("rpm", result.coords["omega0"], {"description": "the group omega0"}),
                "W0": ("wob_kn", result.coords["W0"], {"description": "the group W0"})}
     return xr.Dataset(variables, coords=xcoords, attrs=attrs)
+
+
+def limits_exceeded(limits: Limits | None, rpm: ArrayLike, wob: ArrayLike,
+                    figures: dict) -> np.ndarray:
+    """The first of ``limits`` each point of a map exceeds (:meth:`drillsim.field.Limits.exceeded`).
+
+    Parameters
+    ----------
+    limits : drillsim.field.Limits or None
+        None: nothing is exceeded.
+    rpm, wob : sequence of float
+        The map's axes [rev/min], [kN].
+    figures : mapping
+        ``mean_torque_kn_m``, ``max_bit_speed_rpm`` and ``rop_m_per_h`` over
+        ``(rpm, wob_kn, start)`` (a map's variables, or the arrays they are made of).
+
+    Returns
+    -------
+    ndarray of str, shape (rpm, wob_kn, start)
+    """
+    shape = np.shape(figures["rop_m_per_h"])
+    if limits is None:
+        return np.full(shape, "", dtype="<U32")
+    return limits.exceeded(rpm=np.asarray(rpm, dtype=float)[:, None, None],
+                           wob_kn=np.asarray(wob, dtype=float)[None, :, None],
+                           torque_kn_m=np.asarray(figures["mean_torque_kn_m"]),
+                           bit_rpm_peak=np.asarray(figures["max_bit_speed_rpm"]),
+                           rop_m_per_h=np.asarray(figures["rop_m_per_h"]))
 
 
 def check_map_of(rig: Rig, ds: xarray.Dataset) -> None:

@@ -8,11 +8,16 @@ at most the limit the user sets -- for an oscillation still growing at the end o
 run, the severity it is growing to (:func:`~drillsim.field.growth.projected_severity`:
 unbounded below ``omega_s``, where the paper predicts an unstable torsional equilibrium;
 above it, what it would reach at its measured rate for as long again as the window).
-It is **safe** when it is safe from every start.  :func:`recommend` returns the points
-that maximise the rate of penetration among the safe ones (the rate a point can be
-counted on for is its least over the starts), the margins from the best one to the
-edges of the safe window and to the paper's analytical lines, and the same from each
-start alone.
+It is **safe** when it is safe from every start.  With a rig's ``[limits]``
+(:mod:`drillsim.field.limits`) a point is recommended only within every limit too, from
+every start (the torque, the bit's peak speed and the rate of penetration differ between
+starts): ``safe`` below means safe and within the limits.  :func:`recommend` returns the
+points that maximise the rate of penetration among the safe ones (the rate a point can be
+counted on for is its least over the starts), the margins from the best one to the edges
+of the safe window -- the nearest regime edge or limit, and what lies beyond -- and to the
+paper's analytical lines, and the same from each start alone.  A margin that reaches the
+edge of the map with no limit there is open: the best point may lie beyond the range
+explored, and the report suggests widening it.
 """
 
 from __future__ import annotations
@@ -26,7 +31,7 @@ import numpy as np
 from .. import _validation as V
 from ..field.rig import Rig
 from ..sweep import START_DIM
-from .operating_map import check_map_of, operating_map
+from .operating_map import check_map_of, limits_exceeded, operating_map
 from .regimes import DRILLING_REGIMES
 
 if TYPE_CHECKING:
@@ -34,7 +39,7 @@ if TYPE_CHECKING:
     import xarray
 
 __all__ = ["OperatingPoint", "Margin", "Recommendation", "recommend", "safe_points", "fastest",
-           "DEFAULT_SEVERITY_LIMIT"]
+           "DEFAULT_SEVERITY_LIMIT", "default_severity"]
 
 #: The default severity limit (the bit speed swings by at most +-50 % of its mean).
 DEFAULT_SEVERITY_LIMIT = 0.5
@@ -60,10 +65,11 @@ class OperatingPoint:
 class Margin:
     """How far a point may move along one axis and stay in the safe window.
 
-    ``value`` is the distance (RPM or kN) to the edge, the midpoint between the last
-    safe point and the first one beyond it; ``beyond`` names the regime of that first
-    point ("the edge of the map" if the window reaches it, and ``value`` is then a
-    lower bound: ``open`` is True).
+    ``value`` is the distance (RPM or kN) to the edge: the midpoint between the last
+    safe point and the first one beyond it, or a limit of the rig's speed or weight range
+    itself.  ``beyond`` says what lies there: the regime of that first point where it is
+    not safe, and the limit it exceeds where it exceeds one (both if both); "the edge of
+    the map" if the window reaches it (``value`` is then a lower bound: ``open`` is True).
     """
 
     axis: str
@@ -72,9 +78,10 @@ class Margin:
     beyond: str
     open: bool
 
-    def text(self, unit: str) -> str:
+    def text(self, unit: str, scale: float = 1.0) -> str:
+        """The margin in words, in ``unit`` (``scale`` of them to one RPM or kN)."""
         bound = "at least " if self.open else ""
-        return f"{bound}{self.value:.3g} {unit} ({self.beyond})"
+        return f"{bound}{self.value * scale:.3g} {unit} ({self.beyond})"
 
 
 @dataclasses.dataclass(frozen=True)
@@ -105,6 +112,11 @@ class Recommendation:
         ``not_drilling_kn`` (above the wearflat weight), ``bouncing_kn`` (below
         ``2 W_f``; only below ``omega_s``) and ``axial_stability_rpm`` (signed: positive
         above ``omega_s``).
+    limits : drillsim.field.Limits or None
+        The rig's limits the recommendation respects.
+    exceeded : ndarray of str, shape (rpm, wob_kn, start)
+        The first limit each point exceeds (``""``: none;
+        :func:`~drillsim.advise.operating_map.limits_exceeded`).
     """
 
     severity_limit: float
@@ -119,11 +131,19 @@ class Recommendation:
     margins: list
     margins_by_start: dict
     line_margins: dict
+    limits: object = None
+    exceeded: np.ndarray | None = None
 
     @property
     def safe_share(self) -> float:
         """Share of the map's points that are safe."""
         return float(self.safe.mean())
+
+    @property
+    def at_map_edge(self) -> list:
+        """The margins of ``best`` that reach the map's edge with no limit there (open):
+        the window, and perhaps a faster point, go on beyond the range explored."""
+        return [m for m in self.margins if m.open]
 
     def window(self, safe: np.ndarray | None = None) -> list:
         """The safe window as ``(rpm, lowest WOB, highest WOB)`` per RPM with a safe point.
@@ -176,30 +196,53 @@ def fastest(ds: xarray.Dataset, safe: np.ndarray, starts: Sequence[str], top: in
     return points
 
 
-def _beyond(ds, i, j, starts):
-    regimes = {str(ds["regime"].values[i, j, list(ds[START_DIM].values).index(s)])
-               for s in starts}
-    return ", ".join(sorted(regimes)) if len(regimes) > 1 else regimes.pop()
+def _beyond(ds, cell, ks, safe_regime, exceeded, limits):
+    """What lies at ``cell`` for the starts ``ks``: its regime where it is not safe, and
+    the limit it exceeds."""
+    parts = []
+    if not all(safe_regime[cell + (kk,)] for kk in ks):
+        regimes = sorted({str(ds["regime"].values[cell + (kk,)]) for kk in ks})
+        parts.append(", ".join(regimes))
+    names = [str(exceeded[cell + (kk,)]) for kk in ks if exceeded[cell + (kk,)]]
+    if names:
+        parts.append(limits.describe(names[0]))
+    return "; ".join(parts)
 
 
-def _margins(ds, safe, point, starts):
+def _range_bound(limits, axis, direction):
+    """The bound of the rig's speed or weight range that ``direction`` goes towards, or None."""
+    pair = None if limits is None else getattr(limits, axis)
+    return None if pair is None else pair[0 if direction == "down" else 1]
+
+
+def _margins(ds, allowed, point, starts, safe_regime, exceeded, limits):
+    """From ``point`` to the window's edges along RPM and WOB (:class:`Margin`)."""
     rpm, wob = ds["rpm"].values, ds["wob_kn"].values
     i = int(np.flatnonzero(rpm == point.rpm)[0])
     j = int(np.flatnonzero(wob == point.wob_kn)[0])
+    ks = [list(ds[START_DIM].values).index(s) for s in starts]
     out = []
-    for axis, line, pos, coord in (("rpm", safe[:, j], i, rpm), ("wob_kn", safe[i, :], j, wob)):
+    for axis, line, pos, coord in (("rpm", allowed[:, j], i, rpm),
+                                   ("wob_kn", allowed[i, :], j, wob)):
         for direction, step in (("down", -1), ("up", 1)):
             k = pos
             while 0 <= k + step < line.size and line[k + step]:
                 k += step
+            bound = _range_bound(limits, axis, direction)
             if not 0 <= k + step < line.size:       # the window reaches the map's edge
-                out.append(Margin(axis, direction, float(abs(coord[k] - coord[pos])),
-                                  "the edge of the map", True))
+                if bound is not None and abs(bound - coord[k]) <= abs(coord[1] - coord[0]):
+                    out.append(Margin(axis, direction, float(abs(bound - coord[pos])),
+                                      limits.describe(axis), False))
+                else:
+                    out.append(Margin(axis, direction, float(abs(coord[k] - coord[pos])),
+                                      "the edge of the map", True))
                 continue
-            edge = 0.5 * (coord[k] + coord[k + step])
             cell = (k + step, j) if axis == "rpm" else (i, k + step)
-            out.append(Margin(axis, direction, float(abs(edge - coord[pos])),
-                              _beyond(ds, *cell, starts), False))
+            beyond = _beyond(ds, cell, ks, safe_regime, exceeded, limits)
+            ranged = (bound is not None and all(safe_regime[cell + (kk,)] for kk in ks)
+                      and min(coord[k], coord[k + step]) <= bound <= max(coord[k], coord[k + step]))
+            edge = bound if ranged else 0.5 * (coord[k] + coord[k + step])
+            out.append(Margin(axis, direction, float(abs(edge - coord[pos])), beyond, False))
     return out
 
 
@@ -214,7 +257,7 @@ def _line_margins(ds, best):
 
 
 def recommend(rig: Rig, ds: xarray.Dataset | None = None, *,
-              severity_limit: float = DEFAULT_SEVERITY_LIMIT, top: int = 5,
+              severity_limit: float | None = None, top: int = 5,
               **map_kwargs) -> Recommendation:
     """The operating points that drill fastest without bouncing and within a severity limit.
 
@@ -224,9 +267,10 @@ def recommend(rig: Rig, ds: xarray.Dataset | None = None, *,
     ds : xarray.Dataset, optional
         An operating map of ``rig`` (:func:`~drillsim.advise.operating_map`); computed
         with ``map_kwargs`` when omitted.
-    severity_limit : float
+    severity_limit : float, optional
         Largest stick-slip severity ``(max - min) / (2 mean)`` of the bit speed allowed,
-        from every start (default 0.5: the speed swings by at most +-50 %).
+        from every start; default the ``severity`` of the rig's ``[limits]``, else
+        :data:`DEFAULT_SEVERITY_LIMIT` (0.5: the speed swings by at most +-50 %).
     top : int
         How many of the fastest safe points to list.
     **map_kwargs
@@ -236,10 +280,11 @@ def recommend(rig: Rig, ds: xarray.Dataset | None = None, *,
     -------
     Recommendation
         Its ``best`` is None when no point of the map is safe from every start; its
-        ``best_by_start`` then says what each start alone allows.
+        ``best_by_start`` then says what each start alone allows.  Every point it lists
+        is within the rig's ``[limits]``.
     """
     V.instance("rig", rig, Rig, "a drillsim.field.Rig")
-    limit = V.real("severity_limit", severity_limit, gt=0)
+    limit = V.real("severity_limit", default_severity(rig, severity_limit), gt=0)
     top = V.integer("top", top, ge=1)
     if ds is None:
         ds = operating_map(rig, **map_kwargs)
@@ -247,7 +292,11 @@ def recommend(rig: Rig, ds: xarray.Dataset | None = None, *,
         raise ValueError(f"give either a map or the arguments to compute one, not both "
                          f"({', '.join(map_kwargs)})")
     check_map_of(rig, ds)
-    each = safe_points(ds, limit)
+    regime_safe = safe_points(ds, limit)
+    exceeded = limits_exceeded(rig.limits, ds["rpm"].values, ds["wob_kn"].values,
+                               {k: ds[k].values for k in ("mean_torque_kn_m",
+                                                          "max_bit_speed_rpm", "rop_m_per_h")})
+    each = regime_safe & (exceeded == "")
     starts = tuple(str(s) for s in ds[START_DIM].values)
     safe = each.all(axis=-1)
     points = fastest(ds, safe, starts, top)
@@ -260,7 +309,18 @@ def recommend(rig: Rig, ds: xarray.Dataset | None = None, *,
         severity_limit=limit, starts=starts, rpm=ds["rpm"].values, wob_kn=ds["wob_kn"].values,
         safe=safe, safe_by_start={s: each[..., k] for k, s in enumerate(starts)}, best=best,
         points=points, best_by_start=by_start,
-        margins=_margins(ds, safe, best, starts) if best else [],
-        margins_by_start={s: _margins(ds, each[..., k], by_start[s], (s,)) if by_start[s] else []
-                          for k, s in enumerate(starts)},
-        line_margins=_line_margins(ds, best) if best else {})
+        margins=_margins(ds, safe, best, starts, regime_safe, exceeded, rig.limits)
+        if best else [],
+        margins_by_start={s: _margins(ds, each[..., k], by_start[s], (s,), regime_safe, exceeded,
+                                      rig.limits)
+                          if by_start[s] else [] for k, s in enumerate(starts)},
+        line_margins=_line_margins(ds, best) if best else {}, limits=rig.limits,
+        exceeded=exceeded)
+
+
+def default_severity(rig: Rig, severity_limit: float | None = None) -> float:
+    """``severity_limit``, or the rig's ``[limits]`` severity, or :data:`DEFAULT_SEVERITY_LIMIT`."""
+    if severity_limit is not None:
+        return severity_limit
+    given = None if rig.limits is None else rig.limits.severity
+    return DEFAULT_SEVERITY_LIMIT if given is None else given

@@ -22,8 +22,9 @@ from .. import _validation as V
 from ..field.boundaries import boundaries
 from ..field.rig import Rig
 from ..field.sensitivity import DEFAULT_CHANGES
+from ..field.units import check_system, to_display
 from .operating_map import DEFAULT_RESOLUTION, DEFAULT_STARTS, MAP_REVOLUTIONS, operating_map
-from .recommend import DEFAULT_SEVERITY_LIMIT, recommend
+from .recommend import default_severity, recommend
 from .regimes import FIELD_REGIMES, STEADY_SEVERITY
 from .sensitivity import design_sensitivity, design_table
 
@@ -65,7 +66,7 @@ def _axes(rig, shape):
     return (np.linspace(*rig.operating.rpm, shape[0]), np.linspace(*rig.operating.wob_kn, shape[1]))
 
 
-def advise(rig: Rig, *, severity_limit: float = DEFAULT_SEVERITY_LIMIT, quick: bool = False,
+def advise(rig: Rig, *, severity_limit: float | None = None, quick: bool = False,
            starts: dict | None = DEFAULT_STARTS,
            changes: Sequence[DesignChange | str] = DEFAULT_CHANGES, designs: bool = True,
            executor: cf.Executor | None = None, workers: int | None = None,
@@ -77,8 +78,9 @@ def advise(rig: Rig, *, severity_limit: float = DEFAULT_SEVERITY_LIMIT, quick: b
     ----------
     rig : drillsim.field.Rig
         With an ``[operating]`` table (the ranges of RPM and WOB explored).
-    severity_limit : float
-        As in :func:`~drillsim.advise.recommend` (default 0.5).
+    severity_limit : float, optional
+        As in :func:`~drillsim.advise.recommend` (default the rig's ``[limits]``
+        severity, else 0.5).
     quick : bool
         The coarse resolutions of :data:`QUICK` instead of :data:`FULL`.
     starts : dict of str -> float
@@ -95,7 +97,7 @@ def advise(rig: Rig, *, severity_limit: float = DEFAULT_SEVERITY_LIMIT, quick: b
     Advice
     """
     V.instance("rig", rig, Rig, "a drillsim.field.Rig")
-    V.real("severity_limit", severity_limit, gt=0)
+    severity_limit = V.real("severity_limit", default_severity(rig, severity_limit), gt=0)
     settings = dict(QUICK if quick else FULL, severity_limit=severity_limit, quick=bool(quick),
                     starts=dict(starts))
     rpm, wob = _axes(rig, settings["resolution"])
@@ -111,16 +113,65 @@ def advise(rig: Rig, *, severity_limit: float = DEFAULT_SEVERITY_LIMIT, quick: b
     return Advice(rig, ds, rec, rows, settings)
 
 
-def _point_text(p):
-    return (f"**{p.rpm:.0f} RPM and {p.wob_kn:.1f} kN**: {p.rop_m_per_h:.1f} m/h, severity "
-            f"{p.severity:.2f}, torque {p.mean_torque_kn_m:.2f} kN m, MSE {p.mse_mpa:.0f} MPa")
+class _Units:
+    """The report's numbers in a unit system: ``u('force', 50.0)`` -> ``"11.2 klbf"``."""
+
+    #: The unit each figure is kept in, and the digits shown per unit.
+    _STORED = {"force": "kN", "torque": "kN m", "axial_speed": "m/h", "stress": "MPa"}
+    _DIGITS = {"kN": 1, "klbf": 1, "kN m": 2, "ft lbf": 0, "m/h": 1, "ft/h": 0, "MPa": 0,
+               "psi": 0}
+
+    def __init__(self, units):
+        self.system = check_system(units)
+
+    def __call__(self, kind, value):
+        v, unit = to_display(kind, value, self.system, self._STORED[kind])
+        return f"{v:.{self._DIGITS[unit]}f} {unit}"
+
+    def scale(self, kind):
+        """``(units of the system per stored unit, the unit)``."""
+        return to_display(kind, 1.0, self.system, self._STORED[kind])
 
 
-def _margin_text(margins):
+def _point_text(p, u):
+    return (f"**{p.rpm:.0f} RPM and {u('force', p.wob_kn)}**: {u('axial_speed', p.rop_m_per_h)}, "
+            f"severity {p.severity:.2f}, torque {u('torque', p.mean_torque_kn_m)}, MSE "
+            f"{u('stress', p.mse_mpa)}")
+
+
+def _margin_text(margins, u):
     names = {("rpm", "down"): "RPM down", ("rpm", "up"): "RPM up",
              ("wob_kn", "down"): "WOB down", ("wob_kn", "up"): "WOB up"}
-    return "; ".join(f"{names[m.axis, m.direction]} {m.text('RPM' if m.axis == 'rpm' else 'kN')}"
+    scale, unit = u.scale("force")
+    return "; ".join(f"{names[m.axis, m.direction]} "
+                     + (m.text("RPM") if m.axis == "rpm" else m.text(unit, scale))
                      for m in margins)
+
+
+def _edge_text(rec, rig):
+    """The suggestion to widen the range where the best point's window reaches the map's edge."""
+    if not rec.at_map_edge:
+        return []
+    sides = {("rpm", "down"): "lowest RPM", ("rpm", "up"): "highest RPM",
+             ("wob_kn", "down"): "lowest WOB", ("wob_kn", "up"): "highest WOB"}
+    where = " and ".join(sides[m.axis, m.direction] for m in rec.at_map_edge)
+    keys = sorted({"rpm" if m.axis == "rpm" else "wob" for m in rec.at_map_edge})
+    return [f"- **The fastest point is on the edge of the map** ({where}), with no limit of "
+            "the rig there: the window, and perhaps a faster point, go on beyond the range "
+            f"explored. Widen the rig's [operating] {' and '.join(keys)} (or give the "
+            f"rig's [limits]) and map again."]
+
+
+def _limits_text(rig, u):
+    """The rig's limits, as the report states them."""
+    if rig.limits is None or not rig.limits.given():
+        return ["- The rig file gives no [limits] (top-drive torque and power, RPM and WOB "
+                "ranges, the bit's speed rating, an ROP cap): nothing but the model bounds "
+                "the window."]
+    return ["- Respected, from every start: " + "; ".join(
+        rig.limits.describe(name) for name in rig.limits.given() if name != "severity")
+        + " (the torque is the mean torque on bit, the bit's speed its peak, the ROP its "
+          "mean; drillsim.field.limits)."]
 
 
 def _counts(ds, k):
@@ -129,9 +180,11 @@ def _counts(ds, k):
                      if np.any(regime == r))
 
 
-def report_markdown(advice: Advice, image: str | None = IMAGE_NAME) -> str:
-    """The one-page report of an :class:`Advice` as Markdown (``image``: the map's picture)."""
+def report_markdown(advice: Advice, image: str | None = IMAGE_NAME, units: str = "si") -> str:
+    """The one-page report of an :class:`Advice` as Markdown (``image``: the map's picture;
+    ``units``: ``"si"`` or ``"imperial"``, the units of its weights, torques, rates and MSE)."""
     rig, ds, rec = advice.rig, advice.map, advice.recommendation
+    u = _Units(units)
     b = boundaries(rig)
     g = rig.params(rpm=1.0, wob_kn=0.0)
     s = advice.settings
@@ -145,9 +198,9 @@ def report_markdown(advice: Advice, image: str | None = IMAGE_NAME) -> str:
         f"- String stiffness C = {rig.stiffness:.1f} N m/rad, BHA inertia I = {rig.inertia:.1f} "
         f"kg m^2 and mass M = {rig.mass:.0f} kg; the groups n = {g.n}, psi = {g.psi:.3g}, "
         f"beta = {g.beta:.3g}, lam = {g.lam:.4g}.",
-        f"- The bit drills above **{b.not_drilling_wob_kn:.1f} kN** (the wearflat weight); below "
+        f"- The bit drills above **{u('force', b.not_drilling_wob_kn)}** (the wearflat weight); below "
         f"**{b.axial_stability_rpm:.0f} RPM** it vibrates axially and bounces above "
-        f"**{b.bouncing_wob_kn:.1f} kN**; above that speed the axial vibration dies out "
+        f"**{u('force', b.bouncing_wob_kn)}**; above that speed the axial vibration dies out "
         "(the paper's lines, section 4.3 and (4.20)).",
         f"- beta = {b.beta:.3g}: " + ("above 1, the torsional motion is damped at every speed "
                                       "(section 5.3)." if b.beta_above_one else
@@ -158,28 +211,37 @@ def report_markdown(advice: Advice, image: str | None = IMAGE_NAME) -> str:
         "## The operating map", "",
         f"![operating map]({image})", "",
         f"{ds.sizes['rpm']} x {ds.sizes['wob_kn']} points, {ds['rpm'].values[0]:.0f} to "
-        f"{ds['rpm'].values[-1]:.0f} RPM and {ds['wob_kn'].values[0]:.1f} to "
-        f"{ds['wob_kn'].values[-1]:.1f} kN, each the full model run {s['revolutions']:g} bit "
+        f"{ds['rpm'].values[-1]:.0f} RPM and {u('force', ds['wob_kn'].values[0])} to "
+        f"{u('force', ds['wob_kn'].values[-1])}, each the full model run {s['revolutions']:g} bit "
         f"revolutions from each start: {kicks}.", ""]
     for k, start in enumerate(starts):
         lines.append(f"- From '{start}': {_counts(ds, k)}.")
     lines += [f"- The starts' regimes differ at {int(ds['starts_differ'].sum())} of "
               f"{ds['starts_differ'].size} points (dots on the map).", "",
               f"## Recommendation (severity at most {rec.severity_limit:g})", ""]
+    lines += _limits_text(rig, u) + [""]
     if rec.best is None:
         lines += ["**No point of the map is safe from every start**: each point either bounces, "
                   "does not drill, or from some start swings the bit speed beyond the limit "
                   "(now, or soon at the rate its oscillation grows).", ""]
     else:
         lines += [f"Safe from every start: {100 * rec.safe_share:.0f} % of the map. Fastest: "
-                  + _point_text(rec.best) + ".", "",
-                  f"- Margins to the edge of the safe window: {_margin_text(rec.margins)}.",
-                  "- To the paper's lines: " + _line_text(rec.line_margins) + ".", ""]
+                  + _point_text(rec.best, u) + ".", "",
+                  f"- Margins to the edge of the safe window (the nearest regime edge or "
+                  f"limit, and what lies beyond): {_margin_text(rec.margins, u)}.",
+                  "- To the paper's lines: " + _line_text(rec.line_margins, u) + ".",
+                  *_edge_text(rec, rig), ""]
         if len(rec.points) > 1:
-            lines += ["| RPM | WOB (kN) | ROP (m/h) | severity | torque (kN m) | MSE (MPa) |",
+            cells = [(u('force', p.wob_kn), u('axial_speed', p.rop_m_per_h),
+                      u('torque', p.mean_torque_kn_m), u('stress', p.mse_mpa)) for p in rec.points]
+            heads = [c.split(" ", 1)[1] for c in cells[0]]
+            lines += [f"| RPM | WOB ({heads[0]}) | ROP ({heads[1]}) | severity | torque "
+                      f"({heads[2]}) | MSE ({heads[3]}) |",
                       "| --- | --- | --- | --- | --- | --- |"]
-            lines += [f"| {p.rpm:.0f} | {p.wob_kn:.1f} | {p.rop_m_per_h:.1f} | {p.severity:.2f} | "
-                      f"{p.mean_torque_kn_m:.2f} | {p.mse_mpa:.0f} |" for p in rec.points]
+            lines += [f"| {p.rpm:.0f} | {' | '.join(c.split(' ', 1)[0] for c in cell[:2])} | "
+                      f"{p.severity:.2f} | "
+                      f"{' | '.join(c.split(' ', 1)[0] for c in cell[2:])} |"
+                      for p, cell in zip(rec.points, cells)]
             lines.append("")
     for start in starts:
         p = rec.best_by_start[start]
@@ -188,22 +250,23 @@ def report_markdown(advice: Advice, image: str | None = IMAGE_NAME) -> str:
             lines.append(f"- From '{start}' alone: no safe point.")
         else:
             lines.append(f"- From '{start}' alone: {share:.0f} % of the map is safe; fastest "
-                         + _point_text(p)
-                         + f"; margins {_margin_text(rec.margins_by_start[start])}.")
+                         + _point_text(p, u)
+                         + f"; margins {_margin_text(rec.margins_by_start[start], u)}.")
     lines += ["", "A point is safe from a start when, run from it, the bit drilled through the "
               f"run and its stick-slip severity (max - min)/(2 mean) of the bit speed was at most "
               f"{rec.severity_limit:g} (for an oscillation still growing, the severity it "
               "grows to: unbounded below the axial-stability speed, where the paper predicts "
               "an unstable torsional equilibrium; above it, what it would reach growing as "
-              "long again at its measured rate). "
-              "The model knows no torque, power or bit-wear limit: a window that reaches the "
-              "edge of the map is bounded by the range explored, not by the model.", ""]
+              "long again at its measured rate), and it is within the rig's [limits]. "
+              "The model itself knows no torque, power or bit-wear limit: a window that "
+              "reaches the edge of the map where no limit is given is bounded by the range "
+              "explored, not by the model.", ""]
     if advice.designs:
         d = advice.designs[0].recommendation
         lines += ["## What would change it", "",
                   f"Each design change gets its own map ({d.rpm.size} x {d.wob_kn.size} points "
                   "over the same ranges) and its own recommendation:", "",
-                  design_table(advice.designs), ""]
+                  design_table(advice.designs, units=units), ""]
     lines += ["## Read with care", "",
               "- The numbers are the model's: one rigid BHA on a torsional spring, a vertical "
               "hole, no damping but the bit's, the drag-bit laws of Detournay & Defourny "
@@ -214,16 +277,16 @@ def report_markdown(advice: Advice, image: str | None = IMAGE_NAME) -> str:
     return "\n".join(lines)
 
 
-def _line_text(m):
-    parts = [f"{m['not_drilling_kn']:.1f} kN above the wearflat weight"]
+def _line_text(m, u):
+    parts = [f"{u('force', m['not_drilling_kn'])} above the wearflat weight"]
     if math.isfinite(m.get("bouncing_kn", math.nan)):
-        parts.append(f"{m['bouncing_kn']:.1f} kN below the bouncing weight")
+        parts.append(f"{u('force', m['bouncing_kn'])} below the bouncing weight")
     side = "above" if m["axial_stability_rpm"] >= 0 else "below"
     parts.append(f"{abs(m['axial_stability_rpm']):.0f} RPM {side} the axial-stability speed")
     return ", ".join(parts)
 
 
-def write_report(advice: Advice, out: str | os.PathLike) -> Path:
+def write_report(advice: Advice, out: str | os.PathLike, units: str = "si") -> Path:
     """Write ``report.md``, ``operating-map.png`` and ``operating-map.nc`` into ``out``.
 
     Parameters
@@ -231,6 +294,10 @@ def write_report(advice: Advice, out: str | os.PathLike) -> Path:
     advice : Advice
     out : str or os.PathLike
         A directory (created if needed; it may exist, but not as a file).
+    units : str
+        ``"si"`` or ``"imperial"``: the units of the report and of the picture's axes
+        (the map's ``.nc`` stays in the units its variables name; its attribute
+        ``report_units`` says which the report used).
 
     Returns
     -------
@@ -240,13 +307,15 @@ def write_report(advice: Advice, out: str | os.PathLike) -> Path:
     from ..figures.operating_map import plot_operating_map
 
     V.instance("advice", advice, Advice, "a drillsim.advise.Advice")
+    units = check_system(units)
     out = V.output_directory("out", out)
     out.mkdir(parents=True, exist_ok=True)
-    fig = plot_operating_map(advice.map, severity_limit=advice.recommendation.severity_limit)
+    fig = plot_operating_map(advice.map, severity_limit=advice.recommendation.severity_limit,
+                             units=units)
     fig.savefig(out / IMAGE_NAME, dpi=110)
     tmp = out / f".tmp-{os.getpid()}-{MAP_NAME}"
-    advice.map.to_netcdf(tmp)
+    advice.map.assign_attrs(report_units=units).to_netcdf(tmp)
     os.replace(tmp, out / MAP_NAME)
     path = out / REPORT_NAME
-    path.write_text(report_markdown(advice, IMAGE_NAME), encoding="utf-8")
+    path.write_text(report_markdown(advice, IMAGE_NAME, units), encoding="utf-8")
     return path.resolve()

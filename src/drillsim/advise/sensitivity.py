@@ -17,8 +17,9 @@ from .. import _validation as V
 from ..field.boundaries import FieldBoundaries, boundaries
 from ..field.rig import Rig
 from ..field.sensitivity import DEFAULT_CHANGES, DesignChange, designs
+from ..field.units import check_system, display_unit, to_display
 from .operating_map import operating_map
-from .recommend import DEFAULT_SEVERITY_LIMIT, recommend
+from .recommend import default_severity, recommend
 
 if TYPE_CHECKING:
     from collections.abc import Sequence
@@ -39,7 +40,7 @@ class DesignRow:
 
 def design_sensitivity(rig: Rig, *, rpm: ArrayLike, wob: ArrayLike,
                        changes: Sequence[DesignChange] = DEFAULT_CHANGES,
-                       severity_limit: float = DEFAULT_SEVERITY_LIMIT,
+                       severity_limit: float | None = None,
                        base_map: xarray.Dataset | None = None, **map_kwargs) -> list:
     """The recommendation of ``rig`` and of each changed design, on one grid.
 
@@ -52,8 +53,9 @@ def design_sensitivity(rig: Rig, *, rpm: ArrayLike, wob: ArrayLike,
         Default :data:`drillsim.field.sensitivity.DEFAULT_CHANGES` (one blade more, 10 % more of
         the wearflat length, its friction, the pipe length, the pipe diameters and the
         collar length).
-    severity_limit : float
-        As in :func:`~drillsim.advise.recommend`.
+    severity_limit : float, optional
+        As in :func:`~drillsim.advise.recommend` (default the rig's ``[limits]`` severity,
+        else 0.5).
     base_map : xarray.Dataset, optional
         The map of ``rig`` itself on these axes, if already computed.
     **map_kwargs
@@ -66,7 +68,7 @@ def design_sensitivity(rig: Rig, *, rpm: ArrayLike, wob: ArrayLike,
         First the design as it is (label ``"as designed"``), then one per change.
     """
     V.instance("rig", rig, Rig, "a drillsim.field.Rig")
-    V.real("severity_limit", severity_limit, gt=0)
+    severity_limit = V.real("severity_limit", default_severity(rig, severity_limit), gt=0)
     rows = []
     for k, (label, design) in enumerate(designs(rig, changes)):
         ds = base_map if (k == 0 and base_map is not None) else operating_map(
@@ -76,23 +78,26 @@ def design_sensitivity(rig: Rig, *, rpm: ArrayLike, wob: ArrayLike,
     return rows
 
 
-def _best(point):
+def _best(point, units):
     if point is None:
         return "none"
-    return f"{point.rop_m_per_h:.1f} at {point.rpm:.0f} RPM, {point.wob_kn:.1f} kN"
+    rop, _ = to_display("axial_speed", point.rop_m_per_h, units, "m/h")
+    wob, unit = to_display("force", point.wob_kn, units, "kN")
+    return f"{rop:.1f} at {point.rpm:.0f} RPM, {wob:.1f} {unit}"
 
 
-def _edges(point, margins):
+def _edges(point, margins, units):
     """The safe window's edges below ``point``, along RPM and along WOB, as text."""
     if point is None:
         return "none"
     m = {(x.axis, x.direction): x for x in margins}
     rpm, wob = m["rpm", "down"], m["wob_kn", "down"]
+    low, unit = to_display("force", point.wob_kn - wob.value, units, "kN")
     return (f"{point.rpm - rpm.value:.0f} RPM{'' if not rpm.open else ' (map edge)'}, "
-            f"{point.wob_kn - wob.value:.1f} kN{'' if not wob.open else ' (map edge)'}")
+            f"{low:.1f} {unit}{'' if not wob.open else ' (map edge)'}")
 
 
-def design_table(rows: list, start: str | None = None) -> str:
+def design_table(rows: list, start: str | None = None, units: str = "si") -> str:
     """The rows of :func:`design_sensitivity` as a Markdown table.
 
     Columns: the design; its analytical lines (the weights above which it drills and
@@ -100,22 +105,27 @@ def design_table(rows: list, start: str | None = None) -> str:
     safe from every start and the fastest point there; the same from ``start`` alone
     (default: the first start of the maps), with the edges of that start's safe window
     below its fastest point (the lowest RPM at its WOB, the lowest WOB at its RPM).
+    ``units``: ``"si"`` (kN, m/h) or ``"imperial"`` (klbf, ft/h).
     """
     rows = list(rows)
     if not rows or not all(isinstance(r, DesignRow) for r in rows):
         raise ValueError("rows must be a non-empty sequence of DesignRow")
     start = start or rows[0].recommendation.starts[0]
     V.choice("start", start, rows[0].recommendation.starts)
-    head = ("| design | drills above (kN) | bounces above (kN) | smooth above (RPM) | "
-            "safe, every start | fastest, every start (m/h) | "
-            f"safe from {start} | fastest from {start} (m/h) | its window's edges |")
+    units = check_system(units)
+    force, speed = display_unit("force", units), display_unit("axial_speed", units)
+    head = (f"| design | drills above ({force}) | bounces above ({force}) | smooth above (RPM) | "
+            f"safe, every start | fastest, every start ({speed}) | "
+            f"safe from {start} | fastest from {start} ({speed}) | its window's edges |")
     rule = "|" + " --- |" * 9
     body = []
     for r in rows:
         rec, b = r.recommendation, r.boundaries
         own = rec.best_by_start[start]
-        body.append(f"| {r.label} | {b.not_drilling_wob_kn:.1f} | {b.bouncing_wob_kn:.1f} | "
+        drills, bounces = (to_display("force", w, units, "kN")[0]
+                           for w in (b.not_drilling_wob_kn, b.bouncing_wob_kn))
+        body.append(f"| {r.label} | {drills:.1f} | {bounces:.1f} | "
                     f"{b.axial_stability_rpm:.0f} | {100 * rec.safe_share:.0f} % | "
-                    f"{_best(rec.best)} | {100 * rec.safe_by_start[start].mean():.0f} % | "
-                    f"{_best(own)} | {_edges(own, rec.margins_by_start[start])} |")
+                    f"{_best(rec.best, units)} | {100 * rec.safe_by_start[start].mean():.0f} % | "
+                    f"{_best(own, units)} | {_edges(own, rec.margins_by_start[start], units)} |")
     return "\n".join([head, rule] + body)

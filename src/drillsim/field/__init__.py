@@ -5,6 +5,7 @@
 - :mod:`~drillsim.field.bit`: the bit and the rock (the drag-bit interface laws);
 - :mod:`~drillsim.field.rig`: a rig (string, bit, rock, operating ranges) and its
   TOML file format, with units written out (:mod:`~drillsim.field.units`);
+- :mod:`~drillsim.field.limits`: what the top drive, the bit and the hole allow;
 - :mod:`~drillsim.field.groups`: :func:`from_physical`, the dimensionless groups
   from the lumped quantities, every input checked against its range;
 - :mod:`~drillsim.field.scales`: :class:`PhysicalScales`, dimensionless values to
@@ -24,6 +25,7 @@ See ``docs/units.md`` and ``docs/drillers.md``.
 from .bit import Bit, Rock
 from .boundaries import FieldBoundaries, boundaries
 from .groups import RANGES, from_physical
+from .limits import Limits
 from .growth import Growth, run_growth
 from .results import (FieldResults, field_results, mechanical_specific_energy,
                       not_drilling_results, result_in_field_units, results_table, run_means)
@@ -42,4 +44,4 @@ __all__ = ["Bit", "Rock", "FieldBoundaries", "boundaries", "RANGES", "from_physi
            "is_bundled_name", "PhysicalScales", "DEFAULT_CHANGES", "DesignChange",
            "SensitivityRow", "sensitivity", "sensitivity_table", "results_table", "STEEL_DENSITY",
            "STEEL_SHEAR_MODULUS", "DrillString", "Segment", "polar_moment", "Growth",
-           "run_growth", "parse_duration", "simulate"]
+           "run_growth", "parse_duration", "simulate", "Limits"]

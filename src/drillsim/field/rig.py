@@ -34,6 +34,15 @@ of :mod:`drillsim.field.units`), and every dimensionless one as a number::
     rpm = ["40 rpm", "200 rpm"]                 # surface rotary speed
     wob = ["10 kN", "60 kN"]                    # weight on bit
 
+    [limits]                                    # optional, every key too
+    top_drive_torque = "35 kN m"                # drillsim.field.limits says what each
+    top_drive_power = "600 kW"                  # limit is compared with
+    rpm = ["40 rpm", "200 rpm"]
+    wob = ["10 kN", "110 kN"]
+    bit_rpm = "220 rpm"
+    rop = "60 m/h"
+    severity = 0.5
+
 Why strings with units: the number and its unit stay side by side, so neither
 can be lost or guessed when a line is copied, a bare number is refused, mixed
 units (diameters in inches, lengths in metres) read naturally, and a unit of the
@@ -57,6 +66,7 @@ from . import units
 from ._checks import check_range
 from .bit import Bit, Rock
 from .groups import RANGES, from_physical
+from .limits import LIMIT_KEYS, Limits
 from .string import DrillString, Segment
 
 if TYPE_CHECKING:
@@ -117,6 +127,8 @@ class Rig:
     bit : Bit
     rock : Rock
     operating : OperatingRange, optional
+    limits : Limits, optional
+        What the top drive, the bit and the hole allow (:mod:`drillsim.field.limits`).
     name, source : str
         A name, and where the numbers come from.
 
@@ -133,6 +145,7 @@ class Rig:
     operating: OperatingRange | None = None
     name: str = ""
     source: str = ""
+    limits: Limits | None = None
 
     def __post_init__(self):
         for name, cls in (("string", DrillString), ("bit", Bit), ("rock", Rock)):
@@ -141,6 +154,8 @@ class Rig:
                                  f"{type(getattr(self, name)).__name__}")
         if self.operating is not None and not isinstance(self.operating, OperatingRange):
             raise ValueError("operating must be a drillsim.field.OperatingRange or None")
+        if self.limits is not None and not isinstance(self.limits, Limits):
+            raise ValueError("limits must be a drillsim.field.Limits or None")
         widest = max(s.outer_diameter for s in self.string.segments)
         if widest >= 2.0 * self.bit.radius:
             raise ValueError(f"the string (outer diameter up to {widest:g} m) does not fit in the "
@@ -206,6 +221,8 @@ _QUANTITY_KEYS = {
     "bit": {"diameter": "length", "radius": "length", "wearflat_length": "length",
             "contact_stress": "stress", "mass": "mass", "inertia": "inertia"},
     "rock": {"specific_energy": "stress"},
+    "limits": {k: kind for k, (_, kind, _, _) in LIMIT_KEYS.items()
+               if kind is not None and k not in ("rpm", "wob")},
 }
 _NUMBER_KEYS = {"bit": ("blades", "friction_coefficient", "gamma"), "rock": ("zeta",)}
 _TABLES = {"rig": ("name", "source"), "steel": ("shear_modulus", "density"),
@@ -213,9 +230,10 @@ _TABLES = {"rig": ("name", "source"), "steel": ("shear_modulus", "density"),
                        "density"),
            "bit": ("diameter", "radius", "blades", "wearflat_length", "contact_stress",
                    "friction_coefficient", "gamma", "mass", "inertia"),
-           "rock": ("specific_energy", "zeta"), "operating": ("rpm", "wob")}
+           "rock": ("specific_energy", "zeta"), "operating": ("rpm", "wob"),
+           "limits": tuple(LIMIT_KEYS)}
 _OPTIONAL = {"rig": ("source",), "segment": ("shear_modulus", "density"),
-             "bit": ("diameter", "radius", "mass", "inertia")}
+             "bit": ("diameter", "radius", "mass", "inertia"), "limits": tuple(LIMIT_KEYS)}
 
 
 class _Reader:
@@ -289,6 +307,7 @@ class _Reader:
                           rock=self.rock(data["rock"]),
                           operating=(self.operating(data["operating"]) if "operating" in data
                                      else None),
+                          limits=self.limits(data["limits"]) if "limits" in data else None,
                           name=info["name"], source=info.get("source", ""))
 
     def string(self, segments, steel):
@@ -325,20 +344,37 @@ class _Reader:
                           specific_energy=self.quantity(data, "rock", "specific_energy", "[rock]"),
                           zeta=self.number(data, "zeta", "[rock]"))
 
+    def pair(self, data, key, where):
+        """``[lowest, highest]`` of the key ``rpm`` (in RPM) or ``wob`` (in kN)."""
+        kind, unit = {"rpm": ("rotary_speed", "rpm"), "wob": ("force", "kN")}[key]
+        pair = data[key]
+        if not isinstance(pair, list) or len(pair) != 2:
+            self.fail(where, f"{key} must be a pair [lowest, highest], e.g. "
+                      f"[\"40 {unit}\", \"200 {unit}\"], got {pair!r}")
+        try:
+            return tuple(units.parse(f"{key}[{j}]", v, kind) / units.factor(kind, unit)
+                         for j, v in enumerate(pair))
+        except ValueError as err:
+            self.fail(where, str(err))
+
     def operating(self, data):
         self.table(data, "operating")
-        pairs = {}
-        for key, kind, unit in (("rpm", "rotary_speed", "rpm"), ("wob", "force", "kN")):
-            pair = data[key]
-            if not isinstance(pair, list) or len(pair) != 2:
-                self.fail("[operating]", f"{key} must be a pair [lowest, highest], e.g. "
-                          f"[\"40 {unit}\", \"200 {unit}\"], got {pair!r}")
-            try:
-                pairs[key] = tuple(units.parse(f"{key}[{j}]", v, kind)
-                                   / units.factor(kind, unit) for j, v in enumerate(pair))
-            except ValueError as err:
-                self.fail("[operating]", str(err))
-        return self.build("[operating]", OperatingRange, rpm=pairs["rpm"], wob_kn=pairs["wob"])
+        return self.build("[operating]", OperatingRange, rpm=self.pair(data, "rpm", "[operating]"),
+                          wob_kn=self.pair(data, "wob", "[operating]"))
+
+    def limits(self, data):
+        self.table(data, "limits")
+        values = {}
+        for key in data:
+            name, kind, unit, _ = LIMIT_KEYS[key]
+            if key in ("rpm", "wob"):
+                values[name] = self.pair(data, key, "[limits]")
+            elif kind is None:
+                values[name] = self.number(data, key, "[limits]")
+            else:
+                values[name] = self.quantity(data, "limits", key, "[limits]") \
+                    / units.factor(kind, unit)
+        return self.build("[limits]", Limits, **values)
 
 
 def loads_rig(text: str, origin: str = "<rig>") -> Rig:
