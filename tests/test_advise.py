@@ -271,7 +271,9 @@ def test_best_point_margins_and_starts():
     assert [p.rop_m_per_h for p in ranked] == sorted((p.rop_m_per_h for p in ranked), reverse=True)
     assert len(ranked) == int(every.sum())
     from drillsim.advise.recommend import _margins
-    m = {(x.axis, x.direction): x for x in _margins(ds, every, best, ("a", "b"))}
+    none = np.full(safe.shape, "")          # no [limits]
+    m = {(x.axis, x.direction): x for x in _margins(ds, every, best, ("a", "b"), safe, none,
+                                                      None)}
     assert m["rpm", "up"] == Margin("rpm", "up", 0.0, "the edge of the map", True)
     assert m["rpm", "down"] == Margin("rpm", "down", 25.0, "smooth", False)   # 60 RPM swings
     assert m["wob_kn", "up"] == Margin("wob_kn", "up", 2.5, "smooth, stick_slip", False)

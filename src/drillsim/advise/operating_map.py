@@ -320,8 +320,9 @@ def map_dataset(rig: Rig, result: SweepResult, *, rpm: ArrayLike | None = None,
         cell = _cell_figures(result.params_at(index), rec, regime[index])
         for name, value in cell.items():
             figures[name][index] = value
-    figures["max_bit_speed_rpm"] = np.where(
-        drilled, scales.rpm(omega0 + np.asarray(raw["max_dphi"], dtype=float)), np.nan)
+    figures["max_bit_speed_rpm"] = np.where(        # a bit that does not drill turns steadily
+        drilled, scales.rpm(omega0 + np.asarray(raw["max_dphi"], dtype=float)),
+        np.where(regime == "not_drilling", figures["bit_speed_rpm"], np.nan))
     limits = rig.limits
     exceeded = limits_exceeded(limits, coords["rpm"], coords["wob_kn"], figures)
     dims = ("rpm", "wob_kn", START_DIM)
