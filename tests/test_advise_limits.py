@@ -6,10 +6,11 @@ import math
 import numpy as np
 import pytest
 
-pytest.importorskip("xarray")
+xarray = pytest.importorskip("xarray")
 
 from drillsim import advise, field  # noqa: E402
 from drillsim.advise.recommend import default_severity  # noqa: E402
+from drillsim.figures.operating_map import plot_operating_map  # noqa: E402
 from drillsim.field.rig import RigFileError, bundled_rig_path  # noqa: E402
 
 INCH, KW_PER_HP = 0.0254, 0.74569987158227022
@@ -141,6 +142,33 @@ def test_the_worked_case_best_point_on_the_maps_edge_is_flagged_and_limits_move_
     best = rec.best_by_start["near_equilibrium"]
     assert best.rpm <= 200.0 and best.rop_m_per_h <= 60.0
     texts = [m.beyond for m in rec.margins_by_start["near_equilibrium"]]
-    assert any("ROP cap 60 m/h" in t or "rotary-speed range 40 to 200 rpm" in t for t in texts)
+    assert any("ROP cap 60 m/h" in t or "rotary-speed range 40 to 200 RPM" in t for t in texts)
     assert not any(m.open for m in rec.margins_by_start["near_equilibrium"]
                    if m.axis == "rpm" and m.direction == "up")
+
+
+def test_the_report_and_the_picture_in_imperial_units_flag_the_maps_edge(tmp_path):
+    rig = field.load_rig("well-b-pdc-8.5in")
+    ds = advise.operating_map(rig, resolution=(8, 6), revolutions=100, progress=False)
+    rec = advise.recommend(rig, ds)
+    settings = dict(advise.report.QUICK, severity_limit=rec.severity_limit, quick=True,
+                    starts=dict(advise.DEFAULT_STARTS))
+    advice = advise.Advice(rig, ds, rec, [], settings)
+    si, imperial = (advise.report_markdown(advice, units=u) for u in ("si", "imperial"))
+    assert "27.0 klbf" in imperial and "120.0 kN" in si                  # the map's top WOB
+    assert " ft/h" in imperial and " psi" in imperial and " ft lbf" in imperial
+    advice_part = imperial.split("## Recommendation")[1].split("## Read with care")[0]
+    assert not any(unit in advice_part for unit in (" m/h", " MPa", " kN"))
+    line = next(t for t in si.splitlines() if t.startswith("- From 'near_equilibrium' alone"))
+    assert "**on the edge of the map** (highest RPM and highest WOB)" in line
+    assert "widen the rig's [operating] rpm and wob" in line
+    assert "gives no [limits]" in si
+    fig = plot_operating_map(ds, units="imperial")
+    labels = [ax.get_ylabel() for ax in fig.axes] + [ax.get_xlabel() for ax in fig.axes]
+    assert "weight on bit (klbf)" in labels
+    assert any("(ft/h)" in ax.get_ylabel() for ax in fig.axes)              # the colour bar
+    path = advise.write_report(advice, tmp_path, units="imperial")
+    assert "klbf" in path.read_text(encoding="utf-8")
+    with xarray.open_dataset(tmp_path / "operating-map.nc") as back:
+        assert back.attrs["report_units"] == "imperial"
+        assert back["rop_m_per_h"].attrs["units"] == "m/h"

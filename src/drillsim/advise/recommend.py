@@ -139,12 +139,6 @@ class Recommendation:
         """Share of the map's points that are safe."""
         return float(self.safe.mean())
 
-    @property
-    def at_map_edge(self) -> list:
-        """The margins of ``best`` that reach the map's edge with no limit there (open):
-        the window, and perhaps a faster point, go on beyond the range explored."""
-        return [m for m in self.margins if m.open]
-
     def window(self, safe: np.ndarray | None = None) -> list:
         """The safe window as ``(rpm, lowest WOB, highest WOB)`` per RPM with a safe point.
 

@@ -148,18 +148,19 @@ def _margin_text(margins, u):
                      for m in margins)
 
 
-def _edge_text(rec, rig):
-    """The suggestion to widen the range where the best point's window reaches the map's edge."""
-    if not rec.at_map_edge:
-        return []
+def _edge_text(margins):
+    """Where a best point's window reaches the map's edge with no limit there, the suggestion
+    to widen the range ("" if it does not)."""
+    edge = [m for m in margins if m.open]
+    if not edge:
+        return ""
     sides = {("rpm", "down"): "lowest RPM", ("rpm", "up"): "highest RPM",
              ("wob_kn", "down"): "lowest WOB", ("wob_kn", "up"): "highest WOB"}
-    where = " and ".join(sides[m.axis, m.direction] for m in rec.at_map_edge)
-    keys = sorted({"rpm" if m.axis == "rpm" else "wob" for m in rec.at_map_edge})
-    return [f"- **The fastest point is on the edge of the map** ({where}), with no limit of "
-            "the rig there: the window, and perhaps a faster point, go on beyond the range "
-            f"explored. Widen the rig's [operating] {' and '.join(keys)} (or give the "
-            f"rig's [limits]) and map again."]
+    where = " and ".join(sides[m.axis, m.direction] for m in edge)
+    keys = " and ".join(sorted({"rpm" if m.axis == "rpm" else "wob" for m in edge}))
+    return (f"**on the edge of the map** ({where}), with no limit of the rig there: the window, "
+            f"and perhaps a faster point, go on beyond the range explored; widen the rig's "
+            f"[operating] {keys} (or give its [limits]) and map again")
 
 
 def _limits_text(rig, u):
@@ -169,7 +170,7 @@ def _limits_text(rig, u):
                 "ranges, the bit's speed rating, an ROP cap): nothing but the model bounds "
                 "the window."]
     return ["- Respected, from every start: " + "; ".join(
-        rig.limits.describe(name) for name in rig.limits.given() if name != "severity")
+        rig.limits.describe(name, u.system) for name in rig.limits.given() if name != "severity")
         + " (the torque is the mean torque on bit, the bit's speed its peak, the ROP its "
           "mean; drillsim.field.limits)."]
 
@@ -230,7 +231,8 @@ def report_markdown(advice: Advice, image: str | None = IMAGE_NAME, units: str =
                   f"- Margins to the edge of the safe window (the nearest regime edge or "
                   f"limit, and what lies beyond): {_margin_text(rec.margins, u)}.",
                   "- To the paper's lines: " + _line_text(rec.line_margins, u) + ".",
-                  *_edge_text(rec, rig), ""]
+                  *([f"- The fastest point is {_edge_text(rec.margins)}."]
+                    if _edge_text(rec.margins) else []), ""]
         if len(rec.points) > 1:
             cells = [(u('force', p.wob_kn), u('axial_speed', p.rop_m_per_h),
                       u('torque', p.mean_torque_kn_m), u('stress', p.mse_mpa)) for p in rec.points]
@@ -251,7 +253,9 @@ def report_markdown(advice: Advice, image: str | None = IMAGE_NAME, units: str =
         else:
             lines.append(f"- From '{start}' alone: {share:.0f} % of the map is safe; fastest "
                          + _point_text(p, u)
-                         + f"; margins {_margin_text(rec.margins_by_start[start], u)}.")
+                         + f"; margins {_margin_text(rec.margins_by_start[start], u)}"
+                         + (f"; {_edge_text(rec.margins_by_start[start])}"
+                            if _edge_text(rec.margins_by_start[start]) else "") + ".")
     lines += ["", "A point is safe from a start when, run from it, the bit drilled through the "
               f"run and its stick-slip severity (max - min)/(2 mean) of the bit speed was at most "
               f"{rec.severity_limit:g} (for an oscillation still growing, the severity it "

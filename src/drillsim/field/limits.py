@@ -33,6 +33,7 @@ import math
 import numpy as np
 
 from ._checks import check_range
+from .units import to_display
 
 __all__ = ["Limits", "LIMIT_KEYS"]
 
@@ -106,14 +107,18 @@ class Limits:
         return {f.name: getattr(self, f.name) for f in dataclasses.fields(self)
                 if getattr(self, f.name) is not None}
 
-    def describe(self, name: str) -> str:
-        """A limit in words with its value, e.g. ``"top-drive torque 35 kN m"``."""
+    def describe(self, name: str, units: str = "si") -> str:
+        """A limit in words with its value in a unit system of
+        :data:`~drillsim.field.units.SYSTEMS`, e.g. ``"top-drive torque 35 kN m"``."""
         key = next(k for k, spec in LIMIT_KEYS.items() if spec[0] == name)
-        _, _, unit, words = LIMIT_KEYS[key]
+        _, kind, unit, words = LIMIT_KEYS[key]
         value = getattr(self, name)
-        if name in _PAIRS:
-            return f"{words} {value[0]:g} to {value[1]:g} {unit}".rstrip()
-        return f"{words} {value:g} {unit}".rstrip()
+        if kind is None:
+            return f"{words} {value:g}"
+        values, shown = to_display(kind, np.atleast_1d(np.asarray(value, dtype=float)), units,
+                                   unit)
+        shown = "RPM" if shown == "rpm" else shown
+        return f"{words} {' to '.join(f'{v:.4g}' for v in values)} {shown}"
 
     def exceeded(self, *, rpm, wob_kn, torque_kn_m, bit_rpm_peak, rop_m_per_h) -> np.ndarray:
         """Which limit each point exceeds first (``""`` where it is within all).
