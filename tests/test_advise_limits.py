@@ -172,3 +172,22 @@ def test_the_report_and_the_picture_in_imperial_units_flag_the_maps_edge(tmp_pat
     with xarray.open_dataset(tmp_path / "operating-map.nc") as back:
         assert back.attrs["report_units"] == "imperial"
         assert back["rop_m_per_h"].attrs["units"] == "m/h"
+
+
+def test_design_notes_say_why_a_change_moves_nothing():
+    import dataclasses
+
+    rig = field.load_rig("well-b-pdc-8.5in")
+    ds = advise.operating_map(rig, resolution=(6, 5), revolutions=60, progress=False)
+    rec = advise.recommend(rig, ds)
+    b = field.boundaries(rig)
+    moved = dataclasses.replace(b, axial_stability_rpm=b.axial_stability_rpm * 0.95)
+    other = dataclasses.replace(rec, safe_by_start={s: ~v for s, v in rec.safe_by_start.items()})
+    rows = [advise.DesignRow("as designed", b, rec), advise.DesignRow("pipe", b, rec),
+            advise.DesignRow("collars", moved, rec), advise.DesignRow("blades", b, other)]
+    notes = advise.design_notes(rows)
+    assert len(notes) == 2
+    assert notes[0].startswith("**pipe** moves nothing: it leaves the lines where they are")
+    assert notes[1].startswith("**collars** moves the lines, but by less than a step of this "
+                               "6 x 5 grid")
+    assert [name for name, _ in advise.COLUMN_NOTES][-1] == "its window's edges"

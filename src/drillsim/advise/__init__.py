@@ -28,7 +28,7 @@ from .recommend import (DEFAULT_SEVERITY_LIMIT, Margin, OperatingPoint, Recommen
 from .regimes import (DRILLING_REGIMES, FIELD_REGIMES, STEADY_SEVERITY, field_regime,
                       projected_severity)
 from .report import Advice, advise, report_markdown, write_report
-from .sensitivity import DesignRow, design_sensitivity, design_table
+from .sensitivity import COLUMN_NOTES, DesignRow, design_notes, design_sensitivity, design_table
 
 __all__ = ["boundary_agreement", "DEFAULT_RESOLUTION", "DEFAULT_STARTS", "MAP_REVOLUTIONS",
            "MAP_VARIABLES", "check_map_of", "map_axes", "map_dataset", "operating_map",
@@ -36,4 +36,4 @@ __all__ = ["boundary_agreement", "DEFAULT_RESOLUTION", "DEFAULT_STARTS", "MAP_RE
            "Recommendation", "fastest", "recommend", "safe_points", "DRILLING_REGIMES",
            "FIELD_REGIMES", "STEADY_SEVERITY", "field_regime", "projected_severity", "Advice",
            "advise",
-           "report_markdown", "write_report", "DesignRow", "design_sensitivity", "design_table"]
+           "report_markdown", "write_report", "DesignRow", "design_sensitivity", "design_table", "design_notes", "COLUMN_NOTES"]

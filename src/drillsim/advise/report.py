@@ -26,7 +26,7 @@ from ..field.units import check_system, to_display
 from .operating_map import DEFAULT_RESOLUTION, DEFAULT_STARTS, MAP_REVOLUTIONS, operating_map
 from .recommend import default_severity, recommend
 from .regimes import FIELD_REGIMES, STEADY_SEVERITY
-from .sensitivity import design_sensitivity, design_table
+from .sensitivity import COLUMN_NOTES, design_notes, design_sensitivity, design_table
 
 if TYPE_CHECKING:
     import concurrent.futures as cf
@@ -270,7 +270,11 @@ def report_markdown(advice: Advice, image: str | None = IMAGE_NAME, units: str =
         lines += ["## What would change it", "",
                   f"Each design change gets its own map ({d.rpm.size} x {d.wob_kn.size} points "
                   "over the same ranges) and its own recommendation:", "",
-                  design_table(advice.designs, units=units), ""]
+                  design_table(advice.designs, units=units), "",
+                  "The columns: " + "; ".join(f"*{name}*: {text}"
+                                               for name, text in COLUMN_NOTES) + ".", ""]
+        lines += [f"- {note}" for note in design_notes(advice.designs)]
+        lines += [""] if design_notes(advice.designs) else []
     lines += ["## Read with care", "",
               "- The numbers are the model's: one rigid BHA on a torsional spring, a vertical "
               "hole, no damping but the bit's, the drag-bit laws of Detournay & Defourny "

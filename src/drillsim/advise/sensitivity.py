@@ -11,7 +11,10 @@ and the best rate of penetration move, next to the lines.
 from __future__ import annotations
 
 import dataclasses
+import math
 from typing import TYPE_CHECKING
+
+import numpy as np
 
 from .. import _validation as V
 from ..field.boundaries import FieldBoundaries, boundaries
@@ -26,7 +29,22 @@ if TYPE_CHECKING:
     import xarray
     from numpy.typing import ArrayLike
 
-__all__ = ["DesignRow", "design_sensitivity", "design_table"]
+__all__ = ["DesignRow", "design_sensitivity", "design_table", "design_notes", "COLUMN_NOTES"]
+
+#: What each column of :func:`design_table` says, in a driller's words.
+COLUMN_NOTES = (
+    ("drills above", "the wearflat weight: below it the bit only rubs the rock"),
+    ("bounces above", "twice the wearflat weight: above it, below the next column's speed, "
+                      "the bit's axial vibration grows until it leaves the rock (4.20)"),
+    ("smooth above", "the axial-stability speed: above it the axial vibration dies out"),
+    ("safe, every start", "the share of the map's points safe whichever way the bit was "
+                          "started, and within the rig's limits"),
+    ("fastest, every start", "the highest rate of penetration among them, and where"),
+    ("safe from / fastest from", "the same for the one start named"),
+    ("its window's edges", "the lowest RPM of that start's safe window at its fastest point's "
+                           "WOB, and the lowest WOB at its RPM (midway between the last unsafe "
+                           "and the first safe point; 'map edge' where the window reaches it)"),
+)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -95,6 +113,54 @@ def _edges(point, margins, units):
     low, unit = to_display("force", point.wob_kn - wob.value, units, "kN")
     return (f"{point.rpm - rpm.value:.0f} RPM{'' if not rpm.open else ' (map edge)'}, "
             f"{low:.1f} {unit}{'' if not wob.open else ' (map edge)'}")
+
+
+def _same_outcome(a, b):
+    """The two recommendations have the same safe points and the same fastest points."""
+    ra, rb = a.recommendation, b.recommendation
+    return (np.array_equal(ra.safe, rb.safe)
+            and all(np.array_equal(ra.safe_by_start[s], rb.safe_by_start[s]) for s in ra.starts)
+            and [(p.rpm, p.wob_kn) for p in ra.points] == [(p.rpm, p.wob_kn) for p in rb.points]
+            and all((ra.best_by_start[s] is None) == (rb.best_by_start[s] is None)
+                    and (ra.best_by_start[s] is None or (ra.best_by_start[s].rpm,
+                                                         ra.best_by_start[s].wob_kn)
+                         == (rb.best_by_start[s].rpm, rb.best_by_start[s].wob_kn))
+                    for s in ra.starts))
+
+
+def design_notes(rows: list) -> list:
+    """Why a design change moves nothing, for each row whose outcome is the design's own.
+
+    A change whose analytical lines are those of the design as it is (they depend on the
+    bit, the rock and the BHA only: the wearflat weight, the bouncing weight and the
+    axial-stability speed contain neither the string's stiffness ``C`` nor the inertia
+    ``I``) and whose map has the same safe points and fastest points is explained so; a
+    change that moves the lines but not the outcome on the grid is said to, with the grid.
+
+    Returns
+    -------
+    list of str
+        One sentence per such row (Markdown).
+    """
+    rows = list(rows)
+    base, notes = rows[0], []
+    for r in rows[1:]:
+        if not _same_outcome(base, r):
+            continue
+        same_lines = all(math.isclose(getattr(r.boundaries, k), getattr(base.boundaries, k),
+                                      rel_tol=1e-9)
+                         for k in ("not_drilling_wob_kn", "bouncing_wob_kn",
+                                   "axial_stability_rpm"))
+        grid = f"{base.recommendation.rpm.size} x {base.recommendation.wob_kn.size}"
+        if same_lines:
+            notes.append(f"**{r.label}** moves nothing: it leaves the lines where they are (they "
+                         "depend on the bit, the rock and the BHA only, not on the string's "
+                         "stiffness or the time scale it changes), and on this "
+                         f"{grid} grid its safe points and fastest points are the design's own.")
+        else:
+            notes.append(f"**{r.label}** moves the lines, but by less than a step of this "
+                         f"{grid} grid: its safe points and fastest points are the design's own.")
+    return notes
 
 
 def design_table(rows: list, start: str | None = None, units: str = "si") -> str:
