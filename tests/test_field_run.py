@@ -127,3 +127,17 @@ def test_cli_simulate_takes_a_duration_units_and_draws_in_field_units(capsys, tm
 def test_cli_refuses_bad_field_options_in_one_line(capsys, args, fragment):
     code, out, err = _run_cli(capsys, "simulate", *args)
     assert code == 2 and fragment in err and out == ""
+
+
+def test_the_arrays_of_a_run_in_imperial_units():
+    run = field.simulate(RIG, "5 s", rpm=200, wob=50)
+    phys = run.to_physical()
+    imperial = phys.converted("imperial")
+    assert {k: u for k, (_, u) in imperial.items()} == {
+        "time_s": "s", "bit_speed_rpm": "rpm", "rop_m_per_h": "ft/h", "wob_kn": "klbf",
+        "torque_kn_m": "ft lbf", "depth_of_cut_mm": "in"}
+    np.testing.assert_allclose(imperial["wob_kn"][0], phys.wob_kn / 4.4482216152605, rtol=1e-12)
+    np.testing.assert_allclose(imperial["rop_m_per_h"][0], phys.rop_m_per_h / 0.3048, rtol=1e-12)
+    np.testing.assert_allclose(imperial["depth_of_cut_mm"][0], phys.depth_of_cut_mm / 25.4,
+                               rtol=1e-12)
+    assert phys.converted("si")["torque_kn_m"][1] == "kN m"

@@ -585,6 +585,18 @@ class PhysicalRun:
     torque_kn_m: np.ndarray
     depth_of_cut_mm: np.ndarray
 
+    def converted(self, units: str = "si") -> dict:
+        """The arrays in a unit system of :data:`drillsim.field.units.SYSTEMS`:
+        ``{field: (array, unit)}`` (``"imperial"``: klbf, ft lbf, ft/h, in; the summary's
+        own is :meth:`drillsim.field.FieldResults.converted`)."""
+        from .field.units import to_display
+
+        kinds = {"time_s": ("time", "s"), "bit_speed_rpm": ("rotary_speed", "rpm"),
+                 "rop_m_per_h": ("axial_speed", "m/h"), "wob_kn": ("force", "kN"),
+                 "torque_kn_m": ("torque", "kN m"), "depth_of_cut_mm": ("depth_of_cut", "mm")}
+        return {name: to_display(kind, getattr(self, name), units, unit)
+                for name, (kind, unit) in kinds.items() if getattr(self, name) is not None}
+
 
 def to_physical(result: SimulationResult, start: float | None = None) -> PhysicalRun:
     """A run's summary and arrays in field units (its parameters need physical scales).
