@@ -449,7 +449,7 @@ def test_cli_advise_runs_and_prints_the_report_path(tmp_path, capsys, tiny_quick
     out = capsys.readouterr().out.splitlines()
     assert out[0].startswith("drillsim advise: 8 1/2 in five-blade PDC bit on the drill string")
     assert out[-1] == (f"wrote {(tmp_path / 'advice' / 'report.md').resolve()} "
-                       "(with operating-map.png and operating-map.nc beside it)")
+                       "(with report.html, operating-map.png and operating-map.nc beside it)")
 
 
 @pytest.mark.slow

@@ -1,6 +1,7 @@
 """The rig's limits (issue 22, item 2): the [limits] table, and recommendations that never
 exceed them, on three rigs drawn from published ranges."""
 
+import base64
 import math
 
 import numpy as np
@@ -191,3 +192,51 @@ def test_design_notes_say_why_a_change_moves_nothing():
     assert notes[1].startswith("**collars** moves the lines, but by less than a step of this "
                                "6 x 5 grid")
     assert [name for name, _ in advise.COLUMN_NOTES][-1] == "its window's edges"
+
+
+def test_the_html_report_is_self_contained_and_says_what_the_markdown_says(tmp_path):
+    from html.parser import HTMLParser
+
+    rig = field.load_rig("well-b-pdc-8.5in")
+    ds = advise.operating_map(rig, resolution=(6, 5), revolutions=60, progress=False)
+    rec = advise.recommend(rig, ds)
+    settings = dict(advise.report.QUICK, severity_limit=rec.severity_limit, quick=True,
+                    starts=dict(advise.DEFAULT_STARTS))
+    rows = advise.design_sensitivity(rig, rpm=ds["rpm"].values, wob=ds["wob_kn"].values,
+                                     revolutions=60, progress=False, base_map=ds)
+    advice = advise.Advice(rig, ds, rec, rows, settings)
+    advise.write_report(advice, tmp_path)
+    page = (tmp_path / "report.html").read_text(encoding="utf-8")
+    markdown = (tmp_path / "report.md").read_text(encoding="utf-8")
+
+    class Check(HTMLParser):
+        void = {"meta", "img", "br"}
+
+        def __init__(self):
+            super().__init__()
+            self.stack, self.images, self.text = [], [], []
+
+        def handle_starttag(self, tag, attrs):
+            if tag == "img":
+                self.images.append(dict(attrs)["src"])
+            elif tag not in self.void:
+                self.stack.append(tag)
+
+        def handle_endtag(self, tag):
+            assert self.stack.pop() == tag
+
+        def handle_data(self, data):
+            self.text.append(data)
+
+    check = Check()
+    check.feed(page)
+    assert check.stack == []                                    # every tag closed
+    png = (tmp_path / "operating-map.png").read_bytes()
+    assert check.images == ["data:image/png;base64," + base64.b64encode(png).decode()]
+    assert page.count("<table>") == sum(1 for i, line in enumerate(markdown.splitlines())
+                                        if line.startswith("|") and
+                                        not markdown.splitlines()[i - 1].startswith("|"))
+    text = " ".join(" ".join(check.text).split())
+    assert "**" not in text and 'src="operating-map.png"' not in page
+    for number in ("32.4 kN", "175 RPM", "4.21 s"):
+        assert number in text and number in markdown

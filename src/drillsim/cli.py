@@ -747,7 +747,7 @@ def _add_advise(sub):
 
 def _advise(args):
     from .advise import advise, write_report
-    from .advise.report import IMAGE_NAME, MAP_NAME
+    from .advise.report import HTML_NAME, IMAGE_NAME, MAP_NAME
     from .field import load_rig
 
     out = V.output_directory("--out", args.out)
@@ -766,7 +766,7 @@ def _advise(args):
         f"fastest safe point {best.rpm:.0f} RPM, {wob:.1f} {w_unit}, {rop:.1f} {r_unit}"
         if best else "no point is safe from every start (the report says what each start "
                      "allows)"))
-    print(f"wrote {path} (with {IMAGE_NAME} and {MAP_NAME} beside it)")
+    print(f"wrote {path} (with {HTML_NAME}, {IMAGE_NAME} and {MAP_NAME} beside it)")
     return 0
 
 

@@ -1,4 +1,4 @@
-"""The whole advice for a rig, and its one-page report (Markdown with the map's picture).
+"""The whole advice for a rig, and its one-page report (Markdown and HTML, with the map's picture).
 
 :func:`advise` computes the operating map of a rig over its ``[operating]`` ranges,
 the recommendation at a severity limit and the design-sensitivity table;
@@ -11,6 +11,7 @@ so it sits above the figures; the rest of :mod:`drillsim.advise` does not draw.
 from __future__ import annotations
 
 import dataclasses
+import io
 import math
 import os
 from pathlib import Path
@@ -23,6 +24,7 @@ from ..field.boundaries import boundaries
 from ..field.rig import Rig
 from ..field.sensitivity import DEFAULT_CHANGES
 from ..field.units import check_system, to_display
+from .html import markdown_to_html
 from .operating_map import DEFAULT_RESOLUTION, DEFAULT_STARTS, MAP_REVOLUTIONS, operating_map
 from .recommend import default_severity, recommend
 from .regimes import FIELD_REGIMES, STEADY_SEVERITY
@@ -35,10 +37,12 @@ if TYPE_CHECKING:
     from ..sweep.engine import SweepProgress
 
 __all__ = ["Advice", "advise", "report_markdown", "write_report", "QUICK", "FULL",
-           "REPORT_NAME", "IMAGE_NAME", "MAP_NAME"]
+           "REPORT_NAME", "IMAGE_NAME", "MAP_NAME", "HTML_NAME"]
 
 #: The file names written by :func:`write_report`.
 REPORT_NAME, IMAGE_NAME, MAP_NAME = "report.md", "operating-map.png", "operating-map.nc"
+#: The self-contained HTML page of the report (its picture embedded).
+HTML_NAME = "report.html"
 
 #: Resolutions and revolutions (the map, the maps of the design changes, revolutions).
 FULL = {"resolution": (DEFAULT_RESOLUTION, DEFAULT_RESOLUTION), "design_resolution": (20, 20),
@@ -295,7 +299,10 @@ def _line_text(m, u):
 
 
 def write_report(advice: Advice, out: str | os.PathLike, units: str = "si") -> Path:
-    """Write ``report.md``, ``operating-map.png`` and ``operating-map.nc`` into ``out``.
+    """Write ``report.md``, ``report.html``, ``operating-map.png`` and ``operating-map.nc``.
+
+    ``report.html`` is the same report as one self-contained page, the picture embedded
+    (:mod:`drillsim.advise.html`).
 
     Parameters
     ----------
@@ -320,10 +327,16 @@ def write_report(advice: Advice, out: str | os.PathLike, units: str = "si") -> P
     out.mkdir(parents=True, exist_ok=True)
     fig = plot_operating_map(advice.map, severity_limit=advice.recommendation.severity_limit,
                              units=units)
-    fig.savefig(out / IMAGE_NAME, dpi=110)
+    picture = io.BytesIO()
+    fig.savefig(picture, format="png", dpi=110)
+    (out / IMAGE_NAME).write_bytes(picture.getvalue())
     tmp = out / f".tmp-{os.getpid()}-{MAP_NAME}"
     advice.map.assign_attrs(report_units=units).to_netcdf(tmp)
     os.replace(tmp, out / MAP_NAME)
     path = out / REPORT_NAME
-    path.write_text(report_markdown(advice, IMAGE_NAME, units), encoding="utf-8")
+    text = report_markdown(advice, IMAGE_NAME, units)
+    path.write_text(text, encoding="utf-8")
+    page = markdown_to_html(text, f"drillsim advise: {advice.rig.name or 'a rig'}",
+                            {IMAGE_NAME: picture.getvalue()})
+    (out / HTML_NAME).write_text(page, encoding="utf-8")
     return path.resolve()
