@@ -131,8 +131,8 @@ def test_unit_systems_give_every_kind_and_convert_exactly():
         for kind in units.SYSTEMS[system]:
             value, unit = units.to_display(kind, 1.0, system)
             assert value > 0 and unit == units.display_unit(kind, system)
-    assert units.to_display("force", 4448.2216152605, "imperial") == \
-        pytest.approx((1.0, "klbf"), rel=1e-12)
+    value, unit = units.to_display("force", 4448.2216152605, "imperial")
+    assert unit == "klbf" and value == pytest.approx(1.0, rel=1e-12)
     assert units.to_display("torque", 1.0, "imperial", "kN m")[0] == \
         pytest.approx(1e3 / (FOOT * LBF), rel=1e-12)
     assert units.to_display("axial_speed", 30.0, "Imperial", "m/h")[0] == \

@@ -167,6 +167,35 @@ def _edge_text(margins):
             f"[operating] {keys} (or give its [limits]) and map again")
 
 
+def _startup_text(rec, kicks):
+    """How to start: at the points where one start is safe and another is not, which one.
+
+    The map's starts are the bit's speed when the run begins with the weight on: near the
+    set speed (the bit brought up to speed before it is loaded) or nearly stopped (loaded
+    first, or caught in a stick).  The model has no time-varying weight on bit, so this is
+    what those starts do, not a simulated sequence of spinning up and loading.
+    """
+    starts = rec.starts
+    if len(starts) < 2:
+        return []
+    safe = np.stack([rec.safe_by_start[s] for s in starts], axis=-1)
+    split = safe.any(axis=-1) & ~safe.all(axis=-1)
+    if not split.any():
+        return []
+    counts = {s: int(np.sum(split & safe[..., k])) for k, s in enumerate(starts)}
+    parts = ", ".join(f"from '{s}' at {n}" for s, n in counts.items())
+    first = max(counts, key=counts.get)
+    speeds = ", ".join(f"'{s}' at {1 + kicks[s]:g} x the set speed" for s in starts)
+    return ["## Starting up", "",
+            f"At {int(split.sum())} points one start is safe and another is not: the point "
+            f"is safe {parts}. How the bit is started matters there, and started "
+            f"'{first}' it is safe most often. Each start is a run that begins with the weight "
+            f"on and the bit turning at a speed ({speeds}): a start near the set speed is a "
+            "bit brought up to speed before it is loaded, a slow one a bit loaded before it "
+            "turns or caught in a stick. The model has no changing weight on bit, so a ramp "
+            "of the weight or of the speed set-point was not simulated.", ""]
+
+
 def _limits_text(rig, u):
     """The rig's limits, as the report states them."""
     if rig.limits is None or not rig.limits.given():
@@ -222,8 +251,9 @@ def report_markdown(advice: Advice, image: str | None = IMAGE_NAME, units: str =
     for k, start in enumerate(starts):
         lines.append(f"- From '{start}': {_counts(ds, k)}.")
     lines += [f"- The starts' regimes differ at {int(ds['starts_differ'].sum())} of "
-              f"{ds['starts_differ'].size} points (dots on the map).", "",
-              f"## Recommendation (severity at most {rec.severity_limit:g})", ""]
+              f"{ds['starts_differ'].size} points (dots on the map).", ""]
+    lines += _startup_text(rec, s["starts"])
+    lines += [f"## Recommendation (severity at most {rec.severity_limit:g})", ""]
     lines += _limits_text(rig, u) + [""]
     if rec.best is None:
         lines += ["**No point of the map is safe from every start**: each point either bounces, "
