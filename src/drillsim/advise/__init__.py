@@ -21,8 +21,8 @@ See ``docs/drillers.md``.
 
 from .agreement import boundary_agreement
 from .operating_map import (DEFAULT_RESOLUTION, DEFAULT_STARTS, MAP_REVOLUTIONS, MAP_VARIABLES,
-                            check_map_of, map_axes, map_dataset, operating_map, operating_sweep,
-                            severity)
+                            check_map_of, limits_exceeded, map_axes, map_dataset, operating_map,
+                            operating_sweep, severity)
 from .recommend import (DEFAULT_SEVERITY_LIMIT, Margin, OperatingPoint, Recommendation, fastest,
                         recommend, safe_points)
 from .regimes import (DRILLING_REGIMES, FIELD_REGIMES, STEADY_SEVERITY, field_regime,
@@ -35,5 +35,5 @@ __all__ = ["boundary_agreement", "DEFAULT_RESOLUTION", "DEFAULT_STARTS", "MAP_RE
            "operating_sweep", "severity", "DEFAULT_SEVERITY_LIMIT", "Margin", "OperatingPoint",
            "Recommendation", "fastest", "recommend", "safe_points", "DRILLING_REGIMES",
            "FIELD_REGIMES", "STEADY_SEVERITY", "field_regime", "projected_severity", "Advice",
-           "advise",
-           "report_markdown", "write_report", "DesignRow", "design_sensitivity", "design_table", "design_notes", "COLUMN_NOTES"]
+           "advise", "report_markdown", "write_report", "DesignRow", "design_sensitivity",
+           "design_table", "design_notes", "COLUMN_NOTES", "limits_exceeded"]

@@ -224,7 +224,8 @@ def _margins(ds, allowed, point, starts, safe_regime, exceeded, limits):
                 k += step
             bound = _range_bound(limits, axis, direction)
             if not 0 <= k + step < line.size:       # the window reaches the map's edge
-                if bound is not None and abs(bound - coord[k]) <= abs(coord[1] - coord[0]):
+                grid_step = abs(coord[1] - coord[0]) if coord.size > 1 else 0.0
+                if bound is not None and abs(bound - coord[k]) <= grid_step:
                     out.append(Margin(axis, direction, float(abs(bound - coord[pos])),
                                       limits.describe(axis), False))
                 else:

@@ -232,8 +232,8 @@ def report_markdown(advice: Advice, image: str | None = IMAGE_NAME, units: str =
         f"- String stiffness C = {rig.stiffness:.1f} N m/rad, BHA inertia I = {rig.inertia:.1f} "
         f"kg m^2 and mass M = {rig.mass:.0f} kg; the groups n = {g.n}, psi = {g.psi:.3g}, "
         f"beta = {g.beta:.3g}, lam = {g.lam:.4g}.",
-        f"- The bit drills above **{u('force', b.not_drilling_wob_kn)}** (the wearflat weight); below "
-        f"**{b.axial_stability_rpm:.0f} RPM** it vibrates axially and bounces above "
+        f"- The bit drills above **{u('force', b.not_drilling_wob_kn)}** (the wearflat weight); "
+        f"below **{b.axial_stability_rpm:.0f} RPM** it vibrates axially and bounces above "
         f"**{u('force', b.bouncing_wob_kn)}**; above that speed the axial vibration dies out "
         "(the paper's lines, section 4.3 and (4.20)).",
         f"- beta = {b.beta:.3g}: " + ("above 1, the torsional motion is damped at every speed "
