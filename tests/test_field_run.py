@@ -141,3 +141,34 @@ def test_the_arrays_of_a_run_in_imperial_units():
     np.testing.assert_allclose(imperial["depth_of_cut_mm"][0], phys.depth_of_cut_mm / 25.4,
                                rtol=1e-12)
     assert phys.converted("si")["torque_kn_m"][1] == "kN m"
+
+
+def test_the_envelope_is_the_least_mean_and_largest_of_each_stretch():
+    from drillsim.field.plot import envelope
+
+    rng = np.random.default_rng(5)
+    t = np.sort(rng.uniform(0, 10, 1000))
+    v = rng.normal(size=t.size)
+    centre, low, mean, high = envelope(t, v, 7)
+    edges = np.linspace(t[0], t[-1], 8)
+    for k in range(7):
+        inside = (t >= edges[k]) & ((t < edges[k + 1]) | (k == 6))
+        assert low[k] == v[inside].min() and high[k] == v[inside].max()
+        assert mean[k] == pytest.approx(v[inside].mean(), rel=1e-12)
+        assert centre[k] == pytest.approx(0.5 * (edges[k] + edges[k + 1]), rel=1e-12)
+
+
+def test_a_long_run_is_drawn_as_envelopes_with_a_zoom_in_its_units():
+    from drillsim.field.plot import plot_field_run
+
+    run = field.simulate(RIG, "60 s", rpm=60, wob=50)
+    fig = plot_field_run(run, "imperial")
+    labels = [ax.get_ylabel() for ax in fig.axes if ax.get_ylabel()]
+    assert labels == ["ROP (ft/h)", "bit speed (RPM)", "torque on bit (ft lbf)",
+                      "weight on bit (klbf)"]
+    whole, zoom = fig.axes[0], fig.axes[1]
+    assert len(whole.collections) >= 1                         # the envelope's band
+    period = 2 * math.pi * run.params.scales.time
+    lo, hi = zoom.get_xlim()
+    assert hi == pytest.approx(60.0, rel=1e-9) and hi - lo == pytest.approx(3 * period, rel=0.01)
+    assert "60 RPM and 11.2 klbf, 60 s simulated" in fig.get_suptitle()

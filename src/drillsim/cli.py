@@ -363,7 +363,7 @@ def _simulate(args):
                 print(f"  {text:25s} {value:.4g} {unit}".rstrip())
             if field.notes():
                 print(f"  {'note':25s} {field.notes()}")
-    written = _write_run(result, plot, out, field=rig is not None)
+    written = _write_run(result, plot, out, units=args.units if rig is not None else None)
     for path in written:
         print(f"wrote {path}", file=sys.stderr if args.json else sys.stdout)
     return 0 if result.success else 1
@@ -389,12 +389,18 @@ def _json_safe(value):
     return value
 
 
-def _write_run(result, plot, out, field=False):
-    """Write ``--plot`` (in field units with a rig) and ``--out`` (each complete or not at
-    all); returns the paths."""
+def _write_run(result, plot, out, units=None):
+    """Write ``--plot`` (in field units of the system ``units`` with a rig: envelopes and a
+    zoom on the end, :func:`drillsim.field.plot.plot_field_run`) and ``--out`` (each complete
+    or not at all); returns the paths."""
     written = []
     if plot is not None:
-        result.plot(field=field).savefig(plot, dpi=130)
+        if units is None:
+            result.plot().savefig(plot, dpi=130)
+        else:
+            from .field.plot import plot_field_run
+
+            plot_field_run(result, units).savefig(plot, dpi=130)
         written.append(plot.resolve())
     if out is not None:
         if out.suffix.lower() == ".nc":

@@ -17,7 +17,9 @@
 - :mod:`~drillsim.field.sensitivity`: design steps and the groups they give;
 - :mod:`~drillsim.field.growth`: whether a run's oscillation still grows, and to what;
 - :mod:`~drillsim.field.run`: :func:`simulate`, a run of a rig's operating point for a
-  duration with its unit (``"60 s"``, ``"300 rev"``).
+  duration with its unit (``"60 s"``, ``"300 rev"``);
+- :mod:`~drillsim.field.plot`: :func:`~drillsim.field.plot.plot_field_run`, a run in field
+  units, readable over a long run (envelopes, a zoom on its end).
 
 See ``docs/units.md`` and ``docs/drillers.md``.
 """
