@@ -303,7 +303,11 @@ def report_markdown(advice: Advice, image: str | None = IMAGE_NAME, units: str =
         d = advice.designs[0].recommendation
         lines += ["## What would change it", "",
                   f"Each design change gets its own map ({d.rpm.size} x {d.wob_kn.size} points "
-                  "over the same ranges) and its own recommendation:", "",
+                  "over the same ranges) and its own recommendation"
+                  + ("" if (d.rpm.size, d.wob_kn.size) == (rec.rpm.size, rec.wob_kn.size) else
+                     f"; the first row is the design as it is on that grid, so its shares and "
+                     f"edges differ from those above ({rec.rpm.size} x {rec.wob_kn.size} "
+                     "points) by up to a grid step") + ":", "",
                   design_table(advice.designs, units=units), "",
                   "The columns: " + "; ".join(f"*{name}*: {text}"
                                                for name, text in COLUMN_NOTES) + ".", ""]
