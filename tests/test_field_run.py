@@ -172,3 +172,18 @@ def test_a_long_run_is_drawn_as_envelopes_with_a_zoom_in_its_units():
     lo, hi = zoom.get_xlim()
     assert hi == pytest.approx(60.0, rel=1e-9) and hi - lo == pytest.approx(3 * period, rel=0.01)
     assert "60 RPM and 11.2 klbf, 60 s simulated" in fig.get_suptitle()
+
+
+def test_cli_out_holds_the_summary_in_the_units_asked(capsys, tmp_path):
+    xarray = pytest.importorskip("xarray")
+    out = tmp_path / "run.nc"
+    code, _, _ = _run_cli(capsys, "simulate", "--rig", "well-b-pdc-8.5in", "--rpm", "200",
+                          "--wob", "50", "--duration", "10s", "--units", "imperial",
+                          "--out", str(out))
+    assert code == 0
+    with xarray.open_dataset(out) as ds:
+        assert ds.attrs["field_imperial_rop_units"] == "ft/h"
+        assert ds.attrs["field_imperial_mean_torque_units"] == "ft lbf"
+        assert ds.attrs["field_imperial_rop"] == pytest.approx(
+            ds.attrs["field_rop_m_per_h"] / 0.3048, rel=1e-12)
+        assert ds.attrs["field_imperial_wob"] == pytest.approx(50 / 4.4482216152605, rel=1e-12)

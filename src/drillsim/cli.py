@@ -391,8 +391,9 @@ def _json_safe(value):
 
 def _write_run(result, plot, out, units=None):
     """Write ``--plot`` (in field units of the system ``units`` with a rig: envelopes and a
-    zoom on the end, :func:`drillsim.field.plot.plot_field_run`) and ``--out`` (each complete
-    or not at all); returns the paths."""
+    zoom on the end, :func:`drillsim.field.plot.plot_field_run`) and ``--out`` (its netCDF
+    attributes hold the summary in ``units`` too: :meth:`~drillsim.field.FieldResults.attributes`;
+    each complete or not at all); returns the paths."""
     written = []
     if plot is not None:
         if units is None:
@@ -406,7 +407,10 @@ def _write_run(result, plot, out, units=None):
         if out.suffix.lower() == ".nc":
             tmp = out.with_name(f".tmp-{os.getpid()}-{out.name}")
             try:
-                result.to_xarray().to_netcdf(tmp)
+                ds = result.to_xarray()
+                if units not in (None, "si"):      # the summary in --units too
+                    ds.attrs.update(result.to_physical().summary.attributes(units))
+                ds.to_netcdf(tmp)
                 os.replace(tmp, out)
             finally:
                 tmp.unlink(missing_ok=True)

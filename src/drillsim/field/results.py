@@ -111,6 +111,18 @@ class FieldResults:
         return {name: U.to_display(kind, getattr(self, name), system, unit)
                 for name, kind, unit in _QUANTITIES}
 
+    def attributes(self, units: str) -> dict:
+        """The figures of :meth:`converted` as dataset attributes: ``field_<units>_<name>``
+        and ``field_<units>_<name>_units`` (``name`` without the SI unit of the field's
+        name: ``field_imperial_rop = 61.5``, ``field_imperial_rop_units = "ft/h"``)."""
+        system = U.check_system(units)
+        out = {}
+        for name, (value, unit) in self.converted(system).items():
+            plain = _PLAIN[name]
+            out[f"field_{system}_{plain}"] = float(value)
+            out[f"field_{system}_{plain}_units"] = unit
+        return out
+
     def notes(self) -> str:
         """What to read with care: bounced, not drilling, or still growing (empty if none)."""
         if self.bounced:
@@ -129,6 +141,10 @@ _QUANTITIES = (("rpm", "rotary_speed", "rpm"), ("wob_kn", "force", "kN"),
                ("depth_of_cut_mm", "depth_of_cut", "mm"), ("mean_wob_kn", "force", "kN"),
                ("mean_torque_kn_m", "torque", "kN m"), ("mse_mpa", "stress", "MPa"),
                ("duration_s", "time", "s"))
+#: The fields' names without their SI unit, for :meth:`FieldResults.attributes`.
+_PLAIN = {"rpm": "rpm", "wob_kn": "wob", "bit_speed_rpm": "bit_speed", "rop_m_per_h": "rop",
+          "depth_of_cut_mm": "depth_of_cut", "mean_wob_kn": "mean_wob",
+          "mean_torque_kn_m": "mean_torque", "mse_mpa": "mse", "duration_s": "duration"}
 
 
 def mechanical_specific_energy(*, wob: float, torque: float, bit_speed: float, rop: float,
