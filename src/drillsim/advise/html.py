@@ -18,7 +18,7 @@ import re
 
 __all__ = ["markdown_to_html", "STYLE"]
 
-#: The page's style sheet: readable on a screen and on paper.
+#: The page's style sheet, readable on a screen and on paper.
 STYLE = """
 body { font-family: sans-serif; max-width: 70em; margin: 2em auto; padding: 0 1em;
        line-height: 1.45; color: #222; }

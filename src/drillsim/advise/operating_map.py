@@ -372,13 +372,14 @@ def limits_exceeded(limits: Limits | None, rpm: ArrayLike, wob: ArrayLike,
         None: nothing is exceeded.
     rpm, wob : sequence of float
         The map's axes [rev/min], [kN].
-    figures : mapping
-        ``mean_torque_kn_m``, ``max_bit_speed_rpm`` and ``rop_m_per_h`` over
-        ``(rpm, wob_kn, start)`` (a map's variables, or the arrays they are made of).
+    figures : dict
+        ``mean_torque_kn_m``, ``max_bit_speed_rpm`` and ``rop_m_per_h``, each over the
+        map's three dimensions (a map's variables, or the arrays they are made of).
 
     Returns
     -------
-    ndarray of str, shape (rpm, wob_kn, start)
+    ndarray of str
+        Over the map's dimensions ``rpm``, ``wob_kn`` and ``start``.
     """
     shape = np.shape(figures["rop_m_per_h"])
     if limits is None:

@@ -391,15 +391,15 @@ def _head(name, key, system):
 def results_table(points: Iterable, units: str = "si") -> str:
     """:class:`FieldResults` as a Markdown table, one row per point, in a unit system.
 
+    A point that bounced is marked (its figures are up to the bounce), one that
+    does not drill shows its infinite MSE as ``inf``, and one whose oscillation was
+    still growing says what it grows to.
+
     Parameters
     ----------
     points : iterable of FieldResults
     units : str
         ``"si"`` or ``"imperial"`` (:meth:`FieldResults.converted`).
-
-    A point that bounced is marked (its figures are up to the bounce), one that
-    does not drill shows its infinite MSE as ``inf``, and one whose oscillation was
-    still growing says what it grows to.
     """
     points = list(points)
     system = U.check_system(units)

@@ -93,7 +93,7 @@ ALIASES = {
     "power": {"horsepower": "hp"},
 }
 
-#: The unit systems of the output: kind -> the unit results are given in.
+#: The unit each kind of result is given in, per unit system (``"si"``, ``"imperial"``).
 SYSTEMS = {
     "si": {"length": "m", "diameter": "mm", "depth_of_cut": "mm", "time": "s", "mass": "kg",
            "force": "kN", "torque": "kN m", "stress": "MPa", "density": "kg/m^3",

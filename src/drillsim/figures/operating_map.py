@@ -116,6 +116,8 @@ def plot_operating_map(ds: xarray.Dataset, severity_limit: float | None = None,
                        fig: Figure | None = None, units: str = "si") -> Figure:
     """Draw an operating map (module docstring); returns the :class:`~matplotlib.figure.Figure`.
 
+    The safe windows are within the rig's limits too (the map's ``limit_exceeded``).
+
     Parameters
     ----------
     ds : xarray.Dataset
@@ -128,8 +130,6 @@ def plot_operating_map(ds: xarray.Dataset, severity_limit: float | None = None,
         Where to draw (default a new one).
     units : str
         ``"si"`` (kN, m/h) or ``"imperial"`` (klbf, ft/h) on the axes and the colour bar.
-
-    The safe windows are within the rig's ``[limits]`` too (the map's ``limit_exceeded``).
     """
     from matplotlib.patches import Patch
 
