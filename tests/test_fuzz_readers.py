@@ -14,7 +14,7 @@ from hypothesis import strategies as st
 from drillsim import Params
 from drillsim._untrusted import MAX_DEPTH, NpzReader, loads_json, loads_toml
 from drillsim.field import RigFileError, Rig, bundled_rig_path, load_rig, loads_rig
-from drillsim.sweep import SerialExecutor, SweepResult, sweep
+from drillsim.sweeps import SerialExecutor, SweepResult, sweep
 
 FUZZ = settings(max_examples=60, deadline=None,
                 suppress_health_check=[HealthCheck.function_scoped_fixture])

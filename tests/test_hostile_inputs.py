@@ -13,7 +13,7 @@ import pytest
 from drillsim import Params
 from drillsim.cli import main
 from drillsim.field import RigFileError, bundled_rig_path, load_rig, loads_rig
-from drillsim.sweep import SerialExecutor, StoreError, SweepResult, sweep
+from drillsim.sweeps import SerialExecutor, StoreError, SweepResult, sweep
 
 FIG6 = Params(n=6, psi=63.1, beta=0.276, lam=2.0, W0=3.0, omega0=4.0)
 QUIET = dict(progress=False, executor=SerialExecutor())

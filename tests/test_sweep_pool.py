@@ -12,8 +12,8 @@ import time
 import pytest
 
 from drillsim import Params
-from drillsim.sweep import SerialExecutor, sweep
-from drillsim.sweep import engine
+from drillsim.sweeps import SerialExecutor, sweep
+from drillsim.sweeps import engine
 
 FIG6 = Params(n=6, psi=63.1, beta=0.276, lam=2.0, W0=3.0, omega0=4.0)
 GRID = dict(W0=[2.5 + 0.3 * i for i in range(12)], lam=[0.2 + 0.2 * j for j in range(10)],

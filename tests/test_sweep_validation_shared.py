@@ -6,7 +6,7 @@ import pytest
 
 from drillsim import Params, simulate
 from drillsim.cli import main
-from drillsim.sweep import SerialExecutor, sweep
+from drillsim.sweeps import SerialExecutor, sweep
 
 FIG11 = Params.preset("fig11")
 

@@ -595,6 +595,18 @@ class PhysicalRun(Display):
         "depth_of_cut_mm": Quantity("mm", "depth of cut per bit revolution", ("time_s",)),
     }
 
+    def converted(self, units: str = "si") -> dict:
+        """The arrays in a unit system of :data:`drillsim.field.units.SYSTEMS`:
+        ``{field: (array, unit)}`` (``"imperial"``: klbf, ft lbf, ft/h, in; the summary's
+        own is :meth:`drillsim.field.FieldResults.converted`)."""
+        from .field.units import to_display
+
+        kinds = {"time_s": ("time", "s"), "bit_speed_rpm": ("rotary_speed", "rpm"),
+                 "rop_m_per_h": ("axial_speed", "m/h"), "wob_kn": ("force", "kN"),
+                 "torque_kn_m": ("torque", "kN m"), "depth_of_cut_mm": ("depth_of_cut", "mm")}
+        return {name: to_display(kind, getattr(self, name), units, unit)
+                for name, (kind, unit) in kinds.items() if getattr(self, name) is not None}
+
 
 def to_physical(result: SimulationResult, start: float | None = None) -> PhysicalRun:
     """A run's summary and arrays in field units (its parameters need physical scales).
@@ -620,6 +632,7 @@ def to_physical(result: SimulationResult, start: float | None = None) -> Physica
         When ``result.params.scales`` is None (the message says how to get scales),
         or there is nothing to average.
     """
+    from .field.growth import run_growth
     from .field.results import field_results, result_in_field_units
     from .result import SimulationResult
 
@@ -633,7 +646,9 @@ def to_physical(result: SimulationResult, start: float | None = None) -> Physica
         if start is not None or result.status == Status.NOT_DRILLING:
             summary = result_in_field_units(result, 0.0 if start is None else start)
         else:
-            summary = field_results(result.params, **_exact_means(result))
+            means = _exact_means(result)
+            summary = field_results(result.params, **means,
+                                    growth=run_growth(result, severity=means["severity"]))
     elif start is not None:
         raise ValueError(f"to_physical(start=...): a summary in field units is for the full "
                          f"model only (this run is of the {result.model!r} model)")

@@ -1,4 +1,4 @@
-"""Imported by the fork server of a sweep's pool (:func:`drillsim.sweep.engine.pool_context`)
+"""Imported by the fork server of a sweep's pool (:func:`drillsim.sweeps.engine.pool_context`)
 before it forks any worker: drillsim is imported and its compiled kernels are loaded (or
 compiled) once, by a tiny run, so that every worker forked from the server starts warm."""
 
