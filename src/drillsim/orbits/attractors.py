@@ -42,6 +42,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..events import Status
 from ..model import simulate_fixed
 from ..params import Params
 from .hysteresis import _check_sweep, hysteresis
@@ -191,7 +192,7 @@ def _add(here, measured, name, settled):
 
 def _measured(run, settle, measure):
     return run.continue_to(t_end=settle + measure, record_every=1) \
-        if run.status == "finished" else run
+        if run.status == Status.FINISHED else run
 
 
 def attractors(params: Params, parameter: str, values: ArrayLike, *, seeds: int = 3,

@@ -204,7 +204,7 @@ def make_section(params: Params, model: str = "full", dt: float | None = None,
     V.choice("model", model, MODELS)
     V.choice("law", law, LAWS)
     V.choice("cutoff", cutoff, CUTOFFS)
-    if model == "full" and (law, cutoff) != ("analytical", "omega_s"):
+    if model == Model.FULL and (law, cutoff) != ("analytical", "omega_s"):
         raise ValueError(f"law = {law!r} and cutoff = {cutoff!r} are options of the reduced "
                          "model; the full model has no law to choose (give model='reduced', "
                          "or leave them out)")
@@ -215,7 +215,7 @@ def make_section(params: Params, model: str = "full", dt: float | None = None,
             not 1 <= cycles <= MAX_CYCLES:
         raise ValueError(f"cycles must be an integer in [1, {MAX_CYCLES}], got {cycles!r}")
     cycles = int(cycles)
-    if cycles > 1 and model != "full":
+    if cycles > 1 and model != Model.FULL:
         raise ValueError(f"cycles = {cycles} needs model = 'full': the reduced model's section "
                          "map is constant, its only orbit has one stick per period")
     if dt is not None:

@@ -15,6 +15,7 @@ import math
 
 import numpy as np
 
+from ..events import Status
 from ..model import simulate
 from ..params import Params
 from .classify import (AXIAL_EVENT_KINDS, AXIAL_REGIMES, TORSIONAL_REGIMES, classify_axial,
@@ -189,7 +190,7 @@ def run_cell(params: Params, dt: float | None, revolutions: float, transient: fl
         summaries.append(run.summary())
         events.append(run.events)
         angles.append((float(run.phi[0]), float(run.phi[-1])))
-        if run.status != "finished":
+        if run.status != Status.FINISHED:
             break
     status = run.status
     rec["status"] = STATUSES.index(status)
@@ -197,11 +198,11 @@ def run_cell(params: Params, dt: float | None, revolutions: float, transient: fl
     theta = params.omega0 * run.t_final + run.final_state[2]
     rec["revolutions_reached"] = theta / (2.0 * math.pi)
     rec["steps"] = sum(s["steps"] for s in summaries)
-    if status == "bounced":
+    if status == Status.BOUNCED:
         rec["t_bounce"] = float(run.t_bounce)
-    if status == "failed":
+    if status == Status.FAILED:
         rec["error"] = run.message
-    complete = status == "finished" and len(summaries) == len(segments)
+    complete = status == Status.FINISHED and len(summaries) == len(segments)
     if complete and any(s["std_dphi"] is None or s["averaged_until"] - s["t_start"] < dt
                         for s in summaries[n_transient:]):
         empty = failed_record(dt, f"the measured window is empty: transient = {transient!r} "

@@ -48,6 +48,7 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable
 
+from ..events import Status
 from ..regimes import Regime
 
 __all__ = ["AXIAL_REGIMES", "TORSIONAL_REGIMES", "RMS_TOLERANCE", "AXIAL_EVENT_KINDS",
@@ -97,11 +98,11 @@ def classify_axial(*, drilling: bool, status: str, window_events: Iterable = (),
     Regime
         One of :data:`AXIAL_REGIMES`.
     """
-    if not drilling or status == "not_drilling":
+    if not drilling or status == Status.NOT_DRILLING:
         return Regime.NOT_DRILLING
-    if status == "bounced":
+    if status == Status.BOUNCED:
         return Regime.BOUNCING
-    if status == "failed":
+    if status == Status.FAILED:
         return Regime.FAILED
     if status not in ("finished", "stopped"):
         raise ValueError(f"status: unknown run status {status!r}")
