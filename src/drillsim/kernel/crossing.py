@@ -11,8 +11,8 @@ slots is the one the step is cut at.
 
 Two tuples carry the context of the event functions:
 
-``start = (t, y, nD)``
-    the start of the step: time, state tuple and ``n Delta``;
+``start = (t, y, nD, s)``
+    the start of the step: time, state tuple, ``n Delta`` and the delayed time;
 ``targets = (bp_key, theta_stop, side, th)``
     the key of the next past switch to be seen through the delay (NaN: none), the
     angle at which to stop (``inf``: none), for the reduced model +1 (-1) when the
@@ -74,7 +74,8 @@ def locate_event(H, hidx, p, tab, mode, start, h, slot, bracket, targets):
     Parameters
     ----------
     start : tuple
-        ``(t, y, nD)`` at the step start; the step has length ``h``.
+        ``(t, y, nD, s)`` at the step start (``s`` the delayed time); the step has
+        length ``h``.
     slot : int
         The event slot (``NSLOT + i``: the user's threshold ``i``, :func:`event_value`).
     bracket : tuple
