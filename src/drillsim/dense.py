@@ -37,8 +37,8 @@ if TYPE_CHECKING:
 
 __all__ = ["hermite", "hermite_slope", "DenseOutput", "t_eval_values"]
 
-#: The history's cubic Hermite (:func:`drillsim.history.hermite`) as plain numpy code: the
-#: compiled kernel function takes scalars, this takes arrays (same formula, same source).
+#: The history's cubic Hermite (:func:`drillsim.history.hermite`) as plain numpy code, for
+#: arrays (the compiled kernel function takes scalars; same formula, same source).
 hermite = getattr(_history.hermite, "py_func", _history.hermite)
 #: The rate of :data:`hermite` (:func:`drillsim.history.hermite_slope`), on arrays.
 hermite_slope = getattr(_history.hermite_slope, "py_func", _history.hermite_slope)

@@ -26,15 +26,15 @@ __all__ = ["Regime", "LEGACY_LABELS"]
 class Regime(str, enum.Enum):
     """The regime of a run (or of a cell of a map), equal to its string value."""
 
-    #: ``W0 <= lam``: the wearflats carry the whole weight, nothing is integrated (section 4.3).
+    #: ``W0 <= lam``, the wearflats carry the whole weight and nothing is integrated (4.3).
     NOT_DRILLING = "not_drilling"
-    #: The depth of cut reached zero: the bit left the rock (2.19).
+    #: The depth of cut reached zero, the bit left the rock (2.19).
     BOUNCING = "bouncing"
     #: The integrator failed or the run gave no result (never a physical regime).
     FAILED = "failed"
-    #: The motion settled: no variation beyond the analysis' tolerance.
+    #: The motion settled, with no variation beyond the analysis' tolerance.
     EQUILIBRIUM = "equilibrium"
-    #: An axial limit cycle: axial stick or loss of wearflat contact goes on.
+    #: An axial limit cycle, axial stick or loss of wearflat contact goes on.
     LIMIT_CYCLE = "limit_cycle"
     #: No torsional regime to name (the cell did not drill on through the run).
     NONE = "none"
@@ -52,11 +52,11 @@ class Regime(str, enum.Enum):
     ANTIRESONANCE = "antiresonance"
     #: No torsional stick and (almost) no axial stick in the window looked at.
     NO_AXIAL_STICK_SLIP = "no_axial_stick_slip"
-    #: Map regime: the bit never stopped but its speed swings beyond the steady severity.
+    #: Operating maps, the bit never stopped but its speed swings beyond the steady severity.
     TORSIONAL_VIBRATION = "torsional_vibration"
-    #: Map regime: steady rotation, axial vibration (an axial limit cycle).
+    #: Operating maps, steady rotation and axial vibration (an axial limit cycle).
     AXIAL_VIBRATION_ONLY = "axial_vibration_only"
-    #: Map regime: steady rotation and steady penetration.
+    #: Operating maps, steady rotation and steady penetration.
     SMOOTH = "smooth"
 
     # equal to its value as a str, so it must hash and print as one too

@@ -171,7 +171,7 @@ class SimulationResult:
 
     @functools.cached_property
     def sol(self) -> DenseOutput:
-        """The dense output: ``result.sol(t)`` is ``(u, u', phi, phi')`` at any time ``t``.
+        """The dense output, ``result.sol(t)`` is ``(u, u', phi, phi')`` at any time ``t``.
 
         The cubic Hermite of the samples, as the history interpolates (:mod:`drillsim.dense`:
         exact at the samples, ``O(dt^4)`` for ``u``, ``phi`` and ``O(dt^3)`` for their rates
