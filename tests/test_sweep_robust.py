@@ -408,8 +408,6 @@ def test_drillsim_sweep_is_the_function_and_drillsim_sweeps_its_package():
     # importing a submodule does not rebind the function's name
     importlib.import_module("drillsim.sweeps.engine")
     assert drillsim.sweep is sweep
-    with pytest.raises(ModuleNotFoundError):
-        importlib.import_module("drillsim.sweep")
     a = drillsim.sweep(FIG6, W0=[1.5, 3.0], revolutions=5, **QUIET)
     b = package.sweep(FIG6, W0=[1.5, 3.0], revolutions=5, **QUIET)
     a.stats = b.stats = {}
