@@ -260,3 +260,13 @@ def test_read_npz_refuses_python_objects_and_reads_only_what_is_asked(tmp_path):
     assert list(read_npz(path, ["a"])) == ["a"]
     with pytest.raises(ValueError, match="Python objects"):
         read_npz(path)
+
+
+def test_write_csv_into_a_directory_names_the_directory(tmp_path):
+    from drillsim import simulate
+    from drillsim.export import write_csv
+
+    run = simulate(FIG6, 1.0, dt=1e-2)
+    with pytest.raises(ValueError, match=r"write_csv: path = .* is a directory; give a file"):
+        write_csv(run, tmp_path)
+    assert not any(tmp_path.iterdir())

@@ -75,6 +75,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from . import _validation as V
 from .events import Event, EventKind, Mode
 
 if TYPE_CHECKING:
@@ -531,7 +532,7 @@ def write_csv(obj: SimulationResult | FastResult, path: str | os.PathLike) -> Pa
     pathlib.Path
     """
     _check_result(obj, "write_csv")
-    path = Path(os.fspath(path))
+    path = V.output_file("write_csv: path", path)     # a directory is refused, by its name
     coord, coordinates, variables = time_series(obj)
     columns = [coord] + coordinates + variables
     header = [c.name if c.flags or c.units == "1" else f"{c.name} [{c.units}]" for c in columns]
