@@ -501,10 +501,12 @@ def _sweep_settings(args):
     if both:
         raise ValueError(f"{', '.join(both)}: both fixed and swept")
     starts = dict(config.get("starts", {}))
+    given_starts = set()     # the command line's win over the file's, but not over itself
     for item in args.start or ():
         name, sep, kick = item.partition("=")
-        if name.strip() in starts and sep:
+        if name.strip() in given_starts:
             raise ValueError(f"--start: the start {name.strip()!r} is given twice")
+        given_starts.add(name.strip())
         try:
             starts[name.strip()] = float(kick) if sep else None
         except ValueError:

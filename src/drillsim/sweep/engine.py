@@ -437,11 +437,11 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
                               or not isinstance(store, (str, os.PathLike))):
         raise ValueError(f"store must be a directory path, got {store!r}")
 
-    if executor is None:
-        _start_pool_server()
     n_params = int(np.prod(grid.param_shape, dtype=np.int64))
     params = [grid.cell_params(flat * max(1, len(grid.starts))) for flat in range(n_params)]
     param_dts = _cell_dts(grid, params, dt, tol, revolutions, transient)
+    if executor is None:
+        _start_pool_server()
     per_point = max(1, len(grid.starts))
     cells, costs = [], np.empty(grid.size)
     for flat in range(grid.size):
