@@ -206,12 +206,13 @@ def test_a_nul_byte_in_a_command_line_path_is_exit_2(capsys, tmp_path):
     assert code == 2 and "NUL byte" in err
 
 
-def test_a_lock_that_is_a_directory_is_a_store_error(tmp_path):
+@pytest.mark.parametrize("kind", ["directory", "fifo"])
+def test_a_lock_that_is_not_a_regular_file_is_a_store_error(tmp_path, no_hang, kind):
     store = tmp_path / "s"
     _small(store)
     (store / ".lock").unlink()
-    (store / ".lock").mkdir()
-    with pytest.raises(StoreError, match="lock file"):
+    (store / ".lock").mkdir() if kind == "directory" else os.mkfifo(store / ".lock")
+    with pytest.raises(StoreError, match="lock file .* is not a regular file"):
         _small(store)
 
 

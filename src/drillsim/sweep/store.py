@@ -149,9 +149,13 @@ def _differences(stored: dict, wanted: dict) -> list:
 
 def _lock(path: Path):
     """Open ``path/.lock`` and take an exclusive, non-blocking lock on it; returns the file."""
+    lock = path / LOCK
+    if lock.exists() and not lock.is_file():     # a FIFO would block the open below
+        raise StoreError(f"store: its lock file {str(lock)!r} is not a regular file; remove "
+                         "it and run again")
     try:
-        f = open(path / LOCK, "a+")
-    except OSError as exc:     # a directory or a FIFO in its place, a read-only folder
+        f = open(lock, "a+")
+    except OSError as exc:     # a directory in its place (a race), a read-only folder
         raise StoreError(f"store: cannot open its lock file {str(path / LOCK)!r} "
                          f"({exc.strerror}); remove it if it is not a regular file") from None
     try:
