@@ -131,7 +131,8 @@ nitpicky = True
 # is told so here rather than by a network fetch that would fail on every build machine.
 nitpick_ignore_regex = [
     (r"py:.*", r"(numpy|np|scipy|matplotlib|xarray|dask|distributed|numba)(\..*)?"),
-    (r"py:.*", r"(concurrent\.futures|collections\.abc|os|io|typing|pathlib)\..*"),
+    (r"py:.*", r"(concurrent\.futures|collections\.abc|os|io|typing|pathlib"
+               r"|multiprocessing)\..*"),
 ]
 nitpick_ignore_regex += [
     # type hints whose names are imported for type checking only (numpy.typing, matplotlib,

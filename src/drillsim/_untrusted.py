@@ -30,7 +30,7 @@ import stat
 import sys
 import zipfile
 from pathlib import Path
-from typing import Any
+from typing import Any, BinaryIO
 
 import numpy as np
 
@@ -39,13 +39,13 @@ if sys.version_info >= (3, 11):
 else:  # pragma: no cover - exercised on Python 3.10 only
     import tomli as tomllib
 
-__all__ = ["MAX_DEPTH", "MAX_TEXT_BYTES", "path_of", "read_bytes", "read_text", "loads_toml",
-           "loads_json", "NpzReader"]
+__all__ = ["MAX_DEPTH", "MAX_TEXT_BYTES", "path_of", "open_regular", "read_bytes", "read_text",
+           "check_depth", "loads_toml", "loads_json", "NpzReader"]
 
 #: Deepest nesting of tables and lists accepted in a TOML or JSON file (drillsim's own
 #: files nest at most four deep).
 MAX_DEPTH = 32
-#: Largest text file read (a rig file, a sweep config): 1 MiB.
+#: The largest text file read, a rig file or a sweep config: 1 MiB.
 MAX_TEXT_BYTES = 1 << 20
 #: Largest ``.npy`` header read (numpy writes about 128 bytes).
 MAX_HEADER_BYTES = 10_000
@@ -75,7 +75,7 @@ def _kind(mode: int) -> str:
     return "not a regular file"
 
 
-def open_regular(path: str | os.PathLike):
+def open_regular(path: str | os.PathLike) -> BinaryIO:
     """A binary file object on ``path``, which must be a regular file.
 
     Opened without blocking (a FIFO would otherwise wait for a writer forever) and
@@ -121,14 +121,9 @@ def read_bytes(path: str | os.PathLike, limit: int) -> bytes:
 def read_text(path: str | os.PathLike, limit: int = MAX_TEXT_BYTES) -> str:
     """The UTF-8 text of the regular file ``path`` (a byte-order mark is dropped)."""
     try:
-        return decode(read_bytes(path, limit))
+        return read_bytes(path, limit).decode("utf-8-sig")
     except UnicodeDecodeError as exc:
         raise ValueError(f"it is not a UTF-8 text file (byte {exc.start})") from None
-
-
-def decode(data: bytes) -> str:
-    """UTF-8 text, without the byte-order mark some editors write first."""
-    return data.decode("utf-8-sig")
 
 
 def check_depth(value: Any, limit: int = MAX_DEPTH) -> Any:
@@ -177,6 +172,10 @@ def _size(n: int) -> str:
 class NpzReader:
     """The members of an ``.npz`` archive, read one at a time within a budget of bytes.
 
+    Use it as a context manager; :meth:`header` reads a member's declared shape and
+    type (checked against the member's size), :meth:`array` its data.  Every error
+    is a ``ValueError`` saying what is wrong with the archive.
+
     Parameters
     ----------
     path : str or os.PathLike
@@ -184,10 +183,6 @@ class NpzReader:
     max_bytes : int
         The most bytes the arrays read may hold together; an archive whose members
         asked for declare more is refused before their data is read.
-
-    Use it as a context manager; :meth:`header` reads a member's declared shape and
-    type (checked against the member's size), :meth:`array` its data.  Every error
-    is a ``ValueError`` saying what is wrong with the archive.
     """
 
     def __init__(self, path: str | os.PathLike, max_bytes: int) -> None:

@@ -214,7 +214,7 @@ def tolerance_steps(params: Params, tol: float,
 
 def check_first_attempt(span: float, dt0: float, time_limit: float) -> None:
     """The duration guard of a tolerance search's first attempt: its run at ``dt0`` and
-    the companions at ``2 dt0`` and ``4 dt0`` together (:func:`check_duration`); the
+    the companions at ``2 dt0`` and ``4 dt0`` together (:func:`~drillsim.integrator.check_duration`); the
     refinements are guarded by :func:`drillsim.accuracy.solve` itself."""
     from .accuracy import ATTEMPT_WORK
 

@@ -42,7 +42,7 @@ and the key: a missing key, an unknown one (with the nearest valid name), a bad
 value, or values that contradict each other (an inner diameter not smaller than
 the outer one, a string wider than the hole the bit drills, an empty range).
 
-A rig file is read as a file drillsim did not write (:mod:`drillsim._untrusted`): a
+A rig file is read as a file drillsim did not write (``drillsim._untrusted``): a
 regular file of at most 1 MiB (a FIFO, a device or a directory is a
 :class:`RigFileError`, and never blocks), UTF-8 with or without a byte-order mark,
 nested at most 32 deep; the ``name`` is one line without control characters (it is

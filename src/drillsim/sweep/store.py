@@ -89,7 +89,7 @@ def columns_checksum(key: str, start: int, stop: int, columns: dict) -> str:
 
 #: The most bytes the arrays of one chunk file may hold (a chunk of 64 cells holds ~20 kB).
 MAX_CHUNK_BYTES = 64 << 20
-#: The largest manifest read (it holds the grid's axes): 64 MiB.
+#: The largest manifest read, 64 MiB (it holds the grid's axes).
 MAX_MANIFEST_BYTES = 64 << 20
 
 
@@ -100,7 +100,7 @@ def read_npz(path: str | os.PathLike, names: Iterable[str] | None = None, *,
 
     Only a regular file is read, only the members named, each one's declared shape and
     type checked against its size before its data is read, and at most ``max_bytes``
-    of arrays (:class:`drillsim._untrusted.NpzReader`).  Never unpickles (a file holding
+    of arrays (``drillsim._untrusted.NpzReader``).  Never unpickles (a file holding
     Python objects is refused as "not written by drillsim"); a member named but absent
     is left out of the result.
     """
