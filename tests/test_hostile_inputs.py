@@ -206,12 +206,13 @@ def test_a_nul_byte_in_a_command_line_path_is_exit_2(capsys, tmp_path):
     assert code == 2 and "NUL byte" in err
 
 
-def test_a_lock_that_is_a_directory_is_a_store_error(tmp_path):
+@pytest.mark.parametrize("kind", ["directory", "fifo"])
+def test_a_lock_that_is_not_a_regular_file_is_a_store_error(tmp_path, no_hang, kind):
     store = tmp_path / "s"
     _small(store)
     (store / ".lock").unlink()
-    (store / ".lock").mkdir()
-    with pytest.raises(StoreError, match="lock file"):
+    (store / ".lock").mkdir() if kind == "directory" else os.mkfifo(store / ".lock")
+    with pytest.raises(StoreError, match="lock file .* is not a regular file"):
         _small(store)
 
 
@@ -260,3 +261,13 @@ def test_read_npz_refuses_python_objects_and_reads_only_what_is_asked(tmp_path):
     assert list(read_npz(path, ["a"])) == ["a"]
     with pytest.raises(ValueError, match="Python objects"):
         read_npz(path)
+
+
+def test_write_csv_into_a_directory_names_the_directory(tmp_path):
+    from drillsim import simulate
+    from drillsim.export import write_csv
+
+    run = simulate(FIG6, 1.0, dt=1e-2)
+    with pytest.raises(ValueError, match=r"write_csv: path = .* is a directory; give a file"):
+        write_csv(run, tmp_path)
+    assert not any(tmp_path.iterdir())

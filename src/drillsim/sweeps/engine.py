@@ -417,9 +417,9 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
                               or not isinstance(store, (str, os.PathLike))):
         raise ValueError(f"store must be a directory path, got {store!r}")
 
+    cells, costs, param_dts = _cells(grid, run, dt)      # every cell's step validated
     if executor is None:
         _start_pool_server()
-    cells, costs, param_dts = _cells(grid, run, dt)
     chunks = make_chunks(grid.size, run.chunk_size)
     arguments = _store_arguments(grid, run, dt, param_dts)
 

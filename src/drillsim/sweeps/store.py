@@ -89,7 +89,7 @@ def columns_checksum(key: str, start: int, stop: int, columns: dict) -> str:
 
 #: The most bytes the arrays of one chunk file may hold (a chunk of 64 cells holds ~20 kB).
 MAX_CHUNK_BYTES = 64 << 20
-#: The largest manifest read (it holds the grid's axes): 64 MiB.
+#: The largest manifest read, 64 MiB (it holds the grid's axes).
 MAX_MANIFEST_BYTES = 64 << 20
 
 
@@ -100,7 +100,7 @@ def read_npz(path: str | os.PathLike, names: Iterable[str] | None = None, *,
 
     Only a regular file is read, only the members named, each one's declared shape and
     type checked against its size before its data is read, and at most ``max_bytes``
-    of arrays (:class:`drillsim._untrusted.NpzReader`).  Never unpickles (a file holding
+    of arrays (``drillsim._untrusted.NpzReader``).  Never unpickles (a file holding
     Python objects is refused as "not written by drillsim"); a member named but absent
     is left out of the result.
     """
@@ -149,9 +149,13 @@ def _differences(stored: dict, wanted: dict) -> list:
 
 def _lock(path: Path):
     """Open ``path/.lock`` and take an exclusive, non-blocking lock on it; returns the file."""
+    lock = path / LOCK
+    if lock.exists() and not lock.is_file():     # a FIFO would block the open below
+        raise StoreError(f"store: its lock file {str(lock)!r} is not a regular file; remove "
+                         "it and run again")
     try:
-        f = open(path / LOCK, "a+")
-    except OSError as exc:     # a directory or a FIFO in its place, a read-only folder
+        f = open(lock, "a+")
+    except OSError as exc:     # a directory in its place (a race), a read-only folder
         raise StoreError(f"store: cannot open its lock file {str(path / LOCK)!r} "
                          f"({exc.strerror}); remove it if it is not a regular file") from None
     try:
