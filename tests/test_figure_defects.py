@@ -28,7 +28,13 @@ def diagram():
             "reduced_max": values * 1.5, "reduced_min": 0 * values, "params": p.as_dict(),
             "branches": 1, "branch0_values": values[:10], "branch0_max": 2 * values[:10],
             "branch0_min": 0 * values[:10], "branch0_stable": np.ones(10, int),
-            "branch0_special": ["fold@5.2"], "base": "fig11"}
+            "branch0_special": ["fold@5.2"], "branch0_cycles": 1, "base": "fig11",
+            "starts": ["sweep up", "sweep down", "paper", "nearly stopped"],
+            "attractor_value": np.concatenate([values, values[:6]]),
+            "attractor_kind": np.array(["period-1"] * 12 + ["equilibrium"] * 12
+                                       + ["period-2"] * 6),
+            "attractor_max": np.concatenate([2 * values, 1.2 * values[:6]]),
+            "attractor_min": np.concatenate([0 * values, 0.4 * values[:6]])}
     for sweep in ("up", "down"):
         data[f"{sweep}_dtheta_max"] = 2 * values
         data[f"{sweep}_dtheta_min"] = 0 * values
@@ -46,14 +52,15 @@ def test_diagram_root_axis_tick_labels_do_not_overlap(diagram):
     assert all(t.get_text().startswith("$") for t in labels)        # 10^k in mathtext
 
 
-def test_diagram_labels_are_mathtext_and_the_legend_names_the_open_markers(diagram):
+def test_diagram_labels_are_mathtext_and_the_legend_names_every_marker(diagram):
     top, bottom = diagram.axes
     title = top.get_title()
     assert "$\\psi$" in title and "psi=" not in title and "omega0=" not in title
     assert "circles" not in title
     assert bottom.get_xlabel() == "$\\omega_o$" and "$" in bottom.get_ylabel()
     texts = [t.get_text() for t in top.get_legend().get_texts()]
-    assert any("open marker" in t for t in texts)
+    for kind in ("period-1", "period-2", "equilibrium"):
+        assert any(kind in t for t in texts), (kind, texts)
 
 
 def test_diagram_roots_legend_covers_no_data(diagram):

@@ -24,6 +24,7 @@ traceback; only what a callable *returns* is validated here.
 
 from __future__ import annotations
 
+import enum
 import math
 import numbers
 import os
@@ -33,7 +34,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["out_of_range", "real", "integer", "choice", "names", "real_vector", "real_array",
+__all__ = ["out_of_range", "real", "integer", "choice", "member", "names", "real_vector", "real_array",
            "instance", "callable_", "output_file", "output_directory", "input_file"]
 
 
@@ -124,6 +125,16 @@ def choice(name: str, value: Any, options: Iterable[Any]) -> Any:
         raise ValueError(f"{name} = {value!r} is not valid; valid values: "
                          + ", ".join(repr(o) for o in options))
     return value
+
+
+def member(name: str, value: Any, options: Iterable[enum.Enum]) -> Any:
+    """One of the string-valued enum members ``options``, given as a member or its string."""
+    options = tuple(options)
+    for o in options:
+        if type(value) in (type(o), str) and value == o.value:
+            return o
+    raise ValueError(f"{name} = {value!r} is not valid; valid values: "
+                     + ", ".join(repr(o.value) for o in options))
 
 
 def names(name: str, value: Any, options: Iterable[str]) -> tuple[str, ...]:

@@ -23,12 +23,13 @@ from ..sweeps.classify import classify_axial, classify_torsional, rms_ratio
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
+    from ..params import Params
     from ..result import SimulationResult
 
 __all__ = ["Growth", "projected_severity", "run_growth", "torsionally_unstable"]
 
 
-def torsionally_unstable(params) -> bool:
+def torsionally_unstable(params: Params) -> bool:
     """The paper's unstable torsional equilibrium: below ``omega_s`` with ``beta < 1``.
 
     Section 5.2: there ``G_a' < 0`` (the velocity weakening of the averaged friction)

@@ -29,11 +29,15 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ._checks import check_range
 from .units import to_display
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
 
 __all__ = ["Limits", "LIMIT_KEYS"]
 
@@ -120,7 +124,8 @@ class Limits:
         shown = "RPM" if shown == "rpm" else shown
         return f"{words} {' to '.join(f'{v:.4g}' for v in values)} {shown}"
 
-    def exceeded(self, *, rpm, wob_kn, torque_kn_m, bit_rpm_peak, rop_m_per_h) -> np.ndarray:
+    def exceeded(self, *, rpm: ArrayLike, wob_kn: ArrayLike, torque_kn_m: ArrayLike,
+                 bit_rpm_peak: ArrayLike, rop_m_per_h: ArrayLike) -> np.ndarray:
         """Which limit each point exceeds first (``""`` where it is within all).
 
         Every argument is an array of one shape (or broadcast to it): the surface speed

@@ -35,6 +35,10 @@ from __future__ import annotations
 
 import math
 import re
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
 
 __all__ = ["UNITS", "ALIASES", "SYSTEMS", "parse", "parse_number", "convert", "factor",
            "canonical", "display_unit", "to_display", "check_system"]
@@ -296,7 +300,8 @@ def display_unit(kind: str, units: str = "si") -> str:
     return system[kind]
 
 
-def to_display(kind: str, value, units: str = "si", from_unit: str | None = None):
+def to_display(kind: str, value: ArrayLike, units: str = "si",
+               from_unit: str | None = None) -> tuple:
     """``value`` of ``kind`` (in SI, or in ``from_unit``) in the unit of the system ``units``.
 
     Returns

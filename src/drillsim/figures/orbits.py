@@ -110,7 +110,6 @@ def diagram_figure(data: dict | None = None, base: str = "fig11", quick: bool = 
                    fig: Figure | None = None) -> Figure:
     """Draw the diagram (computing it when ``data`` is not given); returns a ``Figure``."""
     from matplotlib.figure import Figure
-    from matplotlib.lines import Line2D
 
     data = diagram_data(base, quick) if data is None else data
     values = np.asarray(data["values"])
@@ -150,10 +149,7 @@ def diagram_figure(data: dict | None = None, base: str = "fig11", quick: bool = 
     starts = f"; points: the attractors from {len(data['starts'])} starts"
     top.set_title((f"{data['base']}: {case}" if data.get("base") else case) + starts,
                   fontsize=9)
-    handles, texts = top.get_legend_handles_labels()
-    handles.append(Line2D([], [], marker="^", ms=6, mfc="none", color="0.3", ls="none"))
-    texts.append("large open marker: the sweep repeats every cycle")
-    top.legend(handles, texts, fontsize=7, loc="upper left")
+    top.legend(fontsize=7, loc="upper left")
     top.grid(alpha=0.3)
     bottom.plot(values, data["axial_real"], color="tab:orange", label="axial pair")
     bottom.plot(values, data["torsional_real"], color="tab:brown", label="torsional pair")

@@ -12,6 +12,7 @@ over ``MEASURE``.
 from __future__ import annotations
 
 import dataclasses
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -23,6 +24,11 @@ from .continuation import continue_orbit
 from .measure import attractor
 from .shooting import periodic_orbit
 from .switching import doubled_branch
+
+if TYPE_CHECKING:
+    from collections.abc import Sequence
+    from ..result import SimulationResult
+    from .shooting import PeriodicOrbit
 
 __all__ = ["FINDINGS", "SLOW", "finding", "verdict", "FIG11", "FIG13", "SETTLE", "MEASURE",
            "long_run", "exit_spacings", "aligned_gap", "measured_decay"]
@@ -41,7 +47,7 @@ def long_run(params: Params, kick: float = 1e-3, settle: float = SETTLE,
     return run, run.continue_to(t_end=settle + measure, record_every=1)
 
 
-def exit_spacings(result, kind: str = "torsional_slip") -> np.ndarray:
+def exit_spacings(result: SimulationResult, kind: str = "torsional_slip") -> np.ndarray:
     """Spacing of the successive events ``kind`` of ``result`` (stick exits by default)."""
     return np.diff([t for t, k in result.events if k == kind])
 
@@ -54,7 +60,7 @@ def aligned_gap(orbit_spacings: np.ndarray, measured: np.ndarray) -> float:
                      for s in range(k)))
 
 
-def measured_decay(orbit, eps: float = 1e-3, periods: int = 16, settled: float = 1e-3,
+def measured_decay(orbit: PeriodicOrbit, eps: float = 1e-3, periods: int = 16, settled: float = 1e-3,
                    floor: float = 1e-7) -> float:
     """The leading multiplier of ``orbit`` (real) measured in a run started off it.
 
@@ -206,7 +212,7 @@ def finding(name: str) -> Claim:
     return FINDINGS[name]()
 
 
-def verdict(names=None) -> Verdict:
+def verdict(names: Sequence[str] | None = None) -> Verdict:
     """The :class:`~drillsim.claims.Verdict` of the findings ``names`` (default all)."""
     return Verdict(tuple(finding(n) for n in (FINDINGS if names is None else names)),
                    "Findings of docs/orbits.md beyond period one (drillsim.orbits.findings).")

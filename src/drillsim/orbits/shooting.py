@@ -201,7 +201,7 @@ def make_section(params: Params, model: str = "full", dt: float | None = None,
     """
     if not isinstance(params, Params):
         raise ValueError(f"params must be a drillsim.Params, got {type(params).__name__}")
-    V.choice("model", model, MODELS)
+    model = V.member("model", model, MODELS)
     V.choice("law", law, LAWS)
     V.choice("cutoff", cutoff, CUTOFFS)
     if model == Model.FULL and (law, cutoff) != ("analytical", "omega_s"):
