@@ -9,16 +9,19 @@ with their integer codes.
 
 from __future__ import annotations
 
+import collections.abc
 import dataclasses
 import enum
 import math
 import typing
 
+import numpy as np
+
 if typing.TYPE_CHECKING:
     from .params import Params
 
-__all__ = ["Model", "Status", "Mode", "EventKind", "Event", "Threshold", "THRESHOLD_QUANTITIES",
-           "RunStats"]
+__all__ = ["Model", "Status", "Mode", "EventKind", "Event", "EventList", "Threshold",
+           "THRESHOLD_QUANTITIES", "RunStats"]
 
 
 class _Named(str, enum.Enum):
@@ -136,6 +139,63 @@ class Event(typing.NamedTuple):
 
     t: float
     kind: EventKind | Threshold
+
+
+class EventList(collections.abc.Sequence):
+    """The stored events of a run, in order: a sequence of :class:`Event`.
+
+    Kept as the integrator stores them (an array of times and one of kind codes) and
+    turned into :class:`Event` tuples only when first read, so that finishing or
+    interrupting a run costs the same at any number of events (Ctrl-C answers at once
+    after a run of millions of events) and a run's events take 16 bytes each.  Equal to
+    a list of the same events; :meth:`times_of` selects one kind without building any.
+
+    Parameters
+    ----------
+    times : ndarray of float
+        The located times.
+    codes : ndarray of int
+        The integrator's code of each event.
+    kinds : dict
+        Code -> :class:`EventKind` or :class:`Threshold`.
+    """
+
+    def __init__(self, times: np.ndarray, codes: np.ndarray, kinds: dict) -> None:
+        self._times = np.asarray(times, dtype=float)
+        self._codes = np.asarray(codes, dtype=np.int64)
+        self._kinds = kinds
+        self._events = None
+
+    def _list(self) -> list:
+        if self._events is None:
+            kinds = self._kinds
+            self._events = [Event(t, kinds[c])
+                            for t, c in zip(self._times.tolist(), self._codes.tolist())]
+        return self._events
+
+    def __len__(self) -> int:
+        return self._times.size
+
+    def __getitem__(self, index):
+        return self._list()[index]
+
+    def __iter__(self):
+        return iter(self._list())
+
+    def __eq__(self, other) -> bool:
+        if isinstance(other, (list, tuple, EventList)):
+            return self._list() == list(other)
+        return NotImplemented
+
+    __hash__ = None
+
+    def __repr__(self) -> str:
+        return repr(self._list())
+
+    def times_of(self, kind: EventKind | Threshold) -> np.ndarray:
+        """The times of the events of ``kind`` (a member, or a run's threshold), in order."""
+        codes = [c for c, k in self._kinds.items() if k == kind]
+        return self._times[np.isin(self._codes, codes)].copy()
 
 
 #: The recorded quantities a :class:`Threshold` can watch: the result's arrays of the

@@ -28,7 +28,7 @@ import numpy as np
 
 from . import history as hb
 from ._jit import NUMBA_ENABLED
-from .events import Event, Model, RunStats, Status, Threshold
+from .events import EventList, Model, RunStats, Status, Threshold
 from .kernel import buffers as B
 from .kernel import layout as L
 from .kernel import run as kernel_run
@@ -82,8 +82,9 @@ class Segment:
     samples : ndarray, shape (NR, m)
         Recorded samples, one row per quantity (rows ``R_*`` of
         :mod:`drillsim.kernel.layout`), so that each quantity is contiguous.
-    events : list of Event
-        The stored events of the segment.
+    events : EventList
+        The stored events of the segment (:class:`~drillsim.events.EventList`: turned into
+        :class:`~drillsim.events.Event` tuples when first read).
     status : str
         ``finished``, ``bounced``, ``stopped`` or ``failed``.
     message : str
@@ -97,7 +98,7 @@ class Segment:
     """
 
     samples: np.ndarray
-    events: list
+    events: EventList
     status: str
     message: str
     stats: RunStats
@@ -398,7 +399,8 @@ class Integrator:
         code = int(iss[L.I_STATUS])
         kinds = {**L.EVENT_KINDS,
                  **{L.EV_USER0 + i: t for i, t in enumerate(self.thresholds)}}
-        events = [Event(float(ev_t[i]), kinds[int(ev_k[i])]) for i in range(int(iss[L.I_NEV]))]
+        n_events = int(iss[L.I_NEV])
+        events = EventList(ev_t[:n_events].copy(), ev_k[:n_events].copy(), kinds)
         if interrupted:
             status = Status.INTERRUPTED
             message = "interrupted (KeyboardInterrupt): the run can be continued"

@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from . import contact
-from .events import EventKind, Model, Status, Threshold
+from .events import EventKind, EventList, Model, Status, Threshold
 from .integrator import Integrator, Segment
 from .kernel import layout as L
 from .params import Params
@@ -154,6 +154,8 @@ class SimulationResult:
                 valid = [k.value for k in EventKind] + names
                 raise ValueError(f"events_of: kind = {kind!r} is not an event kind; valid kinds: "
                                  f"{', '.join(valid)}") from None
+        if isinstance(self.events, EventList):
+            return self.events.times_of(kind)
         return np.array([t for t, k in self.events if k == kind], dtype=float)
 
     def history_anchors(self) -> np.ndarray:
