@@ -16,7 +16,7 @@ import drillsim
 p = drillsim.Params.preset("fig11")
 r = drillsim.simulate(p, 3.0, state0=(0.0, 0.0, 0.5, -3.8))
 json.dump({"numba": drillsim.NUMBA_ENABLED, "summary": r.summary(),
-           "dphi": r.dphi.tolist(), "du": r.du.tolist(), "events": r.events}, sys.stdout)
+           "dphi": r.dphi.tolist(), "du": r.du.tolist(), "events": list(r.events)}, sys.stdout)
 """
 
 

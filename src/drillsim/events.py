@@ -148,7 +148,8 @@ class EventList(collections.abc.Sequence):
     turned into :class:`Event` tuples only when first read, so that finishing or
     interrupting a run costs the same at any number of events (Ctrl-C answers at once
     after a run of millions of events) and a run's events take 16 bytes each.  Equal to
-    a list of the same events; :meth:`times_of` selects one kind without building any.
+    a list of the same events (``+`` makes one); :meth:`times_of` selects one kind
+    without building any.  Not itself JSON: ``list(result.events)`` is.
 
     Parameters
     ----------
@@ -188,6 +189,13 @@ class EventList(collections.abc.Sequence):
         return NotImplemented
 
     __hash__ = None
+
+    def __add__(self, other):
+        """The events of two runs one after the other, as a list."""
+        return self._list() + list(other)
+
+    def __radd__(self, other):
+        return list(other) + self._list()
 
     def __repr__(self) -> str:
         return repr(self._list())
