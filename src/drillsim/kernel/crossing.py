@@ -55,7 +55,7 @@ def event_values(mode, p, tab, t, y, nD, targets):
         e_breakpoint = bp_key - delay_key(p, tab, t, y[2])
     if theta_stop < inf:
         e_stop = theta_stop - theta_of(p, t, y[2])
-    e_threshold = nearest(th, p, tab, t, y, mode, nD)[0]
+    e_threshold = nearest(th, p, tab, t, y, mode, nD)[0] if th.shape[0] > 0 else inf
     return (e_axial, e_upper, e_rotation, e_bounce, e_breakpoint, e_stop, e_cutoff, e_threshold)
 
 

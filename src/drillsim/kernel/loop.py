@@ -57,6 +57,12 @@ def push_anchor(p, H, hidx, t, y):
         hb.push(H, hidx, t, theta_of(p, t, y[2]), y[0], y[1], y[2], y[3])
 
 
+@njit
+def stick_end(p, tab, y, nD, dts):
+    """:func:`~drillsim.kernel.systems.stick_motion` as a compiled call (for the thresholds)."""
+    return stick_motion(p, tab, y, nD, dts)
+
+
 @njit_inline
 def advance_stick(p, tab, fs, t, y, nD, t_target):
     """Advance through a torsional stick (:func:`~drillsim.kernel.systems.stick_motion`) to its
@@ -133,8 +139,8 @@ def apply_switch(p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, th, slot, mode,
             add_event(ev_t, ev_k, iss, t, code)
         if (iss[I_STOP_MASK] >> code) & 1 and status == RUNNING:
             status = STOPPED
-        if jumps(th, ev_t, ev_k, iss, p, tab, t, y, new_mode, nD) == STOPPED and \
-                status == RUNNING:
+        if th.shape[0] > 0 and jumps(th, ev_t, ev_k, iss, p, tab, t, y, new_mode,
+                                     nD) == STOPPED and status == RUNNING:
             status = STOPPED
     return new_mode, status, y, side
 
@@ -155,7 +161,7 @@ def advance_to_grid(p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, th, t, y, mo
         if mode == TORSIONAL_STICK:
             if th.shape[0] > 0:
                 t_to = fs[F_TEXIT] if fs[F_TEXIT] < t_target else t_target
-                t_stop = stick_crossing(th, p, tab, t, y, stick_motion(p, tab, y, nD, t_to - t),
+                t_stop = stick_crossing(th, p, tab, t, y, stick_end(p, tab, y, nD, t_to - t),
                                         mode, nD, t_to, ev_t, ev_k, iss)
                 if t_stop < t_to:
                     # a terminal threshold inside the stick: the run ends there
@@ -175,7 +181,8 @@ def advance_to_grid(p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, th, t, y, mo
             iss[I_SWITCHES] += 1
             if (iss[I_STOP_MASK] >> EV_TORSIONAL_SLIP) & 1:
                 status = STOPPED
-            if jumps(th, ev_t, ev_k, iss, p, tab, t, y, mode, nD) == STOPPED:
+            if th.shape[0] > 0 and jumps(th, ev_t, ev_k, iss, p, tab, t, y, mode,
+                                         nD) == STOPPED:
                 status = STOPPED
             if status == STOPPED:
                 break
@@ -273,7 +280,8 @@ def run(p, tab, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k, th):
             bp_push(BP, bidx, switch_key(p, t, y[2]))
     elif mode == TORSIONAL_STICK:
         nD = fs[F_ND]
-    arm(th, p, tab, t, y, mode, nD)
+    if th.shape[0] > 0:
+        arm(th, p, tab, t, y, mode, nD)
     if iss[I_NREC] == 0:
         # the first sample of a segment (a later chunk of the segment has it already)
         record(rec, iss, p, tab, t, y, mode, nD, s)

@@ -29,21 +29,29 @@ forces are frozen, so a crossing there is solved exactly (:func:`stick_crossing`
 
 import math
 
-from .._jit import njit_inline
+from .._jit import njit, njit_inline
 from .buffers import store_event
 from .systems import sample
 from .layout import (EV_USER0, STOPPED, TH_BAND, TH_COUNT, TH_DIRECTION, TH_LEVEL, TH_ROW, TH_SIDE,
                      TH_TERMINAL)
 
-__all__ = ["arm", "distance", "nearest", "cross", "jumps", "stick_crossing"]
+__all__ = ["quantities", "arm", "distance", "nearest", "cross", "jumps", "stick_crossing"]
 
 
-@njit_inline
+@njit
+def quantities(p, tab, t, y, mode, nD):
+    """The recorded quantities at ``(t, y)`` (:func:`~drillsim.kernel.systems.sample`; no
+    delay), compiled once for every threshold function: none of them is in the hot loop
+    (each is called only when the run has thresholds), so none is inlined."""
+    return sample(p, tab, t, y, mode, nD, math.nan)
+
+
+@njit
 def arm(th, p, tab, t, y, mode, nD):
     """Decide the side of every threshold not yet armed (``TH_SIDE == 0``) at ``(t, y)``."""
     if th.shape[0] == 0:
         return
-    values = sample(p, tab, t, y, mode, nD, math.nan)
+    values = quantities(p, tab, t, y, mode, nD)
     for i in range(th.shape[0]):
         if th[i, TH_SIDE] == 0.0:
             th[i, TH_SIDE] = 1.0 if values[int(th[i, TH_ROW])] < th[i, TH_LEVEL] else -1.0
@@ -54,13 +62,13 @@ def _distance(th, i, values):
     return th[i, TH_SIDE] * (th[i, TH_LEVEL] - values[int(th[i, TH_ROW])]) + th[i, TH_BAND]
 
 
-@njit_inline
+@njit
 def distance(th, i, p, tab, t, y, mode, nD):
     """The signed distance of threshold ``i`` at ``(t, y)``: positive before its level."""
-    return _distance(th, i, sample(p, tab, t, y, mode, nD, math.nan))
+    return _distance(th, i, quantities(p, tab, t, y, mode, nD))
 
 
-@njit_inline
+@njit
 def nearest(th, p, tab, t, y, mode, nD):
     """The event function of the threshold slot: the least distance of the terminal rows
     (``inf`` without any), and the row that attains it."""
@@ -68,7 +76,7 @@ def nearest(th, p, tab, t, y, mode, nD):
     row = -1
     if th.shape[0] == 0:
         return best, row
-    values = sample(p, tab, t, y, mode, nD, math.nan)
+    values = quantities(p, tab, t, y, mode, nD)
     for i in range(th.shape[0]):
         if th[i, TH_TERMINAL] != 0.0:
             e = _distance(th, i, values)
@@ -78,7 +86,7 @@ def nearest(th, p, tab, t, y, mode, nD):
     return best, row
 
 
-@njit_inline
+@njit
 def cross(th, i, ev_t, ev_k, iss, t):
     """Threshold ``i`` crossed at ``t``: it changes side, and its event is stored when its
     direction is the one asked for (+1 rising, -1 falling, 0 either).  Returns ``STOPPED``
@@ -94,14 +102,14 @@ def cross(th, i, ev_t, ev_k, iss, t):
     return 0
 
 
-@njit_inline
+@njit
 def jumps(th, ev_t, ev_k, iss, p, tab, t, y, mode, nD):
     """The crossings of quantities that jumped across their level at a switch at ``t``
     (called with the new mode).  Returns ``STOPPED`` when a terminal one counts, else 0."""
     status = 0
     if th.shape[0] == 0:
         return status
-    values = sample(p, tab, t, y, mode, nD, math.nan)
+    values = quantities(p, tab, t, y, mode, nD)
     for i in range(th.shape[0]):
         if _distance(th, i, values) <= 0.0:
             if cross(th, i, ev_t, ev_k, iss, t) == STOPPED:
@@ -109,7 +117,7 @@ def jumps(th, ev_t, ev_k, iss, p, tab, t, y, mode, nD):
     return status
 
 
-@njit_inline
+@njit
 def stick_crossing(th, p, tab, t, y0, y1, mode, nD, t1, ev_t, ev_k, iss):
     """The crossings on ``[t, t1]`` inside a torsional stick, solved exactly.
 
@@ -120,8 +128,8 @@ def stick_crossing(th, p, tab, t, y0, y1, mode, nD, t1, ev_t, ev_k, iss):
     """
     if th.shape[0] == 0:
         return t1
-    start = sample(p, tab, t, y0, mode, nD, math.nan)
-    end = sample(p, tab, t1, y1, mode, nD, math.nan)
+    start = quantities(p, tab, t, y0, mode, nD)
+    end = quantities(p, tab, t1, y1, mode, nD)
     t_stop = t1
     for terminal in (True, False):
         for i in range(th.shape[0]):

@@ -101,13 +101,15 @@ def rhs(mode, p, tab, t, u, du, phi, dphi, nD):
     ``Qd = int n Delta`` and ``Qp = int (torque on bit) Theta'``.
     """
     model = p[P_MODEL]
-    if model == FULL:
-        return full.rhs(mode, p, tab, t, u, du, phi, dphi, nD)
     if model == REDUCED:
         return reduced.rhs(mode, p, tab, t, u, du, phi, dphi, nD)
+    # the drilling systems share the axial equation and the contact: computed once
+    axial = drilling.axial(mode, p, du, nD)
+    if model == FULL:
+        return full.rhs(axial, p, phi, dphi, nD)
     if model == ROTATION:
-        return rotation.rhs(mode, p, tab, t, u, du, phi, dphi, nD)
-    return delay.rhs(mode, p, tab, t, u, du, phi, dphi, nD)
+        return rotation.rhs(axial, p, tab, t, nD)
+    return delay.rhs(axial, p, nD)
 
 
 @njit_inline

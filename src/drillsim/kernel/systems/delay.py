@@ -11,15 +11,15 @@ from ... import history as hb
 from ..._jit import njit_inline
 from ..layout import P_N, P_OMEGA0, P_TAU_N0, P_V0
 from ..table import table
-from .drilling import axial
 
 __all__ = ["rhs", "delayed_term", "delay_key", "switch_key"]
 
 
 @njit_inline
-def rhs(mode, p, tab, t, u, du, phi, dphi, nD):
-    """The derivatives of ``(u, u', phi, phi', Q2, Qg, Qd, Qp)``; the bit turns at ``omega0``."""
-    d0, d1, g, torque = axial(mode, p, du, nD)
+def rhs(axial, p, nD):
+    """The derivatives of ``(u, u', phi, phi', Q2, Qg, Qd, Qp)`` given the axial part
+    (:func:`.drilling.axial`); the bit turns at ``omega0``."""
+    d0, d1, g, torque = axial
     return (d0, d1, 0.0, 0.0, 0.0, g, nD, torque * p[P_OMEGA0])
 
 

@@ -14,15 +14,15 @@ import numpy as np
 
 from ..._jit import njit_inline
 from ..layout import P_BETA, P_LAM, P_OMEGA0, TORSIONAL_STICK
-from .drilling import axial
 
 __all__ = ["rhs", "rotation_event"]
 
 
 @njit_inline
-def rhs(mode, p, tab, t, u, du, phi, dphi, nD):
-    """The derivatives of ``(u, u', phi, phi', Q2, Qg, Qd, Qp)`` in ``mode``."""
-    d0, d1, g, torque = axial(mode, p, du, nD)
+def rhs(axial, p, phi, dphi, nD):
+    """The derivatives of ``(u, u', phi, phi', Q2, Qg, Qd, Qp)``, given the axial part
+    ``axial = (u', u'', g, torque)`` (:func:`.drilling.axial`)."""
+    d0, d1, g, torque = axial
     return (d0, d1, dphi, -phi - nD + p[P_BETA] * p[P_LAM] * g, dphi * dphi, g, nD,
             torque * (p[P_OMEGA0] + dphi))
 

@@ -9,15 +9,15 @@ the full model.
 from ..._jit import njit_inline
 from ..layout import P_OMEGA0
 from ..table import table
-from .drilling import axial
 
 __all__ = ["rhs"]
 
 
 @njit_inline
-def rhs(mode, p, tab, t, u, du, phi, dphi, nD):
-    """The derivatives of ``(u, u', phi, phi', Q2, Qg, Qd, Qp)``; ``phi`` follows the table."""
-    d0, d1, g, torque = axial(mode, p, du, nD)
+def rhs(axial, p, tab, t, nD):
+    """The derivatives of ``(u, u', phi, phi', Q2, Qg, Qd, Qp)`` given the axial part
+    (:func:`.drilling.axial`); ``phi`` follows the table."""
+    d0, d1, g, torque = axial
     speed, accel = table(tab, p, t)
     w = speed - p[P_OMEGA0]
     return (d0, d1, w, accel, w * w, g, nD, torque * speed)
