@@ -120,7 +120,7 @@ def diagram_figure(data: dict | None = None, base: str = "fig11", quick: bool = 
     p = data["params"]
     top.set_title(f"{data['base']}: n={p['n']}, psi={p['psi']:g}, beta={p['beta']:g}, "
                   f"lam={p['lam']:g}, W0={p['W0']:g}; points: the attractors from "
-                  f"{len(data['starts'])} starts ({', '.join(data['starts'])})",
+                  f"{len(data['starts'])} starts",
                   fontsize=9)
     top.legend(fontsize=7, loc="upper left")
     top.grid(alpha=0.3)
@@ -151,7 +151,8 @@ _ATTRACTOR_STYLE = {
 }
 
 #: Colour of the branches of period-k orbits.
-_BRANCH_COLORS = {1: "k", 2: "tab:orange", 4: "tab:green", 8: "tab:purple"}
+_BRANCH_COLORS = {1: "k", 2: "tab:orange", 3: "tab:brown", 4: "tab:green", 5: "tab:pink",
+                  6: "tab:cyan", 7: "tab:olive", 8: "tab:purple"}
 
 
 def _attractor_groups(kinds):
@@ -161,13 +162,30 @@ def _attractor_groups(kinds):
     return groups
 
 
+def _coexisting(values, several, kinds, at, starts):
+    """``"a to b: kind from starts, ..."`` for runs of neighbouring values alike."""
+    described = [(v, ", ".join(f"{kinds[i]} from {starts[i]}" for i in np.flatnonzero(at == v)))
+                 for v in several]
+    index = {v: i for i, v in enumerate(values)}
+    parts, first = [], 0
+    for j in range(1, len(described) + 1):
+        if j == len(described) or described[j][1] != described[first][1] or \
+                index[described[j][0]] != index[described[j - 1][0]] + 1:
+            a, b = described[first][0], described[j - 1][0]
+            span = f"{a:g}" if a == b else f"{a:g} to {b:g}"
+            parts.append(f"{span}: {described[first][1]}")
+            first = j
+    return parts
+
+
 def diagram_summary(data: dict) -> str:
     """What the diagram shows that a brute-force map does not, in a few sentences."""
     values = np.asarray(data["values"])
     windows = []
-    for x, high, low, stable, special in _branches(data):
+    for i, (x, high, low, stable, special) in enumerate(_branches(data)):
         if np.any(stable):
-            windows.append((x[stable].min(), x[stable].max(), special))
+            windows.append((x[stable].min(), x[stable].max(),
+                            [f"period-{int(data.get(f'branch{i}_cycles', 1))}"] + special))
     up, down = np.asarray(data["up_cycles"]), np.asarray(data["down_cycles"])
     differs = [v for v, a, b, ra, rb in zip(values, up, down, data["up_regime"],
                                              data["down_regime"]) if a != b or ra != rb]
@@ -181,9 +199,8 @@ def diagram_summary(data: dict) -> str:
     text.append(f"From {len(data['starts'])} starts: " + ", ".join(
         f"{n} {k}" for k, n in counts.items()) + f" attractor(s) over {values.size} values; "
         f"more than one at {len(several)} value(s)" + (": " + "; ".join(
-            f"{v:g}: " + ", ".join(f"{kinds[i]} from {data['attractor_starts'][i]}"
-                                  for i in np.flatnonzero(at == v))
-            for v in several) if several else "") + ".")
+            _coexisting(values, several, kinds, at, data["attractor_starts"])) if several
+            else "") + ".")
     text.append(f"The sweeps repeat every cycle at {int(np.sum(up == 1))} (up) and "
                 f"{int(np.sum(down == 1))} (down) of {values.size} values; they differ at "
                 f"{len(differs)} value(s){': ' + ', '.join(f'{v:g}' for v in differs) if differs else ''}.")
