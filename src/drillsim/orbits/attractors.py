@@ -53,9 +53,9 @@ if TYPE_CHECKING:
 __all__ = ["Start", "starts", "kind", "ONE_PER_VALUE", "FoundAttractor", "Atlas", "attractors", "SAME",
            "PAPER_KICK", "STOPPED"]
 
-#: The paper's start: the rotary kick ``phi'(0)`` relative to ``omega0`` (``docs/model.md``).
+#: The rotary kick ``phi'(0)`` of the paper's start, relative to ``omega0`` (``docs/model.md``).
 PAPER_KICK = 1e-3
-#: The nearly stopped bit: ``phi'(0)`` relative to ``omega0``.
+#: The rotary speed deviation ``phi'(0)`` of the nearly stopped bit, relative to ``omega0``.
 STOPPED = -0.9
 #: Two runs reach the same attractor when their extremes of ``Theta'`` agree to this
 #: (relative to ``omega0``) and, in stick-slip, their mean exit spacing to this (relative).
@@ -146,7 +146,7 @@ class Atlas:
         ``found[i]``: the attractors at ``values[i]``.
     names : list of str
         The starts run, in order.
-    sweeps : Hysteresis or None
+    sweeps : drillsim.orbits.hysteresis.Hysteresis or None
         The two sweeps (when they were run).
     """
 

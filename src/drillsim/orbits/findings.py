@@ -179,7 +179,7 @@ def _doubling_fig13():
                   f"{run_gap:.1e} after 3000 time units"))
 
 
-#: The findings: name -> function returning its :class:`~drillsim.claims.Claim`.
+#: Each finding's name, and the function that measures its :class:`~drillsim.claims.Claim`.
 FINDINGS = {
     "period-2-at-3.4": lambda: _period_k(3.4, 2),
     "period-2-at-3.8": lambda: _period_k(3.8, 2),
