@@ -476,7 +476,7 @@ def _announce_compilation():
             return
     except AttributeError:   # numba's internals moved: say nothing rather than guess
         return
-    print("drillsim: compiling the integrator for its first use (15 to 40 s; cached for later "
+    print("drillsim: compiling the integrator for its first use (about a minute; cached for later "
           "runs) ...", file=sys.stderr, flush=True)
 
 
