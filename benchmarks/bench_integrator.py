@@ -540,7 +540,7 @@ def section_renovation(ren):
               f"before\" is **{met(ratios[0] >= 1.0 and ratios[1] >= 1.0)}**.",
           f"- Cold compile (the first `simulate` in an empty cache): "
           f"{R.fmt_time(before['first_simulate'])} before, {R.fmt_time(after['first_simulate'])} after "
-          f"({before['first_simulate'] / after['first_simulate']:.2f} x shorter)."]
+          f"({after['first_simulate'] / before['first_simulate']:.2f} x the time before)."]
     return L + [""]
 
 
