@@ -34,6 +34,8 @@ from typing import Any, BinaryIO
 
 import numpy as np
 
+from . import _validation as V
+
 if sys.version_info >= (3, 11):
     import tomllib
 else:  # pragma: no cover - exercised on Python 3.10 only
@@ -53,14 +55,9 @@ _BOM = "\ufeff"
 
 
 def path_of(name: str, value: Any) -> Path:
-    """``value`` as a :class:`~pathlib.Path`: a non-empty ``str`` or ``os.PathLike``, no NUL."""
-    if isinstance(value, (str, os.PathLike)) and not isinstance(value, bytes):
-        text = os.fspath(value)
-        if isinstance(text, str) and text.strip():
-            if "\0" in text:
-                raise ValueError(f"{name} = {text!r} holds a NUL byte; give a file path")
-            return Path(text)
-    raise ValueError(f"{name} must be a file path (a str or os.PathLike), got {value!r}")
+    """``value`` as a :class:`~pathlib.Path`: a non-empty ``str`` or ``os.PathLike``, no NUL
+    (:func:`drillsim._validation.path_value`)."""
+    return V.path_value(name, value, "file path")
 
 
 def _kind(mode: int) -> str:

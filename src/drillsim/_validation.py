@@ -34,8 +34,9 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["out_of_range", "real", "integer", "choice", "member", "names", "real_vector", "real_array",
-           "instance", "callable_", "output_file", "output_directory", "input_file"]
+__all__ = ["out_of_range", "real", "integer", "choice", "member", "names", "real_vector",
+           "real_array", "instance", "callable_", "path_value", "output_file",
+           "output_directory", "input_file"]
 
 
 def out_of_range(name: str, value: Any, valid: str) -> ValueError:
@@ -219,14 +220,17 @@ def callable_(name: str, value: Any, what: str = "a callable") -> Callable:
     return value
 
 
-def _as_path(name, value):
+def path_value(name: str, value: Any, what: str = "path") -> Path:
+    """``value`` as a :class:`~pathlib.Path`: a non-empty ``str`` or ``os.PathLike`` with no
+    NUL byte (``what`` names it in the messages, e.g. ``"file path"``)."""
     if isinstance(value, (str, os.PathLike)) and not isinstance(value, bytes):
         text = os.fspath(value)
         if isinstance(text, str) and text.strip():
             if "\0" in text:
-                raise ValueError(f"{name} = {text!r} holds a NUL byte; give a path")
+                raise ValueError(f"{name} = {text!r} holds a NUL byte; give a {what}")
             return Path(text)
-    raise ValueError(f"{name} must be a path, got {value!r}")
+    suffix = " (a str or os.PathLike)" if what != "path" else ""
+    raise ValueError(f"{name} must be a {what}{suffix}, got {value!r}")
 
 
 def output_file(name: str, value: Any, *, suffixes: Iterable[str] | None = None) -> Path:
@@ -240,7 +244,7 @@ def output_file(name: str, value: Any, *, suffixes: Iterable[str] | None = None)
     Nothing is created: the check is made before any work, so that a bad path
     fails at once and writes nothing.
     """
-    path = _as_path(name, value)
+    path = path_value(name, value)
     if path.is_dir() or path.name in ("", ".", "..") or _ends_with_separator(value):
         raise ValueError(f"{name} = {os.fspath(value)!r} is a directory; give a file name")
     if suffixes is not None:
@@ -269,7 +273,7 @@ def output_directory(name: str, value: Any) -> Path:
     Refused: an existing file, and a path whose nearest existing ancestor is not a
     writable directory.  Nothing is created here.
     """
-    path = _as_path(name, value)
+    path = path_value(name, value)
     if path.exists() and not path.is_dir():
         raise ValueError(f"{name} = {os.fspath(value)!r} exists and is not a directory")
     ancestor = path
@@ -284,7 +288,7 @@ def output_directory(name: str, value: Any) -> Path:
 
 def input_file(name: str, value: Any) -> Path:
     """An existing, readable regular file (not a directory, a device or a FIFO)."""
-    path = _as_path(name, value)
+    path = path_value(name, value)
     if not path.is_file():
         state = ("is a directory" if path.is_dir() else
                  "is not a regular file (a device or a FIFO?)" if path.exists() else
