@@ -50,7 +50,7 @@ class Model(_Word):
     vector field, record and events.
     """
 
-    #: The full model (2.10)-(2.12): axial and torsional dynamics with the delay (2.12).
+    #: The full model (2.10)-(2.12), axial and torsional dynamics with the delay (2.12).
     FULL = "full"
     #: Its axial dynamics under an imposed bit speed, the delay from the imposed angle
     #: (section 6.1).
@@ -77,13 +77,13 @@ class Status(_Word):
 
     #: Reached the requested end (a time or a number of revolutions).
     FINISHED = "finished"
-    #: Bit bouncing: the depth of cut reached zero (2.19), where the model stops being valid.
+    #: Bit bouncing, the depth of cut reached zero (2.19), where the model stops being valid.
     BOUNCED = "bounced"
     #: Stopped on a requested event (``stop_on=``).
     STOPPED = "stopped"
     #: The integration failed (the message says why).
     FAILED = "failed"
-    #: Ctrl-C: the run so far, which can be continued.
+    #: Interrupted by Ctrl-C, the run so far, which can be continued.
     INTERRUPTED = "interrupted"
     #: ``W0 <= lam``: the bit does not cut, nothing was integrated.
     NOT_DRILLING = "not_drilling"
@@ -279,7 +279,7 @@ class Threshold:
 
     @property
     def sign(self) -> int:
-        """The direction as the kernel codes it: +1 rising, -1 falling, 0 either."""
+        """The direction as the kernel codes it (+1 rising, -1 falling, 0 either)."""
         return _DIRECTIONS[self.direction]
 
     def kernel_row(self, params: Params) -> tuple:

@@ -6,18 +6,26 @@ call it directly: :class:`drillsim.integrator.Integrator` sets a trajectory up a
 advances it.  The pieces, bottom up:
 
 :mod:`~drillsim.kernel.layout`
-    the vocabulary: :class:`Model`, mode and event codes, event slots, statuses, and
-    the layout of the parameter tuple and of the scalar arrays;
-:mod:`~drillsim.kernel.vector_field`
-    the delayed term, the wearflat friction and the right-hand side of each model;
+    the vocabulary: the code of each system, mode and event codes, event slots,
+    statuses, and the layout of the parameter tuple, of the scalar arrays and of the
+    table of thresholds;
+:mod:`~drillsim.kernel.contact`
+    the contact law, its one home (friction, forces on the bit, stick bounds, reaction);
+:mod:`~drillsim.kernel.table`
+    the cubic-Hermite tables of imposed functions and of the reduced law;
+:mod:`~drillsim.kernel.systems`
+    one module per system (vector field, delayed term, record, event values, stick),
+    and the one place that dispatches on the system;
 :mod:`~drillsim.kernel.stepper`
     one RK4 step (:func:`~drillsim.kernel.stepper.rk4`);
+:mod:`~drillsim.kernel.buffers`
+    recorded samples, bounded event storage, the queue of past switches;
+:mod:`~drillsim.kernel.thresholds`
+    the user's events (:class:`drillsim.Threshold`);
 :mod:`~drillsim.kernel.crossing`
     the event function of each slot, and the location of the earliest crossing;
 :mod:`~drillsim.kernel.switching`
     the Filippov rules: the switch table, the stick exit, the initial mode;
-:mod:`~drillsim.kernel.buffers`
-    recorded samples, bounded event storage, the queue of past switches;
 :mod:`~drillsim.kernel.loop`
     the integration loop (:func:`~drillsim.kernel.loop.run`).
 

@@ -81,11 +81,12 @@ SLOT_THRESHOLD = 7      # a recorded quantity reaches a user's threshold (the ne
 NSLOT = 8
 
 # -- the table of user thresholds th: one row per threshold ------------------------------
-#: columns: the recorded row ``R_*`` of the quantity, its level, the direction that counts
-#: (+1 rising, -1 falling, 0 either), terminal (1.0: the run stops there), the side the
-#: quantity is on (+1 below the level, -1 above, 0 not yet known: decided at the start of
-#: a run), the crossings counted, and the band (a few units of round-off of the level)
-#: by which the quantity must pass the level to change side
+#: The columns, in order, are the recorded row ``R_*`` of the quantity, its level, the
+#: direction that counts (+1 rising, -1 falling, 0 either), terminal (1.0 when the run
+#: stops there), the side the quantity is on (+1 below the level, -1 above, 0 not yet
+#: known, decided at the start of a run), the crossings counted, and the band (a few
+#: units of round-off of the level) by which the quantity must pass the level to change
+#: side
 TH_ROW, TH_LEVEL, TH_DIRECTION, TH_TERMINAL, TH_SIDE, TH_COUNT, TH_BAND = range(7)
 NTH = 7
 

@@ -99,7 +99,7 @@ def pool_context() -> multiprocessing.context.BaseContext:
     a store, which it would then hold after a ``kill -9`` of the sweep; and the same
     method on every Python from 3.10 (3.14 no longer forks by default).  The fork
     server imports drillsim and loads the compiled kernels once
-    (:mod:`drillsim.sweeps._warm`), so that every worker it forks starts warm.
+    (``drillsim.sweeps._warm``), so that every worker it forks starts warm.
     """
     if "forkserver" not in multiprocessing.get_all_start_methods():
         return multiprocessing.get_context("spawn")

@@ -1,7 +1,7 @@
 """What the three drilling systems share: the bit's axial dynamics (2.10) on the rock.
 
 The full model and its two imposed variants (:mod:`.full`, :mod:`.rotation`,
-:mod:`.delay`) move the bit axially under the contact law (:mod:`..contact`), with the
+:mod:`.delay`) move the bit axially under the contact law (:mod:`drillsim.kernel.contact`), with the
 depth of cut from the delayed state; they differ in how the bit turns and in how the
 delay is found.  Here: the axial equation in each mode, the delayed term and the
 history's keys by angle (2.12) (the full model and the imposed rotation), the record,
@@ -129,7 +129,7 @@ def stick_exit_mode(p, nD):
 
 @njit_inline
 def torsional_reaction(p, nD):
-    """The reaction frozen through a torsional stick (:func:`..contact.stick_reaction`)."""
+    """The reaction frozen through a torsional stick (:func:`drillsim.kernel.contact.stick_reaction`)."""
     return stick_reaction(p, nD)
 
 

@@ -4,7 +4,7 @@
 
 with ``<g>`` the velocity-weakening law of section 5 (``G_a`` (5.6), or the numerical
 law), a table zero from its cutoff on.  No axial state, no delay, no history: the contact
-is the averaged one of :func:`..contact.averaged_forces`.  The bit stops when its speed
+is the averaged one of :func:`drillsim.kernel.contact.averaged_forces`.  The bit stops when its speed
 reaches 0 and turns again when the twist has fallen below the averaged reaction at rest.
 """
 
