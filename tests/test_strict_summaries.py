@@ -1,22 +1,32 @@
 """Summaries are strict JSON (issue 24, item 4): an undefined error estimate is None, with
 its reason, never inf."""
 
+import dataclasses
 import json
 import math
 
-import pytest
 
 from drillsim import Params, simulate
-from drillsim.accuracy import ToleranceWarning
 
 
 def test_an_undefined_error_estimate_is_none_with_a_reason():
-    # the example of the issue: the run at 2 dt fails, so the estimate is undefined
+    # the example of the issue: the first attempt's run at 2 dt fails, so its estimate is
+    # undefined; the search then refines (no smaller step was tried yet) and the
+    # estimate of the finer attempt is defined
     p = Params(n=343, psi=1.0, beta=0.0, lam=33.803806402674816, W0=80.08708323988046,
                omega0=2.369173526965394)
-    with pytest.warns(ToleranceWarning):
-        run = simulate(p, 6.088229455983639, record_every=6, dphi0=2.369173526965394 * p.omega0)
-    assert math.isinf(run.error_estimate.value)      # the estimate object keeps its inf
+    run = simulate(p, 6.088229455983639, record_every=6, dphi0=2.369173526965394 * p.omega0)
+    assert run.error_estimate.attempts > 1
+    summary = run.summary()
+    json.dumps(summary, allow_nan=False)
+    if math.isinf(run.error_estimate.value):
+        assert summary["error_estimate"] is None
+    else:
+        assert summary["error_estimate"] == run.error_estimate.value
+    # an estimate that stays undefined is None, with its reason, in a strict-JSON summary
+    run.error_estimate = dataclasses.replace(
+        run.error_estimate, value=math.inf,
+        note="undefined: the runs at dt and 2 dt end differently")
     summary = run.summary()
     json.dumps(summary, allow_nan=False)
     assert summary["error_estimate"] is None

@@ -344,7 +344,7 @@ def solve(run: Callable[..., SimulationResult], params: Params, tol: float, dt0:
         est = estimate(fine, middle, coarse, params, tol, attempt)
         if est.met or attempt == MAX_REFINEMENTS + 1 or fine.status == Status.FAILED:
             break
-        if est.value >= previous:
+        if attempt > 1 and est.value >= previous:
             # a smaller step did not help: chaos, or an error that does not converge
             est = stopped(est, "a smaller step did not reduce the estimate: refinement stopped")
             break
