@@ -5,7 +5,6 @@ import dataclasses
 import json
 import math
 
-
 from drillsim import Params, simulate
 
 
