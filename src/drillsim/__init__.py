@@ -29,7 +29,7 @@ from .model import simulate, default_dt
 from .result import SimulationResult
 from ._jit import NUMBA_ENABLED
 
-from ._version import __version__
+from ._version import __version__  # noqa: F401  (drillsim.__version__)
 from .sweeps import SweepResult, sweep
 from . import advise, axial, export, field, orbits, sweeps, torsional
 

@@ -18,7 +18,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from . import _validation as V
-from .events import EventKind, Model, RunStats, Status, Threshold
+from .events import EventKind, EventList, Model, RunStats, Status, Threshold
 from .integrator import (DEFAULT_MAX_EVENTS, DEFAULT_TIME_LIMIT, Integrals, Integrator, Segment,
                          check_duration, estimated_seconds, run_span)
 from .kernel import layout as L
@@ -272,6 +272,7 @@ def not_drilling(params: Params, dt: float, state: Sequence[float],
                "does not overcome the wearflat contact force (only frictional contact); nothing "
                "to integrate")
     stats = RunStats(0, 0, 0, 0, 0, 0, 0, 0, {})
-    segment = Segment(np.empty((L.NR, 0)), [], Status.NOT_DRILLING, message, stats, 0.0,
+    segment = Segment(np.empty((L.NR, 0)), EventList(np.empty(0), np.empty(0, int), {}),
+                      Status.NOT_DRILLING, message, stats, 0.0,
                       Integrals(*([0.0] * 7)))
     return SimulationResult(params, segment, None, model, dt=dt, state0=state)

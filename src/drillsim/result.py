@@ -11,7 +11,7 @@ import numpy as np
 
 from . import contact
 from .dense import DenseOutput
-from .events import EventKind, EventList, Model, Status, Threshold
+from .events import EventKind, Model, Status, Threshold
 from .integrator import Integrator, Segment
 from .kernel import layout as L
 from .params import Params
@@ -156,9 +156,7 @@ class SimulationResult:
                 valid = [k.value for k in EventKind] + names
                 raise ValueError(f"events_of: kind = {kind!r} is not an event kind; valid kinds: "
                                  f"{', '.join(valid)}") from None
-        if isinstance(self.events, EventList):
-            return self.events.times_of(kind)
-        return np.array([t for t, k in self.events if k == kind], dtype=float)
+        return self.events.times_of(kind)
 
     def history_anchors(self) -> np.ndarray:
         """The past at :attr:`t_final` as anchor rows ``(tau, u, du, phi, dphi, kink)``.

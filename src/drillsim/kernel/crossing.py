@@ -25,7 +25,7 @@ import numpy as np
 from .._jit import njit, njit_inline
 from .layout import NSLOT, TH_TERMINAL
 from .stepper import rk4
-from .systems import delay_key, keeps_history, physical_events, theta_of
+from .systems import delay_key, physical_events, theta_of
 from .thresholds import cross, distance, nearest
 
 __all__ = ["event_values", "event_value", "locate_event", "crossed", "any_crossed",
@@ -51,7 +51,7 @@ def event_values(mode, p, tab, t, y, nD, targets):
     inf = np.inf
     e_axial, e_upper, e_rotation, e_bounce, e_cutoff = physical_events(mode, p, y, nD, side)
     e_breakpoint = e_stop = inf
-    if bp_key == bp_key and keeps_history(p):
+    if bp_key == bp_key:      # NaN: no past switch pending (none without a history)
         e_breakpoint = bp_key - delay_key(p, tab, t, y[2])
     if theta_stop < inf:
         e_stop = theta_stop - theta_of(p, t, y[2])

@@ -93,7 +93,7 @@ def commit(p, tab, fs, iss, H, hidx, mode, t_old, t_new, y):
         fs[F_DPHI_MIN] = y[3]
     iss[I_STEPS] += 1
     if keeps_history(p):
-        push_anchor(p, H, hidx, t_new, y)
+        hb.push(H, hidx, t_new, theta_of(p, t_new, y[2]), y[0], y[1], y[2], y[3])
         hb.trim(H, hidx, history_key(p), delay_key(p, tab, t_new, y[2]))
     return y[1] == y[1] and y[3] == y[3] and abs(y[0]) < 1e300 and abs(y[2]) < 1e300
 

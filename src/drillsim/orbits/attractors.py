@@ -45,7 +45,7 @@ import numpy as np
 from ..events import Status
 from ..model import simulate_fixed
 from ..params import Params
-from .hysteresis import _check_sweep, hysteresis
+from .hysteresis import check_sweep, hysteresis
 from .measure import Attractor, attractor
 
 if TYPE_CHECKING:
@@ -220,7 +220,7 @@ def attractors(params: Params, parameter: str, values: ArrayLike, *, seeds: int 
     -------
     Atlas
     """
-    values, settle, measure = _check_sweep(params, parameter, values, settle, measure)
+    values, settle, measure = check_sweep(params, parameter, values, settle, measure)
     family = starts(seeds, seed)
     values = np.sort(values)
     found = [[] for _ in values]

@@ -145,7 +145,9 @@ class Hysteresis(Display):
         return self.values[np.array([x != y for x, y in zip(a, b)])]
 
 
-def _check_sweep(params, parameter, values, settle, measure):
+def check_sweep(params, parameter, values, settle, measure):
+    """The arguments shared by the sweeps of :func:`hysteresis` and
+    :func:`~drillsim.orbits.attractors.attractors`, checked: ``(values, settle, measure)``."""
     if not isinstance(params, Params):
         raise ValueError(f"params must be a drillsim.Params, got {type(params).__name__}")
     if parameter not in PARAMETERS:
@@ -189,7 +191,7 @@ def follow_attractor(params: Params, parameter: str, values: ArrayLike, *, settl
     last : SimulationResult or None
         The last measured run (None if it bounced or failed), to carry on from.
     """
-    values, settle, measure = _check_sweep(params, parameter, values, settle, measure)
+    values, settle, measure = check_sweep(params, parameter, values, settle, measure)
     points = []
     previous = start
     for value in values:
@@ -216,7 +218,7 @@ def hysteresis(params: Params, parameter: str, values: ArrayLike, *, settle: flo
     The upward sweep starts from the default start at the smallest value; the downward
     one starts where the upward one ended.  Returns a :class:`Hysteresis`.
     """
-    values, settle, measure = _check_sweep(params, parameter, values, settle, measure)
+    values, settle, measure = check_sweep(params, parameter, values, settle, measure)
     values = np.sort(values)
     up, last = follow_attractor(params, parameter, values, settle=settle, measure=measure,
                                 dt=dt)
