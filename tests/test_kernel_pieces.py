@@ -39,7 +39,7 @@ def _rk4_polynomial(h, y0):
 @pytest.mark.parametrize("h", [0.3, 0.05, 1e-3])
 def test_rk4_step_is_the_stability_polynomial(h):
     p, tab = _harmonic()
-    y = (0.0, 0.0, 0.7, -0.2, 0.0, 0.0, 0.0, 0.0)
+    y = (0.0, 0.0, 0.7, -0.2) + (0.0,) * (L.NSTATE - 4)
     ok, nD, s, y1 = stepper.rk4(EMPTY_H, EMPTY_IDX, p, tab, L.SLIP_DOWN, 0.0, y, 0.0, h)
     assert ok and nD == 0.0
     expected = _rk4_polynomial(h, np.array([0.7, -0.2]))
@@ -49,7 +49,7 @@ def test_rk4_step_is_the_stability_polynomial(h):
 def test_rk4_step_integrates_the_running_integrals_to_fifth_order():
     """Q2 = int phi'^2 is carried as one more RK4 component: local error O(h^5)."""
     p, tab = _harmonic()
-    y = (0.0, 0.0, 0.7, -0.2, 0.0, 0.0, 0.0, 0.0)
+    y = (0.0, 0.0, 0.7, -0.2) + (0.0,) * (L.NSTATE - 4)
     errors = []
     for h in (0.2, 0.1, 0.05):
         q2 = stepper.rk4(EMPTY_H, EMPTY_IDX, p, tab, L.SLIP_DOWN, 0.0, y, 0.0, h)[3][4]
@@ -69,8 +69,8 @@ def test_rk4_step_reports_a_delayed_point_outside_the_history():
     H[0] = [-0.01, -0.04, 0, 0, 0, 0]        # the history covers 0.01 of time only
     H[1] = [0.0, 0.0, 0, 0, 0, 0]
     ok, _, _, y1 = stepper.rk4(H, idx, p, np.zeros((2, 2)), L.SLIP_DOWN, 0.0,
-                            (0.0,) * 8, 0.0, 0.001)
-    assert not ok and y1 == (0.0,) * 8
+                            (0.0,) * L.NSTATE, 0.0, 0.001)
+    assert not ok and y1 == (0.0,) * L.NSTATE
 
 
 def test_event_location_finds_the_root_of_the_actual_substep():
@@ -79,7 +79,7 @@ def test_event_location_finds_the_root_of_the_actual_substep():
     p, tab = _harmonic()
     omega0 = p[L.P_OMEGA0]
     y0 = np.array([1.0, -omega0 + 0.05])          # phi' just above -omega0, phi'' = -1
-    y = (0.0, 0.0, y0[0], y0[1], 0.0, 0.0, 0.0, 0.0)
+    y = (0.0, 0.0, y0[0], y0[1]) + (0.0,) * (L.NSTATE - 4)
     h = 0.2
     targets = (math.nan, math.inf, 1.0, np.zeros((0, L.NTH)))
     e0 = crossing.event_values(L.SLIP_DOWN, p, tab, 0.0, y, 0.0, targets)[L.SLOT_ROTATION]

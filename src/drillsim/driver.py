@@ -191,11 +191,15 @@ def initial_state(params: Params, dphi0: float | None,
 
 def simulate_with(params: Params, model: Model, state: Sequence[float], anchors: ArrayLike | None,
                   args: RunArguments, *, kinks: Sequence[float] = (),
-                  table: HermiteTable | None = None, cutoff: float = math.inf,
+                  table: HermiteTable | None = None, system: dict | None = None,
                   should_stop: Callable[..., bool] | None = None) -> SimulationResult:
-    """Set an :class:`Integrator` up and run it once: the common end of every driver."""
+    """Set an :class:`Integrator` up and run it once: the common end of every driver.
+
+    ``system`` holds the keyword arguments of the system's own (the reduced model's
+    ``cutoff``, the top drive's ``top_drive`` and ``top_state``).
+    """
     integrator = Integrator(params, model, state, anchors, args.dt, kinks=kinks, table=table,
-                            cutoff=cutoff, max_events=args.max_events)
+                            max_events=args.max_events, **(system or {}))
     segment = integrator.advance(args.t_end, args.revolutions, record_every=args.record_every,
                                  stop_mask=args.stop_mask, thresholds=args.thresholds,
                                  progress=args.progress,
@@ -205,11 +209,15 @@ def simulate_with(params: Params, model: Model, state: Sequence[float], anchors:
 
 def with_tolerance(params: Params, args: RunArguments, tol: float | None,
                    build: Callable[[float], tuple], *, default_tol: float,
-                   first_step: Callable[[Params, float], float]) -> SimulationResult:
+                   first_step: Callable[[Params, float], float],
+                   step_limit: float = math.inf) -> SimulationResult:
     """Run ``build`` at the step that meets ``tol`` (or at ``args.dt``); the drivers' end.
 
-    ``build(dt) -> (model, state, anchors, kinks, table, cutoff)`` sets a run up for a step
-    (see :class:`~drillsim.integrator.Integrator`).
+    ``build(dt) -> (model, state, anchors, kinks, table, system)`` sets a run up for a step
+    (see :class:`~drillsim.integrator.Integrator`; ``system`` the keyword arguments of the
+    system's own, a dict).  ``step_limit`` is a stability limit of the system's own (a top
+    drive's), below the model's: a fixed ``args.dt`` beyond it is refused, and the
+    tolerance's steps stay below it.
     With a fixed ``args.dt`` it runs once; otherwise :func:`drillsim.accuracy.solve`
     chooses the step and the result carries its ``error_estimate``.
     """
@@ -219,19 +227,24 @@ def with_tolerance(params: Params, args: RunArguments, tol: float | None,
 
     def run(dt, record, should_stop):
         check_duration(span, dt, args.time_limit)    # before the tables of the run's size
-        model, state, anchors, kinks, table, cutoff = build(dt)
+        model, state, anchors, kinks, table, system = build(dt)
         a = dataclasses.replace(args, dt=dt, record_every=args.record_every if record else 0,
                                 progress=args.progress if record else None)
         return simulate_with(params, model, list(state), anchors, a, kinks=kinks, table=table,
-                             cutoff=cutoff, should_stop=should_stop)
+                             system=system, should_stop=should_stop)
 
     if args.dt is not None:
         if tol is not None:
             raise ValueError("give dt (a fixed step) or tol (an accuracy), not both")
+        if args.dt > step_limit:
+            raise ValueError(f"dt = {args.dt!r} is beyond the stability limit of the top drive's "
+                             f"controller: RK4 needs dt <= {step_limit:.6g} here (the top's "
+                             "motion under its gains, about 2.78 j / kp, is the fastest of the "
+                             "model); docs/control.md")
         return run(args.dt, True, None)
     tol = default_tol if tol is None else V.real("tol", tol, gt=0, lt=1,
                                                  valid="0 < tol < 1 (a relative error)")
-    dt0, limit = tolerance_steps(params, tol, first_step)
+    dt0, limit = tolerance_steps(params, tol, first_step, step_limit)
     check_first_attempt(span, dt0, args.time_limit)
     build(dt0)      # a bad imposed function or history is refused before any run starts
     fine, middle, coarse, est = accuracy.solve(
@@ -242,12 +255,12 @@ def with_tolerance(params: Params, args: RunArguments, tol: float | None,
     return fine
 
 
-def tolerance_steps(params: Params, tol: float,
-                    first_step: Callable[[Params, float], float]) -> tuple[float, float]:
+def tolerance_steps(params: Params, tol: float, first_step: Callable[[Params, float], float],
+                    step_limit: float = math.inf) -> tuple[float, float]:
     """``(dt0, limit)``: the first step a tolerance search tries, and the largest step any
     of its runs may take (the coarsest companion runs at ``4 dt``, kept inside the valid
     steps of :func:`step_value`)."""
-    limit = 0.999 * min(stability_limit(params), params.tau_n0 / 4)
+    limit = 0.999 * min(stability_limit(params), params.tau_n0 / 4, step_limit)
     return min(first_step(params, tol), limit / 4.0), limit
 
 

@@ -60,6 +60,9 @@ class Model(_Word):
     DELAY = "delay"
     #: The reduced torsional model (5.3)/(5.7), ``phi'' + phi = -(1 - beta) lam <g>``.
     REDUCED = "reduced"
+    #: The full model with the top drive as a second inertia above the string spring,
+    #: turned by a motor under a speed controller (``docs/control.md``).
+    TOP_DRIVE = "top_drive"
 
     @property
     def has_axial(self) -> bool:
@@ -69,7 +72,7 @@ class Model(_Word):
     @property
     def has_torsion(self) -> bool:
         """Whether the bit's speed is a state of the system (not imposed)."""
-        return self in (Model.FULL, Model.REDUCED)
+        return self in (Model.FULL, Model.REDUCED, Model.TOP_DRIVE)
 
 
 class Status(_Word):

@@ -111,7 +111,8 @@ class Integrals(typing.NamedTuple):
 
     ``q2 = int phi'^2``, ``qg = int g``, ``qd = int n Delta``, ``qp = int (torque on bit)
     Theta'``, the time spent in axial and in torsional stick, and the axial deviation
-    ``u`` (whose change gives the mean axial speed).
+    ``u`` (whose change gives the mean axial speed), and the top drive's motor work
+    ``int T_m Omega_top`` (0 without a top drive).
     """
 
     q2: float
@@ -121,6 +122,7 @@ class Integrals(typing.NamedTuple):
     axial_stick: float
     torsional_stick: float
     u: float
+    motor_work: float = 0.0
 
     def minus(self, other: "Integrals") -> "Integrals":
         """The increments from ``other`` to this instant."""
@@ -157,6 +159,13 @@ class Integrator:
         The imposed function or friction law of the model.
     cutoff : float
         Reduced model: the speed from which the law is zero.
+    top_drive : sequence of float, optional
+        ``Model.TOP_DRIVE``: the controller's kernel values ``(J / I, kp, ki, kt, torque
+        limit, schedule)`` (:data:`drillsim.kernel.layout.TOP_DRIVE_SLOTS`; ``table`` is
+        then the speed set-point's schedule when ``schedule`` is 1.0).
+    top_state : sequence of float
+        ``Model.TOP_DRIVE``: the top's angle and speed less ``(omega0 t, omega0)`` and the
+        controller's integral at ``t0`` (``docs/control.md``).
     t0 : float
         Initial time.
     max_events : int
@@ -171,7 +180,9 @@ class Integrator:
 
     def __init__(self, params: Params, model: Model, state: Sequence[float],
                  anchors: ArrayLike | None, dt: float, *, kinks: Sequence[float] = (),
-                 table: HermiteTable | None = None, cutoff: float = math.inf, t0: float = 0.0,
+                 table: HermiteTable | None = None, cutoff: float = math.inf,
+                 top_drive: Sequence[float] | None = None,
+                 top_state: Sequence[float] = (0.0, 0.0, 0.0), t0: float = 0.0,
                  max_events: int = DEFAULT_MAX_EVENTS) -> None:
         model = Model(model)
         self.params = params
@@ -179,7 +190,11 @@ class Integrator:
         self.dt = float(dt)
         x0, dx, self.tab = ((table.x0, table.dx, table.data) if table is not None
                             else (0.0, 1.0, np.zeros((2, 2))))
-        self.p = L.parameter_vector(params, model, x0, dx, cutoff)
+        if (top_drive is not None) != (model == Model.TOP_DRIVE):
+            raise ValueError("top_drive: the controller's values are given for, and only for, "
+                             "Model.TOP_DRIVE")
+        self.p = (L.parameter_vector(params, model, x0, dx, cutoff, top_drive)
+                  if top_drive is not None else L.parameter_vector(params, model, x0, dx, cutoff))
         if model == Model.REDUCED:
             self.H, self.hidx = _empty_history()
         else:
@@ -189,13 +204,13 @@ class Integrator:
             self.hidx[hb.CURSOR] = self.hidx[hb.COUNT] - 2
         fs = np.zeros(L.NF)
         fs[L.F_U:L.F_U + 4] = state
+        fs[L.F_X0:L.F_X0 + 3] = top_state
         fs[L.F_T] = fs[L.F_GRID0] = t0
         fs[L.F_DT] = self.dt
         fs[L.F_TEND] = t0
         fs[L.F_THETA_STOP] = math.inf
         fs[L.F_TEXIT] = math.inf
         fs[L.F_TBOUNCE] = math.nan
-        fs[L.F_SIDE] = 1.0 if params.omega0 + state[3] < cutoff else -1.0
         iss = np.zeros(L.NI, dtype=np.int64)
         iss[L.I_MODE] = L.MODE_UNSET
         iss[L.I_STATUS] = L.FINISHED
@@ -239,7 +254,13 @@ class Integrator:
         fs = self.fs
         return Integrals(*(float(fs[i]) for i in (L.F_Q2, L.F_QG, L.F_QD, L.F_QP,
                                                   L.F_T_AXIAL_STICK, L.F_T_TORSIONAL_STICK,
-                                                  L.F_U)))
+                                                  L.F_U, L.F_X3)))
+
+    @property
+    def top_state(self) -> tuple:
+        """The top drive's ``(chi, chi', z)`` at :attr:`t` (zeros without a top drive):
+        its angle and speed less ``(omega0 t, omega0)`` and the controller's integral."""
+        return tuple(float(v) for v in self.fs[L.F_X0:L.F_X0 + 3])
 
     thresholds: tuple = ()
 
@@ -337,7 +358,7 @@ class Integrator:
         rows = INITIAL_RECORD_ROWS if record_every > 0 else 0
         if math.isfinite(t_end) and record_every > 0:
             rows = min(int((t_end - t_start) / (self.dt * record_every)) + 1, MAX_PRESIZED_ROWS)
-        rec = np.empty((L.NR, rows + 4 * B.RESERVE_SAMPLES))
+        rec = np.empty((L.record_rows(self.model), rows + 4 * B.RESERVE_SAMPLES))
         events = min(4 * B.RESERVE_EVENTS, int(iss[L.I_EV_MAX]))
         ev_t = np.empty(events)
         ev_k = np.empty(events, dtype=np.int64)

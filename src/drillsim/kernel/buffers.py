@@ -11,7 +11,7 @@ the capacity the driver allows (``max_events``).
 import numpy as np
 
 from .._jit import njit, njit_inline
-from .layout import I_COUNT0, I_EV_MAX, I_EVENTS, I_NEV, I_NREC, MAX_SWITCHES_PER_STEP, NR
+from .layout import I_COUNT0, I_EV_MAX, I_EVENTS, I_NEV, I_NREC, MAX_SWITCHES_PER_STEP
 from .systems import sample
 
 __all__ = ["short_of_room", "record", "add_event", "store_event", "bp_push",
@@ -55,10 +55,11 @@ def short_of_room(H, hidx, BP, bidx, rec, ev_t, iss, n_thresholds):
 @njit
 def record(rec, iss, p, tab, t, y, mode, nD, s):
     """Append one output sample (a column, :func:`~drillsim.kernel.systems.sample`) at
-    ``(t, y)`` (there is room: :func:`short_of_room`)."""
+    ``(t, y)`` (there is room: :func:`short_of_room`): the record's rows, ``NR`` or, for the
+    top drive, ``NR_TOP_DRIVE`` (:func:`~drillsim.kernel.layout.record_rows`)."""
     n = iss[I_NREC]
     values = sample(p, tab, t, y, mode, nD, s)
-    for row in range(NR):
+    for row in range(rec.shape[0]):
         rec[row, n] = values[row]
     iss[I_NREC] = n + 1
 

@@ -15,8 +15,9 @@ Two tuples carry the context of the event functions:
     the start of the step: time, state tuple, ``n Delta`` and the delayed time;
 ``targets = (bp_key, theta_stop, side, th)``
     the key of the next past switch to be seen through the delay (NaN: none), the
-    angle at which to stop (``inf``: none), for the reduced model +1 (-1) when the
-    speed started the step below (above) the law's cutoff, and the table of the user's
+    angle at which to stop (``inf``: none), the side of the system's kink (for the
+    reduced model +1 (-1) when the speed started the step below (above) the law's
+    cutoff; for the top drive +1 (-1) inside (beyond) the torque limit), and the table of the user's
     thresholds (:mod:`~drillsim.kernel.thresholds`).
 """
 
@@ -44,12 +45,14 @@ def event_values(mode, p, tab, t, y, nD, targets):
     Slots: axial surface (``X' = v0 + u'`` in slip; ``n Delta`` in axial stick), the
     upper bound ``lam - n Delta`` of axial stick, ``Theta' = omega0 + phi'``, the depth
     of cut ``delta = W0 - lam + n Delta``, the delayed key against the next past
-    switch, the angle against the stop, the reduced model's cutoff, and the nearest of
-    the user's thresholds.
+    switch, the angle against the stop, the system's kink (the reduced model's cutoff,
+    the top drive's torque limit), and the nearest of the user's thresholds.  In a
+    torsional stick that is integrated (the top drive), the rotation slot is the bit
+    turning again.
     """
     bp_key, theta_stop, side, th = targets
     inf = np.inf
-    e_axial, e_upper, e_rotation, e_bounce, e_cutoff = physical_events(mode, p, y, nD, side)
+    e_axial, e_upper, e_rotation, e_bounce, e_cutoff = physical_events(mode, p, tab, t, y, nD, side)
     e_breakpoint = e_stop = inf
     if bp_key == bp_key:      # NaN: no past switch pending (none without a history)
         e_breakpoint = bp_key - delay_key(p, tab, t, y[2])

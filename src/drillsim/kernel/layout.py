@@ -35,9 +35,9 @@ from ..events import EventKind, Mode, Model, Status
 
 # -- models: which system the kernel integrates ------------------------------------
 #: the kernel's code of each system (:class:`~drillsim.events.Model`) in ``p[P_MODEL]``
-FULL, ROTATION, DELAY, REDUCED = range(4)
+FULL, ROTATION, DELAY, REDUCED, TOP_DRIVE = range(5)
 MODEL_CODES = {Model.FULL: FULL, Model.ROTATION: ROTATION, Model.DELAY: DELAY,
-               Model.REDUCED: REDUCED}
+               Model.REDUCED: REDUCED, Model.TOP_DRIVE: TOP_DRIVE}
 
 # -- modes ---------------------------------------------------------------------------
 SLIP_DOWN, SLIP_UP, AXIAL_STICK, TORSIONAL_STICK = (int(m) for m in Mode)
@@ -72,11 +72,11 @@ EVENT_CODES = {kind: code for code, kind in EVENT_KINDS.items()}
 # -- event slots: one event function each, positive inside the current mode ------------
 SLOT_AXIAL = 0          # slip: X' = 0 reached; axial stick: n Delta = 0 (lower bound of (2.15))
 SLOT_AXIAL_UPPER = 1    # axial stick: n Delta = lam (upper bound of (2.15))
-SLOT_ROTATION = 2       # Theta' = 0: the bit stops
+SLOT_ROTATION = 2       # Theta' = 0: the bit stops; in an integrated stick, the bit turns again
 SLOT_BOUNCE = 3         # delta = 0 (2.19)
 SLOT_BREAKPOINT = 4     # the delayed key passes the key of the next past switch
 SLOT_REVOLUTIONS = 5    # the angle reaches the requested stop
-SLOT_CUTOFF = 6         # reduced model: the speed reaches the law's cutoff
+SLOT_CUTOFF = 6         # a kink of the vector field: the reduced law's cutoff, the torque limit
 SLOT_THRESHOLD = 7      # a recorded quantity reaches a user's threshold (the nearest of all)
 NSLOT = 8
 
@@ -107,19 +107,29 @@ STATUS_NAMES = (None, Status.FINISHED, Status.BOUNCED, Status.STOPPED, Status.FA
 
 # -- the parameter tuple p ---------------------------------------------------------------
 P_N, P_PSI, P_BETA, P_LAM, P_W0, P_OMEGA0, P_V0, P_KAPPA, P_DTHETA, P_D0, P_TAU_N0, \
-    P_MODEL, P_TX0, P_TDX, P_WC = range(15)
-NP = 15
+    P_MODEL, P_TX0, P_TDX, P_WC, P_T0, P_J, P_KP, P_KI, P_KT, P_TLIM, P_SCHEDULE = range(22)
+NP = 22
+#: The top drive's slots (:mod:`drillsim.kernel.systems.top_drive`): the nominal torque
+#: ``T0``, the inertia ratio ``J / I``, the controller's gains on the speed error
+#: (``kp``, ``ki``) and on the surface torque (``kt``), the motor's torque limit, and 1.0
+#: when the speed set-point follows the table ``tab`` (0.0: it is ``omega0``)
+TOP_DRIVE_SLOTS = (P_J, P_KP, P_KI, P_KT, P_TLIM, P_SCHEDULE)
 
 # -- float scalars fs ----------------------------------------------------------------------
-F_U, F_DU, F_PHI, F_DPHI, F_Q2, F_QG, F_QD, F_QP, F_T, F_GRID0, F_DT, F_TEND, F_THETA_STOP, \
-    F_TEXIT, F_ND, F_TBOUNCE, F_T_AXIAL_STICK, F_T_TORSIONAL_STICK, F_SIDE, F_DPHI_MIN, \
-    F_DPHI_MAX = range(21)
-NF = 21
-#: Length of the state ``y = (u, u', phi, phi', Q2, Qg, Qd, Qp)``, kept in ``fs`` from
-#: ``F_U`` on; the running integrals are ``Q2 = int phi'^2``, ``Qg = int g``,
-#: ``Qd = int n Delta`` (the depth of cut's excess) and ``Qp = int (torque on bit)
-#: Theta'`` (the rotary work at the bit).
-NSTATE = 8
+F_U, F_DU, F_PHI, F_DPHI, F_Q2, F_QG, F_QD, F_QP, F_X0, F_X1, F_X2, F_X3, F_T, F_GRID0, F_DT, \
+    F_TEND, F_THETA_STOP, F_TEXIT, F_ND, F_TBOUNCE, F_T_AXIAL_STICK, F_T_TORSIONAL_STICK, F_SIDE, \
+    F_DPHI_MIN, F_DPHI_MAX = range(25)
+NF = 25
+#: Length of the state ``y = (u, u', phi, phi', Q2, Qg, Qd, Qp, x0, x1, x2, x3)``, kept in
+#: ``fs`` from ``F_U`` on: the bit's four, the running integrals ``Q2 = int phi'^2``,
+#: ``Qg = int g``, ``Qd = int n Delta`` (the depth of cut's excess) and
+#: ``Qp = int (torque on bit) Theta'`` (the rotary work at the bit), and four of the
+#: system's own (zero for the systems that have none; the top drive's angle and speed,
+#: its controller's integral and the motor's work).  A vector field never reads the
+#: integrals ``Q*`` (they are outputs).
+NSTATE = 12
+#: Of these, the states of the system's own
+NSYSTEM = 4
 
 # -- integer scalars iss ------------------------------------------------------------------
 I_MODE, I_STATUS, I_K, I_RECORD_EVERY, I_STOP_MASK, I_NREC, I_NEV, I_EV_MAX, I_BUDGET, \
@@ -131,18 +141,31 @@ NI = I_COUNT0 + N_EVENT_CODES     # iss[I_COUNT0 + code]: events of each code
 MODE_UNSET = -1
 
 # -- recorded columns -----------------------------------------------------------------------
-R_T, R_U, R_DU, R_PHI, R_DPHI, R_TAUN, R_G, R_DELTA, R_WOB, R_TORQUE, R_MODE = range(11)
+R_T, R_U, R_DU, R_PHI, R_DPHI, R_TAUN, R_G, R_DELTA, R_WOB, R_TORQUE, R_MODE, \
+    R_TOP_SPEED, R_MOTOR_TORQUE, R_SURFACE_TORQUE, R_INTEGRAL = range(15)
+#: The rows every system records; the top drive records the four after them too (its
+#: speed, the motor torque, the surface torque and the controller's integral), so a
+#: record has ``NR`` or ``NR_TOP_DRIVE`` rows (:func:`record_rows`)
 NR = 11
+NR_TOP_DRIVE = 15
 
 #: more switches than this within one grid step is reported as chattering
 MAX_SWITCHES_PER_STEP = 64
 
 
-def parameter_vector(params, model=Model.FULL, table_x0=0.0, table_dx=1.0, cutoff=np.inf):
+def record_rows(model):
+    """The rows a record of ``model`` has (:data:`NR` or :data:`NR_TOP_DRIVE`)."""
+    return NR_TOP_DRIVE if Model(model) is Model.TOP_DRIVE else NR
+
+
+def parameter_vector(params, model=Model.FULL, table_x0=0.0, table_dx=1.0, cutoff=np.inf,
+                     top_drive=(0.0, 0.0, 0.0, 0.0, np.inf, 0.0)):
     """The kernel's parameters for a :class:`~drillsim.params.Params`, as a tuple.
 
-    A tuple of floats is passed to compiled functions by value; an array would
-    cost a reference-count update at every call of the hot loop.
+    ``top_drive`` is ``(J / I, kp, ki, kt, torque limit, schedule)``
+    (:data:`TOP_DRIVE_SLOTS`), read by the top-drive system only.  A tuple of floats is
+    passed to compiled functions by value; an array would cost a reference-count update
+    at every call of the hot loop.
     """
     p = np.zeros(NP)
     p[P_N] = params.n
@@ -160,6 +183,9 @@ def parameter_vector(params, model=Model.FULL, table_x0=0.0, table_dx=1.0, cutof
     p[P_TX0] = table_x0
     p[P_TDX] = table_dx
     p[P_WC] = cutoff
+    p[P_T0] = params.T0
+    for slot, value in zip(TOP_DRIVE_SLOTS, top_drive):
+        p[slot] = value
     return tuple(float(v) for v in p)
 
 

@@ -4,7 +4,8 @@
 end, a stop, a failure, or the step budget of this call (so that a long run returns
 to Python regularly: progress, Ctrl-C).  One grid step (``advance_to_grid``) is
 
-1. through a torsional stick, solved exactly (``advance_stick``), or
+1. through a torsional stick, solved exactly (``advance_stick``) where the system has
+   it in closed form (otherwise the stick is a mode integrated like the others), or
 2. a trial RK4 step to the grid point; if an event function crossed inside it
    (:func:`~drillsim.kernel.crossing.first_crossing`), the step is cut at the
    earliest crossing, the state there is committed (``commit``, shared by plain
@@ -24,17 +25,18 @@ from .crossing import any_crossed, event_values, first_crossing, observe_thresho
 from .layout import (AXIAL_STICK, EV_ANGLE_STOP, EV_BOUNCE, EV_BREAKPOINT, EV_CUTOFF, EV_THRESHOLD,
                      EV_TORSIONAL_SLIP, EV_TORSIONAL_STICK, event_tol, F_DPHI, F_DPHI_MAX,
                      F_DPHI_MIN, F_DT, F_DU, F_GRID0, F_ND, F_PHI, F_Q2, F_QD, F_QG, F_QP, F_SIDE,
-                     F_T, F_T_AXIAL_STICK, F_T_TORSIONAL_STICK, F_TBOUNCE, F_TEND, F_TEXIT,
+                     F_T, F_X0, F_X1, F_X2, F_X3, F_T_AXIAL_STICK, F_T_TORSIONAL_STICK, F_TBOUNCE, F_TEND, F_TEXIT,
                      F_THETA_STOP, F_U, FAIL_HISTORY, FAIL_NONFINITE, FAIL_ZENO, FINISHED,
                      I_BREAKPOINTS, I_BUDGET, I_COUNT0, I_GROW, I_K, I_LOCATE_ITERS, I_MODE, I_NREC,
                      I_RECORD_EVERY, I_RHS, I_STATUS, I_STEPS, I_STOP_MASK, I_SWITCHES,
                      MAX_SWITCHES_PER_STEP, MODE_UNSET, P_OMEGA0, P_V0, R_T, RUNNING,
                      SLOT_THRESHOLD, STOPPED, TORSIONAL_STICK)
 from .stepper import rk4
-from .switching import initial_mode, switch_rule, torsional_stick_exit
+from .switching import initial_mode, switch_rule
 from .thresholds import arm, cross, jumps, nearest, stick_crossing
-from .systems import (delay_key, delayed_lookup, history_key, keeps_history, stick_entry,
-                      stick_exit_mode, stick_motion, switch_key, theta_of)
+from .systems import (delay_key, delayed_lookup, exact_stick, history_key, initial_side,
+                      keeps_history, stick_entry, stick_exit_mode, stick_exit_time, stick_motion, switch_key,
+                      theta_of)
 
 __all__ = ["run"]
 
@@ -81,21 +83,26 @@ def advance_stick(p, tab, fs, t, y, nD, t_target):
 def commit(p, tab, fs, iss, H, hidx, mode, t_old, t_new, y):
     """Accept the step ``t_old -> t_new`` that ends in state ``y`` (plain or cut by an event).
 
-    Accounts the time in axial stick, keeps the extremes of ``phi'``, counts the step,
-    appends the history anchor and drops the anchors no later lookup can reach.  Returns
-    ``(H, finite)``.
+    Accounts the time in axial (or integrated torsional) stick, keeps the extremes of
+    ``phi'``, counts the step, appends the history anchor and drops the anchors no later
+    lookup can reach (not in a torsional stick: the bit's angle, the history's key, is
+    frozen, and the stick's two ends are anchored at its switches).  Returns
+    ``finite``.
     """
     if mode == AXIAL_STICK:
         fs[F_T_AXIAL_STICK] += t_new - t_old
+    elif mode == TORSIONAL_STICK:
+        fs[F_T_TORSIONAL_STICK] += t_new - t_old
     if y[3] > fs[F_DPHI_MAX]:
         fs[F_DPHI_MAX] = y[3]
     if y[3] < fs[F_DPHI_MIN]:
         fs[F_DPHI_MIN] = y[3]
     iss[I_STEPS] += 1
-    if keeps_history(p):
+    if keeps_history(p) and mode != TORSIONAL_STICK:
         hb.push(H, hidx, t_new, theta_of(p, t_new, y[2]), y[0], y[1], y[2], y[3])
         hb.trim(H, hidx, history_key(p), delay_key(p, tab, t_new, y[2]))
-    return y[1] == y[1] and y[3] == y[3] and abs(y[0]) < 1e300 and abs(y[2]) < 1e300
+    return (y[1] == y[1] and y[3] == y[3] and y[9] == y[9] and abs(y[0]) < 1e300
+            and abs(y[2]) < 1e300 and abs(y[8]) < 1e300)
 
 
 @njit
@@ -118,9 +125,13 @@ def apply_switch(p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, th, slot, mode,
         # (2.17)-(2.18): the bit stops turning and, where it moves axially, axially
         y = stick_entry(p, y)
         push_anchor(p, H, hidx, t, y)
-        fs[F_TEXIT] = torsional_stick_exit(p, tab, t, y[2], nD)
+        fs[F_TEXIT] = stick_exit_time(p, tab, t, y, nD)
         fs[F_ND] = nD
         fs[F_DPHI_MIN] = -p[P_OMEGA0]     # Theta' = 0, the least the bit speed can be
+    elif code == EV_TORSIONAL_SLIP:
+        # an integrated stick ends (the bit turns again from rest): anchor its end
+        push_anchor(p, H, hidx, t, y)
+        fs[F_TEXIT] = np.inf
     elif code == EV_CUTOFF:
         side = -side
     elif code == EV_THRESHOLD:
@@ -129,7 +140,8 @@ def apply_switch(p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, th, slot, mode,
         if cross(th, nearest(th, p, tab, t, y, mode, nD)[1], ev_t, ev_k, iss, t) == STOPPED:
             status = STOPPED
     elif project:
-        y = (y[0], -p[P_V0], y[2], y[3], y[4], y[5], y[6], y[7])   # onto X' = 0
+        y = (y[0], -p[P_V0], y[2], y[3], y[4], y[5], y[6], y[7], y[8], y[9], y[10],
+             y[11])   # onto X' = 0
     switched = code != EV_BREAKPOINT and code != EV_CUTOFF and code != EV_THRESHOLD
     if switched:
         iss[I_SWITCHES] += 1
@@ -158,7 +170,7 @@ def advance_to_grid(p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, th, t, y, mo
     status = RUNNING
     switches = 0
     while True:
-        if mode == TORSIONAL_STICK:
+        if mode == TORSIONAL_STICK and (exact_stick(p) or fs[F_TEXIT] <= t):
             if th.shape[0] > 0:
                 t_to = fs[F_TEXIT] if fs[F_TEXIT] < t_target else t_target
                 t_stop = stick_crossing(th, p, tab, t, y, stick_end(p, tab, y, nD, t_to - t),
@@ -258,7 +270,8 @@ def run(p, tab, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k, th):
     dt = fs[F_DT]
     grid0 = fs[F_GRID0]
     t_end = fs[F_TEND]
-    y = (fs[F_U], fs[F_DU], fs[F_PHI], fs[F_DPHI], fs[F_Q2], fs[F_QG], fs[F_QD], fs[F_QP])
+    y = (fs[F_U], fs[F_DU], fs[F_PHI], fs[F_DPHI], fs[F_Q2], fs[F_QG], fs[F_QD], fs[F_QP],
+         fs[F_X0], fs[F_X1], fs[F_X2], fs[F_X3])
     side = fs[F_SIDE]
     mode = iss[I_MODE]
     k = iss[I_K]
@@ -275,6 +288,7 @@ def run(p, tab, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k, th):
         mode, y, t_exit = initial_mode(p, tab, t, y, nD)
         fs[F_TEXIT] = t_exit
         fs[F_ND] = nD
+        side = initial_side(p, tab, t, y)
         if keeps_history(p):
             # the junction history -> solution at the start may be a kink
             bp_push(BP, bidx, switch_key(p, t, y[2]))
@@ -312,7 +326,8 @@ def run(p, tab, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k, th):
             record(rec, iss, p, tab, t, y, mode, nD, s)
 
     fs[F_T] = t
-    fs[F_U], fs[F_DU], fs[F_PHI], fs[F_DPHI], fs[F_Q2], fs[F_QG], fs[F_QD], fs[F_QP] = y
+    (fs[F_U], fs[F_DU], fs[F_PHI], fs[F_DPHI], fs[F_Q2], fs[F_QG], fs[F_QD], fs[F_QP], fs[F_X0],
+     fs[F_X1], fs[F_X2], fs[F_X3]) = y
     fs[F_SIDE] = side
     iss[I_K] = k
     iss[I_MODE] = mode

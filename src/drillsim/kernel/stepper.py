@@ -1,9 +1,26 @@
 """One classical Runge-Kutta step of the model, with the delayed term looked up per stage."""
 
-from .._jit import njit
+from .._jit import njit, njit_inline
 from .systems import delayed_term, rhs
 
-__all__ = ["rk4"]
+__all__ = ["rk4", "moved", "stepped"]
+
+
+@njit_inline
+def moved(y, c, k):
+    """``y + c k`` for the state and a derivative tuple (:data:`~drillsim.kernel.layout.NSTATE`)."""
+    return (y[0] + c * k[0], y[1] + c * k[1], y[2] + c * k[2], y[3] + c * k[3],
+            y[4] + c * k[4], y[5] + c * k[5], y[6] + c * k[6], y[7] + c * k[7],
+            y[8] + c * k[8], y[9] + c * k[9], y[10] + c * k[10], y[11] + c * k[11])
+
+
+@njit_inline
+def stepped(y, h, acc):
+    """``y + h acc / 6``: the end of an RK4 step from the weighted sum ``acc`` of its stages."""
+    return (y[0] + h * acc[0] / 6.0, y[1] + h * acc[1] / 6.0, y[2] + h * acc[2] / 6.0,
+            y[3] + h * acc[3] / 6.0, y[4] + h * acc[4] / 6.0, y[5] + h * acc[5] / 6.0,
+            y[6] + h * acc[6] / 6.0, y[7] + h * acc[7] / 6.0, y[8] + h * acc[8] / 6.0,
+            y[9] + h * acc[9] / 6.0, y[10] + h * acc[10] / 6.0, y[11] + h * acc[11] / 6.0)
 
 
 @njit
@@ -23,7 +40,7 @@ def rk4(H, hidx, p, tab, mode, t, y, nD0, h):
     t : float
         Start of the step.
     y : tuple of float
-        The state ``(u, u', phi, phi', Q2, Qg, Qd, Qp)`` at ``t``
+        The state ``(u, u', phi, phi', Q2, Qg, Qd, Qp, x0, x1, x2, x3)`` at ``t``
         (:data:`~drillsim.kernel.layout.NSTATE`).
     nD0 : float
         ``n Delta`` at ``(t, y)`` (known from the previous step).
@@ -44,43 +61,30 @@ def rk4(H, hidx, p, tab, mode, t, y, nD0, h):
     Notes
     -----
     The stages are ``(0, 1/2, 1/2, 1)`` with weights ``(1, 2, 2, 1)/6``; the three
-    later stages and the end of the step look the delayed state up in the history.
+    later stages and the end of the step look the delayed state up in the history
+    (the delayed term depends on the bit's ``u`` and ``phi`` only).
     """
     half = 0.5 * h
-    u, du, phi, dphi = y[0], y[1], y[2], y[3]
-    su, sdu, sphi, sdphi = u, du, phi, dphi
     nD = nD0
     s = 0.0
-    y1 = y
-    acc0 = acc1 = acc2 = acc3 = acc4 = acc5 = acc6 = acc7 = 0.0
+    ys = y
+    acc = y
     # stages 0..3, then the lookup at the end of the step (one lookup site, compiled once)
     for stage in range(5):
         ts = t if stage == 0 else (t + half if stage < 3 else t + h)
         if stage > 0:
-            nD, s = delayed_term(H, hidx, p, tab, ts, su, sphi)
+            nD, s = delayed_term(H, hidx, p, tab, ts, ys[0], ys[2])
             if s != s:
                 return False, 0.0, 0.0, y
         if stage == 4:
             break
-        k0, k1, k2, k3, k4, k5, k6, k7 = rhs(mode, p, tab, ts, su, sdu, sphi, sdphi, nD)
+        k = rhs(mode, p, tab, ts, ys, nD)
         if stage == 0:
-            acc0, acc1, acc2, acc3, acc4, acc5, acc6, acc7 = k0, k1, k2, k3, k4, k5, k6, k7
+            acc = k
         else:
-            w = 1.0 if stage == 3 else 2.0
-            acc0 += w * k0
-            acc1 += w * k1
-            acc2 += w * k2
-            acc3 += w * k3
-            acc4 += w * k4
-            acc5 += w * k5
-            acc6 += w * k6
-            acc7 += w * k7
+            acc = moved(acc, 1.0 if stage == 3 else 2.0, k)
         if stage < 3:
-            c = h if stage == 2 else half
-            su, sdu, sphi, sdphi = u + c * k0, du + c * k1, phi + c * k2, dphi + c * k3
+            ys = moved(y, h if stage == 2 else half, k)
         else:
-            y1 = (u + h * acc0 / 6.0, du + h * acc1 / 6.0, phi + h * acc2 / 6.0,
-                  dphi + h * acc3 / 6.0, y[4] + h * acc4 / 6.0, y[5] + h * acc5 / 6.0,
-                  y[6] + h * acc6 / 6.0, y[7] + h * acc7 / 6.0)
-            su, sphi = y1[0], y1[2]
-    return True, nD, s, y1
+            ys = stepped(y, h, acc)
+    return True, nD, s, ys

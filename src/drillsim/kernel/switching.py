@@ -6,30 +6,19 @@ projected onto the sliding surface ``X' = 0``.  The loop applies it
 (:mod:`drillsim.kernel.loop`).
 """
 
-import math
+import numpy as np
 
 from .._jit import njit, njit_inline
 from .contact import axial_mode_at_rest
 from .layout import (AXIAL_STICK, BOUNCED, EV_ANGLE_STOP, EV_AXIAL_STICK, EV_BOUNCE, EV_BREAKPOINT,
-                     EV_CUTOFF, EV_SLIP_DOWN, EV_SLIP_UP, EV_THRESHOLD, EV_TORSIONAL_STICK,
+                     EV_CUTOFF, EV_SLIP_DOWN, EV_SLIP_UP, EV_THRESHOLD, EV_TORSIONAL_SLIP,
+                     EV_TORSIONAL_STICK,
                      FINISHED, P_LAM, P_OMEGA0, RUNNING, SLIP_DOWN, SLIP_UP, SLOT_AXIAL,
                      SLOT_BOUNCE, SLOT_BREAKPOINT, SLOT_CUTOFF, SLOT_REVOLUTIONS, SLOT_ROTATION,
                      SLOT_THRESHOLD, TORSIONAL_STICK)
-from .systems import axial_start_mode, rhs, stick_entry, torsional_reaction, turns
+from .systems import axial_start_mode, rhs, stick_entry, stick_exit_mode, stick_exit_time, turns
 
-__all__ = ["torsional_stick_exit", "switch_rule", "initial_mode"]
-
-
-@njit_inline
-def torsional_stick_exit(p, tab, t, phi, nD):
-    """Time at which a torsional stick entered at ``(t, phi)`` ends (2.17)-(2.18).
-
-    Theta and X are frozen, so the reaction is frozen too and phi falls at the
-    rate omega0: the stick ends when ``phi`` drops below the frozen reaction
-    term, at ``t + (phi - reaction)/omega0`` (never before ``t``).
-    """
-    wait = (phi - torsional_reaction(p, tab, nD)) / p[P_OMEGA0]
-    return t + (wait if wait > 0.0 else 0.0)
+__all__ = ["switch_rule", "initial_mode"]
 
 
 @njit_inline
@@ -52,7 +41,8 @@ def switch_rule(slot, mode, p, nD):
     -----
     Reaching ``X' = 0`` from either side enters axial stick if ``0 <= W0 - delta <= lam``
     (2.15), otherwise the bit crosses; axial stick ends downward below the lower bound
-    and upward above the upper one; ``Theta' = 0`` stops the bit (2.17)-(2.18); a zero
+    and upward above the upper one; ``Theta' = 0`` stops the bit (2.17)-(2.18) (and in a
+    stick that is integrated, its slot is the bit turning again); a zero
     depth of cut is bit bouncing (2.19); a user's threshold changes no mode
     (:mod:`~drillsim.kernel.thresholds`).
     """
@@ -63,6 +53,8 @@ def switch_rule(slot, mode, p, nD):
     if slot == SLOT_BOUNCE:
         return mode, EV_BOUNCE, BOUNCED, False
     if slot == SLOT_ROTATION:
+        if mode == TORSIONAL_STICK:
+            return stick_exit_mode(p, nD), EV_TORSIONAL_SLIP, RUNNING, False
         return TORSIONAL_STICK, EV_TORSIONAL_STICK, RUNNING, False
     if slot == SLOT_CUTOFF:
         return mode, EV_CUTOFF, RUNNING, False
@@ -91,11 +83,11 @@ def initial_mode(p, tab, t, y, nD):
     torsional stick, with ``X' = 0`` imposed (2.18).  Returns ``(mode, y, t_exit)``.
     """
     mode = axial_start_mode(p, y[1], nD)
-    t_exit = math.inf
+    t_exit = np.inf
     if p[P_OMEGA0] + y[3] == 0.0 and turns(p):
-        acceleration = rhs(mode, p, tab, t, y[0], y[1], y[2], y[3], nD)[3]
+        acceleration = rhs(mode, p, tab, t, y, nD)[3]
         if acceleration <= 0.0:
             mode = TORSIONAL_STICK
-            t_exit = torsional_stick_exit(p, tab, t, y[2], nD)
+            t_exit = stick_exit_time(p, tab, t, y, nD)
             y = stick_entry(p, y)
     return mode, y, t_exit

@@ -211,7 +211,7 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
         table, speed = numerical.table, numerical.cutoff
 
     def build(dt):
-        return Model.REDUCED, state, None, (), table, speed
+        return Model.REDUCED, state, None, (), table, {"cutoff": speed}
 
     try:
         return with_tolerance(params, args, tol, build, default_tol=DEFAULT_TOL,

@@ -14,6 +14,8 @@ system's code ``p[P_MODEL]`` (:class:`~drillsim.events.Model`):
     its axial dynamics under an imposed delay (section 6.1; the fast subsystem);
 :mod:`.reduced`
     the reduced torsional model (5.7);
+:mod:`.top_drive`
+    the full model turned by a top drive under a speed controller (``docs/control.md``);
 
 with what the three drilling systems share in :mod:`.drilling` and the contact law in
 :mod:`drillsim.kernel.contact`.  A new system is a module here, its code in
@@ -25,12 +27,13 @@ import numpy as np
 
 from ... import history as hb
 from ..._jit import njit, njit_inline
-from ..layout import DELAY, FULL, P_MODEL, P_OMEGA0, P_V0, REDUCED, ROTATION, SLIP_DOWN
-from . import delay, drilling, full, reduced, rotation
+from ..layout import (DELAY, FULL, P_MODEL, P_OMEGA0, P_TLIM, P_V0, P_WC, REDUCED, ROTATION,
+                      SLIP_DOWN, TOP_DRIVE)
+from . import delay, drilling, full, reduced, rotation, top_drive
 
 __all__ = ["delayed_term", "delayed_lookup", "delay_key", "switch_key", "history_key",
-           "keeps_history", "turns", "rhs", "sample", "physical_events", "stick_entry",
-           "stick_motion", "torsional_reaction", "stick_exit_mode", "axial_start_mode",
+           "keeps_history", "turns", "exact_stick", "rhs", "sample", "physical_events", "stick_entry",
+           "stick_motion", "initial_side", "torsional_reaction", "stick_exit_time", "stick_exit_mode", "axial_start_mode",
            "theta_of"]
 
 theta_of = drilling.theta_of
@@ -46,7 +49,15 @@ def keeps_history(p):
 def turns(p):
     """Whether the bit's speed is a state (so that the bit can stop: ``Theta' = 0``)."""
     model = p[P_MODEL]
-    return model == FULL or model == REDUCED
+    return model == FULL or model == REDUCED or model == TOP_DRIVE
+
+
+@njit_inline
+def exact_stick(p):
+    """Whether a torsional stick is solved in closed form (:func:`stick_motion`, with its
+    end known at its entry), or integrated with its end located as an event (the top
+    drive, which keeps moving while the bit is stuck)."""
+    return p[P_MODEL] != TOP_DRIVE
 
 
 @njit_inline
@@ -93,20 +104,23 @@ def switch_key(p, t, phi):
 
 
 @njit_inline
-def rhs(mode, p, tab, t, u, du, phi, dphi, nD):
-    """Right-hand side in mode ``mode`` at ``(t; u, u', phi, phi')`` given ``n Delta``.
+def rhs(mode, p, tab, t, y, nD):
+    """Right-hand side in mode ``mode`` at ``(t, y)`` given ``n Delta``.
 
-    Returns the derivatives of ``(u, u', phi, phi', Q2, Qg, Qd, Qp)`` as a tuple: the
-    state, and the running integrals ``Q2 = int phi'^2``, ``Qg = int g``,
-    ``Qd = int n Delta`` and ``Qp = int (torque on bit) Theta'``.
+    Returns the derivatives of the state ``y`` (:data:`~drillsim.kernel.layout.NSTATE`)
+    as a tuple: the bit's ``(u, u', phi, phi')``, the running integrals
+    ``Q2 = int phi'^2``, ``Qg = int g``, ``Qd = int n Delta`` and
+    ``Qp = int (torque on bit) Theta'``, and the system's own states.
     """
     model = p[P_MODEL]
     if model == REDUCED:
-        return reduced.rhs(mode, p, tab, t, u, du, phi, dphi, nD)
+        return reduced.rhs(mode, p, tab, t, y[2], y[3])
     # the drilling systems share the axial equation and the contact: computed once
-    axial = drilling.axial(mode, p, du, nD)
+    axial = drilling.axial(mode, p, y[1], nD)
     if model == FULL:
-        return full.rhs(axial, p, phi, dphi, nD)
+        return full.rhs(axial, p, y[2], y[3], nD)
+    if model == TOP_DRIVE:
+        return top_drive.rhs(mode, axial, p, tab, t, y, nD)
     if model == ROTATION:
         return rotation.rhs(axial, p, tab, t, nD)
     return delay.rhs(axial, p, nD)
@@ -115,13 +129,17 @@ def rhs(mode, p, tab, t, u, du, phi, dphi, nD):
 @njit_inline
 def sample(p, tab, t, y, mode, nD, s):
     """The recorded quantities at ``(t, y)`` in ``mode``, as a tuple indexed by ``R_*``."""
-    if p[P_MODEL] == REDUCED:
+    model = p[P_MODEL]
+    if model == REDUCED:
         return reduced.sample(p, tab, t, y, mode)
-    return drilling.sample(p, t, y, mode, nD, s)
+    bit = drilling.sample(p, t, y, mode, nD, s)
+    if model == TOP_DRIVE:
+        return top_drive.sample(p, tab, t, y, bit)
+    return bit
 
 
 @njit_inline
-def physical_events(mode, p, y, nD, side):
+def physical_events(mode, p, tab, t, y, nD, side):
     """The system's event values ``(axial, upper, rotation, bounce, cutoff)``, positive
     inside ``mode`` and ``inf`` where inactive (see :mod:`~drillsim.kernel.crossing`)."""
     inf = np.inf
@@ -130,8 +148,24 @@ def physical_events(mode, p, y, nD, side):
         e_rotation, e_cutoff = reduced.events(mode, p, y[3], side)
         return inf, inf, e_rotation, inf, e_cutoff
     e_axial, e_upper, e_bounce = drilling.axial_events(mode, p, y[1], nD)
+    if model == TOP_DRIVE:
+        e_rotation, e_limit = top_drive.events(mode, p, tab, t, y, nD, side)
+        return e_axial, e_upper, e_rotation, e_bounce, e_limit
     e_rotation = full.rotation_event(mode, p, y[3]) if model == FULL else inf
     return e_axial, e_upper, e_rotation, e_bounce, inf
+
+
+@njit_inline
+def initial_side(p, tab, t, y):
+    """The side of the system's kink (``SLOT_CUTOFF``) a fresh run starts on: +1 below the
+    reduced law's cutoff or inside the top drive's torque limit, -1 beyond (1.0 for the
+    systems without a kink)."""
+    model = p[P_MODEL]
+    if model == REDUCED:
+        return 1.0 if p[P_OMEGA0] + y[3] < p[P_WC] else -1.0
+    if model == TOP_DRIVE:
+        return 1.0 if abs(top_drive.motor(p, tab, t, y)[1]) <= p[P_TLIM] else -1.0
+    return 1.0
 
 
 @njit_inline
@@ -139,14 +173,19 @@ def stick_entry(p, y):
     """The state at the entry of a torsional stick: ``Theta' = 0`` and, where the bit moves
     axially, ``X' = 0`` (2.17)-(2.18)."""
     du = y[1] if p[P_MODEL] == REDUCED else -p[P_V0]
-    return (y[0], du, y[2], -p[P_OMEGA0], y[4], y[5], y[6], y[7])
+    return (y[0], du, y[2], -p[P_OMEGA0], y[4], y[5], y[6], y[7], y[8], y[9], y[10], y[11])
 
 
 @njit_inline
 def stick_motion(p, tab, y, nD, dts):
-    """The state ``dts`` into a torsional stick that was at ``y`` (exact: it is linear)."""
-    if p[P_MODEL] == REDUCED:
+    """The state ``dts`` into a torsional stick that was at ``y`` (exact: it is linear), for
+    a system whose stick is solved in closed form (:func:`exact_stick`); for the others
+    only ``dts = 0``, a stick left at its entry, and the state is ``y``."""
+    model = p[P_MODEL]
+    if model == REDUCED:
         return reduced.stick_motion(p, tab, y, dts)
+    if model == TOP_DRIVE:
+        return y
     return drilling.stick_motion(p, y, nD, dts)
 
 
@@ -156,6 +195,18 @@ def torsional_reaction(p, tab, nD):
     if p[P_MODEL] == REDUCED:
         return reduced.torsional_reaction(p, tab)
     return drilling.torsional_reaction(p, nD)
+
+
+@njit_inline
+def stick_exit_time(p, tab, t, y, nD):
+    """When a torsional stick entered at ``(t, y)`` ends (2.17)-(2.18): in closed form where
+    it is (:func:`exact_stick`: the frozen reaction, ``phi`` falling at ``omega0``, so at
+    ``t + (phi - reaction) / omega0``, never before ``t``); for an integrated stick ``t`` if
+    the net torque already turns the bit, else ``inf`` (its end is an event)."""
+    if p[P_MODEL] == TOP_DRIVE:
+        return t if top_drive.stick_margin(p, y, nD) <= 0.0 else np.inf
+    wait = (y[2] - torsional_reaction(p, tab, nD)) / p[P_OMEGA0]
+    return t + (wait if wait > 0.0 else 0.0)
 
 
 @njit_inline

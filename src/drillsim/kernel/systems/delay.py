@@ -17,10 +17,10 @@ __all__ = ["rhs", "delayed_term", "delay_key", "switch_key"]
 
 @njit_inline
 def rhs(axial, p, nD):
-    """The derivatives of ``(u, u', phi, phi', Q2, Qg, Qd, Qp)`` given the axial part
-    (:func:`.drilling.axial`); the bit turns at ``omega0``."""
+    """The derivatives of the state (:data:`~drillsim.kernel.layout.NSTATE`; none of its
+    own) given the axial part (:func:`.drilling.axial`); the bit turns at ``omega0``."""
     d0, d1, g, torque = axial
-    return (d0, d1, 0.0, 0.0, 0.0, g, nD, torque * p[P_OMEGA0])
+    return (d0, d1, 0.0, 0.0, 0.0, g, nD, torque * p[P_OMEGA0], 0.0, 0.0, 0.0, 0.0)
 
 
 @njit_inline

@@ -79,9 +79,12 @@ def switch_angle(p, t, phi):
 @njit_inline
 def sample(p, t, y, mode, nD, s):
     """The recorded quantities (rows ``R_*``): the state, the delay ``t - s``, and the
-    contact's friction, depth of cut, weight and torque on bit."""
+    contact's friction, depth of cut, weight and torque on bit (no top drive: its four
+    rows NaN)."""
     g, delta, wob, torque = bit_forces(mode, p, nD)
-    return (t, y[0], y[1], y[2], y[3], t - s, g, delta, wob, torque, float(mode))
+    nan = np.nan
+    return (t, y[0], y[1], y[2], y[3], t - s, g, delta, wob, torque, float(mode), nan, nan,
+            nan, nan)
 
 
 @njit_inline
@@ -111,14 +114,10 @@ def stick_motion(p, y, nD, dts):
     X and Theta are frozen, so ``u`` and ``phi`` fall at the rates ``v0`` and ``omega0``
     and the integrals grow at constant rates (no rotary work).
     """
-    u, du, phi, dphi, q2, qg, qd, qp = y
     omega0 = p[P_OMEGA0]
-    u -= p[P_V0] * dts
-    qg += friction_g(AXIAL_STICK, nD, p[P_LAM]) * dts
-    qd += nD * dts
-    phi -= omega0 * dts
-    q2 += omega0 * omega0 * dts
-    return (u, du, phi, dphi, q2, qg, qd, qp)
+    return (y[0] - p[P_V0] * dts, y[1], y[2] - omega0 * dts, y[3],
+            y[4] + omega0 * omega0 * dts, y[5] + friction_g(AXIAL_STICK, nD, p[P_LAM]) * dts,
+            y[6] + nD * dts, y[7], y[8], y[9], y[10], y[11])
 
 
 @njit_inline

@@ -20,11 +20,11 @@ __all__ = ["rhs", "rotation_event"]
 
 @njit_inline
 def rhs(axial, p, phi, dphi, nD):
-    """The derivatives of ``(u, u', phi, phi', Q2, Qg, Qd, Qp)``, given the axial part
-    ``axial = (u', u'', g, torque)`` (:func:`.drilling.axial`)."""
+    """The derivatives of the state (:data:`~drillsim.kernel.layout.NSTATE`; none of its
+    own), given the axial part ``axial = (u', u'', g, torque)`` (:func:`.drilling.axial`)."""
     d0, d1, g, torque = axial
     return (d0, d1, dphi, -phi - nD + p[P_BETA] * p[P_LAM] * g, dphi * dphi, g, nD,
-            torque * (p[P_OMEGA0] + dphi))
+            torque * (p[P_OMEGA0] + dphi), 0.0, 0.0, 0.0, 0.0)
 
 
 @njit_inline

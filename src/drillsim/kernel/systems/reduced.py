@@ -27,14 +27,15 @@ def law(tab, p, omega):
 
 
 @njit_inline
-def rhs(mode, p, tab, t, u, du, phi, dphi, nD):
-    """The derivatives of ``(u, u', phi, phi', Q2, Qg, Qd, Qp)``: the averaged depth of cut
-    is ``W0 - lam (1 - <g>)`` (5.2), its excess ``lam <g>``."""
+def rhs(mode, p, tab, t, phi, dphi):
+    """The derivatives of the state (:data:`~drillsim.kernel.layout.NSTATE`; no axial
+    state, none of its own): the averaged depth of cut is ``W0 - lam (1 - <g>)`` (5.2),
+    its excess ``lam <g>``."""
     lam = p[P_LAM]
     gbar = law(tab, p, p[P_OMEGA0] + dphi)
     torque = averaged_forces(p, gbar)[2]
     return (0.0, 0.0, dphi, -phi + averaged_reaction(p, gbar), dphi * dphi, gbar,
-            lam * gbar, torque * (p[P_OMEGA0] + dphi))
+            lam * gbar, torque * (p[P_OMEGA0] + dphi), 0.0, 0.0, 0.0, 0.0)
 
 
 @njit_inline
@@ -43,9 +44,10 @@ def sample(p, tab, t, y, mode):
     omega = p[P_OMEGA0] + y[3]
     gbar = law(tab, p, omega if mode != TORSIONAL_STICK else 0.0)
     delta, wob, torque = averaged_forces(p, gbar)
-    return (t, np.nan, np.nan, y[2], y[3],
+    nan = np.nan
+    return (t, nan, nan, y[2], y[3],
             p[P_DTHETA] / omega if omega > 0.0 else np.inf, gbar, delta, wob, torque,
-            float(mode))
+            float(mode), nan, nan, nan, nan)
 
 
 @njit_inline
@@ -61,14 +63,10 @@ def events(mode, p, dphi, side):
 def stick_motion(p, tab, y, dts):
     """The state ``dts`` into a torsional stick: ``phi`` falls at ``omega0``, the averaged
     friction at rest accumulates."""
-    u, du, phi, dphi, q2, qg, qd, qp = y
     omega0 = p[P_OMEGA0]
     gbar = law(tab, p, 0.0)
-    qg += gbar * dts
-    qd += p[P_LAM] * gbar * dts
-    phi -= omega0 * dts
-    q2 += omega0 * omega0 * dts
-    return (u, du, phi, dphi, q2, qg, qd, qp)
+    return (y[0], y[1], y[2] - omega0 * dts, y[3], y[4] + omega0 * omega0 * dts,
+            y[5] + gbar * dts, y[6] + p[P_LAM] * gbar * dts, y[7], y[8], y[9], y[10], y[11])
 
 
 @njit_inline

@@ -15,9 +15,9 @@ __all__ = ["rhs"]
 
 @njit_inline
 def rhs(axial, p, tab, t, nD):
-    """The derivatives of ``(u, u', phi, phi', Q2, Qg, Qd, Qp)`` given the axial part
-    (:func:`.drilling.axial`); ``phi`` follows the table."""
+    """The derivatives of the state (:data:`~drillsim.kernel.layout.NSTATE`; none of its
+    own) given the axial part (:func:`.drilling.axial`); ``phi`` follows the table."""
     d0, d1, g, torque = axial
     speed, accel = table(tab, p, t)
     w = speed - p[P_OMEGA0]
-    return (d0, d1, w, accel, w * w, g, nD, torque * speed)
+    return (d0, d1, w, accel, w * w, g, nD, torque * speed, 0.0, 0.0, 0.0, 0.0)
