@@ -31,9 +31,11 @@ from ._jit import NUMBA_ENABLED
 
 from ._version import __version__  # noqa: F401  (drillsim.__version__)
 from .sweeps import SweepResult, sweep
-from . import advise, axial, export, field, orbits, sweeps, torsional
+from .control import TopDrive
+from . import advise, axial, control, export, field, orbits, sweeps, torsional
 
 __all__ = ["Params", "PhysicalScales", "PRESETS", "simulate", "default_dt",
            "SimulationResult", "Mode", "Model", "Status", "Event", "EventKind", "Threshold",
+           "TopDrive",
            "RunStats", "NUMBA_ENABLED", "sweep", "SweepResult", "sweeps", "axial", "torsional",
-           "field", "export", "advise", "orbits"]
+           "field", "export", "advise", "orbits", "control"]

@@ -20,6 +20,7 @@ from .events import Model, Status, Threshold
 from .integrator import DEFAULT_MAX_EVENTS, DEFAULT_TIME_LIMIT
 from .kernel.layout import I_RECORD_EVERY as L_RECORD_EVERY, I_STOP_MASK as L_STOP_MASK, \
     P_TDX, P_TX0
+from .control.top_drive import TopDrive
 from .params import Params
 from .result import SimulationResult
 from .tables import hermite_table
@@ -208,7 +209,8 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
              time_limit: float = DEFAULT_TIME_LIMIT,
              max_events: int = DEFAULT_MAX_EVENTS,
              record_events: Threshold | Iterable[Threshold] = (),
-             t_eval: ArrayLike | None = None) -> SimulationResult:
+             t_eval: ArrayLike | None = None, top_drive: TopDrive | None = None,
+             top_state0: Sequence[float] | None = None) -> SimulationResult:
     """Simulate the full model (2.10)-(2.12) with its stick phases and bit bouncing.
 
     Parameters
@@ -287,6 +289,15 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
         ``t_eval`` and ``y_eval`` (``(u, u', phi, phi')``, shape ``(4, len(t_eval))``)
         from its dense output :attr:`~drillsim.result.SimulationResult.sol`.  Needs
         ``record_every=1``.
+    top_drive : drillsim.TopDrive, optional
+        The drive at the top of the string (``docs/control.md``): ``None`` or
+        ``TopDrive.stiff()`` is the paper's model (the top turns at ``omega0``); a
+        controlled drive adds its inertia and controller, and the result records the
+        top's speed, the motor and surface torques and the controller's integral.
+    top_state0 : sequence of 3 floats, optional
+        With a controlled ``top_drive``: the top's angle and speed less
+        ``(omega0 tau, omega0)`` and the controller's integral at ``tau = 0``; default
+        ``(0, 0, 0)``, the top turning at ``omega0`` with the nominal twist.
 
     Returns
     -------
@@ -328,15 +339,15 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
                              "modelled)")
         build = _delay_setup(params, state, history, delay, args.t_end)
     else:
-        def build(dt):
-            anchors, kinks = _angle_history(params, state, history, dt, params.omega0)
-            return Model.FULL, state, anchors, kinks, None, math.inf
+        build = _angle_setup(params, state, history, args.t_end, top_drive, top_state0)
     if not params.drilling:
         return not_drilling(params, args.dt if args.dt is not None else default_dt(params),
                             state)
     try:
         result = with_tolerance(params, args, tol, build, default_tol=accuracy.DEFAULT_TOL,
-                                first_step=accuracy.initial_step)
+                                first_step=accuracy.initial_step,
+                                step_limit=(math.inf if top_drive is None
+                                            else top_drive.stability_limit()))
     except KeyboardInterrupt as exc:
         attach_partial_result(exc, params, Model.FULL)
         raise
@@ -356,6 +367,40 @@ def simulate_fixed(params: Params, *args, **kwargs) -> SimulationResult:
     return simulate(params, *args, **kwargs)
 
 
+def _angle_setup(params, state, history, t_end, top_drive, top_state0):
+    """``build(dt)`` for the full model, with the stiff drive or a controlled top drive."""
+    if top_drive is not None:
+        V.instance("top_drive", top_drive, TopDrive, "a drillsim.TopDrive or None")
+    if top_drive is None or top_drive.is_stiff:
+        if top_state0 is not None:
+            raise ValueError("top_state0 needs a controlled top_drive (the stiff drive has no "
+                             "state of its own)")
+
+        def build(dt):
+            anchors, kinks = _angle_history(params, state, history, dt, params.omega0)
+            return Model.FULL, state, anchors, kinks, None, {}
+        return build
+    top_state = ((0.0, 0.0, 0.0) if top_state0 is None
+                 else V.real_vector("top_state0", top_state0, 3, labels=("chi", "dchi", "z")))
+    if params.omega0 + top_state[1] < 0.0:
+        raise ValueError(f"top_state0: dchi = {top_state[1]!r} < -omega0 turns the top drive "
+                         f"backwards; valid range: dchi >= {-params.omega0:g}")
+    system = {"top_drive": top_drive.kernel_values(), "top_state": top_state}
+    if top_drive.omega_ref is not None and not math.isfinite(t_end):
+        raise ValueError("t_end must be finite with a top drive's omega_ref (the set-point is "
+                         "tabulated over [0, t_end])")
+
+    def build(dt):
+        anchors, kinks = _angle_history(params, state, history, dt, params.omega0)
+        tab = None
+        if top_drive.omega_ref is not None:
+            tab = hermite_table(top_drive.omega_ref, 0.0, t_end + dt, 0.5 * dt,
+                                derivative=getattr(top_drive.omega_ref, "derivative", None),
+                                name="omega_ref")
+        return Model.TOP_DRIVE, state, anchors, kinks, tab, system
+    return build
+
+
 def _rotation_setup(params, state, history, rotation, t_end):
     """``build(dt)`` for an imposed bit speed: its table at spacing ``dt / 2`` and the past."""
     def build(dt):
@@ -369,7 +414,7 @@ def _rotation_setup(params, state, history, rotation, t_end):
             raise ValueError("rotation(0) must be > 0 (the delay needs a turning bit at tau=0)")
         start = state[:3] + [speeds[0] - params.omega0]
         anchors, kinks = _angle_history(params, start, history, dt, speeds[0])
-        return Model.ROTATION, start, anchors, kinks, tab, math.inf
+        return Model.ROTATION, start, anchors, kinks, tab, {}
     return build
 
 
@@ -388,7 +433,7 @@ def _delay_setup(params, state, history, delay, t_end):
             raise ValueError(f"dt = {dt:g} must be below min(delay)/4 = {h.min() / 4:g}")
         start = state[:2] + [0.0, 0.0]
         anchors, kinks = _time_history(params, start, history, dt, 1.5 * h[0])
-        return Model.DELAY, start, anchors, kinks, tab, math.inf
+        return Model.DELAY, start, anchors, kinks, tab, {}
     return build
 
 
@@ -396,7 +441,7 @@ def attach_partial_result(exc, params, model):
     """Give a ``KeyboardInterrupt`` from a driver the run so far, as ``exc.result``."""
     segment = getattr(exc, "segment", None)
     integrator = getattr(exc, "integrator", None)
-    exc.result = (SimulationResult(params, segment, integrator, model)
+    exc.result = (SimulationResult(params, segment, integrator, integrator.model)
                   if segment is not None and integrator is not None else None)
 
 

@@ -28,6 +28,8 @@ __all__ = ["SimulationResult"]
 
 #: The recorded columns, in the order of :mod:`drillsim.kernel.layout`'s ``R_*``.
 COLUMNS = ("t", "u", "du", "phi", "dphi", "tau_n", "g", "delta", "wob", "torque")
+#: The top drive's recorded columns (rows ``R_TOP_SPEED`` on), after ``mode``.
+TOP_DRIVE_COLUMNS = ("top_speed", "motor_torque", "surface_torque", "controller_integral")
 
 
 class SimulationResult:
@@ -66,6 +68,11 @@ class SimulationResult:
         Dimensionless torque on bit ``delta + beta lam c``.
     mode : ndarray, shape (m,)
         The :class:`~drillsim.events.Mode` at each sample.
+    top_speed, motor_torque, surface_torque, controller_integral : ndarray or None
+        With a controlled top drive (``model == "top_drive"``, ``docs/control.md``): the
+        top's speed ``omega0 + chi'``, the motor torque ``T_m``, the surface torque
+        ``T_s = T0 + chi - phi`` (what the rig floor reads) and the controller's
+        integral ``z``; ``None`` for the other models.
     events : list of drillsim.events.Event
         Mode switches and bouncing, ``(t, kind)`` with ``kind`` an
         :class:`~drillsim.events.EventKind` (equal to its string, e.g. ``"axial_stick"``).
@@ -105,6 +112,9 @@ class SimulationResult:
         for row, name in enumerate(COLUMNS):
             setattr(self, name, segment.samples[row])     # contiguous: no copy
         self.mode = segment.samples[L.R_MODE].astype(np.int8)
+        top = segment.samples.shape[0] == L.NR_TOP_DRIVE
+        for row, name in enumerate(TOP_DRIVE_COLUMNS, start=L.R_TOP_SPEED):
+            setattr(self, name, segment.samples[row] if top else None)
         self._integrator = integrator
         self._dphi_range = None if integrator is None else integrator.dphi_range
 
@@ -133,6 +143,14 @@ class SimulationResult:
     def final_state(self) -> tuple:
         """``(u, du, phi, dphi)`` at :attr:`t_final`."""
         return self._integrator.state if self._integrator is not None else self._state0
+
+    @property
+    def final_top_state(self) -> tuple | None:
+        """With a top drive, its ``(chi, chi', z)`` at :attr:`t_final` (``top_state0`` of a
+        run that continues this one); ``None`` for the other models."""
+        if self.model != Model.TOP_DRIVE or self._integrator is None:
+            return None
+        return self._integrator.top_state
 
     def mode_names(self) -> list:
         """The recorded modes as strings (the reduced model: "turning" or "torsional_stick")."""
@@ -231,7 +249,9 @@ class SimulationResult:
               the torque on bit (mechanical specific energy: ``drillsim.field``);
             - ``min_dphi``, ``max_dphi``: the extremes of ``phi'`` (bit speed
               ``omega0 + phi'``), taken at the end of every step and at every event, so
-              to ``O(dt^2)`` at a smooth extremum and exactly at a torsional stick.
+              to ``O(dt^2)`` at a smooth extremum and exactly at a torsional stick;
+            - with a top drive, ``mean_motor_power``: ``<T_m Omega_top>``, the rate of the
+              motor's work (``docs/control.md``'s energy balance).
         """
         integ = self._integrator
         T = self.t_final - self.t_start
@@ -274,6 +294,8 @@ class SimulationResult:
         )
         if self._dphi_range is not None:
             out["min_dphi"], out["max_dphi"] = self._dphi_range
+        if self.model == Model.TOP_DRIVE:
+            out["mean_motor_power"] = float(d.motor_work / T)
         return out
 
     def continue_to(self, t_end: float | None = None, record_every: int | None = None,

@@ -1,0 +1,182 @@
+"""The top drive and its speed controller, as dimensionless groups (``docs/control.md``).
+
+The paper turns the top of the string at exactly ``omega0``.  A :class:`TopDrive` puts an
+inertia ``J`` there, turned by a motor whose torque a controller sets from the top's
+speed (and, for the torque-feedback variant, from the surface torque):
+
+    T_m = clip(T0 + kp e + ki z, -T_lim, T_lim),   z' = e (anti-windup beyond the limit)
+    e   = omega_ref(tau) - Omega_top - kt (T_s - T0)
+
+in the units of ``docs/model.md`` (time ``sqrt(I/C)``, torque ``C`` times an angle), so
+that
+
+    j = J / I,   kp = K_p / sqrt(C I),   ki = K_i / C,   kt = K_t sqrt(C I) / C ... (per rad)
+
+with ``K_p`` in N m s/rad, ``K_i`` in N m/rad and the surface torque
+``T_s = C (Theta_top - Theta_bit)``.  ``TopDrive.stiff()`` is the paper's model itself;
+``TopDrive.soft_torque(j)`` the tuning derived in ``docs/control.md`` for this lumped
+string (``kp = 2 sqrt(j)``, ``ki = j``: the most damping of the torsional mode a PI can
+give, ``1 / (2 sqrt(j))``).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from .. import _validation as V
+from .._display import Display, Quantity
+
+if TYPE_CHECKING:
+    from collections.abc import Callable
+    from numpy.typing import ArrayLike
+
+__all__ = ["TopDrive", "CONTROLLERS"]
+
+#: The controllers a :class:`TopDrive` can have: the paper's stiff drive, a PI on the
+#: top's speed (with a torque feedback ``kt`` when it is not 0), and the soft-torque
+#: tuning of that PI.
+CONTROLLERS = ("stiff", "pi", "soft_torque")
+
+
+@dataclasses.dataclass(frozen=True, repr=False)
+class TopDrive(Display):
+    """A top drive: its inertia and its speed controller, in dimensionless groups.
+
+    Build one with :meth:`stiff`, :meth:`pi` or :meth:`soft_torque`, and pass it to
+    :func:`drillsim.simulate` as ``top_drive=``.
+
+    Attributes
+    ----------
+    controller : str
+        ``"stiff"`` (the paper's model: the top turns at ``omega0``), ``"pi"`` or
+        ``"soft_torque"`` (:data:`CONTROLLERS`).
+    inertia : float
+        ``j = J / I``, the top drive's inertia over the bit's (BHA's).
+    kp : float
+        Proportional gain on the speed error, ``K_p / sqrt(C I)``.
+    ki : float
+        Integral gain, ``K_i / C``.
+    kt : float
+        Gain of the surface torque's deviation ``T_s - T0`` in the error (a
+        torque-feedback controller; 0 for a speed controller).
+    torque_limit : float
+        The motor's torque limit ``|T_m| <= T_lim`` in units of the torque scale
+        (``inf``: none); the integral is held back beyond it (back-calculation).
+    omega_ref : callable or None
+        The speed set-point ``omega_ref(tau)`` (a ramp from rest, a step); ``None``:
+        ``omega0`` throughout.
+    """
+
+    QUANTITIES = {
+        "controller": Quantity("", "the top drive's controller (stiff: the paper's model)"),
+        "inertia": Quantity("1", "top drive inertia over the bit's, J / I"),
+        "kp": Quantity("1", "proportional gain on the top's speed error, K_p / sqrt(C I)"),
+        "ki": Quantity("1", "integral gain, K_i / C"),
+        "kt": Quantity("1", "gain of the surface torque's deviation in the error"),
+        "torque_limit": Quantity("1", "motor torque limit (inf: none)"),
+    }
+
+    controller: str = "stiff"
+    inertia: float = 0.0
+    kp: float = math.inf
+    ki: float = 0.0
+    kt: float = 0.0
+    torque_limit: float = math.inf
+    omega_ref: Callable[[ArrayLike], ArrayLike] | None = None
+
+    def __post_init__(self) -> None:
+        V.choice("controller", self.controller, CONTROLLERS)
+        if self.controller == "stiff":
+            return
+        V.real("inertia", self.inertia, gt=0, valid="inertia = J / I > 0")
+        V.real("kp", self.kp, gt=0, valid="0 < kp < inf (kp = K_p / sqrt(C I))")
+        V.real("ki", self.ki, ge=0, valid="0 <= ki < inf (ki = K_i / C)")
+        V.real("kt", self.kt, ge=0, valid="0 <= kt < inf")
+        limit = V.real("torque_limit", self.torque_limit, gt=0, allow_inf=True,
+                       valid="torque_limit > 0 (inf: none)")
+        if self.omega_ref is not None:
+            V.callable_("omega_ref", self.omega_ref, "a callable omega_ref(tau) or None")
+        object.__setattr__(self, "torque_limit", limit)
+
+    # -- the controllers ----------------------------------------------------------------------
+    @classmethod
+    def stiff(cls) -> "TopDrive":
+        """The paper's drive: the top of the string turns at exactly ``omega0``."""
+        return cls()
+
+    @classmethod
+    def pi(cls, inertia: float, kp: float, ki: float, *, kt: float = 0.0,
+           torque_limit: float = math.inf,
+           omega_ref: Callable[[ArrayLike], ArrayLike] | None = None) -> "TopDrive":
+        """A PI speed controller with the user's gains (``kt > 0``: with torque feedback)."""
+        return cls("pi", inertia, kp, ki, kt, torque_limit, omega_ref)
+
+    @classmethod
+    def soft_torque(cls, inertia: float, *, torque_limit: float = math.inf,
+                    omega_ref: Callable[[ArrayLike], ArrayLike] | None = None) -> "TopDrive":
+        """The soft-torque tuning of the PI for this lumped string (``docs/control.md``).
+
+        ``kp = 2 sqrt(j)`` and ``ki = j``: the integral part cancels the top drive's
+        inertia at the string's natural frequency (``ki = j omega^2`` with ``omega = 1``,
+        i.e. ``sqrt(C/I)``), and the proportional part is the damping that makes the two
+        torsional pairs of the linear string coincide, the most damping (ratio
+        ``1 / (2 sqrt(j))``) any PI gives the torsional mode.
+        """
+        j = V.real("inertia", inertia, gt=0, valid="inertia = J / I > 0")
+        return cls("soft_torque", j, 2.0 * math.sqrt(j), j, 0.0, torque_limit, omega_ref)
+
+    # -- what the kernel needs ------------------------------------------------------------------
+    @property
+    def is_stiff(self) -> bool:
+        """Whether this is the paper's drive (no top-drive dynamics to integrate)."""
+        return self.controller == "stiff"
+
+    def kernel_values(self) -> tuple:
+        """``(j, kp, ki, kt, torque limit, schedule)`` for the kernel
+        (:data:`drillsim.kernel.layout.TOP_DRIVE_SLOTS`)."""
+        return (float(self.inertia), float(self.kp), float(self.ki), float(self.kt),
+                float(self.torque_limit), 0.0 if self.omega_ref is None else 1.0)
+
+    def stability_limit(self) -> float:
+        """The largest step at which RK4 is stable on the top drive's own motion.
+
+        The top on the string spring under its controller, with the bit held, is
+        ``x' = A x`` for ``x = (chi, chi', z)``; a step ``dt`` is stable when every
+        ``lambda dt`` (``lambda`` an eigenvalue of ``A``) lies in RK4's region
+        ``|1 + z + z^2/2 + z^3/6 + z^4/24| <= 1``.  A stiff controller (``kp / j`` large)
+        makes this the model's fastest motion: about ``2.78 j / kp``.  ``inf`` for the
+        stiff drive.
+        """
+        if self.is_stiff:
+            return math.inf
+        j, kp, ki, kt = self.inertia, self.kp, self.ki, self.kt
+        A = np.array([[0.0, 1.0, 0.0],
+                      [-(1.0 + kp * kt) / j, -kp / j, ki / j],
+                      [-kt, -1.0, 0.0]])
+        lam = np.linalg.eigvals(A)
+        lam = lam[np.abs(lam) > 0.0]
+
+        def stable(dt):
+            z = lam * dt
+            return bool(np.all(np.abs(1 + z + z * z / 2 + z ** 3 / 6 + z ** 4 / 24) <= 1.0 + 1e-12))
+
+        lo, hi = 0.0, 3.0 / float(np.max(np.abs(lam)))
+        while stable(hi):
+            lo, hi = hi, 2.0 * hi
+            if hi > 1e6:
+                return math.inf
+        for _ in range(60):
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if stable(mid) else (lo, mid)
+        return lo
+
+    def replace(self, **changes) -> "TopDrive":
+        """A copy with some fields changed (checked again); ``controller`` becomes ``"pi"``
+        when a gain is changed on a soft-torque tuning."""
+        if self.controller == "soft_torque" and {"kp", "ki", "kt"} & changes.keys():
+            changes.setdefault("controller", "pi")
+        return dataclasses.replace(self, **changes)
