@@ -188,3 +188,19 @@ def test_the_controlled_roots_are_the_decay_measured_in_long_runs(top):
 def test_bad_input_is_refused_with_its_name(make, name):
     with pytest.raises(ValueError, match=name):
         make()
+
+
+def test_the_surface_torques_extremes_do_not_depend_on_the_record():
+    top = TopDrive.pi(5.0, 20.0, 5.0, torque_limit=2.4)
+    runs = [drillsim.simulate(FIG11, 40.0, dt=drillsim.default_dt(FIG11), top_drive=top,
+                              dphi0=-0.9 * FIG11.omega0, record_every=k) for k in (1, 7, 0)]
+    ranges = {(r.summary()["min_surface_torque"], r.summary()["max_surface_torque"]) for r in runs}
+    assert len(ranges) == 1
+    low, high = ranges.pop()
+    # every recorded sample is a step's end, and the range also holds the events' states
+    assert low <= np.min(runs[0].surface_torque) <= low + 1e-6
+    assert high - 1e-6 <= np.max(runs[0].surface_torque) <= high
+    # a continuation keeps its own range
+    rest = runs[0].continue_to(60.0)
+    assert rest.summary()["max_surface_torque"] == pytest.approx(np.max(rest.surface_torque),
+                                                                 abs=1e-6)

@@ -243,6 +243,12 @@ class Integrator:
         return float(self.fs[L.F_DPHI_MIN]), float(self.fs[L.F_DPHI_MAX])
 
     @property
+    def watched_range(self) -> tuple:
+        """``(min, max)`` over the last segment of the system's watched quantity (the top
+        drive's surface torque), at the ends of every step and at every event."""
+        return float(self.fs[L.F_W_MIN]), float(self.fs[L.F_W_MAX])
+
+    @property
     def t_bounce(self) -> float | None:
         """The located bouncing time, or None."""
         value = float(self.fs[L.F_TBOUNCE])
@@ -351,6 +357,7 @@ class Integrator:
         t_start = self.t
         start_integrals = self.integrals
         fs[L.F_DPHI_MIN] = fs[L.F_DPHI_MAX] = fs[L.F_DPHI]   # extremes over this segment
+        fs[L.F_W_MIN], fs[L.F_W_MAX] = math.inf, -math.inf   # the kernel widens it from empty
         counters0 = iss.copy()
         k0 = int(iss[L.I_K])
         for i in (L.I_NREC, L.I_NEV):

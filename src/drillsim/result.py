@@ -117,6 +117,7 @@ class SimulationResult:
             setattr(self, name, segment.samples[row] if top else None)
         self._integrator = integrator
         self._dphi_range = None if integrator is None else integrator.dphi_range
+        self._watched_range = None if integrator is None else integrator.watched_range
 
     # -- status ---------------------------------------------------------------------------
     @property
@@ -251,7 +252,9 @@ class SimulationResult:
               ``omega0 + phi'``), taken at the end of every step and at every event, so
               to ``O(dt^2)`` at a smooth extremum and exactly at a torsional stick;
             - with a top drive, ``mean_motor_power``: ``<T_m Omega_top>``, the rate of the
-              motor's work (``docs/control.md``'s energy balance).
+              motor's work (``docs/control.md``'s energy balance), and
+              ``min_surface_torque``, ``max_surface_torque``: the extremes of the surface
+              torque (what the rig floor reads), taken as those of ``phi'``.
         """
         integ = self._integrator
         T = self.t_final - self.t_start
@@ -296,6 +299,7 @@ class SimulationResult:
             out["min_dphi"], out["max_dphi"] = self._dphi_range
         if self.model == Model.TOP_DRIVE:
             out["mean_motor_power"] = float(d.motor_work / T)
+            out["min_surface_torque"], out["max_surface_torque"] = self._watched_range
         return out
 
     def continue_to(self, t_end: float | None = None, record_every: int | None = None,

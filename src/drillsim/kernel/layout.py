@@ -118,8 +118,10 @@ TOP_DRIVE_SLOTS = (P_J, P_KP, P_KI, P_KT, P_TLIM, P_SCHEDULE)
 # -- float scalars fs ----------------------------------------------------------------------
 F_U, F_DU, F_PHI, F_DPHI, F_Q2, F_QG, F_QD, F_QP, F_X0, F_X1, F_X2, F_X3, F_T, F_GRID0, F_DT, \
     F_TEND, F_THETA_STOP, F_TEXIT, F_ND, F_TBOUNCE, F_T_AXIAL_STICK, F_T_TORSIONAL_STICK, F_SIDE, \
-    F_DPHI_MIN, F_DPHI_MAX = range(25)
-NF = 25
+    F_DPHI_MIN, F_DPHI_MAX, F_W_MIN, F_W_MAX = range(27)
+NF = 27
+#: ``F_W_MIN``, ``F_W_MAX``: the extremes over a segment of the quantity the system watches
+#: (:func:`~drillsim.kernel.systems.watched`: the top drive's surface torque)
 #: Length of the state ``y = (u, u', phi, phi', Q2, Qg, Qd, Qp, x0, x1, x2, x3)``, kept in
 #: ``fs`` from ``F_U`` on: the bit's four, the running integrals ``Q2 = int phi'^2``,
 #: ``Qg = int g``, ``Qd = int n Delta`` (the depth of cut's excess) and

@@ -25,7 +25,7 @@ from .crossing import any_crossed, event_values, first_crossing, observe_thresho
 from .layout import (AXIAL_STICK, EV_ANGLE_STOP, EV_BOUNCE, EV_BREAKPOINT, EV_CUTOFF, EV_THRESHOLD,
                      EV_TORSIONAL_SLIP, EV_TORSIONAL_STICK, event_tol, F_DPHI, F_DPHI_MAX,
                      F_DPHI_MIN, F_DT, F_DU, F_GRID0, F_ND, F_PHI, F_Q2, F_QD, F_QG, F_QP, F_SIDE,
-                     F_T, F_X0, F_X1, F_X2, F_X3, F_T_AXIAL_STICK, F_T_TORSIONAL_STICK, F_TBOUNCE, F_TEND, F_TEXIT,
+                     F_T, F_W_MAX, F_W_MIN, F_X0, F_X1, F_X2, F_X3, F_T_AXIAL_STICK, F_T_TORSIONAL_STICK, F_TBOUNCE, F_TEND, F_TEXIT,
                      F_THETA_STOP, F_U, FAIL_HISTORY, FAIL_NONFINITE, FAIL_ZENO, FINISHED,
                      I_BREAKPOINTS, I_BUDGET, I_COUNT0, I_GROW, I_K, I_LOCATE_ITERS, I_MODE, I_NREC,
                      I_RECORD_EVERY, I_RHS, I_STATUS, I_STEPS, I_STOP_MASK, I_SWITCHES,
@@ -35,8 +35,8 @@ from .stepper import rk4
 from .switching import initial_mode, switch_rule
 from .thresholds import arm, cross, jumps, nearest, stick_crossing
 from .systems import (delay_key, delayed_lookup, exact_stick, history_key, initial_side,
-                      keeps_history, stick_entry, stick_exit_mode, stick_exit_time, stick_motion, switch_key,
-                      theta_of)
+                      keeps_history, stick_entry, stick_exit_mode, stick_exit_time, stick_motion,
+                      switch_key, theta_of, watched)
 
 __all__ = ["run"]
 
@@ -80,6 +80,17 @@ def advance_stick(p, tab, fs, t, y, nD, t_target):
 
 
 @njit_inline
+def keep_watched(p, fs, y):
+    """Widen the segment's range of the system's watched quantity to its value at ``y``
+    (:func:`~drillsim.kernel.systems.watched`)."""
+    w = watched(p, y)
+    if w > fs[F_W_MAX]:
+        fs[F_W_MAX] = w
+    if w < fs[F_W_MIN]:
+        fs[F_W_MIN] = w
+
+
+@njit_inline
 def commit(p, tab, fs, iss, H, hidx, mode, t_old, t_new, y):
     """Accept the step ``t_old -> t_new`` that ends in state ``y`` (plain or cut by an event).
 
@@ -97,6 +108,7 @@ def commit(p, tab, fs, iss, H, hidx, mode, t_old, t_new, y):
         fs[F_DPHI_MAX] = y[3]
     if y[3] < fs[F_DPHI_MIN]:
         fs[F_DPHI_MIN] = y[3]
+    keep_watched(p, fs, y)
     iss[I_STEPS] += 1
     if keeps_history(p) and mode != TORSIONAL_STICK:
         hb.push(H, hidx, t_new, theta_of(p, t_new, y[2]), y[0], y[1], y[2], y[3])
@@ -296,6 +308,7 @@ def run(p, tab, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k, th):
         nD = fs[F_ND]
     if th.shape[0] > 0:
         arm(th, p, tab, t, y, mode, nD)
+    keep_watched(p, fs, y)     # the segment's first state (the range starts empty)
     if iss[I_NREC] == 0:
         # the first sample of a segment (a later chunk of the segment has it already)
         record(rec, iss, p, tab, t, y, mode, nD, s)

@@ -27,13 +27,13 @@ import numpy as np
 
 from ... import history as hb
 from ..._jit import njit, njit_inline
-from ..layout import (DELAY, FULL, P_MODEL, P_OMEGA0, P_TLIM, P_V0, P_WC, REDUCED, ROTATION,
+from ..layout import (DELAY, FULL, P_MODEL, P_OMEGA0, P_T0, P_TLIM, P_V0, P_WC, REDUCED, ROTATION,
                       SLIP_DOWN, TOP_DRIVE)
 from . import delay, drilling, full, reduced, rotation, top_drive
 
 __all__ = ["delayed_term", "delayed_lookup", "delay_key", "switch_key", "history_key",
            "keeps_history", "turns", "exact_stick", "rhs", "sample", "physical_events", "stick_entry",
-           "stick_motion", "initial_side", "torsional_reaction", "stick_exit_time", "stick_exit_mode", "axial_start_mode",
+           "stick_motion", "initial_side", "watched", "torsional_reaction", "stick_exit_time", "stick_exit_mode", "axial_start_mode",
            "theta_of"]
 
 theta_of = drilling.theta_of
@@ -153,6 +153,16 @@ def physical_events(mode, p, tab, t, y, nD, side):
         return e_axial, e_upper, e_rotation, e_bounce, e_limit
     e_rotation = full.rotation_event(mode, p, y[3]) if model == FULL else inf
     return e_axial, e_upper, e_rotation, e_bounce, inf
+
+
+@njit_inline
+def watched(p, y):
+    """The quantity of the system's own whose extremes a run keeps (at the end of every
+    step and at every event): the top drive's surface torque ``T0 + x0 - phi``; 0 for the
+    systems without one."""
+    if p[P_MODEL] == TOP_DRIVE:
+        return p[P_T0] + y[8] - y[2]
+    return 0.0
 
 
 @njit_inline
