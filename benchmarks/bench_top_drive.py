@@ -1,0 +1,141 @@
+"""Benchmark of the top drive (docs/control.md); writes its section of performance.md.
+
+Run from the repository root with the project's Python:
+
+    python benchmarks/bench_top_drive.py [--grid 50] [--workers 2]
+
+In ONE run it measures
+
+1. the cost of a controlled run against the paper's (stiff) run of the same case, the
+   Figure 11 case to ``t_end = 100``: at the fixed step ``default_dt`` (record_every=0
+   and 1) and at the default tolerance, best of several repeats, interleaved;
+2. a ``(kp, ki)`` map at the Figure 11 case's point (``j = 5``, ``kp`` and ``ki`` on
+   logarithmic axes around the soft-torque tuning), each cell from the paper's start and
+   from the nearly stopped bit (``phi'(0) = -0.9 omega0``), 200 time units at
+   ``default_dt``, on ``--workers`` processes: the wall time, and the share of cells
+   free of torsional stick (no stick over the last 100 units) from both starts.
+
+Options: ``--quick`` (a 6 x 6 map, one repeat), ``--no-write`` (print only).
+"""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import multiprocessing
+import os
+import sys
+import time
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import _report as R  # noqa: E402
+
+import drillsim  # noqa: E402
+from drillsim import TopDrive  # noqa: E402
+
+SECTION = "top_drive"
+COMMAND = "python benchmarks/bench_top_drive.py"
+FIG11 = drillsim.Params.preset("fig11")
+INERTIA = 5.0
+T_MAP = 200.0
+
+
+def _timed(fn, repeats):
+    return R.best_of(fn, repeats)[0]
+
+
+def cost(repeats):
+    """Times of the stiff and the soft-torque runs (interleaved), at a fixed step and a tol."""
+    dt = drillsim.default_dt(FIG11)
+    top = TopDrive.soft_torque(INERTIA)
+    rows = []
+    for label, kwargs in (("fixed step, record_every=0", dict(dt=dt, record_every=0)),
+                          ("fixed step, record_every=1", dict(dt=dt)),
+                          ("default tol = 1e-4", dict())):
+        stiff = lambda: drillsim.simulate(FIG11, 100.0, **kwargs)           # noqa: E731
+        controlled = lambda: drillsim.simulate(FIG11, 100.0, top_drive=top, **kwargs)  # noqa
+        stiff(), controlled()          # compiled, warm
+        t_s, t_c = [], []
+        for _ in range(repeats):
+            t_s.append(_timed(stiff, 1))
+            t_c.append(_timed(controlled, 1))
+        rows.append((label, min(t_s), min(t_c)))
+    return rows
+
+
+def _cell(args):
+    kp, ki = args
+    top = TopDrive.pi(INERTIA, kp, ki)
+    dt = drillsim.default_dt(FIG11)
+    free = []
+    for dphi0 in (1e-3 * FIG11.omega0, -0.9 * FIG11.omega0):
+        r = drillsim.simulate(FIG11, T_MAP / 2, dt=dt, dphi0=dphi0, top_drive=top,
+                              record_every=0)
+        rest = r.continue_to(T_MAP, record_every=0)
+        free.append(rest.summary()["torsional_stick_fraction"] == 0.0)
+    return free
+
+
+def gain_map(n, workers):
+    kps = 2.0 * np.sqrt(INERTIA) * np.logspace(-1.0, 1.0, n)
+    kis = INERTIA * np.logspace(-1.5, 1.0, n)
+    cells = list(itertools.product(kps, kis))
+    start = time.perf_counter()
+    with multiprocessing.get_context("fork").Pool(workers) as pool:
+        out = pool.map(_cell, cells, chunksize=max(1, len(cells) // (8 * workers)))
+    seconds = time.perf_counter() - start
+    free = np.array(out).reshape(n, n, 2)
+    return seconds, free, kps, kis
+
+
+def body(info, quick, n, workers):
+    repeats = 1 if quick else 5
+    rows = cost(repeats)
+    seconds, free, kps, kis = gain_map(n, workers)
+    both = free.all(axis=2)
+    lines = [
+        "## The top drive (docs/control.md)",
+        "",
+        R.stamp(info, COMMAND),
+        "",
+        f"The Figure 11 case to t_end = 100, the paper's stiff drive against "
+        f"`TopDrive.soft_torque({INERTIA:g})` (best of {repeats}, interleaved):",
+        "",
+        "| run | stiff | controlled | ratio |",
+        "| --- | --- | --- | --- |",
+    ]
+    for label, t_s, t_c in rows:
+        lines.append(f"| {label} | {1e3 * t_s:.1f} ms | {1e3 * t_c:.1f} ms | {t_c / t_s:.2f} |")
+    lines += [
+        "",
+        f"A {n} x {n} `(kp, ki)` map at j = {INERTIA:g} (kp from {kps[0]:.3g} to {kps[-1]:.3g}, "
+        f"ki from {kis[0]:.3g} to {kis[-1]:.3g}, logarithmic), each cell from the paper's "
+        f"start and from the nearly stopped bit, {T_MAP:g} time units at default_dt, on "
+        f"{workers} processes: **{seconds:.1f} s** ({2 * n * n} runs). Free of torsional "
+        f"stick over the last {T_MAP / 2:g} units: {free[..., 0].mean():.0%} of the cells from "
+        f"the paper's start, {free[..., 1].mean():.0%} from the nearly stopped bit, "
+        f"{both.mean():.0%} from both.",
+    ]
+    return "\n".join(lines)
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.strip().splitlines()[0])
+    parser.add_argument("--quick", action="store_true")
+    parser.add_argument("--no-write", action="store_true")
+    parser.add_argument("--grid", type=int, default=50)
+    parser.add_argument("--workers", type=int, default=2)
+    args = parser.parse_args(argv)
+    info = R.machine_info()
+    text = body(info, args.quick, 6 if args.quick else args.grid, args.workers)
+    if args.quick or args.no_write:
+        print(text)
+    else:
+        print(f"wrote {R.replace_section(SECTION, text, info)}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
