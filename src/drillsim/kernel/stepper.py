@@ -3,7 +3,7 @@
 from .._jit import njit, njit_inline
 from .systems import delayed_term, rhs
 
-__all__ = ["rk4", "moved", "stepped"]
+__all__ = ["rk4", "moved", "stage", "stepped"]
 
 
 @njit_inline
@@ -12,6 +12,15 @@ def moved(y, c, k):
     return (y[0] + c * k[0], y[1] + c * k[1], y[2] + c * k[2], y[3] + c * k[3],
             y[4] + c * k[4], y[5] + c * k[5], y[6] + c * k[6], y[7] + c * k[7],
             y[8] + c * k[8], y[9] + c * k[9], y[10] + c * k[10], y[11] + c * k[11])
+
+
+@njit_inline
+def stage(y, c, k):
+    """The state of an inner stage, ``y + c k`` where a vector field may read it: the
+    integrals (``Q*`` and the system's last state, the motor's work) are outputs no
+    vector field reads, and keep their value at the step start."""
+    return (y[0] + c * k[0], y[1] + c * k[1], y[2] + c * k[2], y[3] + c * k[3],
+            y[4], y[5], y[6], y[7], y[8] + c * k[8], y[9] + c * k[9], y[10] + c * k[10], y[11])
 
 
 @njit_inline
@@ -70,21 +79,21 @@ def rk4(H, hidx, p, tab, mode, t, y, nD0, h):
     ys = y
     acc = y
     # stages 0..3, then the lookup at the end of the step (one lookup site, compiled once)
-    for stage in range(5):
-        ts = t if stage == 0 else (t + half if stage < 3 else t + h)
-        if stage > 0:
+    for i in range(5):
+        ts = t if i == 0 else (t + half if i < 3 else t + h)
+        if i > 0:
             nD, s = delayed_term(H, hidx, p, tab, ts, ys[0], ys[2])
             if s != s:
                 return False, 0.0, 0.0, y
-        if stage == 4:
+        if i == 4:
             break
         k = rhs(mode, p, tab, ts, ys, nD)
-        if stage == 0:
+        if i == 0:
             acc = k
         else:
-            acc = moved(acc, 1.0 if stage == 3 else 2.0, k)
-        if stage < 3:
-            ys = moved(y, h if stage == 2 else half, k)
+            acc = moved(acc, 1.0 if i == 3 else 2.0, k)
+        if i < 3:
+            ys = stage(y, h if i == 2 else half, k)
         else:
             ys = stepped(y, h, acc)
     return True, nD, s, ys
