@@ -29,13 +29,17 @@ solved in closed form here (the top keeps moving): it is integrated, with the bi
 ``T_s - T0 + r`` on the bit becomes positive" (``r`` the frozen reaction).  Where the
 motor reaches its torque limit the vector field has a kink: the slot of the kinks
 (``SLOT_CUTOFF``) cuts the step there.
+
+The vector field, the record and the event values are compiled calls, not inlined
+into the kernel's loop: inlined, their code slowed the paper's systems by a tenth
+(``docs/performance.md``), though none of them runs there.
 """
 
 import math
 
 import numpy as np
 
-from ..._jit import njit_inline
+from ..._jit import njit, njit_inline
 from ..contact import friction_g, stick_reaction
 from ..layout import (AXIAL_STICK, P_BETA, P_J, P_KI, P_KP, P_KT, P_LAM, P_OMEGA0, P_SCHEDULE,
                       P_T0, P_TLIM, P_V0, TORSIONAL_STICK)
@@ -62,7 +66,7 @@ def motor(p, tab, t, y):
     return torque, unsat, error, surface
 
 
-@njit_inline
+@njit
 def rhs(mode, axial, p, tab, t, y, nD):
     """The derivatives of the state (:data:`~drillsim.kernel.layout.NSTATE`) given the
     axial part ``axial = (u', u'', g, torque)`` (:func:`.drilling.axial`)."""
@@ -82,7 +86,7 @@ def rhs(mode, axial, p, tab, t, y, nD):
             torque_b * (omega0 + dphi), y[9], top[0], top[1], top[2])
 
 
-@njit_inline
+@njit
 def sample(p, tab, t, y, bit_rows):
     """The recorded quantities: the bit's (``bit_rows``, :func:`.drilling.sample`) and the
     top's speed, the motor torque, the surface torque and the controller's integral."""
@@ -99,7 +103,7 @@ def stick_margin(p, y, nD):
     return y[2] - y[8] - stick_reaction(p, nD)
 
 
-@njit_inline
+@njit
 def events(mode, p, tab, t, y, nD, side):
     """``(rotation, limit)`` event values: the bit speed reaching 0 (in a stick: the bit
     turning again, :func:`stick_margin`), and the controller's output reaching the torque
