@@ -9,11 +9,29 @@ The tutorial notebook (``examples/tutorial.ipynb``, linked as ``docs/tutorial.ip
 executed at every build by myst-nb, so its plots are those of the code as it is.
 """
 
+import dataclasses
+import enum
 import re
 import shutil
+import sys
 from pathlib import Path
 
 import drillsim
+
+DOCS = Path(__file__).resolve().parent
+sys.path.insert(0, str(DOCS / "tools"))
+
+import apipages  # noqa: E402  (docs/tools: the pages and tables written from the code)
+import examples  # noqa: E402
+import tables  # noqa: E402
+
+# -- pages and tables written from the code at every build (build products, .gitignore) --
+# docs/api.md and docs/api/<module>.md (docs/tools/apipages.py), docs/examples/
+# (docs/tools/examples.py) and docs/_generated/ (docs/tools/tables.py: presets,
+# parameters, derived quantities).  Each file is rewritten only where its text changed.
+apipages.write(DOCS)
+examples.write(DOCS)
+tables.write(DOCS)
 
 project = "drillsim"
 author = "the drillsim developers"
@@ -23,11 +41,13 @@ version = release
 extensions = [
     "myst_nb",
     "sphinx.ext.autodoc",
+    "sphinx.ext.autosummary",
+    "sphinx.ext.intersphinx",
     "sphinx.ext.napoleon",
     "sphinx.ext.mathjax",
 ]
 root_doc = "index"
-exclude_patterns = ["_build", "README.md", "tools"]
+exclude_patterns = ["_build", "README.md", "tools", "_generated", "_intersphinx"]
 html_theme = "alabaster"
 html_static_path = ["_static"]
 html_css_files = ["drillsim.css"]
@@ -88,6 +108,34 @@ napoleon_type_aliases = {
 }
 autodoc_member_order = "bysource"
 autodoc_default_options = {"members": True, "undoc-members": False}
+# the summary tables of the API pages (.. autosummary:: without :toctree:, so no stub pages:
+# docs/tools/apipages.py writes the pages)
+autosummary_generate = False
+
+
+def _has_parameters(cls):
+    """Whether a class documents constructor arguments (a Parameters section)."""
+    docs = [cls.__doc__ or "", getattr(cls.__init__, "__doc__", None) or ""]
+    return any(re.search(r"^\s*Parameters\s*\n\s*-{3,}", d, re.M) for d in docs)
+
+
+def _user_signature(app, what, name, obj, options, signature, return_annotation):
+    """A class shows the arguments of its constructor only where users call it.
+
+    A class whose docstring documents no ``Parameters`` is one that drillsim builds and
+    hands out (:class:`drillsim.SimulationResult`, :class:`drillsim.SweepResult`, ...):
+    its constructor's arguments are internals, so its entry shows none.  Records whose
+    fields are their documented attributes (dataclasses, named tuples) keep them, and an
+    enumeration shows none (its constructor is Python's functional Enum API).
+    """
+    if what not in ("class", "exception") or not isinstance(obj, type) or signature is None:
+        return None
+    if issubclass(obj, enum.Enum):
+        return "", return_annotation
+    if (dataclasses.is_dataclass(obj) or hasattr(obj, "_fields")
+            or issubclass(obj, BaseException) or _has_parameters(obj)):
+        return None
+    return "", return_annotation
 
 
 def _split_grouped_attributes(app, what, name, obj, options, lines):
@@ -124,15 +172,27 @@ def _split_grouped_attributes(app, what, name, obj, options, lines):
 
 # -- cross-references: nitpicky, with what cannot resolve listed --------------------
 nitpicky = True
-# No intersphinx: the build machines reach only the package registries, and no PyPI
-# package ships the objects.inv inventories of numpy, scipy, matplotlib, xarray or dask
-# (Debian ships scipy's, xarray's and dask's in their -doc packages, 200 MB, and neither
-# numpy's nor matplotlib's).  Their names are therefore not links, and nitpicky mode
-# is told so here rather than by a network fetch that would fail on every build machine.
+# Intersphinx from inventories kept in docs/_intersphinx (the build reaches no web site):
+# Python's and SciPy's are the objects.inv of Debian's python3.11-doc and python-scipy-doc
+# packages; numpy's, matplotlib's and xarray's (no package registry reached here ships
+# them: Debian's xarray docs have no API pages) are written by docs/tools/inventories.py
+# for the names these docs link to, at the page each project documents them on;
+# `python docs/tools/inventories.py --download` replaces all five by the projects' own
+# where the web is reachable.
+_INVENTORIES = DOCS / "_intersphinx"
+intersphinx_mapping = {
+    "python": ("https://docs.python.org/3/", str(_INVENTORIES / "python.inv")),
+    "numpy": ("https://numpy.org/doc/stable/", str(_INVENTORIES / "numpy.inv")),
+    "scipy": ("https://docs.scipy.org/doc/scipy/", str(_INVENTORIES / "scipy.inv")),
+    "matplotlib": ("https://matplotlib.org/stable/", str(_INVENTORIES / "matplotlib.inv")),
+    "xarray": ("https://docs.xarray.dev/en/stable/", str(_INVENTORIES / "xarray.inv")),
+}
 nitpick_ignore_regex = [
-    (r"py:.*", r"(numpy|np|scipy|matplotlib|xarray|dask|distributed|numba)(\..*)?"),
-    (r"py:.*", r"(concurrent\.futures|collections\.abc|os|io|typing|pathlib"
-               r"|multiprocessing)\..*"),
+    # no inventory: pandas, dask, distributed and numba are optional and rarely named
+    (r"py:.*", r"(pandas|dask|distributed|numba)(\..*)?"),
+    # what type hints expand to inside numpy.typing.ArrayLike and a multiprocessing context:
+    # private classes that no documentation has a page for
+    (r"py:class", r"numpy\._typing\..*|multiprocessing\.context\.BaseContext"),
 ]
 nitpick_ignore_regex += [
     # type hints whose names are imported for type checking only (numpy.typing, matplotlib,
@@ -160,6 +220,16 @@ def _resolve_reexport(app, env, node, contnode):
     target = node.get("reftarget", "")
     if node.get("refdomain") != "py":
         return None
+    # a type hint as the code writes it (np.ndarray) or as Python defines it
+    # (concurrent.futures._base.Future): the documented name, looked up in the inventories
+    spelled = re.sub(r"^np\.", "numpy.", target).replace("concurrent.futures._base.",
+                                                         "concurrent.futures.")
+    if spelled != target:
+        from sphinx.ext import intersphinx
+
+        node = node.deepcopy()
+        node["reftarget"] = spelled
+        return intersphinx.missing_reference(app, env, node, contnode)
     if not target.startswith("drillsim"):
         # a name relative to the module being documented (``:func:`G_a``` in drillsim.torsional)
         module = node.get("py:module")
@@ -191,14 +261,31 @@ def _resolve_reexport(app, env, node, contnode):
             break
     else:
         return None
+    domain = env.get_domain("py")
+    if canonical == target and len(chain) > 1:
+        # data (a number, a dict) does not know its module: the documented name that is it
+        found = [full for full in domain.objects if full.startswith("drillsim.")
+                 and full.rsplit(".", 1)[-1] == parts[-1] and _same(full, chain[-1])]
+        canonical = found[0] if len(found) == 1 else target
     if canonical == target:
         return None
-    domain = env.get_domain("py")
     return domain.resolve_xref(env, node["refdoc"], app.builder, node["reftype"], canonical,
                                node, contnode)
 
 
+def _same(name, obj):
+    """Whether the dotted ``name`` (a module's attribute) is the object ``obj``."""
+    import importlib
+
+    module, _, attribute = name.rpartition(".")
+    try:
+        return getattr(importlib.import_module(module), attribute, None) is obj
+    except ImportError:
+        return False
+
+
 def setup(app):
     app.connect("autodoc-process-docstring", _split_grouped_attributes, priority=400)
+    app.connect("autodoc-process-signature", _user_signature)
     app.connect("missing-reference", _resolve_reexport)
     app.connect("build-finished", _copy_mathjax)
