@@ -72,23 +72,26 @@ def _scales(value: Any) -> "PhysicalScales | None":
 
 @dataclasses.dataclass(frozen=True)
 class Params:
-    """The six dimensionless groups of the model (2.10)-(2.12).
+    r"""The six dimensionless groups of the model (2.10)-(2.12).
 
     Parameters
     ----------
     n : int
-        Number of blades, ``n >= 1``.
+        Number of blades, :math:`n \ge 1`.
     psi : float
-        Drill-string design group ``psi = zeta eps a I / (M C) > 0``; large (10..1000).
+        Drill-string design group :math:`\psi = \zeta\varepsilon a I/(MC) > 0`; large
+        (10..1000).
     beta : float
-        Bit geometry group ``beta = mu gamma zeta >= 0`` (bits in use have ``beta < 1``).
+        Bit geometry group :math:`\beta = \mu\gamma\zeta \ge 0` (bits in use have
+        :math:`\beta < 1`).
     lam : float
-        Bluntness ``lambda = n a^2 l_n sigma / (2 zeta C) >= 0`` (wearflat contact force).
+        Bluntness :math:`\lambda = n a^2 \ell_n \sigma/(2\zeta C) \ge 0` (wearflat contact
+        force).
     W0 : float
-        Weight on bit ``W_o = a W_o / (2 zeta C) >= 0``.  ``W0 <= lam`` is valid and
-        means that the bit does not drill (frictional contact only).
+        Weight on bit :math:`\mathcal{W}_o = a W_o/(2\zeta C) \ge 0`.  ``W0 <= lam`` is
+        valid and means that the bit does not drill (frictional contact only).
     omega0 : float
-        Imposed rotary speed ``omega_o = Omega_o sqrt(I/C) > 0``.
+        Imposed rotary speed :math:`\omega_o = \Omega_o\sqrt{I/C} > 0`.
     scales : PhysicalScales, dict or None
         Optional physical scales (set by :meth:`from_physical`; a dict of its fields
         is accepted, as :meth:`as_dict` writes it); not part of equality.  They are
@@ -97,11 +100,12 @@ class Params:
 
     Notes
     -----
-    The derived quantities follow ``docs/model.md``: ``lam_n = lam/n``,
-    ``v0 = omega0 (W0 - lam) / (2 pi)`` (nominal axial speed, below (2.13)),
-    ``tau_n0 = 2 pi / (n omega0)`` (nominal delay), ``eps = 1/sqrt(n psi)`` (3.1),
-    ``omega_s = 2 sqrt(2 psi / n)`` (axial bifurcation speed, section 4.3) and the
-    nominal torque ``T0 = W0 - lam + beta lam``.
+    The derived quantities follow ``docs/model.md``: :math:`\lambda_n = \lambda/n`,
+    :math:`v_o = \omega_o(\mathcal{W}_o - \lambda)/(2\pi)` (nominal axial speed, below
+    (2.13)), :math:`\tau_{no} = 2\pi/(n\omega_o)` (nominal delay),
+    :math:`\epsilon = 1/\sqrt{n\psi}` (3.1), :math:`\omega_o^s = 2\sqrt{2\psi/n}` (axial
+    bifurcation speed, section 4.3) and the nominal torque
+    :math:`T_o = \mathcal{W}_o - \lambda + \beta\lambda`.
     """
 
     n: int
@@ -134,52 +138,58 @@ class Params:
     # -- derived quantities (docs/model.md) ---------------------------------
     @property
     def drilling(self) -> bool:
-        """True when ``W0 > lam``: the bit cuts rock (otherwise frictional contact only)."""
+        r"""True when :math:`\mathcal{W}_o > \lambda`: the bit cuts rock.
+
+        Otherwise its contact with the rock is frictional only.
+        """
         return self.W0 > self.lam
 
     @property
     def lam_n(self) -> float:
-        """Per-blade bluntness ``lambda_n = lambda / n``."""
+        r"""Per-blade bluntness :math:`\lambda_n = \lambda/n`."""
         return self.lam / self.n
 
     @property
     def v0(self) -> float:
-        """Nominal axial speed ``v_o = omega0 (W0 - lam) / (2 pi)``."""
+        r"""Nominal axial speed :math:`v_o = \omega_o(\mathcal{W}_o - \lambda)/(2\pi)`."""
         return self.omega0 * (self.W0 - self.lam) / TWO_PI
 
     @property
     def tau_n0(self) -> float:
-        """Nominal delay ``tau_n0 = 2 pi / (n omega0)``."""
+        r"""Nominal delay :math:`\tau_{no} = 2\pi/(n\omega_o)`."""
         return TWO_PI / (self.n * self.omega0)
 
     @property
     def sqrt_npsi(self) -> float:
-        """Time stretch ``sqrt(n psi)`` of the fast axial subsystem (section 4)."""
+        r"""Time stretch :math:`\sqrt{n\psi}` of the fast axial subsystem (section 4)."""
         return math.sqrt(self.n * self.psi)
 
     @property
     def eps(self) -> float:
-        """Singular-perturbation parameter ``epsilon = 1/sqrt(n psi)`` (3.1)."""
+        r"""Singular-perturbation parameter :math:`\epsilon = 1/\sqrt{n\psi}` (3.1)."""
         return 1.0 / self.sqrt_npsi
 
     @property
     def omega_s(self) -> float:
-        """Axial bifurcation speed ``omega_s = 2 sqrt(2 psi / n)`` (section 4.3)."""
+        r"""Axial bifurcation speed :math:`\omega_o^s = 2\sqrt{2\psi/n}` (section 4.3)."""
         return 2.0 * math.sqrt(2.0 * self.psi / self.n)
 
     @property
     def T0(self) -> float:
-        """Nominal torque on bit ``T0 = W0 - lam + beta lam`` (:func:`drillsim.contact.nominal_torque`)."""
+        r"""Nominal torque on bit :math:`T_o = \mathcal{W}_o - \lambda + \beta\lambda`.
+
+        The same as :func:`drillsim.contact.nominal_torque`.
+        """
         return contact.nominal_torque(self)
 
     @property
     def vb0(self) -> float:
-        """Stretched nominal axial speed ``vb0 = v0 / sqrt(n psi)`` (section 4)."""
+        r"""Stretched nominal axial speed :math:`\bar v_o = v_o/\sqrt{n\psi}` (section 4)."""
         return self.v0 / self.sqrt_npsi
 
     @property
     def tb_n0(self) -> float:
-        """Stretched nominal delay ``tb_n0 = tau_n0 sqrt(n psi)`` (section 4)."""
+        r"""Stretched nominal delay :math:`\bar\tau_{no} = \tau_{no}\sqrt{n\psi}` (section 4)."""
         return self.tau_n0 * self.sqrt_npsi
 
     def replace(self, **changes) -> "Params":
