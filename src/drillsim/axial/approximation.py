@@ -1,15 +1,15 @@
-"""The analytical approximation of the axial limit cycle (section 4.2) and the
+r"""The analytical approximation of the axial limit cycle (section 4.2) and the
 prediction of the axial regime (section 4.3).
 
-Over one period the approximate cycle is a slip phase ``[0, pi]`` in which the
-delayed velocity is taken at rest, ``w2(s - tb_n) = -vb0`` (4.10)-(4.13); a
-stick phase ``[pi, tb_n]`` with ``w1 = -C1`` and ``w2 = -vb0``; and a sliding
-phase ``[tb_n, tb_n + pi]`` (4.14)-(4.15) in which the delayed slip drives
-``w1`` back to ``C1``.  The amplitude is ``C1 = vb0 tb_n0`` (4.16), the nominal
-depth of cut per blade.
+Over one period the approximate cycle is a slip phase :math:`[0, \pi]` in which the
+delayed velocity is taken at rest, :math:`w_2(s - \bar\tau_n) = -\bar v_o` (4.10)-(4.13);
+a stick phase :math:`[\pi, \bar\tau_n]` with :math:`w_1 = -C_1` and :math:`w_2 = -\bar v_o`;
+and a sliding phase :math:`[\bar\tau_n, \bar\tau_n + \pi]` (4.14)-(4.15) in which the
+delayed slip drives :math:`w_1` back to :math:`C_1`.  The amplitude is
+:math:`C_1 = \bar v_o \bar\tau_{no}` (4.16), the nominal depth of cut per blade.
 
-Time origin: the slip phase starts at ``w1 = C1``, ``w2 = -vb0`` as in
-(4.12)-(4.13), not at ``w1 = 0`` as in the description of Figure 3.
+Time origin: the slip phase starts at :math:`w_1 = C_1`, :math:`w_2 = -\bar v_o` as in
+(4.12)-(4.13), not at :math:`w_1 = 0` as in the description of Figure 3.
 """
 
 from __future__ import annotations
@@ -59,7 +59,7 @@ class ApproxOrbit(typing.NamedTuple):
 
 
 def approx_mean_friction(tb_n: float, vb0: float, tb_n0: float) -> float:
-    """Mean friction of the approximate cycle, (4.18).
+    r"""Mean friction of the approximate cycle, (4.18).
 
     Parameters
     ----------
@@ -73,7 +73,8 @@ def approx_mean_friction(tb_n: float, vb0: float, tb_n0: float) -> float:
     Returns
     -------
     float
-        ``lam_n <gb>_a ~ vb0 tb_n0 (tb_n - pi + 1) / (tb_n + pi)``.
+        :math:`\lambda_n \langle\bar g\rangle_a \approx
+        \bar v_o \bar\tau_{no} (\bar\tau_n - \pi + 1)/(\bar\tau_n + \pi)`.
 
     Notes
     -----

@@ -1,16 +1,18 @@
-"""Linear stability of the equilibrium of the fast axial subsystem (section 4).
+r"""Linear stability of the equilibrium of the fast axial subsystem (section 4).
 
-Near its equilibrium the wearflat is always in contact (``gb = 0``) and the
+Near its equilibrium the wearflat is always in contact (:math:`\bar g = 0`) and the
 fast system (4.3)-(4.4) is the linear delay equation
 
-    w1'(s) = w2(s - tb_n) - w2(s),        w2'(s) = w1(s),
+.. math::
 
-whose characteristic function is (4.7), ``P(s) = s^2 + 1 - exp(-s tb_n)``.
-``P(0) = 0`` for every delay: that root belongs to the family of equilibria
-``(0, w2)`` that the initial condition (4.6) fixes, so it says nothing about
+    w_1'(s) = w_2(s - \bar\tau_n) - w_2(s), \qquad w_2'(s) = w_1(s),
+
+whose characteristic function is (4.7), :math:`P(s) = s^2 + 1 - e^{-s\bar\tau_n}`.
+:math:`P(0) = 0` for every delay: that root belongs to the family of equilibria
+:math:`(0, w_2)` that the initial condition (4.6) fixes, so it says nothing about
 stability and is left out here (``docs/model.md`` and ``docs/errata.md``).  The equilibrium is
 exponentially stable iff every other root has a negative real part, which holds
-for ``tb_n < pi / sqrt(2)`` (:data:`CRITICAL_DELAY`).
+for :math:`\bar\tau_n < \pi/\sqrt{2}` (:data:`CRITICAL_DELAY`).
 
 The roots are computed by a Chebyshev collocation of the infinitesimal
 generator of the delay equation (a matrix eigenvalue problem whose rightmost
@@ -48,8 +50,9 @@ __all__ = [
 ]
 
 #: Exact first delay at which a pair of roots of (4.7) crosses the imaginary
-#: axis: ``s = i w`` gives ``|1 - w^2| = 1`` and ``w tb_n = pi``, so ``w = sqrt(2)``
-#: and ``tb_n = pi / sqrt(2)`` (section 4).  :func:`critical_delay` finds it numerically.
+#: axis: :math:`s = i w` gives :math:`|1 - w^2| = 1` and :math:`w \bar\tau_n = \pi`, so
+#: :math:`w = \sqrt{2}` and :math:`\bar\tau_n = \pi/\sqrt{2}` (section 4).
+#: :func:`critical_delay` finds it numerically.
 CRITICAL_DELAY = math.pi / math.sqrt(2.0)
 
 # Collocation nodes: Chebyshev collocation resolves an eigenvalue s when |s| tb_n is
@@ -104,7 +107,7 @@ class CriticalDelay(Display):
 
 
 def characteristic_function(s: ArrayLike, tb_n: float) -> complex | np.ndarray:
-    """The characteristic function (4.7), ``P(s) = s^2 + 1 - exp(-s tb_n)``.
+    r"""The characteristic function (4.7), :math:`P(s) = s^2 + 1 - e^{-s\bar\tau_n}`.
 
     Parameters
     ----------

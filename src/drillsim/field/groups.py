@@ -1,19 +1,19 @@
-"""The dimensionless groups from the lumped field quantities: :func:`from_physical`.
+r"""The dimensionless groups from the lumped field quantities: :func:`from_physical`.
 
 The definitions are the paper's (section 2, below (2.13), and (2.9)):
 
-==========  ================================  ===================================
-group       definition                        meaning
-==========  ================================  ===================================
-``psi``     ``zeta eps a I / (M C)``          drill-string design
-``beta``    ``mu gamma zeta``                 bit geometry
-``lam``     ``n a^2 l_n sigma / (2 zeta C)``  bluntness (wearflat contact force)
-``W0``      ``a W_o / (2 zeta C)``            weight on bit
-``omega0``  ``Omega_o sqrt(I / C)``           imposed rotary speed
-==========  ================================  ===================================
+==========  =================================================  ===================================
+group       definition                                         meaning
+==========  =================================================  ===================================
+``psi``     :math:`\psi = \zeta\varepsilon a I/(MC)`           drill-string design
+``beta``    :math:`\beta = \mu\gamma\zeta`                     bit geometry
+``lam``     :math:`\lambda = n a^2 \ell_n \sigma/(2\zeta C)`   bluntness (wearflat contact force)
+``W0``      :math:`\mathcal{W}_o = a W_o/(2\zeta C)`           weight on bit
+``omega0``  :math:`\omega_o = \Omega_o\sqrt{I/C}`              imposed rotary speed
+==========  =================================================  ===================================
 
-with the scales of :class:`~drillsim.field.PhysicalScales`: time ``sqrt(I/C)``,
-length ``L_* = 2 C / (eps a^2)``, force ``2 zeta C / a``, torque ``C``.
+with the scales of :class:`~drillsim.field.PhysicalScales`: time :math:`\sqrt{I/C}`,
+length :math:`L_* = 2C/(\varepsilon a^2)`, force :math:`2\zeta C/a`, torque :math:`C`.
 
 Every input has a valid range (:data:`RANGES`): generous bounds, from a
 laboratory rig to the largest field rigs with decades of margin, chosen so that

@@ -1,23 +1,31 @@
-"""The analytical velocity-weakening law ``G_a`` (5.6) and its derivative.
+r"""The analytical velocity-weakening law :math:`G_a` (5.6) and its derivative.
 
-``G_a(omega)`` approximates the mean lost share of wearflat contact
-``<g>_a`` over one axial limit cycle when the bit turns at the angular speed
-``omega = omega0 + phi'``.  It combines the mean friction of the approximate
-axial limit cycle (4.18),
+:math:`G_a(\omega)` approximates the mean lost share of wearflat contact
+:math:`\langle g\rangle_a` over one axial limit cycle when the bit turns at the angular
+speed :math:`\omega = \omega_o + \dot\varphi`.  It combines the mean friction of the
+approximate axial limit cycle (4.18),
 
-    lam_n <g>_a = vb0 tb_n0 (tb_n - pi + 1) / (tb_n + pi),
+.. math::
 
-with the frozen delay of (5.5) in stretched time, ``tb_n = 2 pi sqrt(n psi) / (n omega)``.
-Since ``vb0 tb_n0 = (W0 - lam) / n``, this is (5.6), which with ``S = sqrt(n psi)``
-reads
+    \lambda_n \langle g\rangle_a = \bar v_o \bar\tau_{no}
+    \frac{\bar\tau_n - \pi + 1}{\bar\tau_n + \pi},
 
-    G_a(omega) = (W0/lam - 1) (2 pi S - (pi - 1) n omega) / (pi (2 S + n omega)).
+with the frozen delay of (5.5) in stretched time,
+:math:`\bar\tau_n = 2\pi\sqrt{n\psi}/(n\omega)`.  Since
+:math:`\bar v_o \bar\tau_{no} = (\mathcal{W}_o - \lambda)/n`, this is (5.6), which with
+:math:`S = \sqrt{n\psi}` reads
+
+.. math::
+
+    G_a(\omega) = \left(\frac{\mathcal{W}_o}{\lambda} - 1\right)
+    \frac{2\pi S - (\pi - 1) n\omega}{\pi (2S + n\omega)}.
 
 The law holds while the axial limit cycle exists, i.e. below the axial
-bifurcation speed ``omega_s = 2 sqrt(2 psi / n)`` (``tb_n > pi/sqrt(2)``) and for
-``W0/lam < 2`` (section 4.3).  Above ``omega_s`` the axial equilibrium is stable
-and ``G_a = 0`` (section 5.1).  (5.6) itself reaches zero only at ``tb_n = pi - 1``,
-a slightly higher speed, so the law jumps at ``omega_s``; see :func:`G_a`.
+bifurcation speed :math:`\omega_o^s = 2\sqrt{2\psi/n}` (:math:`\bar\tau_n > \pi/\sqrt{2}`)
+and for :math:`\mathcal{W}_o/\lambda < 2` (section 4.3).  Above :math:`\omega_o^s` the
+axial equilibrium is stable and :math:`G_a = 0` (section 5.1).  (5.6) itself reaches zero
+only at :math:`\bar\tau_n = \pi - 1`, a slightly higher speed, so the law jumps at
+:math:`\omega_o^s`; see :func:`G_a`.
 """
 
 from __future__ import annotations
