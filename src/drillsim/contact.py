@@ -1,13 +1,13 @@
-"""The bit-rock contact law for analyses: numpy over arrays of samples.
+r"""The bit-rock contact law for analyses: numpy over arrays of samples.
 
 The numpy counterpart of :mod:`drillsim.kernel.contact` (the one home of the law in the
 integrator), for every analysis that needs the friction or the forces on the bit from
 states it holds (recorded samples, orbit profiles, linearisations) instead of writing
 the formula again.  ``tests/test_contact.py`` checks that both give the same numbers.
 
-In the kernel's deviation variables (``docs/model.md``): ``n Delta`` is the excess of
-the depth of cut over its nominal value ``W0 - lam``; ``g = 1 - c`` the lost share of
-the wearflat contact force (2.13), (2.16).
+In the kernel's deviation variables (``docs/model.md``): :math:`n\Delta` (``nD``) is the
+excess of the depth of cut over its nominal value :math:`\mathcal{W}_o - \lambda`;
+:math:`g = 1 - c` the lost share of the wearflat contact force (2.13), (2.16).
 
 Examples
 --------
@@ -93,10 +93,12 @@ def bit_forces(mode: ArrayLike, nD: ArrayLike, params: Params) -> BitForces:
 
 
 def averaged_forces(gbar: ArrayLike, params: Params) -> BitForces:
-    """The contact of the reduced model (5.7), averaged over a cycle, for ``<g>``.
+    r"""The contact of the reduced model (5.7), averaged over a cycle, for :math:`\langle g\rangle`.
 
-    ``<delta> = W0 - lam (1 - <g>)`` (5.2), the weight on bit ``W0`` and the torque on bit
-    ``W0 - (1 - beta) lam (1 - <g>) = T0 + (1 - beta) lam <g>``.
+    :math:`\langle\delta\rangle = \mathcal{W}_o - \lambda(1 - \langle g\rangle)` (5.2), the
+    weight on bit :math:`\mathcal{W}_o` and the torque on bit
+    :math:`\mathcal{W}_o - (1 - \beta)\lambda(1 - \langle g\rangle)
+    = T_o + (1 - \beta)\lambda\langle g\rangle`.
     """
     gbar = np.asarray(gbar, dtype=float)
     lam, W0 = params.lam, params.W0
@@ -105,28 +107,28 @@ def averaged_forces(gbar: ArrayLike, params: Params) -> BitForces:
 
 
 def averaged_reaction(gbar: ArrayLike, params: Params) -> np.ndarray:
-    """The reduced model's contact term ``-(1 - beta) lam <g>`` of (5.7); at ``<g>(0)``
-    the reaction frozen through a torsional stick."""
+    r"""The reduced model's contact term :math:`-(1 - \beta)\lambda\langle g\rangle` of (5.7);
+    at :math:`\langle g\rangle(0)` the reaction frozen through a torsional stick."""
     return -(1.0 - params.beta) * params.lam * np.asarray(gbar, dtype=float)
 
 
 def axial_mode_at_rest(nD: ArrayLike, lam: float) -> np.ndarray:
-    """The mode of a bit at ``X' = 0``: axial stick inside the bounds (2.15)
-    ``0 <= n Delta <= lam``, downward slip below, upward slip above."""
+    r"""The mode of a bit at :math:`\dot X = 0`: axial stick inside the bounds (2.15)
+    :math:`0 \le n\Delta \le \lambda`, downward slip below, upward slip above."""
     nD = np.asarray(nD, dtype=float)
     return np.where(nD < 0.0, int(Mode.SLIP_DOWN),
                     np.where(nD > lam, int(Mode.SLIP_UP), int(Mode.AXIAL_STICK)))
 
 
 def stick_reaction(nD: ArrayLike, params: Params) -> np.ndarray:
-    """The contact's term ``-n Delta + beta lam g`` of the torsional equation (2.11) for a
-    bit held axially (in axial or torsional stick): the reaction frozen through a
+    r"""The contact's term :math:`-n\Delta + \beta\lambda g` of the torsional equation (2.11)
+    for a bit held axially (in axial or torsional stick): the reaction frozen through a
     torsional stick (2.17)-(2.18)."""
     nD = np.asarray(nD, dtype=float)
     return -nD + params.beta * params.lam * friction_g(Mode.AXIAL_STICK, nD, params.lam)
 
 
 def nominal_torque(params: Params) -> float:
-    """The torque on bit at the nominal equilibrium, ``T0 = W0 - lam + beta lam``
-    (``n Delta = 0``, downward slip)."""
+    r"""The torque on bit at the nominal equilibrium,
+    :math:`T_o = \mathcal{W}_o - \lambda + \beta\lambda` (:math:`n\Delta = 0`, downward slip)."""
     return float(bit_forces(Mode.SLIP_DOWN, 0.0, params).torque)

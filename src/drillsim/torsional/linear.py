@@ -1,19 +1,25 @@
-"""Equilibrium and local stability of the reduced torsional model (5.7)-(5.10).
+r"""Equilibrium and local stability of the reduced torsional model (5.7)-(5.10).
 
 The analytical reduced model (5.7) is
 
-    phi'' + phi = -(1 - beta) lam G_a(omega0 + phi'),
+.. math::
 
-since ``n lam_n = lam``.  Its equilibrium is ``phi = -(1 - beta) lam G_a(omega0)``,
-``phi' = 0`` (5.10).  Linearising ``G_a(omega0 + phi') ~ G_a(omega0) + G_a'(omega0) phi'``
+    \ddot\varphi + \varphi = -(1 - \beta)\lambda\, G_a(\omega_o + \dot\varphi),
+
+since :math:`n\lambda_n = \lambda`.  Its equilibrium is
+:math:`\varphi = -(1 - \beta)\lambda G_a(\omega_o)`, :math:`\dot\varphi = 0` (5.10).
+Linearising :math:`G_a(\omega_o + \dot\varphi) \approx G_a(\omega_o) + G_a'(\omega_o)\dot\varphi`
 gives
 
-    phi'' + c phi' + phi = -(1 - beta) lam G_a(omega0),   c = (1 - beta) lam G_a'(omega0),
+.. math::
 
-with ``G_a'`` the true derivative of (5.6) (:func:`~drillsim.torsional.law.dG_a`).  The
-paper's (5.8) prints ``-(1 - beta) lam G_a'`` as the coefficient of ``phi'``; that sign
-contradicts its own conclusion (``G_a' < 0`` and ``beta < 1`` destabilise), and the sign
-used here is the one that follows from (5.7).
+    \ddot\varphi + c\,\dot\varphi + \varphi = -(1 - \beta)\lambda G_a(\omega_o), \qquad
+    c = (1 - \beta)\lambda G_a'(\omega_o),
+
+with :math:`G_a'` the true derivative of (5.6) (:func:`~drillsim.torsional.law.dG_a`).  The
+paper's (5.8) prints :math:`-(1 - \beta)\lambda G_a'` as the coefficient of
+:math:`\dot\varphi`; that sign contradicts its own conclusion (:math:`G_a' < 0` and
+:math:`\beta < 1` destabilise), and the sign used here is the one that follows from (5.7).
 """
 
 from __future__ import annotations
