@@ -65,12 +65,24 @@ def test_gallery_table_has_every_entry_and_reads_the_recorded_verdicts():
     assert "no claims block yet" not in text
 
 
-def test_every_public_module_has_one_api_page():
-    listed = [m for _, _, modules in apipages.SECTIONS for m in modules]
+def test_every_public_module_has_one_api_page_in_a_named_group():
+    listed = [m for _, _, modules in apipages.sections() for m in modules]
     assert len(listed) == len(set(listed))
     assert set(apipages.public_modules()) <= set(listed)
+    unplaced = [m for h, _, modules in apipages.sections() if h == "Other modules"
+                for m in modules]
+    assert not unplaced, f"name {unplaced} in a group of docs/tools/apipages.py SECTIONS"
     pages = apipages.pages()
     assert set(pages) == {"api.md"} | {f"api/{m}.md" for m in listed}
+
+
+def test_a_new_module_joins_the_group_of_its_package(monkeypatch):
+    modules = apipages.public_modules() + ["drillsim.kernel.systems.new", "drillsim.brand_new"]
+    monkeypatch.setattr(apipages, "public_modules", lambda: sorted(modules))
+    groups = {h: m for h, _, m in apipages.sections()}
+    core = groups["The integrator core"]
+    assert core.index("drillsim.kernel.systems.new") > core.index("drillsim.kernel.systems")
+    assert groups["Other modules"] == ["drillsim.brand_new"]
 
 
 def test_api_pages_document_what_the_module_defines():

@@ -5,7 +5,9 @@ index: the top-level names, then each group of modules as a summary table) and
 ``docs/api/<module>.md`` (one page per module: its docstring, a summary table of its
 members, then each member).  The files are build products (``.gitignore``): what a page
 lists is read from the module at every build, so a new function, class or module is on
-its page without an edit here beyond naming a new module in :data:`SECTIONS`.
+its page without an edit here.  A new module goes into the group of its package
+(:func:`sections`); a new top-level module into a last group, "Other modules", until it is
+named in a group of :data:`SECTIONS` (``tests/test_docs_generated.py`` asks for that).
 
 A page documents the names a module defines and documents (a docstring, or a ``#:``
 comment for data), in the order of ``__all__`` where the module has one and of the
@@ -21,8 +23,7 @@ import pkgutil
 import re
 from pathlib import Path
 
-#: The groups of the index, in order: (heading, one sentence, modules).  Every public
-#: module of drillsim is in exactly one (``tests/test_docs_generated.py`` checks it).
+#: The groups of the index, in order: (heading, one sentence, modules).
 SECTIONS = [
     ("Parameters and simulation", "A parameter set, a run and what it returns.",
      ["drillsim.params", "drillsim.model", "drillsim.result", "drillsim.dense",
@@ -106,6 +107,32 @@ def public_modules() -> list[str]:
             continue
         names.append(info.name)
     return sorted(names)
+
+
+def sections() -> list[tuple[str, str, list[str]]]:
+    """:data:`SECTIONS` with every public module not named there placed in a group.
+
+    A module goes after the nearest package of it that a group names (a new system of
+    the kernel joins the integrator core); one with none goes to "Other modules".
+    """
+    out = [(heading, sentence, list(modules)) for heading, sentence, modules in SECTIONS]
+    listed = {m for _, _, modules in out for m in modules}
+    other = []
+    for name in public_modules():
+        if name in listed:
+            continue
+        parents = [name.rsplit(".", k)[0] for k in range(1, name.count("."))]
+        home = next((p for p in parents if p in listed), None)
+        if home is None:
+            other.append(name)
+            continue
+        modules = next(modules for _, _, modules in out if home in modules)
+        modules.insert(modules.index(home) + 1 + sum(
+            1 for m in modules[modules.index(home) + 1:] if m.startswith(home + ".")), name)
+        listed.add(name)
+    if other:
+        out.append(("Other modules", "Modules not yet placed in a group.", other))
+    return out
 
 
 def _attribute_docs(module):
@@ -223,7 +250,7 @@ def _documented_as(name: str) -> str | None:
     obj = getattr(drillsim, name)
     if kind(obj) != "autodata":
         return f"{obj.__module__}.{name}"
-    for _, _, modules in SECTIONS:
+    for _, _, modules in sections():
         for module in modules:
             if getattr(importlib.import_module(module), name, None) is obj \
                     and name in members(module):
@@ -267,12 +294,12 @@ def index_page() -> str:
              "One page per module, written from the docstrings at every build. The names "
              "most programs need are importable from the package itself:", "",
              "```{eval-rst}"] + names_table(top) + ["```", ""]
-    for heading, sentence, modules in SECTIONS:
+    for heading, sentence, modules in sections():
         lines += [f"## {heading}", "", sentence, "", "```{eval-rst}"]
         lines += module_table(modules)
         lines += ["```", ""]
     lines += ["```{toctree}", ":hidden:", ""]
-    lines += [f"api/{m}" for _, _, modules in SECTIONS for m in modules]
+    lines += [f"api/{m}" for _, _, modules in sections() for m in modules]
     lines += ["```", ""]
     return "\n".join(lines)
 
@@ -280,7 +307,7 @@ def index_page() -> str:
 def pages() -> dict[str, str]:
     """Every generated file: its path relative to ``docs/`` and its text."""
     out = {"api.md": index_page()}
-    for _, _, modules in SECTIONS:
+    for _, _, modules in sections():
         for name in modules:
             out[f"api/{name}.md"] = module_page(name)
     return out

@@ -101,7 +101,7 @@ def cutoff_speed(params: Params, cutoff: str = "omega_s") -> float:
 
 
 def G_a(omega: ArrayLike, params: Params, *, cutoff: str = "omega_s") -> float | np.ndarray:
-    """The analytical velocity-weakening law (5.6).
+    r"""The analytical velocity-weakening law (5.6).
 
     Parameters
     ----------
@@ -132,19 +132,24 @@ def G_a(omega: ArrayLike, params: Params, *, cutoff: str = "omega_s") -> float |
 
     Notes
     -----
-    With ``S = sqrt(n psi)``, (5.6) is
+    With :math:`S = \sqrt{n\psi}`, (5.6) is
 
-        G_a(omega) = (W0/lam - 1) (2 pi S - (pi - 1) n omega) / (pi (2 S + n omega)),
+    .. math::
 
-    the paper's form multiplied above and below by ``sqrt(n)``.  ``G_a(0) = W0/lam - 1``;
-    the law decreases with ``omega`` (velocity weakening), increases with ``psi``
-    and is proportional to ``W0/lam - 1`` (section 5.1).
+        G_a(\omega) = \left(\frac{\mathcal{W}_o}{\lambda} - 1\right)
+        \frac{2\pi S - (\pi - 1) n\omega}{\pi (2S + n\omega)},
 
-    *The jump at omega_s.*  At ``omega_s`` the frozen delay is ``tb_n = pi/sqrt(2)``
-    while (5.6) vanishes at ``tb_n = pi - 1 < pi/sqrt(2)``.  With the default cutoff
-    the law therefore drops at ``omega_s`` from
-    ``G_a(0) (pi/sqrt(2) - pi + 1) / (pi/sqrt(2) + pi)`` to zero: 1.489 % of
-    ``G_a(0)`` for every ``n``, ``psi``, ``W0`` and ``lam`` (for ``psi = 63.1``,
+    the paper's form multiplied above and below by :math:`\sqrt{n}`.
+    :math:`G_a(0) = \mathcal{W}_o/\lambda - 1`; the law decreases with :math:`\omega`
+    (velocity weakening), increases with :math:`\psi` and is proportional to
+    :math:`\mathcal{W}_o/\lambda - 1` (section 5.1).
+
+    *The jump at omega_s.*  At :math:`\omega_o^s` the frozen delay is
+    :math:`\bar\tau_n = \pi/\sqrt{2}` while (5.6) vanishes at
+    :math:`\bar\tau_n = \pi - 1 < \pi/\sqrt{2}`.  With the default cutoff the law
+    therefore drops at :math:`\omega_o^s` from
+    :math:`G_a(0)\,(\pi/\sqrt{2} - \pi + 1)/(\pi/\sqrt{2} + \pi)` to zero: 1.489 % of
+    :math:`G_a(0)` for every ``n``, ``psi``, ``W0`` and ``lam`` (for ``psi = 63.1``,
     ``n = 6``, ``omega_s = 9.172``).  The paper's "tb_n > pi - 1 <=> omega < omega_s"
     is only approximate.
 
@@ -170,7 +175,7 @@ def G_a(omega: ArrayLike, params: Params, *, cutoff: str = "omega_s") -> float |
 
 
 def dG_a(omega: ArrayLike, params: Params, *, cutoff: str = "omega_s") -> float | np.ndarray:
-    """The derivative ``dG_a/domega`` of the law (5.6), correctly differentiated.
+    r"""The derivative :math:`G_a'(\omega)` of the law (5.6), correctly differentiated.
 
     Parameters
     ----------
@@ -195,9 +200,12 @@ def dG_a(omega: ArrayLike, params: Params, *, cutoff: str = "omega_s") -> float 
 
     Notes
     -----
-    Differentiating (5.6), written with ``S = sqrt(n psi)``, gives
+    Differentiating (5.6), written with :math:`S = \sqrt{n\psi}`, gives
 
-        G_a'(omega) = -(2 pi - 1) (W0/lam - 1) 2 n S / (pi (2 S + n omega)^2).
+    .. math::
+
+        G_a'(\omega) = -(2\pi - 1) \left(\frac{\mathcal{W}_o}{\lambda} - 1\right)
+        \frac{2 n S}{\pi (2S + n\omega)^2}.
 
     The paper's (5.9) lacks the factor ``n`` in the numerator: as printed it is this
     derivative divided by ``n`` (6 times too small for the paper's six-bladed bit).
