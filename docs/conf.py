@@ -109,10 +109,9 @@ napoleon_type_aliases = {
 autodoc_member_order = "bysource"
 autodoc_default_options = {"members": True, "undoc-members": False}
 # annotations as the code writes them (from __future__ import annotations): ArrayLike stays
-# ArrayLike (numpy would expand it into its private classes) and the names imported for
-# type checking only link to their documentation
-autodoc_type_aliases = {"ArrayLike": "numpy.typing.ArrayLike",
-                        "Figure": "matplotlib.figure.Figure", "Axes": "matplotlib.axes.Axes"}
+# ArrayLike, where numpy would expand it into its private classes.  (Figure and Axes are
+# not aliased: Sphinx 9 prints an aliased name inside a union as TypeAliasForwardRef(...).)
+autodoc_type_aliases = {"ArrayLike": "numpy.typing.ArrayLike"}
 # the summary tables of the API pages (.. autosummary:: without :toctree:, so no stub pages:
 # docs/tools/apipages.py writes the pages)
 autosummary_generate = False
