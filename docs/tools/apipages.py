@@ -236,7 +236,7 @@ def _qualified(line: str, module: str) -> str:
 
 def module_table(modules: list[str]) -> list[str]:
     """reST lines of a table of ``modules``: each linked, with its docstring's first line."""
-    lines = [".. list-table::", "   :widths: 30 70", ""]
+    lines = [".. list-table::", "   :widths: 30 70", "   :class: api-table", ""]
     for name in modules:
         summary = _qualified(_first_line(importlib.import_module(name)), name)
         lines += [f"   * - :mod:`{name}`", f"     - {summary}"]
@@ -266,7 +266,7 @@ def names_table(names: list[str]) -> list[str]:
     with its docstring's first line (or its ``#:`` comment's)."""
     import drillsim
 
-    lines = [".. list-table::", "   :widths: 30 70", ""]
+    lines = [".. list-table::", "   :widths: 30 70", "   :class: api-table", ""]
     for name in names:
         where = _documented_as(name)
         if where is None:

@@ -81,13 +81,17 @@ def index_page() -> str:
              "(the picture of the docs, drawn at the paper's resolution by the gallery, "
              "`python -m drillsim figures`) and a link to download it. The tutorial notebook "
              "is [its own page](../tutorial.ipynb).", ""]
+    printing = []
     for script in scripts():
         title = _docstring(script).partition("\n")[0].strip()
-        lines += [f"## [{title}]({script.stem}.md)", ""]
         shown = pictures(script)
-        if shown:
-            lines += [f"```{{image}} ../img/{shown[0]}", ":width: 360px",
-                      f":target: {script.stem}.html", f":alt: {shown[0]}", "```", ""]
+        if not shown:
+            printing.append(f"- [{title}]({script.stem}.md)")
+            continue
+        lines += [f"```{{figure}} ../img/{shown[0]}", ":figclass: example-thumb",
+                  f":target: {script.stem}.html", f":alt: {shown[0]}", "",
+                  f"[{title}]({script.stem}.md)", "```", ""]
+    lines += ["## Scripts that print their checks", ""] + printing + [""]
     lines += ["## Every figure of the gallery", "",
               "Each figure of `python -m drillsim figures`, where its docs are, its "
               "parameters and the verdict that its page's claims table records.", "",
