@@ -1,14 +1,18 @@
-"""Simulation of the fast axial subsystem (4.3)-(4.5) with a frozen delay.
+r"""Simulation of the fast axial subsystem (4.3)-(4.5) with a frozen delay.
 
 The fast subsystem is the axial equation (3.1) with the delay frozen at
-``tb_n``, in the stretched time ``s = tau sqrt(n psi)``:
+:math:`\bar\tau_n`, in the stretched time :math:`s = \tau\sqrt{n\psi}`:
 
-    w1' = w2(s - tb_n) - w2(s)
-    w2' = w1 + lam_n gb,     gb = (1 - sign(w2 + vb0)) / 2     (4.3)-(4.5)
+.. math::
 
-with ``w1 = u(s - tb_n) - u(s) - vb0 (tb_n - tb_n0)`` and ``w2 = du/ds``.  It
-depends on four numbers only, ``(tb_n, vb0, tb_n0, lam_n)``.  drillsim runs it
-on the integrator core of the full model, with no second integrator: it is the
+    w_1' &= w_2(s - \bar\tau_n) - w_2(s), \\
+    w_2' &= w_1 + \lambda_n \bar g, \qquad
+    \bar g = \tfrac12\,\bigl(1 - \operatorname{sign}(w_2 + \bar v_o)\bigr)
+    \qquad (4.3)\text{-}(4.5)
+
+with :math:`w_1 = u(s - \bar\tau_n) - u(s) - \bar v_o(\bar\tau_n - \bar\tau_{no})`
+and :math:`w_2 = du/ds`.  It depends on four numbers only, ``(tb_n, vb0, tb_n0, lam_n)``.
+drillsim runs it on the integrator core of the full model, with no second integrator: it is the
 full model's axial dynamics under an imposed constant delay (``simulate(...,
 delay=...)``) for the parameter set :func:`fast_params`, ``n = 1`` and
 ``psi = 1``, for which the stretched time is the model's own time, ``u' = w2``,

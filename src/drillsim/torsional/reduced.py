@@ -1,12 +1,15 @@
-"""The reduced torsional model (5.3)/(5.7) on the integrator core.
+r"""The reduced torsional model (5.3)/(5.7) on the integrator core.
 
-    phi'' + phi = -(1 - beta) lam <g>(omega0 + phi')
+.. math::
 
-with the torsional stick of (2.17)-(2.18): when ``Theta' = omega0 + phi'`` reaches
-0 with ``phi'' < 0`` the bit stops, ``phi`` falls at the rate ``omega0``, and it
-turns again when ``-phi - (1 - beta) lam <g>(0) > 0``.  ``<g>`` is the averaged
-wearflat friction of the fast axial dynamics: the analytical law ``G_a`` (5.6),
-or the numerical one, the mean friction of the fast subsystem's limit cycle
+    \ddot\varphi + \varphi = -(1 - \beta)\lambda \langle g\rangle(\omega_o + \dot\varphi)
+
+with the torsional stick of (2.17)-(2.18): when :math:`\dot\Theta = \omega_o + \dot\varphi`
+reaches 0 with :math:`\ddot\varphi < 0` the bit stops, :math:`\varphi` falls at the rate
+:math:`\omega_o`, and it turns again when
+:math:`-\varphi - (1 - \beta)\lambda\langle g\rangle(0) > 0`.  :math:`\langle g\rangle` is
+the averaged wearflat friction of the fast axial dynamics: the analytical law :math:`G_a`
+(5.6), or the numerical one, the mean friction of the fast subsystem's limit cycle
 (:func:`numerical_law`).  Both are zero from a cutoff speed on; crossing it is
 located as an event, so the jump of the law there does not cost accuracy.
 """
