@@ -17,6 +17,7 @@ defined.  :data:`MEMBERS` narrows a few modules to the names meant for readers.
 
 from __future__ import annotations
 
+import ast
 import importlib
 import inspect
 import pkgutil
@@ -135,15 +136,39 @@ def sections() -> list[tuple[str, str, list[str]]]:
     return out
 
 
-def _attribute_docs(module):
-    """Names of the module's data documented by a ``#:`` comment (as autodoc finds them)."""
-    from sphinx.pycode import ModuleAnalyzer
+def _source(module) -> tuple[dict[str, int], dict[str, str]]:
+    """The order of the module's top-level definitions and its documented data.
 
-    try:
-        analyzer = ModuleAnalyzer.for_module(module.__name__)
-        return {name for (scope, name) in analyzer.find_attr_docs() if scope == ""}, analyzer
-    except Exception:               # a module without source (none in drillsim)
-        return set(), None
+    Data is documented as autodoc reads it: ``#:`` comment lines just above the
+    assignment, or a string just below it.  Returns ``name -> position`` and
+    ``name -> documentation``.
+    """
+    path = inspect.getsourcefile(module)
+    text = Path(path).read_text(encoding="utf-8")
+    lines = text.splitlines()
+    order, docs = {}, {}
+    body = ast.parse(text).body
+    for i, node in enumerate(body):
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.ClassDef)):
+            order.setdefault(node.name, len(order))
+            continue
+        targets = (node.targets if isinstance(node, ast.Assign) else
+                   [node.target] if isinstance(node, ast.AnnAssign) else [])
+        names = [e.id for t in targets for e in (t.elts if isinstance(t, ast.Tuple) else [t])
+                 if isinstance(e, ast.Name)]
+        for name in names:
+            order.setdefault(name, len(order))
+        comment, k = [], node.lineno - 2
+        while k >= 0 and lines[k].strip().startswith("#:"):
+            comment.insert(0, lines[k].strip()[2:].strip())
+            k -= 1
+        after = body[i + 1] if i + 1 < len(body) else None
+        if not comment and isinstance(after, ast.Expr) and isinstance(
+                getattr(after, "value", None), ast.Constant) and isinstance(after.value.value, str):
+            comment = [inspect.cleandoc(after.value.value)]
+        if comment:
+            docs.update({name: "\n".join(comment) for name in names})
+    return order, docs
 
 
 def kind(obj) -> str:
@@ -160,11 +185,10 @@ def members(name: str) -> list[str]:
     module = importlib.import_module(name)
     if name in MEMBERS:
         return list(MEMBERS[name])
-    documented, analyzer = _attribute_docs(module)
+    order, documented = _source(module)
     candidates = getattr(module, "__all__", None)
     if candidates is None:
         candidates = [k for k in vars(module) if not k.startswith("_")]
-        order = analyzer.tagorder if analyzer is not None else {}
         candidates.sort(key=lambda k: order.get(k, len(order)))
     chosen = []
     for member in candidates:
@@ -274,10 +298,7 @@ def names_table(names: list[str]) -> list[str]:
         module = where.rpartition(".")[0]
         obj = getattr(drillsim, name)
         if kind(obj) == "autodata":
-            from sphinx.pycode import ModuleAnalyzer
-
-            comment = ModuleAnalyzer.for_module(module).find_attr_docs()[("", name)]
-            summary = _sentence("\n".join(comment))
+            summary = _sentence(_source(importlib.import_module(module))[1][name])
         else:
             summary = _first_line(obj)
         role = _ROLES[kind(obj)]
