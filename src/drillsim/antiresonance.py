@@ -1,4 +1,4 @@
-"""Section 6.1: antiresonance, and the axial dynamics under an imposed rotation or delay.
+r"""Section 6.1: antiresonance, and the axial dynamics under an imposed rotation or delay.
 
 At low rotary speed the full model (2.10)-(2.12) can settle with small torsional
 vibrations although the axial dynamics keeps its stick-slip cycle (Figure 16): the
@@ -7,8 +7,8 @@ torsional equilibrium).  The paper explains it with experiments in which the bit
 rotation, or the delay, is imposed and only the axial dynamics is integrated
 (:func:`drillsim.simulate` with ``rotation=`` or ``delay=``):
 
-* a harmonic imposed speed ``omega0 + A sin(tau)`` (Figure 17): the heights of the
-  friction plateaus (``lam_n g`` while the bit is axially stuck) follow the speed;
+* a harmonic imposed speed :math:`\omega_o + A\sin\tau` (Figure 17): the heights of the
+  friction plateaus (:math:`\lambda_n g` while the bit is axially stuck) follow the speed;
 * the delay-frozen limit cycle by shooting (Figure 18): its maximum friction does
   not depend on the delay, so the variation seen in Figure 17 is not quasi-static;
 * a delay ramp (Figures 19-20): the plateau heights depend on the *slope* of the
@@ -20,13 +20,13 @@ measures the figures' verdicts use (:func:`slow_envelope`, :func:`decay_rate`,
 :func:`scan_summary`, :func:`slope_coefficient`); the figures are in
 :mod:`drillsim.figures.antiresonance`, the discussion in ``docs/antiresonance.md``.
 
-Conventions.  A *plateau* is the value of ``lam_n g`` at the instant the bit
-sticks axially (``X'`` reaches 0), located as an event by the integrator.  While
-the bit turns forward and never lifts off, ``X`` is non-decreasing, so during a
-stick the depth of cut ``n (X - X(tau - tau_n))`` can only fall and the plateau is
-the maximum of ``lam_n g`` over that stick.  The figures plot the torque share
-``n (1 - beta) lam_n g = (1 - beta) lam g``, the friction part of the torsional
-equation (3.2).
+Conventions.  A *plateau* is the value of :math:`\lambda_n g` at the instant the bit
+sticks axially (:math:`\dot X` reaches 0), located as an event by the integrator.  While
+the bit turns forward and never lifts off, :math:`X` is non-decreasing, so during a
+stick the depth of cut :math:`n\,(X(\tau) - X(\tau - \tau_n))` can only fall and the
+plateau is the maximum of :math:`\lambda_n g` over that stick.  The figures plot the torque
+share :math:`n(1 - \beta)\lambda_n g = (1 - \beta)\lambda g`, the friction part of the
+torsional equation (3.2).
 """
 
 from __future__ import annotations

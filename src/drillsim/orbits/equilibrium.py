@@ -1,41 +1,50 @@
-"""Stability of the full model's nominal equilibrium: the linearisation of (2.10)-(2.12).
+r"""Stability of the full model's nominal equilibrium: the linearisation of (2.10)-(2.12).
 
-About nominal drilling ``u = u' = phi = phi' = 0`` the bit slips downward (``X' = v0 > 0``)
-and the wearflat is in contact (``g = 0``), so near it (2.10)-(2.11) read, with
-``n Delta = delta - (W0 - lam)`` (``docs/model.md``, ``docs/numerics.md``),
+About nominal drilling :math:`u = \dot u = \varphi = \dot\varphi = 0` the bit slips
+downward (:math:`\dot X = v_o > 0`) and the wearflat is in contact (:math:`g = 0`), so near
+it (2.10)-(2.11) read, with :math:`n\Delta = \delta - (\mathcal{W}_o - \lambda)`
+(``docs/model.md``, ``docs/numerics.md``),
 
-    u''   = -psi n Delta,
-    phi'' = -phi - n Delta,
-    n Delta = n [u(tau) - u(tau - tau_n)] + n v0 (tau_n - tau_n0).
+.. math::
+
+    \ddot u &= -\psi\, n\Delta, \\
+    \ddot\varphi &= -\varphi - n\Delta, \\
+    n\Delta &= n\,[u(\tau) - u(\tau - \tau_n)] + n v_o (\tau_n - \tau_{no}).
 
 The delay is state dependent: by the angle condition (2.12),
-``omega0 tau_n + phi(tau) - phi(tau - tau_n) = 2 pi / n``, so to first order
-``v0 (tau_n - tau_n0) = -kappa [phi(tau) - phi(tau - tau_n0)]`` with ``kappa = v0 / omega0``,
-while moving the delayed point of ``u`` is of second order.  The linearisation is the
-delay equation with the constant delay ``tau_n0``
+:math:`\omega_o\tau_n + \varphi(\tau) - \varphi(\tau - \tau_n) = 2\pi/n`, so to first order
+:math:`v_o(\tau_n - \tau_{no}) = -\kappa\,[\varphi(\tau) - \varphi(\tau - \tau_{no})]` with
+:math:`\kappa = v_o/\omega_o`, while moving the delayed point of :math:`u` is of second
+order.  The linearisation is the delay equation with the constant delay :math:`\tau_{no}`
 
-    n Delta = n [u(tau) - u(tau - tau_n0)] - n kappa [phi(tau) - phi(tau - tau_n0)],
+.. math::
 
-and ``exp(s tau)`` solves it iff ``s`` is a root of
+    n\Delta = n\,[u(\tau) - u(\tau - \tau_{no})]
+    - n\kappa\,[\varphi(\tau) - \varphi(\tau - \tau_{no})],
 
-    chi(s) = s^4 + s^2 (1 + n E (psi - kappa)) + psi n E,   E = 1 - exp(-s tau_n0).
+and :math:`e^{s\tau}` solves it iff :math:`s` is a root of
 
-(``det(s I - A0 - A1 exp(-s tau_n0))`` for the matrices of :func:`linearisation`, which the
-tests check.)  ``chi(0) = 0`` for every parameter: that root is the translation
-``u -> u + const`` the model does not see (as for (4.7), ``docs/model.md``), and is left
-out.  The roots come in two families:
+.. math::
 
-* the *axial* ones, near the roots of (4.7) in the stretched time ``s / sqrt(n psi)``
-  (``chi / (n psi) -> s_b^2 + 1 - exp(-s_b tb_n0)`` as ``psi`` grows): the first pair
-  crosses into the right half-plane where the fast subsystem's equilibrium loses
-  stability, near ``omega_s = 2 sqrt(2 psi / n)`` (section 4.3);
-* the *torsional* pair near ``s = +/- i``.  Expanding ``chi`` about ``s = i`` for large
-  ``n psi tau_n0`` gives the shift ``kappa / (2 n psi^2 tau_n0)``, i.e. the growth rate
-  ``omega0 (W0 - lam) / (8 pi^2 psi^2) > 0``: through the angle condition the torsional
-  mode has a small *negative* damping for every ``omega0`` -- where the reduced model
-  (5.7) above ``omega_s`` has none (``G_a' = 0``, the marginal quasi-limit cycle of
-  section 5.4).  So in the full model the equilibrium is never stable; above ``omega_s``
-  it is unstable only through this slow pair (Figure 15's "slow amplification").
+    \chi(s) = s^4 + s^2\,(1 + nE(\psi - \kappa)) + \psi n E, \qquad E = 1 - e^{-s\tau_{no}}.
+
+(:math:`\det(sI - A_0 - A_1 e^{-s\tau_{no}})` for the matrices of :func:`linearisation`,
+which the tests check.)  :math:`\chi(0) = 0` for every parameter: that root is the
+translation :math:`u \to u + \text{const}` the model does not see (as for (4.7),
+``docs/model.md``), and is left out.  The roots come in two families:
+
+* the *axial* ones, near the roots of (4.7) in the stretched time :math:`s/\sqrt{n\psi}`
+  (:math:`\chi/(n\psi) \to s_b^2 + 1 - e^{-s_b\bar\tau_{no}}` as :math:`\psi` grows): the
+  first pair crosses into the right half-plane where the fast subsystem's equilibrium
+  loses stability, near :math:`\omega_o^s = 2\sqrt{2\psi/n}` (section 4.3);
+* the *torsional* pair near :math:`s = \pm i`.  Expanding :math:`\chi` about :math:`s = i`
+  for large :math:`n\psi\tau_{no}` gives the shift :math:`\kappa/(2n\psi^2\tau_{no})`, i.e.
+  the growth rate :math:`\omega_o(\mathcal{W}_o - \lambda)/(8\pi^2\psi^2) > 0`: through the
+  angle condition the torsional mode has a small *negative* damping for every
+  :math:`\omega_o` -- where the reduced model (5.7) above :math:`\omega_o^s` has none
+  (:math:`G_a' = 0`, the marginal quasi-limit cycle of section 5.4).  So in the full model
+  the equilibrium is never stable; above :math:`\omega_o^s` it is unstable only through
+  this slow pair (Figure 15's "slow amplification").
 
 The roots are computed as for (4.7) in :mod:`drillsim.axial.stability`: a Chebyshev
 collocation of the infinitesimal generator of the delay equation on ``[-tau_n0, 0]``,
