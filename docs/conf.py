@@ -6,7 +6,10 @@ Build (nitpicky, warnings are errors, as in CI; no network needed):
     python -m sphinx -n -W --keep-going -b html docs docs/_build/html
 
 The tutorial notebook (``examples/tutorial.ipynb``, linked as ``docs/tutorial.ipynb``) is
-executed at every build by myst-nb, so its plots are those of the code as it is.
+executed at every build by myst-nb, so its plots are those of the code as it is.  The API
+reference (one page per module), the examples' pages and the tables of presets and
+parameters are written from the code when the build starts (``docs/tools``), so none of
+them can fall behind it.
 """
 
 import dataclasses
