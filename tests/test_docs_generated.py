@@ -54,6 +54,7 @@ def test_derived_table_lists_every_property_of_params():
 
 
 def test_gallery_table_has_every_entry_and_reads_the_recorded_verdicts():
+    from drillsim.claims import STATUSES
     from drillsim.figures import gallery
 
     text = tables.gallery_table()
@@ -61,7 +62,7 @@ def test_gallery_table_has_every_entry_and_reads_the_recorded_verdicts():
     assert len(_rows(text)) == len(entries)
     for e in entries:
         if e.verdict is not None:      # every figure with claims has its block in its page
-            assert tables.recorded_status(e.docs, e.key) in ("reproduced", "differs"), e.key
+            assert tables.recorded_status(e.docs, e.key) in STATUSES, e.key
     assert "no claims block yet" not in text
 
 
