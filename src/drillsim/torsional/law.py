@@ -1,23 +1,31 @@
-"""The analytical velocity-weakening law ``G_a`` (5.6) and its derivative.
+r"""The analytical velocity-weakening law :math:`G_a` (5.6) and its derivative.
 
-``G_a(omega)`` approximates the mean lost share of wearflat contact
-``<g>_a`` over one axial limit cycle when the bit turns at the angular speed
-``omega = omega0 + phi'``.  It combines the mean friction of the approximate
-axial limit cycle (4.18),
+:math:`G_a(\omega)` approximates the mean lost share of wearflat contact
+:math:`\langle g\rangle_a` over one axial limit cycle when the bit turns at the angular
+speed :math:`\omega = \omega_o + \dot\varphi`.  It combines the mean friction of the
+approximate axial limit cycle (4.18),
 
-    lam_n <g>_a = vb0 tb_n0 (tb_n - pi + 1) / (tb_n + pi),
+.. math::
 
-with the frozen delay of (5.5) in stretched time, ``tb_n = 2 pi sqrt(n psi) / (n omega)``.
-Since ``vb0 tb_n0 = (W0 - lam) / n``, this is (5.6), which with ``S = sqrt(n psi)``
-reads
+    \lambda_n \langle g\rangle_a = \bar v_o \bar\tau_{no}
+    \frac{\bar\tau_n - \pi + 1}{\bar\tau_n + \pi},
 
-    G_a(omega) = (W0/lam - 1) (2 pi S - (pi - 1) n omega) / (pi (2 S + n omega)).
+with the frozen delay of (5.5) in stretched time,
+:math:`\bar\tau_n = 2\pi\sqrt{n\psi}/(n\omega)`.  Since
+:math:`\bar v_o \bar\tau_{no} = (\mathcal{W}_o - \lambda)/n`, this is (5.6), which with
+:math:`S = \sqrt{n\psi}` reads
+
+.. math::
+
+    G_a(\omega) = \left(\frac{\mathcal{W}_o}{\lambda} - 1\right)
+    \frac{2\pi S - (\pi - 1) n\omega}{\pi (2S + n\omega)}.
 
 The law holds while the axial limit cycle exists, i.e. below the axial
-bifurcation speed ``omega_s = 2 sqrt(2 psi / n)`` (``tb_n > pi/sqrt(2)``) and for
-``W0/lam < 2`` (section 4.3).  Above ``omega_s`` the axial equilibrium is stable
-and ``G_a = 0`` (section 5.1).  (5.6) itself reaches zero only at ``tb_n = pi - 1``,
-a slightly higher speed, so the law jumps at ``omega_s``; see :func:`G_a`.
+bifurcation speed :math:`\omega_o^s = 2\sqrt{2\psi/n}` (:math:`\bar\tau_n > \pi/\sqrt{2}`)
+and for :math:`\mathcal{W}_o/\lambda < 2` (section 4.3).  Above :math:`\omega_o^s` the
+axial equilibrium is stable and :math:`G_a = 0` (section 5.1).  (5.6) itself reaches zero
+only at :math:`\bar\tau_n = \pi - 1`, a slightly higher speed, so the law jumps at
+:math:`\omega_o^s`; see :func:`G_a`.
 """
 
 from __future__ import annotations
@@ -93,7 +101,7 @@ def cutoff_speed(params: Params, cutoff: str = "omega_s") -> float:
 
 
 def G_a(omega: ArrayLike, params: Params, *, cutoff: str = "omega_s") -> float | np.ndarray:
-    """The analytical velocity-weakening law (5.6).
+    r"""The analytical velocity-weakening law (5.6).
 
     Parameters
     ----------
@@ -124,19 +132,24 @@ def G_a(omega: ArrayLike, params: Params, *, cutoff: str = "omega_s") -> float |
 
     Notes
     -----
-    With ``S = sqrt(n psi)``, (5.6) is
+    With :math:`S = \sqrt{n\psi}`, (5.6) is
 
-        G_a(omega) = (W0/lam - 1) (2 pi S - (pi - 1) n omega) / (pi (2 S + n omega)),
+    .. math::
 
-    the paper's form multiplied above and below by ``sqrt(n)``.  ``G_a(0) = W0/lam - 1``;
-    the law decreases with ``omega`` (velocity weakening), increases with ``psi``
-    and is proportional to ``W0/lam - 1`` (section 5.1).
+        G_a(\omega) = \left(\frac{\mathcal{W}_o}{\lambda} - 1\right)
+        \frac{2\pi S - (\pi - 1) n\omega}{\pi (2S + n\omega)},
 
-    *The jump at omega_s.*  At ``omega_s`` the frozen delay is ``tb_n = pi/sqrt(2)``
-    while (5.6) vanishes at ``tb_n = pi - 1 < pi/sqrt(2)``.  With the default cutoff
-    the law therefore drops at ``omega_s`` from
-    ``G_a(0) (pi/sqrt(2) - pi + 1) / (pi/sqrt(2) + pi)`` to zero: 1.489 % of
-    ``G_a(0)`` for every ``n``, ``psi``, ``W0`` and ``lam`` (for ``psi = 63.1``,
+    the paper's form multiplied above and below by :math:`\sqrt{n}`.
+    :math:`G_a(0) = \mathcal{W}_o/\lambda - 1`; the law decreases with :math:`\omega`
+    (velocity weakening), increases with :math:`\psi` and is proportional to
+    :math:`\mathcal{W}_o/\lambda - 1` (section 5.1).
+
+    *The jump at omega_s.*  At :math:`\omega_o^s` the frozen delay is
+    :math:`\bar\tau_n = \pi/\sqrt{2}` while (5.6) vanishes at
+    :math:`\bar\tau_n = \pi - 1 < \pi/\sqrt{2}`.  With the default cutoff the law
+    therefore drops at :math:`\omega_o^s` from
+    :math:`G_a(0)\,(\pi/\sqrt{2} - \pi + 1)/(\pi/\sqrt{2} + \pi)` to zero: 1.489 % of
+    :math:`G_a(0)` for every ``n``, ``psi``, ``W0`` and ``lam`` (for ``psi = 63.1``,
     ``n = 6``, ``omega_s = 9.172``).  The paper's "tb_n > pi - 1 <=> omega < omega_s"
     is only approximate.
 
@@ -162,7 +175,7 @@ def G_a(omega: ArrayLike, params: Params, *, cutoff: str = "omega_s") -> float |
 
 
 def dG_a(omega: ArrayLike, params: Params, *, cutoff: str = "omega_s") -> float | np.ndarray:
-    """The derivative ``dG_a/domega`` of the law (5.6), correctly differentiated.
+    r"""The derivative :math:`G_a'(\omega)` of the law (5.6), correctly differentiated.
 
     Parameters
     ----------
@@ -187,9 +200,12 @@ def dG_a(omega: ArrayLike, params: Params, *, cutoff: str = "omega_s") -> float 
 
     Notes
     -----
-    Differentiating (5.6), written with ``S = sqrt(n psi)``, gives
+    Differentiating (5.6), written with :math:`S = \sqrt{n\psi}`, gives
 
-        G_a'(omega) = -(2 pi - 1) (W0/lam - 1) 2 n S / (pi (2 S + n omega)^2).
+    .. math::
+
+        G_a'(\omega) = -(2\pi - 1) \left(\frac{\mathcal{W}_o}{\lambda} - 1\right)
+        \frac{2 n S}{\pi (2S + n\omega)^2}.
 
     The paper's (5.9) lacks the factor ``n`` in the numerator: as printed it is this
     derivative divided by ``n`` (6 times too small for the paper's six-bladed bit).
