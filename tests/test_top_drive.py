@@ -204,3 +204,23 @@ def test_the_surface_torques_extremes_do_not_depend_on_the_record():
     rest = runs[0].continue_to(60.0)
     assert rest.summary()["max_surface_torque"] == pytest.approx(np.max(rest.surface_torque),
                                                                  abs=1e-6)
+
+
+def test_a_start_from_rest_on_a_ramp_reaches_the_set_point():
+    from drillsim.control import at_rest, ramp
+
+    w0 = FIG11.omega0
+    top = TopDrive.soft_torque(5.0, omega_ref=ramp(w0, 20.0))
+    state0, top_state0 = at_rest(FIG11, top)
+    r = drillsim.simulate(FIG11, 150.0, dt=drillsim.default_dt(FIG11), state0=state0,
+                          top_state0=top_state0, top_drive=top)
+    assert r.status == "finished"
+    # at rest: the bit stuck (the string untwisted), no torque from the motor yet
+    assert r.mode[0] == int(Mode.TORSIONAL_STICK)
+    assert r.surface_torque[0] == pytest.approx(0.0, abs=1e-12)
+    assert r.motor_torque[0] == pytest.approx(0.0, abs=1e-12)
+    assert r.events_of("torsional_slip")[0] > 0.0           # the string winds up first
+    assert np.all(FIG11.omega0 + r.dphi >= 0.0) and np.all(r.top_speed >= -1e-12)
+    late = r.t > 120.0
+    assert abs(np.mean(r.top_speed[late]) - w0) < 1e-3 * w0
+    assert r.summary()["torsional_stick_fraction"] < 0.2

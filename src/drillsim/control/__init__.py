@@ -11,8 +11,8 @@ model, the tuning rule and the evidence.
 from .linear import (closed_loop_characteristic, controlled_linearisation,
                      controlled_roots, linear_string_damping, linear_string_polynomial,
                      soft_torque_damping)
-from .top_drive import CONTROLLERS, TopDrive
+from .top_drive import CONTROLLERS, TopDrive, at_rest, ramp
 
-__all__ = ["TopDrive", "CONTROLLERS", "controlled_linearisation", "controlled_roots",
+__all__ = ["TopDrive", "CONTROLLERS", "ramp", "at_rest", "controlled_linearisation", "controlled_roots",
            "closed_loop_characteristic", "linear_string_polynomial", "linear_string_damping",
            "soft_torque_damping"]

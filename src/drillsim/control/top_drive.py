@@ -34,7 +34,7 @@ if TYPE_CHECKING:
     from collections.abc import Callable
     from numpy.typing import ArrayLike
 
-__all__ = ["TopDrive", "CONTROLLERS"]
+__all__ = ["TopDrive", "CONTROLLERS", "ramp", "at_rest"]
 
 #: The controllers a :class:`TopDrive` can have: the paper's stiff drive, a PI on the
 #: top's speed (with a torque feedback ``kt`` when it is not 0), and the soft-torque
@@ -180,3 +180,53 @@ class TopDrive(Display):
         if self.controller == "soft_torque" and {"kp", "ki", "kt"} & changes.keys():
             changes.setdefault("controller", "pi")
         return dataclasses.replace(self, **changes)
+
+
+class _Ramp:
+    """``omega_ref(tau) = omega0 min(tau / duration, 1)``, with its derivative (the table's
+    slopes); a kink at ``duration``."""
+
+    def __init__(self, omega0: float, duration: float) -> None:
+        self.omega0 = V.real("omega0", omega0, gt=0)
+        self.duration = V.real("duration", duration, gt=0)
+
+    def __call__(self, tau):
+        return self.omega0 * np.minimum(np.asarray(tau, dtype=float) / self.duration, 1.0)
+
+    def derivative(self, tau):
+        tau = np.asarray(tau, dtype=float)
+        return np.where(tau < self.duration, self.omega0 / self.duration, 0.0)
+
+    def __repr__(self) -> str:
+        return f"ramp(omega0={self.omega0:g}, duration={self.duration:g})"
+
+
+def ramp(omega0: float, duration: float) -> Callable[[ArrayLike], np.ndarray]:
+    """A speed set-point rising linearly from rest to ``omega0`` over ``duration``.
+
+    For ``TopDrive.pi(..., omega_ref=ramp(p.omega0, 20.0))`` with the start of
+    :func:`at_rest`.  The set-point is tabulated like an imposed rotation; its kink at
+    ``duration`` costs the scheme's order on that one step.
+    """
+    return _Ramp(omega0, duration)
+
+
+def at_rest(params, top_drive: TopDrive) -> tuple:
+    """``(state0, top_state0)`` of a string at rest: bit and top stopped, the string untwisted.
+
+    The bit is at rest on the rock (``Theta' = 0``, ``X' = 0``), the top drive too, the
+    surface torque is 0 (``chi - phi = -T0``) and, where the controller has an integral,
+    the motor torque is 0 as well (``z`` chosen so): the state from which a driller starts
+    the rotation, with ``omega_ref`` rising from 0 (:func:`ramp`).  Pass them as
+    ``simulate(params, t_end, state0=state0, top_state0=top_state0, top_drive=...)``.
+    """
+    V.instance("top_drive", top_drive, TopDrive, "a drillsim.TopDrive")
+    if top_drive.is_stiff:
+        raise ValueError("top_drive: a stiff drive turns at omega0 from the start; a start at "
+                         "rest needs a controlled top drive")
+    T0, omega0 = params.T0, params.omega0
+    z = 0.0
+    if top_drive.ki > 0.0:
+        # T0 + kp e + ki z = 0 with e = omega_ref(0) - 0 - kt (0 - T0), omega_ref(0) = 0
+        z = -(T0 + top_drive.kp * top_drive.kt * T0) / top_drive.ki
+    return (0.0, -params.v0, 0.0, -omega0), (-T0, -omega0, z)

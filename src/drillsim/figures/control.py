@@ -184,7 +184,7 @@ GALLERY = [
         data=time_series_data, draw=time_series_figure, verdict=time_series_verdict,
         parameters=f"Figure 11's base ({CASE}); J/I = {INERTIA:g}, kp = 2 sqrt(J/I), "
                    "ki = J/I; 300 time units (quick: 120).",
-        docs="control#the-remedy-on-the-paper-s-case"),
+        docs="control"),
     GalleryEntry.beyond(
         "top-drive-gains", "Stick-slip against the PI gains, Figure 11's case",
         shows="Where in the (kp, ki) plane the stick-slip ends, from both starts, with the "
@@ -196,5 +196,5 @@ GALLERY = [
         data=gain_map_data, draw=gain_map_figure, verdict=gain_map_verdict,
         parameters=f"Figure 11's base ({CASE}); J/I = {INERTIA:g}; kp from 0.1 to 10 times "
                    "2 sqrt(J/I), ki from 0.03 to 10 times J/I, 20 x 20 (quick 8 x 8).",
-        docs="control#the-tuning-rule-for-the-lumped-string"),
+        docs="control"),
 ]
