@@ -224,3 +224,16 @@ def test_a_start_from_rest_on_a_ramp_reaches_the_set_point():
     late = r.t > 120.0
     assert abs(np.mean(r.top_speed[late]) - w0) < 1e-3 * w0
     assert r.summary()["torsional_stick_fraction"] < 0.2
+
+
+def test_a_controlled_run_exports_its_top_drive():
+    pytest.importorskip("xarray")
+    r = drillsim.simulate(FIG11, 10.0, dt=drillsim.default_dt(FIG11),
+                          top_drive=TopDrive.soft_torque(5.0))
+    ds = r.to_xarray()
+    for name in ("top_speed", "motor_torque", "surface_torque", "controller_integral"):
+        assert np.array_equal(ds[name].values, getattr(r, name))
+        assert ds[name].attrs["units"] == "1" and ds[name].attrs["long_name"]
+    assert ds.attrs["model"] == "top_drive"
+    plain = drillsim.simulate(FIG11, 10.0, dt=drillsim.default_dt(FIG11)).to_xarray()
+    assert "surface_torque" not in plain

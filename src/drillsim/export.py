@@ -165,6 +165,12 @@ _DIMENSIONLESS = (     # name, long_name, comment
     ("wob", "weight on bit", "delta + lam c"),
     ("torque", "torque on bit", "delta + beta lam c"),
 )
+_TOP_DRIVE = (        # a top drive's recorded quantities (docs/control.md)
+    ("top_speed", "top drive speed", "omega0 + chi', chi the top's angle less omega0 tau"),
+    ("motor_torque", "motor torque T_m", "the controller's output within the torque limit"),
+    ("surface_torque", "surface torque T_s", "the string's torque at the top, T0 + chi - phi"),
+    ("controller_integral", "controller integral z", "the integral of the speed error"),
+)
 _REDUCED = {           # the reduced model's own meaning of some of them
     "tau_n": ("delay tau_n", "(5.5): 2 pi / (n (omega0 + phi')), inf while the bit is stopped"),
     "g": ("averaged friction <g>", "<g>(omega0 + phi') (5.6)"),
@@ -192,6 +198,7 @@ _MODEL_TITLES = {
     "rotation": "the axial dynamics under an imposed bit speed (section 6.1)",
     "delay": "the axial dynamics under an imposed delay (section 6.1)",
     "reduced": "the reduced torsional model (5.7)",
+    "top_drive": "the full model under a top drive and its controller (docs/control.md)",
     "fast": "the fast axial subsystem (4.3)-(4.5)",
 }
 
@@ -280,6 +287,9 @@ def time_series(obj: SimulationResult | FastResult) -> tuple:
             long_name, comment = _REDUCED.get(name, (long_name, comment))
         variables.append(Variable(name, np.asarray(getattr(r, name), dtype=float), "1",
                                   long_name, comment))
+    if r.model == Model.TOP_DRIVE:
+        variables += [Variable(name, np.asarray(getattr(r, name), dtype=float), "1", long_name,
+                               comment) for name, long_name, comment in _TOP_DRIVE]
     variables.append(Variable("mode", np.asarray(r.mode, dtype=np.int8), "", "mode",
                               f"Filippov mode of the bit ({_MODEL_TITLES[r.model]})",
                               _mode_flags(r.model)))
