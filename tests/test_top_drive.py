@@ -237,3 +237,23 @@ def test_a_controlled_run_exports_its_top_drive():
     assert ds.attrs["model"] == "top_drive"
     plain = drillsim.simulate(FIG11, 10.0, dt=drillsim.default_dt(FIG11)).to_xarray()
     assert "surface_torque" not in plain
+
+
+def test_a_stick_slip_orbit_under_a_stiff_pi_drive_is_near_the_papers_and_follows_kp():
+    from drillsim.orbits import continue_orbit, periodic_orbit
+
+    top = TopDrive.pi(1.0, 300.0, 1.0)
+    guess = drillsim.simulate(FIG11, 150.0, dt=drillsim.default_dt(FIG11), top_drive=top,
+                              record_every=0)
+    orbit = periodic_orbit(FIG11, guess, top_drive=top, multipliers=3)
+    stiff = periodic_orbit(FIG11, multipliers=2)
+    assert orbit.residual < 1e-9 and orbit.top_drive is top and orbit.profile.top.size == 2
+    # the top lags by O(1/kp): the period within a few 1/kp of the paper's
+    assert abs(orbit.period - stiff.period) < 3.0 / top.kp
+    # the drive adds its own slow mode to the multipliers, the orbit stays stable
+    assert orbit.stable and abs(orbit.leading_multiplier) > abs(stiff.leading_multiplier)
+    branch = continue_orbit(orbit, "kp", step=-40.0, max_points=3, multipliers=2)
+    assert np.all(np.diff(branch.values) < 0.0) and len(branch.orbits) == 3
+    assert np.all(np.diff(branch.stick) < 0.0)          # a softer drive, a shorter stick
+    with pytest.raises(ValueError, match="top drive"):
+        continue_orbit(stiff, "kp")

@@ -52,10 +52,13 @@ from .shooting import (PeriodicOrbit, ShootingError, correct, finish, make_secti
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
-__all__ = ["PARAMETERS", "SPECIAL_KINDS", "SpecialPoint", "Branch", "continue_orbit"]
+__all__ = ["PARAMETERS", "TOP_DRIVE_PARAMETERS", "SPECIAL_KINDS", "SpecialPoint", "Branch", "continue_orbit"]
 
 #: The ``Params`` fields an orbit can be followed in.
 PARAMETERS = ("omega0", "W0", "lam", "beta", "psi")
+#: The fields of an orbit's :class:`~drillsim.TopDrive` it can be followed in (an orbit
+#: under a controlled top drive, ``docs/control.md``).
+TOP_DRIVE_PARAMETERS = ("kp", "ki", "kt", "inertia")
 
 #: The kinds of :class:`SpecialPoint`.
 SPECIAL_KINDS = ("fold", "branch_point", "period_doubling", "torus", "grazing", "bouncing",
@@ -118,7 +121,7 @@ class Branch(Display):
     Attributes
     ----------
     parameter : str
-        The ``Params`` field that varies.
+        The ``Params`` field, or the top drive's, that varies.
     orbits : list of PeriodicOrbit
         The points, in the order computed.
     special : list of SpecialPoint
@@ -138,7 +141,7 @@ class Branch(Display):
     @property
     def values(self) -> np.ndarray:
         """Parameter values of the points."""
-        return self._column(lambda o: getattr(o.params, self.parameter))
+        return self._column(lambda o: o.parameter(self.parameter))
 
     @property
     def period(self) -> np.ndarray:
@@ -234,15 +237,20 @@ class _Problem:
         self.model = orbit.model
         self.parameter = parameter
         self.options = dict(orbit.options)
-        start = float(getattr(orbit.params, parameter))
+        self.of_top_drive = parameter in TOP_DRIVE_PARAMETERS
+        start = self.value(orbit)
         self.scale = np.array([orbit.period] * (orbit.cycles + 1) + [abs(start) if start else 1.0])
 
     def section(self, value):
+        if self.of_top_drive:
+            options = dict(self.options)
+            options["top_drive"] = options["top_drive"].replace(**{self.parameter: float(value)})
+            return make_section(self.base, self.model, **options)
         params = self.base.replace(**{self.parameter: float(value)})
         return make_section(params, self.model, **self.options)
 
     def value(self, orbit):
-        return float(getattr(orbit.params, self.parameter))
+        return orbit.parameter(self.parameter)
 
     def coordinates(self, spacings, stick, value):
         return np.array([*spacings, stick, value]) / self.scale
@@ -326,7 +334,9 @@ def continue_orbit(orbit: PeriodicOrbit, parameter: str, *, step: float = 0.05,
     orbit : PeriodicOrbit
         The first point (from :func:`~drillsim.orbits.periodic_orbit`).
     parameter : str
-        One of :data:`PARAMETERS`.
+        One of :data:`PARAMETERS`, or for an orbit under a controlled top drive one of
+        :data:`TOP_DRIVE_PARAMETERS` (``continue_orbit(orbit, "kp")``: where stick-slip
+        ends as the gain grows).
     step : float
         First step, in the parameter; its sign sets the direction.
     bounds : (float, float), optional
@@ -358,9 +368,15 @@ def continue_orbit(orbit: PeriodicOrbit, parameter: str, *, step: float = 0.05,
     """
     if not isinstance(orbit, PeriodicOrbit):
         raise ValueError(f"orbit must be a PeriodicOrbit, got {type(orbit).__name__}")
-    if parameter not in PARAMETERS:
+    if parameter in TOP_DRIVE_PARAMETERS:
+        if orbit.top_drive is None:
+            raise ValueError(f"parameter = {parameter!r}: a field of the top drive needs an "
+                             "orbit under a controlled top drive (periodic_orbit(..., "
+                             "top_drive=...)); valid values here: " + ", ".join(PARAMETERS))
+    elif parameter not in PARAMETERS:
         raise ValueError(f"parameter = {parameter!r} is not valid; valid values: "
-                         f"{', '.join(PARAMETERS)}")
+                         f"{', '.join(PARAMETERS + TOP_DRIVE_PARAMETERS)} (the last "
+                         f"{len(TOP_DRIVE_PARAMETERS)} for an orbit under a top drive)")
     step = _check("step", step, lambda v: v != 0.0, "step != 0")
     max_points = V.integer("max_points", max_points, ge=2)
     tol = _check("tol", tol, lambda v: v > 0, "tol > 0")

@@ -132,6 +132,10 @@ class Trace:
         Number of blades.
     dt : float
         The integrator's step.
+    top : ndarray, shape (0,) or (2,)
+        Under a top drive (``docs/control.md``), its speed deviation ``chi'`` and the
+        controller's integral ``z`` at the exit (its angle is fixed there: the string's
+        torque just overcomes the reaction); empty for the paper's stiff drive.
     """
 
     tau: np.ndarray
@@ -143,6 +147,7 @@ class Trace:
     stick_time: float
     n: int
     dt: float
+    top: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(0))
 
     def valid(self) -> bool:
         """A trace is always a valid state (its anchors are the integrator's)."""
@@ -208,8 +213,10 @@ def trace_from_run(result: SimulationResult, stick_entry: float) -> Trace:
     clock = rows[:, 0] + t_final
     kinks = clock != np.round(clock / result.dt) * result.dt
     kinks[-1] = False
+    top = result.final_top_state
     return Trace(tau=rows[:, 0], theta=np.minimum(theta, 0.0), x=x, dx=dx, dtheta=dtheta,
-                 kinks=kinks, stick_time=-t_entry, n=params.n, dt=result.dt)
+                 kinks=kinks, stick_time=-t_entry, n=params.n, dt=result.dt,
+                 top=np.zeros(0) if top is None else np.array(top[1:]))
 
 
 @dataclasses.dataclass(frozen=True)
@@ -242,6 +249,8 @@ class Profile:
         kept so that the history is a faithful past).
     n : int
         Number of blades.
+    top : ndarray, shape (0,) or (2,)
+        Under a top drive, its ``(chi', z)`` at the exit (:attr:`Trace.top`): unknowns too.
     """
 
     bounds: np.ndarray
@@ -252,6 +261,7 @@ class Profile:
     speeds: np.ndarray
     stick_time: float
     n: int
+    top: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(0))
 
     @property
     def size(self) -> int:
@@ -279,16 +289,19 @@ class Profile:
 
     # -- the unknowns of Newton's method ------------------------------------------
     def unknowns(self) -> np.ndarray:
-        """The kinks' angles, ``x`` at every node but the last (the bit), every ``X'``."""
-        return np.concatenate([self.bounds[1:-1], self.x[:-1], self.rate])
+        """The kinks' angles, ``x`` at every node but the last (the bit), every ``X'``, and a
+        top drive's ``(chi', z)``."""
+        return np.concatenate([self.bounds[1:-1], self.x[:-1], self.rate, self.top])
 
     def with_unknowns(self, z: np.ndarray) -> Profile:
         """The profile with the pieces, fractions, times and speeds of this one and the values ``z``."""
         k, m = self.kink_count, self.size
         bounds = self.bounds.copy()
         bounds[1:-1] = z[:k]
+        end = k + 2 * m - 1
         return dataclasses.replace(self, bounds=bounds, x=np.append(z[k:k + m - 1], 0.0),
-                                   rate=np.asarray(z[k + m - 1:]))
+                                   rate=np.asarray(z[k + m - 1:end]),
+                                   top=np.asarray(z[end:end + self.top.size]))
 
     def valid(self) -> bool:
         """Whether the pieces are in order (a long Newton step can swap a kink past another)."""
@@ -335,7 +348,7 @@ class Profile:
             fractions = like.fractions
         shell = cls(bounds=bounds, fractions=fractions, x=np.zeros(0), rate=np.zeros(0),
                     times=np.zeros(0), speeds=np.zeros(0), stick_time=trace.stick_time,
-                    n=trace.n)
+                    n=trace.n, top=np.array(trace.top))
         times, x, dx, dtheta = trace.evaluate(shell.angles())
         times[-1], x[-1], dtheta[-1] = trace.tau[-1], 0.0, 0.0
         dx[-1] = trace.dx[-1]

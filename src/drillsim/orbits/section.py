@@ -26,7 +26,10 @@ import dataclasses
 import math
 from typing import TYPE_CHECKING
 
+import numpy as np
+
 from .. import contact
+from ..control.top_drive import TopDrive
 from ..events import Model, Status
 from ..model import default_dt, simulate
 from ..params import Params
@@ -114,14 +117,32 @@ class FullSection:
     params : Params
     dt : float, optional
         Step of the integrator (default :func:`drillsim.default_dt`).
+    top_drive : TopDrive, optional
+        A controlled top drive (``docs/control.md``): the section state then holds its
+        speed and the controller's integral at the exit too (its angle is fixed there,
+        the string's torque just overcoming the reaction).
     """
 
     model = Model.FULL
 
-    def __init__(self, params: Params, dt: float | None = None) -> None:
+    def __init__(self, params: Params, dt: float | None = None,
+                 top_drive: TopDrive | None = None) -> None:
         self.params = params
         self.dt = default_dt(params) if dt is None else dt
+        self.top_drive = None if top_drive is None or top_drive.is_stiff else top_drive
         self.max_time = MAX_SLIP_PERIODS * 2.0 * math.pi
+
+    def start(self, state) -> dict:
+        """The top drive's arguments of :func:`drillsim.simulate` from a section state: none
+        for the stiff drive; else the drive and its state at the exit, the angle where the
+        string's torque equals the reaction (``chi - phi = -phi(0)``, :func:`section_history`
+        putting ``phi(0)`` at the reaction)."""
+        if self.top_drive is None:
+            return {}
+        top = np.asarray(state.top, dtype=float)
+        if top.size != 2:
+            raise NoReturn("invalid", "the section state has no top-drive state", 0.0)
+        return {"top_drive": self.top_drive, "top_state0": (0.0, float(top[0]), float(top[1]))}
 
     def cross(self, state: Profile, record_every: int = 0) -> Crossing:
         """Run from the section state ``state`` (a profile or a trace) back to the section.
@@ -134,7 +155,7 @@ class FullSection:
         state0, history = state.history(self.params)
         slip = simulate(self.params, t_end=self.max_time, dt=self.dt, state0=state0,
                         history=history, stop_on=("torsional_stick",),
-                        record_every=record_every)
+                        record_every=record_every, **self.start(state))
         _check_slip(slip, self.max_time)
         return _arrival(slip, period=None)
 

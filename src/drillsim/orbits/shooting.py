@@ -36,6 +36,7 @@ import numpy as np
 
 from .. import _validation as V
 from .._display import Display, Quantity
+from ..control.top_drive import TopDrive
 from ..events import Model, Status
 from ..model import simulate
 from ..params import Params, _check
@@ -163,6 +164,18 @@ class PeriodicOrbit(Display):
         """The multiplier of largest modulus (0 when there is none)."""
         return self.multipliers[0] if self.multipliers.size else 0.0
 
+    @property
+    def top_drive(self) -> TopDrive | None:
+        """The controlled top drive the orbit is under (``None``: the paper's stiff drive)."""
+        return self.options.get("top_drive")
+
+    def parameter(self, name: str) -> float:
+        """The value of ``name`` on this orbit: a field of its ``params``, or of its
+        :attr:`top_drive` (``"kp"``, ``"ki"``, ``"kt"``, ``"inertia"``)."""
+        if name in ("kp", "ki", "kt", "inertia") and self.top_drive is not None:
+            return float(getattr(self.top_drive, name))
+        return float(getattr(self.params, name))
+
     QUANTITIES = {
         "model": Quantity("", "model of the orbit"),
         "period": Quantity("1", "period, stick exit to stick exit"),
@@ -193,11 +206,13 @@ class PeriodicOrbit(Display):
 
 def make_section(params: Params, model: str = "full", dt: float | None = None,
                  law: str = "analytical", cutoff: str = "omega_s",
-                 cycles: int = 1) -> FullSection | ReducedSection | IteratedSection:
+                 cycles: int = 1, top_drive: TopDrive | None = None
+                 ) -> FullSection | ReducedSection | IteratedSection:
     """The section map of ``model`` for ``params``, iterated ``cycles`` times.
 
-    ``law``, ``cutoff``: reduced model only; ``cycles > 1``: full model only (the reduced
-    model's map is constant, so its only orbit crosses the section once per period).
+    ``law``, ``cutoff``: reduced model only; ``cycles > 1``, ``top_drive``: full model
+    only (the reduced model's map is constant, so its only orbit crosses the section once
+    per period).
     """
     if not isinstance(params, Params):
         raise ValueError(f"params must be a drillsim.Params, got {type(params).__name__}")
@@ -218,16 +233,22 @@ def make_section(params: Params, model: str = "full", dt: float | None = None,
     if cycles > 1 and model != Model.FULL:
         raise ValueError(f"cycles = {cycles} needs model = 'full': the reduced model's section "
                          "map is constant, its only orbit has one stick per period")
+    if top_drive is not None:
+        V.instance("top_drive", top_drive, TopDrive, "a drillsim.TopDrive or None")
+        if model != Model.FULL:
+            raise ValueError("top_drive needs model = 'full' (the reduced model (5.7) has no "
+                             "string to drive)")
     if dt is not None:
         dt = _check("dt", dt, lambda v: 0 < v < params.tau_n0 / 4,
                     f"0 < dt < tau_n0/4 = {params.tau_n0 / 4:.6g}")
     if model == Model.FULL:
-        section = FullSection(params, dt)
+        section = FullSection(params, dt, top_drive)
         if cycles > 1:
             section = IteratedSection(section, cycles)
     else:
         section = ReducedSection(params, dt, law=law, cutoff=cutoff)
-    section.options = {"dt": dt, "law": law, "cutoff": cutoff, "cycles": cycles}
+    section.options = {"dt": dt, "law": law, "cutoff": cutoff, "cycles": cycles,
+                       "top_drive": top_drive}
     return section
 
 
@@ -400,7 +421,9 @@ def _guess_trace(section, guess, transient):
     if isinstance(guess, SimulationResult):
         run = guess
     elif guess is None:
-        run = simulate(section.params, t_end=transient, dt=section.dt, record_every=0)
+        base = section.section if isinstance(section, IteratedSection) else section
+        run = simulate(section.params, t_end=transient, dt=section.dt, record_every=0,
+                       top_drive=base.top_drive)
         if run.status != Status.FINISHED:
             raise NoReturn("bounced" if run.bounced else "failed",
                            f"the transient run from the default start ended early: "
@@ -415,7 +438,7 @@ def periodic_orbit(params: Params, guess: SimulationResult | Trace | PeriodicOrb
                    model: str = "full", dt: float | None = None, tol: float = 1e-10,
                    transient: float = 100.0, max_iter: int = 10, multipliers: int = 6,
                    law: str = "analytical", cutoff: str = "omega_s",
-                   cycles: int = 1) -> PeriodicOrbit:
+                   cycles: int = 1, top_drive: TopDrive | None = None) -> PeriodicOrbit:
     """The stick-slip periodic orbit of the full or the reduced model, with its stability.
 
     Parameters
@@ -447,6 +470,10 @@ def periodic_orbit(params: Params, guess: SimulationResult | Trace | PeriodicOrb
         stick-slip, e.g. 2 where a long run's stick-exit spacing alternates between two
         values; :attr:`~drillsim.orbits.Attractor.cycles` measures it), and its
         multipliers are those of the iterated map.
+    top_drive : TopDrive, optional
+        The full model under a controlled top drive (``docs/control.md``); its speed
+        and the controller's integral at the exit join the section state.  A
+        simulation given as ``guess`` must have been run with the same drive.
 
     Returns
     -------
@@ -462,7 +489,7 @@ def periodic_orbit(params: Params, guess: SimulationResult | Trace | PeriodicOrb
     ValueError
         For invalid arguments.
     """
-    section = make_section(params, model, dt, law, cutoff, cycles)
+    section = make_section(params, model, dt, law, cutoff, cycles, top_drive)
     tol = _check("tol", tol, lambda v: v > 0, "tol > 0")
     transient = _check("transient", transient, lambda v: v > 0, "transient > 0")
     max_iter = V.integer("max_iter", max_iter, ge=1)
