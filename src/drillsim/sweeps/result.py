@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from .. import _validation as V
-from .._display import html_table
+from .._display import brief, html_table
 from ..params import Params
 from .cell import FIELDS, STATUSES
 from .classify import AXIAL_REGIMES, TORSIONAL_REGIMES
@@ -331,7 +331,8 @@ class SweepResult:
                  ("axial regimes", self._counts_text("axial"), "", "cells per regime"),
                  ("torsional regimes", self._counts_text("torsional"), "", "cells per regime"),
                  ("failed cells", len(self.failures()), "", "see failures()")]
-        rows += [(k, v, "", "") for k, v in self.attrs.items()
+        rows += [(k, brief(v) if isinstance(v, float) else v, "", "bit revolutions"
+                  if k != "dt" else "") for k, v in self.attrs.items()
                  if k in ("revolutions", "transient", "dt")]
         rows.append(("fields", ", ".join(n for n in self.data
                                          if n not in ("axial", "torsional", "status")),
