@@ -21,13 +21,24 @@ inside the steps, order 4) and chooses the step:
    observed order is above 6 (the runs are not yet asymptotic); ``p = 4`` when the run
    at ``4 dt`` is far off on the other side (``d2 / d1 < -16``: too coarse to show
    the order); and ``|d1|`` itself when the ratio shows no convergence.
+   **Square-root points.**  A run whose torsional sticks began while the bit slipped
+   axially (:func:`square_root_points`) has, one blade spacing after each, a
+   square-root point of the delayed term that the kernel cuts the step at but does not
+   grade towards: there the error falls only as ``dt^1.5``, and erratically (it
+   depends on where the point falls inside its step), so that three runs can show any
+   order and ``d1`` can nearly vanish.  For such a run every value's estimate is at
+   least :data:`SQUARE_ROOT_SAFETY` ``max(|d1|, |d2| / 2^1.5) / (2^1.5 - 1)``
+   (Richardson's at the order 1.5 from the larger of the two differences), unless
+   every value shows the order 4 (:data:`ORDER_FOUR`: the regular error dominates).
 3. **Refinement.**  If the largest relative estimate exceeds ``tol``, the step is
    halved once or twice (as the estimate and its order ask), so that the runs already
    made are the new companions, at most :data:`MAX_REFINEMENTS` times, and not again
-   when a smaller step did not reduce the estimate (chaos), when meeting ``tol`` would
-   need more halvings than the refinements left can make (at the observed order, or,
-   where the runs show no convergence, at the order shown by the estimate's fall since
-   the last attempt), or when the next refinement's runs would end past ``time_limit``
+   when a smaller step did not reduce the estimate (chaos; except once, with two
+   halvings, when the runs at ``dt`` and ``2 dt`` do not yet see the same number of
+   torsional sticks), when meeting ``tol`` would need more halvings than the
+   refinements left can make (at the observed order, or, where the runs show no
+   convergence, at the order shown by the estimate's fall since the last attempt), or
+   when the next refinement's runs would end past ``time_limit``
    (the duration guard covers the whole search: the first attempt with its companions
    before any run, each refinement before it starts); if the estimate still exceeds
    ``tol`` a :class:`ToleranceWarning` says which value and why.
@@ -50,16 +61,16 @@ import warnings
 from typing import TYPE_CHECKING
 
 from ._jit import NUMBA_ENABLED
-from .events import Status
+from .events import EventKind, Mode, Model, Status
 
 if TYPE_CHECKING:
     from collections.abc import Callable
     from .params import Params
     from .result import SimulationResult
 
-__all__ = ["DEFAULT_TOL", "ERROR_CONSTANT", "MAX_REFINEMENTS", "QUANTITIES", "ErrorEstimate",
-           "QuantityEstimate", "ToleranceWarning", "initial_step", "estimate", "solve",
-           "continue_estimated"]
+__all__ = ["DEFAULT_TOL", "ERROR_CONSTANT", "MAX_REFINEMENTS", "QUANTITIES", "SQUARE_ROOT_ORDER",
+           "SQUARE_ROOT_SAFETY", "ErrorEstimate", "QuantityEstimate", "ToleranceWarning",
+           "initial_step", "square_root_points", "estimate", "solve", "continue_estimated"]
 
 #: The tolerance used when neither ``dt`` nor ``tol`` is given.
 DEFAULT_TOL = 1e-4
@@ -84,6 +95,18 @@ PREASYMPTOTIC_ORDER = 6.0
 SAFETY = 2.0
 #: Fraction of a value's natural scale below which a value counts as zero.
 SCALE_FLOOR = 1e-3
+#: The order of the error of a run with square-root points in its delayed term: the local
+#: error of a step that ends at such a point is ``O(h^1.5)`` (``docs/numerics.md``).
+SQUARE_ROOT_ORDER = 1.5
+#: The safety factor of the estimate at :data:`SQUARE_ROOT_ORDER`: the largest ratio of the
+#: true error to ``max(|d1|, |d2| / 2^1.5) / (2^1.5 - 1)`` measured on ladders of 49 steps
+#: of the four cases with square-root points known before the check (issue 21's case, 5.3,
+#: and draws 28, 37, 39 of ``benchmarks/accuracy_panel.py``'s seed) is rounded up; the
+#: check on fresh draws is ``benchmarks/tolerance_check.py``.
+SQUARE_ROOT_SAFETY = 6.0
+#: Observed orders that show the scheme's order 4 (the regular error dominating): a run
+#: with square-root points whose every summary value shows one keeps Richardson's estimate.
+ORDER_FOUR = (3.5, 4.5)
 
 
 class ToleranceWarning(UserWarning):
@@ -142,6 +165,11 @@ class ErrorEstimate:
         Steps tried (1 when the first step met the tolerance).
     note : str
         Why the estimate may not be reliable (empty when it is).
+    square_root_points : int
+        The run's torsional sticks that began while the bit slipped axially
+        (:func:`square_root_points`); when there are any and the summary values do not
+        all show the order 4 (:data:`ORDER_FOUR`), the estimate assumes the order
+        :data:`SQUARE_ROOT_ORDER`.
     """
 
     tol: float
@@ -151,6 +179,7 @@ class ErrorEstimate:
     quantities: dict
     attempts: int
     note: str
+    square_root_points: int = 0
 
     @property
     def met(self) -> bool:
@@ -168,6 +197,54 @@ def initial_step(params: Params, tol: float) -> float:
     return min(h_s / params.sqrt_npsi, params.tau_n0 / 20.0)
 
 
+#: The axial mode each axial event switches to.
+_AXIAL_EVENTS = {EventKind.AXIAL_STICK: Mode.AXIAL_STICK, EventKind.SLIP_DOWN: Mode.SLIP_DOWN,
+                 EventKind.SLIP_UP: Mode.SLIP_UP}
+
+
+def square_root_points(result: SimulationResult) -> int:
+    """The torsional sticks of ``result`` that began while the bit slipped axially.
+
+    Such a stick stops the bit turning (``Theta' -> 0`` linearly) while ``X`` still moves,
+    so the bottom-hole profile has ``X_s - X ~ sqrt(Theta_s - Theta)`` at the stick's
+    angle, and one blade spacing later the delayed term of (2.10)-(2.12) has a
+    square-root point in time (``docs/numerics.md``, "Where the order drops").  A stick
+    entered from axial stick (``X`` already still) leaves none.
+
+    The axial mode at a stick is the one of the axial event just before it or, when a
+    torsional slip lies between (the bit restarted from rest in a mode no event names),
+    of the last recorded sample between that slip and the stick; a stick whose mode
+    neither tells (a run recorded sparsely, events not stored past ``max_events``)
+    counts as one, so that the count errs on the side of caution.  Only the full model
+    has these points (the reduced model has no delay, the other systems do not stop
+    the bit).
+    """
+    if result.model != Model.FULL:
+        return 0
+    t_rec, modes = result.t, result.mode
+    count = stored = 0
+    previous_t, previous_kind = -math.inf, None
+    for t, kind in result.events:
+        if kind == EventKind.TORSIONAL_STICK:
+            stored += 1
+            if previous_kind in _AXIAL_EVENTS:
+                slipping = _AXIAL_EVENTS[previous_kind] != Mode.AXIAL_STICK
+            else:
+                j = int(t_rec.searchsorted(t)) - 1
+                slipping = not (j >= 0 and t_rec[j] > previous_t
+                                and modes[j] == Mode.AXIAL_STICK)
+            count += slipping
+        if kind in _AXIAL_EVENTS or kind in (EventKind.TORSIONAL_STICK,
+                                             EventKind.TORSIONAL_SLIP):
+            previous_t, previous_kind = t, kind
+    return count + max(_torsional_sticks(result) - stored, 0)
+
+
+def _torsional_sticks(result: SimulationResult) -> int:
+    """The number of torsional sticks of ``result`` (counted, stored or not)."""
+    return result.stats.counts.get(EventKind.TORSIONAL_STICK, 0)
+
+
 def _summary_values(result) -> dict:
     s = result.summary()
     return {k: s.get(k) for k in QUANTITIES}
@@ -179,20 +256,39 @@ def estimate(fine: SimulationResult, middle: SimulationResult, coarse: Simulatio
 
     The run at ``4 dt`` only serves to observe the order: where it failed, bounced
     unlike the others or lacks a value, the estimate assumes the scheme's order 4
-    from the runs at ``dt`` and ``2 dt`` and says so in its ``note``.
+    from the runs at ``dt`` and ``2 dt`` and says so in its ``note``; where it has
+    another number of torsional sticks than the run at ``dt``, the order 3 (it is not
+    yet asymptotic).  Where the runs at ``dt`` and ``2 dt`` have different numbers of
+    torsional sticks, their difference is the estimate (no order can be seen).
     """
     s1, s2, s4 = (_summary_values(r) for r in (fine, middle, coarse))
-    coarse_usable = coarse.status == fine.status and coarse.bounced == fine.bounced
+    sticks = [_torsional_sticks(r) for r in (fine, middle, coarse)]
+    resolved = sticks[0] == sticks[1]
+    coarse_usable = (coarse.status == fine.status and coarse.bounced == fine.bounced
+                     and sticks[2] == sticks[0])
     duration = max(fine.t_final - fine.t_start, 1e-300)
     scale = scales(params, duration)
-    out, notes = {}, []
+    out, notes, rows = {}, [], []
+    roots = square_root_points(fine)
     worst, largest = None, 0.0
+    assumed = 4.0       # the order assumed where the run at 4 dt cannot show one
     if fine.bounced != middle.bounced or fine.status != middle.status:
         notes.append(f"the runs at dt and 2 dt end differently ({fine.status}, "
                      f"{middle.status})")
         worst, largest = "t_bounce" if fine.bounced or middle.bounced else None, math.inf
+    elif not resolved:
+        notes.append(f"the runs at dt and 2 dt have {sticks[0]} and {sticks[1]} torsional "
+                     "sticks: their differences are of the events, not of an error that "
+                     "converges")
     elif not coarse_usable:
-        notes.append(f"the run at 4 dt ended differently ({coarse.status}): order 4 assumed")
+        if coarse.status != fine.status or coarse.bounced != fine.bounced:
+            notes.append(f"the run at 4 dt ended differently ({coarse.status}): order 4 assumed")
+        else:
+            # a coarse run that misses or adds a stick is not yet asymptotic, and the run at
+            # 2 dt may not be either (as for an observed order above 6): order 3 assumed
+            assumed = 3.0
+            notes.append(f"the run at 4 dt has {sticks[2]} torsional sticks, not {sticks[0]}: "
+                         "order 3 assumed")
     for name in QUANTITIES:
         a, b, c = s1[name], s2[name], s4[name] if coarse_usable else None
         if a is None:
@@ -204,10 +300,10 @@ def estimate(fine: SimulationResult, middle: SimulationResult, coarse: Simulatio
         d1 = a - b
         floor = SCALE_FLOOR * scale[name]
         tiny = 1e-13 * max(abs(a), floor)
-        if abs(d1) <= tiny:
+        if abs(d1) <= tiny or not resolved:
             order, error = math.nan, abs(d1)
         elif c is None:
-            order, error = math.nan, SAFETY * abs(d1) / 15.0
+            order, error = math.nan, SAFETY * abs(d1) / (2.0 ** assumed - 1.0)
         elif (c - b) / (b - a) > 2.0:
             order = math.log2((c - b) / (b - a))
             # far above 4 the coarse runs are not yet asymptotic, and d1 may not be either:
@@ -230,11 +326,36 @@ def estimate(fine: SimulationResult, middle: SimulationResult, coarse: Simulatio
             if abs(d1) / max(abs(a), floor) > tol:
                 notes.append(f"{name}: the runs at dt, 2 dt and 4 dt show no convergence "
                              "(chaos, or steps too coarse)")
+        rows.append((name, a, error, order, d1, None if c is None else c - b, floor,
+                     abs(d1) <= tiny))
+    # square-root points: unless every value shows the order 4, their error may dominate
+    regular = all(settled or ORDER_FOUR[0] <= order <= ORDER_FOUR[1]
+                  for *_, order, _, _, _, settled in rows)
+    if roots:
+        notes.append(f"{roots} torsional stick(s) began while the bit slipped axially: the "
+                     "delayed term has square-root points, where the error falls only as "
+                     f"dt^{SQUARE_ROOT_ORDER:g} and erratically; "
+                     + ("every value shows the order 4: the estimate stands" if regular else
+                        f"the estimate assumes the order {SQUARE_ROOT_ORDER:g} with the "
+                        f"safety factor {SQUARE_ROOT_SAFETY:g}") + " (docs/numerics.md)")
+    for name, a, error, order, d1, d2, floor, _ in rows:
+        if roots and not regular:
+            error = max(error, _square_root_error(d1, d2))
         relative = error / max(abs(a), floor)
         out[name] = QuantityEstimate(a, error, relative, order)
         if relative > largest:
             worst, largest = name, relative
-    return ErrorEstimate(tol, fine.dt, largest, worst, out, attempts, "; ".join(notes))
+    return ErrorEstimate(tol, fine.dt, largest, worst, out, attempts, "; ".join(notes), roots)
+
+
+def _square_root_error(d1: float, d2: float | None) -> float:
+    """The error at the order :data:`SQUARE_ROOT_ORDER` from the differences ``d1`` (of the
+    runs at dt and 2 dt) and ``d2`` (2 dt and 4 dt; None: not usable): each alone can
+    nearly vanish where the error is erratic, the larger of the two (``d2`` brought to
+    the step of ``d1``) seldom does."""
+    ratio = 2.0 ** SQUARE_ROOT_ORDER
+    d = abs(d1) if d2 is None else max(abs(d1), abs(d2) / ratio)
+    return SQUARE_ROOT_SAFETY * d / (ratio - 1.0)
 
 
 # -- the companions: on a second thread when it helps ----------------------------------
@@ -336,8 +457,25 @@ def solve(run: Callable[..., SimulationResult], params: Params, tol: float, dt0:
     def stopped(est, why):
         return dataclasses.replace(est, note="; ".join(filter(None, [est.note, why])))
 
+    def time_left(step):
+        """Whether the runs of a refinement by ``step`` halvings end within ``time_limit``
+        (the estimate is marked stopped when not)."""
+        nonlocal est
+        if seconds is None:
+            return True
+        new = [j for j in (k + step, k + step - 1, k + step - 2) if j not in made]
+        needed = sum(seconds(dt * 2.0 ** -j) for j in new)
+        elapsed = time.perf_counter() - start
+        if elapsed + needed > time_limit:
+            est = stopped(est, f"refinement stopped by time_limit = {time_limit:g} s: the "
+                               f"next step's runs would take about {needed:.3g} s more "
+                               f"after {elapsed:.3g} s")
+            return False
+        return True
+
     start = time.perf_counter()
     k, previous, previous_k, attempt = 0, math.inf, 0, 0
+    unresolved_left = True
     while True:
         attempt += 1
         fine, middle, coarse = runs_at(k)
@@ -345,6 +483,15 @@ def solve(run: Callable[..., SimulationResult], params: Params, tol: float, dt0:
         if est.met or attempt == MAX_REFINEMENTS + 1 or fine.status == Status.FAILED:
             break
         if attempt > 1 and est.value >= previous:
+            if unresolved_left and _torsional_sticks(fine) != _torsional_sticks(middle):
+                # the runs at dt and 2 dt do not yet see the same sticks: their difference is
+                # of the events, not of an error; two halvings, once, before judging
+                unresolved_left = False
+                previous, previous_k = est.value, k
+                if not time_left(2):
+                    break
+                k += 2
+                continue
             # a smaller step did not help: chaos, or an error that does not converge
             est = stopped(est, "a smaller step did not reduce the estimate: refinement stopped")
             break
@@ -368,15 +515,8 @@ def solve(run: Callable[..., SimulationResult], params: Params, tol: float, dt0:
                                "stopped (give a larger tol, or a fixed dt)")
             break
         step = 1 if halvings <= 1.0 else 2
-        if seconds is not None:
-            new = [j for j in (k + step, k + step - 1, k + step - 2) if j not in made]
-            needed = sum(seconds(dt * 2.0 ** -j) for j in new)
-            elapsed = time.perf_counter() - start
-            if elapsed + needed > time_limit:
-                est = stopped(est, f"refinement stopped by time_limit = {time_limit:g} s: the "
-                                   f"next step's runs would take about {needed:.3g} s more "
-                                   f"after {elapsed:.3g} s")
-                break
+        if not time_left(step):
+            break
         k += step
     if not est.met:
         _warn(est)

@@ -1,0 +1,170 @@
+"""The tolerance's promise, checked: every run to a tolerance is within it, or warns.
+
+Run from the repository root with the project's Python::
+
+    python benchmarks/tolerance_check.py               # the panel and 40 fresh draws, ~5 min
+    python benchmarks/tolerance_check.py --quick       # issue 21's case and 3 draws
+    python benchmarks/tolerance_check.py --write       # also rewrite docs/numerics.md's block
+
+For issue 21's order-drop case (``Params(n=1, psi=10.52, ...)``, t_end = 108.538),
+the accuracy panel's other cases (``accuracy_panel.panel_cases``, at ``tol = 1e-4``
+and ``1e-6``) and seeded random draws (``accuracy_panel.random_params``, a seed the
+panel does not use) it runs ``simulate(..., tol=tol)`` and measures
+
+* the step chosen, the attempts, the estimate (the largest relative one), the
+  observed orders of the summary values, whether a ``ToleranceWarning`` was given,
+  and the wall time of the search;
+* the TRUE error: the largest relative error of the summary values
+  (``drillsim.accuracy.QUANTITIES``, relative as the estimate's) against a reference
+  at a 16th of the chosen step, checked against the run at a 32nd (the reference is
+  taken as converged when the two differ by at most ``tol / 20``; where they do not,
+  the 32nd is the reference and the row is flagged);
+* the verdict: **ok** when the true error is within ``tol`` or the run warned, a
+  **silent miss** otherwise; and how far the estimate is above the true error.
+
+The random draws use ``DRAW_SEED``, not the panel's seed: the estimator was not
+adjusted on them.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import statistics
+import sys
+import time
+import warnings
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import _report as R  # noqa: E402
+import accuracy_panel as AP  # noqa: E402
+
+import drillsim  # noqa: E402
+from drillsim import Params, accuracy  # noqa: E402
+
+DOC = os.path.join(R.REPO, "docs", "numerics.md")
+SECTION = "tolerance-check"
+COMMAND = "python benchmarks/tolerance_check.py --write"
+#: The draws: their number and seed (the accuracy panel's seed is 11; this one is fresh).
+DRAWS = 40
+DRAW_SEED = 2112
+TOLERANCES = (accuracy.DEFAULT_TOL, 1e-6)
+#: The reference's step (a fraction of the chosen one), and the check run's.
+REF_DIVISOR, CHECK_DIVISOR = 16, 32
+ORDER_DROP_T_END = 108.538
+
+
+def true_error(case, run, tol):
+    """``(error, of, converged)``: the true largest relative error of ``run``'s summary
+    values against a run at ``dt / REF_DIVISOR``, and whether that reference agrees
+    with the one at ``dt / CHECK_DIVISOR`` to ``tol / 20``."""
+    fine = AP.values(case.run(dt=run.dt / REF_DIVISOR, record_every=0, time_limit=math.inf))
+    finer = AP.values(case.run(dt=run.dt / CHECK_DIVISOR, record_every=0, time_limit=math.inf))
+    self_error, _ = AP.largest(AP.relative_errors(fine, finer, case.params))
+    converged = self_error <= tol / 20.0
+    ref = fine if converged else finer
+    err, of = AP.largest(AP.relative_errors(AP.values(run), ref, case.params))
+    return err, of, converged
+
+
+def check(case, tol):
+    """One row: the run to ``tol``, its estimate, its true error, the verdict."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        t0 = time.perf_counter()
+        run = case.run(tol=tol)
+        wall = time.perf_counter() - t0
+    warned = any(issubclass(w.category, accuracy.ToleranceWarning) for w in caught)
+    est = run.error_estimate
+    orders = [q.observed_order for q in est.quantities.values()]
+    err, of, converged = true_error(case, run, tol)
+    return {"case": case, "tol": tol, "dt": run.dt, "attempts": est.attempts,
+            "estimate": est.value, "worst": est.worst, "orders": orders, "warned": warned,
+            "true": err, "true_of": of, "converged": converged, "wall": wall,
+            "ok": err <= tol or warned, "note": est.note}
+
+
+def fmt_orders(orders):
+    finite = [o for o in orders if o == o]
+    if not finite:
+        return "none seen"
+    lo, hi = min(finite), max(finite)
+    return f"{lo:.2f}" if hi - lo < 0.005 else f"{lo:.2f}-{hi:.2f}"
+
+
+def table(rows):
+    out = ["| case | tol | dt | attempts | estimate | true error | estimate / true | "
+           "observed orders | warned | verdict | wall |",
+           "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for r in rows:
+        ratio = r["estimate"] / r["true"] if r["true"] > 0 else math.inf
+        verdict = "ok" if r["ok"] else "**silent miss**"
+        flag = "" if r["converged"] else " (ref. not converged)"
+        out.append(f"| {r['case'].name} | {r['tol']:g} | {r['dt']:.4g} | {r['attempts']} | "
+                   f"{r['estimate']:.2g} | {r['true']:.2g}{flag} | {ratio:.3g} | "
+                   f"{fmt_orders(r['orders'])} | {'yes' if r['warned'] else 'no'} | "
+                   f"{verdict} | {1e3 * r['wall']:.0f} ms |")
+    return out
+
+
+def summary(label, rows):
+    misses = [r for r in rows if not r["ok"]]
+    ratios = [r["estimate"] / r["true"] for r in rows
+              if r["true"] > 0 and math.isfinite(r["estimate"])]
+    within = sum(r["true"] <= r["tol"] for r in rows)
+    line = (f"- **{label}**: {len(rows)} runs, {within} within tol, "
+            f"{sum(r['warned'] for r in rows)} warned, **{len(misses)} silent misses**")
+    if ratios:
+        line += (f"; estimate / true error: median {statistics.median(ratios):.3g}, "
+                 f"smallest {min(ratios):.3g}, largest {max(ratios):.3g}, "
+                 f"{sum(x >= 10 for x in ratios)} at 10 or more")
+    lines = [line + "."]
+    for r in misses:
+        lines.append(f"  - silent miss: {r['case'].name} at tol = {r['tol']:g}: true error "
+                     f"{r['true']:.3g} ({r['true_of']}), estimate {r['estimate']:.3g} "
+                     f"({r['worst']}), observed orders {fmt_orders(r['orders'])}")
+    return lines
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true", help="issue 21's case and 3 draws")
+    ap.add_argument("--write", action="store_true", help="rewrite docs/numerics.md's block")
+    ap.add_argument("--draws", type=int, default=None, help=f"random draws (default {DRAWS})")
+    ap.add_argument("--seed", type=int, default=DRAW_SEED, help=f"their seed ({DRAW_SEED})")
+    args = ap.parse_args(argv)
+    t_start = time.perf_counter()
+    drillsim.simulate(Params.preset("fig11"), 0.01)          # compile or load the kernels
+    panel = AP.panel_cases()
+    if args.quick:
+        panel = [c for c in panel if c.name.startswith("issue 11: order")]
+    draws = AP.draw_cases(args.draws if args.draws is not None else (3 if args.quick else DRAWS),
+                          args.seed)
+    panel_rows, draw_rows = [], []
+    for case in panel:
+        for tol in TOLERANCES:
+            AP.log(f"{case.name}, tol = {tol:g} ...")
+            panel_rows.append(check(case, tol))
+    for case in draws:
+        AP.log(f"{case.name} ...")
+        draw_rows.append(check(case, TOLERANCES[0]))
+    info = R.machine_info()
+    body = [R.stamp(info, COMMAND), "", f"True errors against a run at a {REF_DIVISOR}th of "
+            f"the chosen step, checked against a {CHECK_DIVISOR}nd.", ""]
+    body += table(panel_rows) + [""]
+    body += [f"{len(draw_rows)} random draws (seed {args.seed}, `accuracy_panel.random_params`,"
+             f" t_end = {AP.DRAW_T_END:g}) at tol = {TOLERANCES[0]:g}:", ""]
+    body += table(draw_rows) + [""]
+    body += summary("panel", panel_rows) + summary("random draws", draw_rows)
+    body += ["", f"_The whole run took {time.perf_counter() - t_start:.0f} s._"]
+    text = "\n".join(body) + "\n"
+    print(text)
+    if args.write and not args.quick:
+        R.replace_section(SECTION, text, None, path=DOC)
+        AP.log(f"wrote the '{SECTION}' block of {os.path.relpath(DOC, R.REPO)}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
