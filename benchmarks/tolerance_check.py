@@ -2,7 +2,7 @@
 
 Run from the repository root with the project's Python::
 
-    python benchmarks/tolerance_check.py               # the panel and 40 fresh draws, ~5 min
+    python benchmarks/tolerance_check.py               # the panel and 40 fresh draws, ~2 min
     python benchmarks/tolerance_check.py --quick       # issue 21's case and 3 draws
     python benchmarks/tolerance_check.py --write       # also rewrite docs/numerics.md's block
 
@@ -13,7 +13,8 @@ panel does not use) it runs ``simulate(..., tol=tol)`` and measures
 
 * the step chosen, the attempts, the estimate (the largest relative one), the
   observed orders of the summary values, whether a ``ToleranceWarning`` was given,
-  and the wall time of the search;
+  the work of the search (the integration steps of all its runs, companions included:
+  free of the machine's load) and its wall time (best of ``TIMING_REPEATS``);
 * the TRUE error: the largest relative error of the summary values
   (``drillsim.accuracy.QUANTITIES``, relative as the estimate's) against a reference
   at a 16th of the chosen step, checked against the run at a 32nd (the reference is
@@ -22,8 +23,9 @@ panel does not use) it runs ``simulate(..., tol=tol)`` and measures
 * the verdict: **ok** when the true error is within ``tol`` or the run warned, a
   **silent miss** otherwise; and how far the estimate is above the true error.
 
-The random draws use ``DRAW_SEED``, not the panel's seed: the estimator was not
-adjusted on them.
+The random draws use ``DRAW_SEED``, which was not looked at while the estimator's
+rules for square-root points and unresolved sticks were written (the panel's seed 11
+and the seed 2112, ``--seed 2112``, were).
 """
 
 from __future__ import annotations
@@ -41,18 +43,19 @@ import _report as R  # noqa: E402
 import accuracy_panel as AP  # noqa: E402
 
 import drillsim  # noqa: E402
-from drillsim import Params, accuracy  # noqa: E402
+from drillsim import Params, accuracy, driver  # noqa: E402
 
 DOC = os.path.join(R.REPO, "docs", "numerics.md")
 SECTION = "tolerance-check"
 COMMAND = "python benchmarks/tolerance_check.py --write"
 #: The draws: their number and seed (the accuracy panel's seed is 11; this one is fresh).
 DRAWS = 40
-DRAW_SEED = 2112
+DRAW_SEED = 4242
 TOLERANCES = (accuracy.DEFAULT_TOL, 1e-6)
 #: The reference's step (a fraction of the chosen one), and the check run's.
 REF_DIVISOR, CHECK_DIVISOR = 16, 32
-ORDER_DROP_T_END = 108.538
+#: The wall time of a search is the best of this many.
+TIMING_REPEATS = 3
 
 
 def true_error(case, run, tol):
@@ -68,20 +71,38 @@ def true_error(case, run, tol):
     return err, of, converged
 
 
+def counting_steps(fn):
+    """``(fn(), steps)``: the accepted integration steps of every run ``fn`` made (the
+    search's runs and companions: the work of a search, free of the machine's load)."""
+    steps = []
+    original = driver.simulate_with
+
+    def counted(*args, **kwargs):
+        result = original(*args, **kwargs)
+        steps.append(result.stats.steps)
+        return result
+    driver.simulate_with = counted
+    try:
+        return fn(), sum(steps)
+    finally:
+        driver.simulate_with = original
+
+
 def check(case, tol):
     """One row: the run to ``tol``, its estimate, its true error, the verdict."""
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        t0 = time.perf_counter()
-        run = case.run(tol=tol)
-        wall = time.perf_counter() - t0
+        run, steps = counting_steps(lambda: case.run(tol=tol))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", accuracy.ToleranceWarning)
+        wall = AP.timed(lambda: case.run(tol=tol), TIMING_REPEATS)[0]
     warned = any(issubclass(w.category, accuracy.ToleranceWarning) for w in caught)
     est = run.error_estimate
     orders = [q.observed_order for q in est.quantities.values()]
     err, of, converged = true_error(case, run, tol)
     return {"case": case, "tol": tol, "dt": run.dt, "attempts": est.attempts,
             "estimate": est.value, "worst": est.worst, "orders": orders, "warned": warned,
-            "true": err, "true_of": of, "converged": converged, "wall": wall,
+            "true": err, "true_of": of, "converged": converged, "wall": wall, "steps": steps,
             "ok": err <= tol or warned, "note": est.note}
 
 
@@ -95,8 +116,8 @@ def fmt_orders(orders):
 
 def table(rows):
     out = ["| case | tol | dt | attempts | estimate | true error | estimate / true | "
-           "observed orders | warned | verdict | wall |",
-           "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+           "observed orders | warned | verdict | steps | wall |",
+           "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
     for r in rows:
         ratio = r["estimate"] / r["true"] if r["true"] > 0 else math.inf
         verdict = "ok" if r["ok"] else "**silent miss**"
@@ -104,7 +125,7 @@ def table(rows):
         out.append(f"| {r['case'].name} | {r['tol']:g} | {r['dt']:.4g} | {r['attempts']} | "
                    f"{r['estimate']:.2g} | {r['true']:.2g}{flag} | {ratio:.3g} | "
                    f"{fmt_orders(r['orders'])} | {'yes' if r['warned'] else 'no'} | "
-                   f"{verdict} | {1e3 * r['wall']:.0f} ms |")
+                   f"{verdict} | {r['steps']} | {1e3 * r['wall']:.0f} ms |")
     return out
 
 
@@ -119,6 +140,8 @@ def summary(label, rows):
         line += (f"; estimate / true error: median {statistics.median(ratios):.3g}, "
                  f"smallest {min(ratios):.3g}, largest {max(ratios):.3g}, "
                  f"{sum(x >= 10 for x in ratios)} at 10 or more")
+    line += (f"; the searches made {sum(r['steps'] for r in rows)} steps in all "
+             f"({1e3 * sum(r['wall'] for r in rows):.0f} ms)")
     lines = [line + "."]
     for r in misses:
         lines.append(f"  - silent miss: {r['case'].name} at tol = {r['tol']:g}: true error "

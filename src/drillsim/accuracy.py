@@ -99,11 +99,11 @@ SCALE_FLOOR = 1e-3
 #: error of a step that ends at such a point is ``O(h^1.5)`` (``docs/numerics.md``).
 SQUARE_ROOT_ORDER = 1.5
 #: The safety factor of the estimate at :data:`SQUARE_ROOT_ORDER`: the largest ratio of the
-#: true error to ``max(|d1|, |d2| / 2^1.5) / (2^1.5 - 1)`` measured on ladders of 49 steps
-#: of the four cases with square-root points known before the check (issue 21's case, 5.3,
-#: and draws 28, 37, 39 of ``benchmarks/accuracy_panel.py``'s seed) is rounded up; the
-#: check on fresh draws is ``benchmarks/tolerance_check.py``.
-SQUARE_ROOT_SAFETY = 6.0
+#: true error to ``max(|d1|, |d2| / 2^1.5) / (2^1.5 - 1)`` measured on ladders of 33 steps
+#: (``dt 2^(-k/8)``) of ten cases with square-root points, 10.5, rounded up (issue 21's
+#: case and the draws with such points of three seeds; ``docs/numerics.md``); the check
+#: on fresh draws is ``benchmarks/tolerance_check.py``.
+SQUARE_ROOT_SAFETY = 12.0
 #: Observed orders that show the scheme's order 4 (the regular error dominating): a run
 #: with square-root points whose every summary value shows one keeps Richardson's estimate.
 ORDER_FOUR = (3.5, 4.5)
