@@ -25,11 +25,11 @@ T_END = 108.538
 STICKS = drillsim.Params(n=4, psi=35.03054937387209, beta=0.20259606043523293,
                          lam=4.589140124717538, W0=8.60525258178438, omega0=0.9704653908826038)
 STICKS_T_END = 118.286
-#: draw 38 of benchmarks/tolerance_check.py --seed 2112: one stick entered in axial slip,
-#: whose error is too small to show: every value shows the order 4
-QUIET_ROOT = drillsim.Params(n=6, psi=41.98925691298789, beta=0.893435732183231,
-                             lam=2.604776392846616, W0=5.83198943848494,
-                             omega0=0.6350724434500857)
+#: draw 284 of benchmarks/tolerance_check.py --seed 4242: two sticks entered in axial slip;
+#: at tol = 1e-6 its runs all show orders 4.4-4.5 while the square-root error dominates
+HIDDEN_ROOTS = drillsim.Params(n=1, psi=11.620974609342156, beta=0.09769021213530614,
+                               lam=3.4125857998996416, W0=7.8017076814900745,
+                               omega0=0.956812063881974)
 
 
 def _values(result):
@@ -112,13 +112,15 @@ def test_runs_that_see_different_sticks_are_refined_not_given_up():
     assert est.met and true <= est.value < 20 * true
 
 
-def test_a_square_root_point_too_small_to_show_keeps_richardsons_estimate():
-    run = drillsim.simulate(QUIET_ROOT, 100.0, tol=1e-4, record_every=1)
+def test_orders_that_look_like_4_do_not_hide_square_root_points():
+    # Richardson's estimate at the observed orders 4.4-4.5 was 2.3e-9 for a true error of
+    # 3.5e-8 (mean_lambda_n_g)
+    run = drillsim.simulate(HIDDEN_ROOTS, 100.0, tol=1e-6)
     est = run.error_estimate
-    assert est.square_root_points == 1 and "every value shows the order 4" in est.note
-    ref = _values(drillsim.simulate(QUIET_ROOT, 100.0, dt=run.dt / 16, record_every=0))
-    true = _true_error(QUIET_ROOT, 100.0, run, ref)
-    assert true <= est.value < 5 * true
+    assert est.square_root_points == 2
+    ref = _values(drillsim.simulate(HIDDEN_ROOTS, 100.0, dt=run.dt / 16, record_every=0))
+    true = _true_error(HIDDEN_ROOTS, 100.0, run, ref)
+    assert true > 1e-8 and true <= est.value <= est.tol
 
 
 def test_without_square_root_points_the_estimate_is_unchanged():

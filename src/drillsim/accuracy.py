@@ -28,8 +28,9 @@ inside the steps, order 4) and chooses the step:
    depends on where the point falls inside its step), so that three runs can show any
    order and ``d1`` can nearly vanish.  For such a run every value's estimate is at
    least :data:`SQUARE_ROOT_SAFETY` ``max(|d1|, |d2| / 2^1.5) / (2^1.5 - 1)``
-   (Richardson's at the order 1.5 from the larger of the two differences), unless
-   every value shows the order 4 (:data:`ORDER_FOUR`: the regular error dominates).
+   (Richardson's at the order 1.5 from the larger of the two differences), whatever
+   the orders the runs show (they can all show about 4 while the square-root error
+   dominates the run at ``dt``).
 3. **Refinement.**  If the largest relative estimate exceeds ``tol``, the step is
    halved once or twice (as the estimate and its order ask), so that the runs already
    made are the new companions, at most :data:`MAX_REFINEMENTS` times, and not again
@@ -104,9 +105,6 @@ SQUARE_ROOT_ORDER = 1.5
 #: case and the draws with such points of three seeds; ``docs/numerics.md``); the check
 #: on fresh draws is ``benchmarks/tolerance_check.py``.
 SQUARE_ROOT_SAFETY = 12.0
-#: Observed orders that show the scheme's order 4 (the regular error dominating): a run
-#: with square-root points whose every summary value shows one keeps Richardson's estimate.
-ORDER_FOUR = (3.5, 4.5)
 
 
 class ToleranceWarning(UserWarning):
@@ -167,8 +165,7 @@ class ErrorEstimate:
         Why the estimate may not be reliable (empty when it is).
     square_root_points : int
         The run's torsional sticks that began while the bit slipped axially
-        (:func:`square_root_points`); when there are any and the summary values do not
-        all show the order 4 (:data:`ORDER_FOUR`), the estimate assumes the order
+        (:func:`square_root_points`); when there are any, the estimate assumes the order
         :data:`SQUARE_ROOT_ORDER`.
     """
 
@@ -268,8 +265,14 @@ def estimate(fine: SimulationResult, middle: SimulationResult, coarse: Simulatio
                      and sticks[2] == sticks[0])
     duration = max(fine.t_final - fine.t_start, 1e-300)
     scale = scales(params, duration)
-    out, notes, rows = {}, [], []
+    out, notes = {}, []
     roots = square_root_points(fine)
+    if roots:
+        notes.append(f"{roots} torsional stick(s) began while the bit slipped axially: the "
+                     "delayed term has square-root points, where the error falls only as "
+                     f"dt^{SQUARE_ROOT_ORDER:g} and erratically; the estimate assumes the "
+                     f"order {SQUARE_ROOT_ORDER:g} with the safety factor "
+                     f"{SQUARE_ROOT_SAFETY:g} (docs/numerics.md)")
     worst, largest = None, 0.0
     assumed = 4.0       # the order assumed where the run at 4 dt cannot show one
     if fine.bounced != middle.bounced or fine.status != middle.status:
@@ -326,21 +329,9 @@ def estimate(fine: SimulationResult, middle: SimulationResult, coarse: Simulatio
             if abs(d1) / max(abs(a), floor) > tol:
                 notes.append(f"{name}: the runs at dt, 2 dt and 4 dt show no convergence "
                              "(chaos, or steps too coarse)")
-        rows.append((name, a, error, order, d1, None if c is None else c - b, floor,
-                     abs(d1) <= tiny))
-    # square-root points: unless every value shows the order 4, their error may dominate
-    regular = all(settled or ORDER_FOUR[0] <= order <= ORDER_FOUR[1]
-                  for *_, order, _, _, _, settled in rows)
-    if roots:
-        notes.append(f"{roots} torsional stick(s) began while the bit slipped axially: the "
-                     "delayed term has square-root points, where the error falls only as "
-                     f"dt^{SQUARE_ROOT_ORDER:g} and erratically; "
-                     + ("every value shows the order 4: the estimate stands" if regular else
-                        f"the estimate assumes the order {SQUARE_ROOT_ORDER:g} with the "
-                        f"safety factor {SQUARE_ROOT_SAFETY:g}") + " (docs/numerics.md)")
-    for name, a, error, order, d1, d2, floor, _ in rows:
-        if roots and not regular:
-            error = max(error, _square_root_error(d1, d2))
+        if roots:
+            # the error of square-root points may dominate whatever the orders show
+            error = max(error, _square_root_error(d1, None if c is None else c - b))
         relative = error / max(abs(a), floor)
         out[name] = QuantityEstimate(a, error, relative, order)
         if relative > largest:
