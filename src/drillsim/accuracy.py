@@ -61,6 +61,8 @@ import time
 import warnings
 from typing import TYPE_CHECKING
 
+import numpy as np
+
 from ._jit import NUMBA_ENABLED
 from .events import EventKind, Mode, Model, Status
 
@@ -194,9 +196,11 @@ def initial_step(params: Params, tol: float) -> float:
     return min(h_s / params.sqrt_npsi, params.tau_n0 / 20.0)
 
 
-#: The axial mode each axial event switches to.
-_AXIAL_EVENTS = {EventKind.AXIAL_STICK: Mode.AXIAL_STICK, EventKind.SLIP_DOWN: Mode.SLIP_DOWN,
-                 EventKind.SLIP_UP: Mode.SLIP_UP}
+#: The events that decide the axial mode at a torsional stick: the axial ones (their mode
+#: after), and the torsional ones (after which the mode is the recorded one).
+_MODE_EVENTS = ((EventKind.AXIAL_STICK, Mode.AXIAL_STICK), (EventKind.SLIP_DOWN, Mode.SLIP_DOWN),
+                (EventKind.SLIP_UP, Mode.SLIP_UP), (EventKind.TORSIONAL_SLIP, -1),
+                (EventKind.TORSIONAL_STICK, -1))
 
 
 def square_root_points(result: SimulationResult) -> int:
@@ -218,23 +222,24 @@ def square_root_points(result: SimulationResult) -> int:
     """
     if result.model != Model.FULL:
         return 0
-    t_rec, modes = result.t, result.mode
-    count = stored = 0
-    previous_t, previous_kind = -math.inf, None
-    for t, kind in result.events:
-        if kind == EventKind.TORSIONAL_STICK:
-            stored += 1
-            if previous_kind in _AXIAL_EVENTS:
-                slipping = _AXIAL_EVENTS[previous_kind] != Mode.AXIAL_STICK
-            else:
-                j = int(t_rec.searchsorted(t)) - 1
-                slipping = not (j >= 0 and t_rec[j] > previous_t
-                                and modes[j] == Mode.AXIAL_STICK)
-            count += slipping
-        if kind in _AXIAL_EVENTS or kind in (EventKind.TORSIONAL_STICK,
-                                             EventKind.TORSIONAL_SLIP):
-            previous_t, previous_kind = t, kind
-    return count + max(_torsional_sticks(result) - stored, 0)
+    times = [result.events.times_of(kind) for kind, _ in _MODE_EVENTS]
+    t = np.concatenate(times)
+    after = np.concatenate([np.full(len(x), mode) for x, (_, mode) in zip(times, _MODE_EVENTS)])
+    order = np.argsort(t, kind="stable")
+    t, after = t[order], after[order]
+    sticks = np.flatnonzero(np.concatenate([np.zeros(len(x), bool) for x in times[:-1]]
+                                           + [np.ones(len(times[-1]), bool)])[order])
+    previous = sticks - 1
+    has_previous = previous >= 0
+    mode = np.where(has_previous, after[np.maximum(previous, 0)], -1)
+    # after a torsional event, or at the start: the last sample between it and the stick
+    t_previous = np.where(has_previous, t[np.maximum(previous, 0)], -np.inf)
+    j = np.searchsorted(result.t, t[sticks]) - 1
+    sampled = (j >= 0) & (result.t[np.maximum(j, 0)] > t_previous)
+    recorded = np.where(sampled, np.asarray(result.mode)[np.maximum(j, 0)], -1)
+    mode = np.where(mode >= 0, mode, recorded)
+    slipping = int(np.count_nonzero(mode != Mode.AXIAL_STICK))
+    return slipping + max(_torsional_sticks(result) - len(sticks), 0)
 
 
 def _torsional_sticks(result: SimulationResult) -> int:
