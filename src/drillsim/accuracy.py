@@ -12,10 +12,9 @@ inside the steps, order 4) and chooses the step:
    one: numba's kernels release the GIL) give the differences
    ``d1 = S(dt) - S(2 dt)`` and ``d2 = S(2 dt) - S(4 dt)`` of every summary value
    ``S``.  In the asymptotic regime ``d2 / d1 = 2^p`` with the scheme's order
-   ``p = 4``; the ratio is also the *observed* order, which catches an order drop (a
-   torsional stick entered while the bit slips axially leaves a square-root
-   singularity in the delayed term, ``docs/numerics.md``) and chaos (differences of
-   no pattern).  The estimate of ``S(dt)``'s error is twice Richardson's
+   ``p = 4``; the ratio is also the *observed* order, which catches chaos
+   (differences of no pattern; an order drop is told by the run's events, below).
+   The estimate of ``S(dt)``'s error is twice Richardson's
    ``|d1| / (2^p - 1)`` (Richardson's is about unbiased; doubled, it bounds the
    error), with ``p = log2(d2 / d1)`` clamped to ``[1, 4]``, or ``p = 3`` when the
    observed order is above 6 (the runs are not yet asymptotic); ``p = 4`` when the run
