@@ -127,7 +127,7 @@ def scan_rows(case, tolerances):
     for tol in tolerances:
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
-            run, steps = counting_steps(lambda: case.run(tol=tol, record_every=0))
+            run, steps = counting_steps(lambda tol=tol: case.run(tol=tol, record_every=0))
         est = run.error_estimate
         err, of = AP.largest(AP.relative_errors(AP.values(run), ref, case.params))
         warned = any(issubclass(w.category, accuracy.ToleranceWarning) for w in caught)
