@@ -1,5 +1,6 @@
 """No silent miss of the tolerance (issue 21, item 4): square-root points of the delayed
-term, runs that do not yet see the same sticks, and every run within tol or warned."""
+term (the kernel grades its steps towards them), runs that do not yet see the same
+sticks, and every run within tol or warned."""
 
 import math
 import os
@@ -68,23 +69,31 @@ def test_square_root_points_are_the_sticks_entered_in_axial_slip():
     assert 4 <= accuracy.square_root_points(sparse) <= 8
 
 
-def test_the_estimate_bounds_an_error_richardson_misses(order_drop_reference):
-    # three runs at dt, 2 dt and 4 dt of the issue's case where the error is erratic:
-    # Richardson's estimate (at the observed orders) is 0.13 of the true error
-    dt = drillsim.default_dt(ORDER_DROP) * 2.0 ** (-21 / 8)
+def test_graded_steps_keep_the_order_4_through_square_root_points(order_drop_reference):
+    # without the grading the errors were 3.3e-4, 1.0e-4, 3.5e-5 (order about 1.5,
+    # erratic); graded, they fall by 16 per halving
+    dt = drillsim.default_dt(ORDER_DROP)
+    errors = [_true_error(ORDER_DROP, T_END, drillsim.simulate(
+        ORDER_DROP, T_END, dt=dt / 2 ** k, record_every=0), order_drop_reference)
+        for k in range(3)]
+    orders = [math.log2(errors[k] / errors[k + 1]) for k in range(2)]
+    assert errors[0] < 1e-5 and all(order > 3.5 for order in orders), (errors, orders)
+
+
+def test_the_estimate_bounds_the_error_where_it_used_to_be_erratic(order_drop_reference):
+    # three runs at dt, 2 dt and 4 dt of the issue's case at default_dt, where, ungraded,
+    # the error was 3.3e-4 and erratic (the reference is good to 5e-8: an error far
+    # above that)
+    dt = drillsim.default_dt(ORDER_DROP)
     fine, middle, coarse = (drillsim.simulate(ORDER_DROP, T_END, dt=f * dt)
                             for f in (1.0, 2.0, 4.0))
     est = accuracy.estimate(fine, middle, coarse, ORDER_DROP, 1e-4)
     true = _true_error(ORDER_DROP, T_END, fine, order_drop_reference)
-    assert est.square_root_points == 4 and "square-root points" in est.note
-    assert true > 1e-5 and est.value >= true
-    # what the estimate was without the square-root rule
-    richardson = max(accuracy.SAFETY * abs(q.value - _values(middle)[k])
-                     / (2.0 ** min(max(q.observed_order, 1.0), 4.0) - 1.0)
-                     / max(abs(q.value), accuracy.SCALE_FLOOR * accuracy.scales(
-                         ORDER_DROP, T_END)[k])
-                     for k, q in est.quantities.items() if q.observed_order == q.observed_order)
-    assert richardson < true / 4
+    assert est.square_root_points == 4
+    assert true <= est.value <= 10 * true
+    orders = [q.observed_order for q in est.quantities.values()
+              if q.observed_order == q.observed_order]
+    assert orders and min(orders) > 3.5
 
 
 @pytest.mark.parametrize("tol", [1.5e-4, 1e-4, 3e-5, 1e-6])
@@ -98,6 +107,9 @@ def test_the_issue_case_is_within_tol_or_warned(tol, order_drop_reference):
     assert true <= tol or warned, (true, run.error_estimate)
     if not warned:
         assert run.error_estimate.value >= true
+    # with the graded kernel the search needs no more than two attempts (it took four
+    # and 304350 steps at 1e-4 with an estimate at the order 1.5)
+    assert run.error_estimate.attempts <= 2
 
 
 def test_runs_that_see_different_sticks_are_refined_not_given_up():

@@ -22,14 +22,10 @@ inside the steps, order 4) and chooses the step:
    the order); and ``|d1|`` itself when the ratio shows no convergence.
    **Square-root points.**  A run whose torsional sticks began while the bit slipped
    axially (:func:`square_root_points`) has, one blade spacing after each, a
-   square-root point of the delayed term that the kernel cuts the step at but does not
-   grade towards: there the error falls only as ``dt^1.5``, and erratically (it
-   depends on where the point falls inside its step), so that three runs can show any
-   order and ``d1`` can nearly vanish.  For such a run every value's estimate is at
-   least :data:`SQUARE_ROOT_SAFETY` ``max(|d1|, |d2| / 2^1.5) / (2^1.5 - 1)``
-   (Richardson's at the order 1.5 from the larger of the two differences), whatever
-   the orders the runs show (they can all show about 4 while the square-root error
-   dominates the run at ``dt``).
+   square-root point of the delayed term; the kernel grades its steps towards each
+   (:func:`drillsim.kernel.loop.graded_step`), which keeps the order 4 there, so the
+   estimate treats such a run as any other (``docs/numerics.md``, "Where the order
+   drops"); the count is kept in the estimate.
 3. **Refinement.**  If the largest relative estimate exceeds ``tol``, the step is
    halved once or twice (as the estimate and its order ask), so that the runs already
    made are the new companions, at most :data:`MAX_REFINEMENTS` times, and not again
@@ -70,9 +66,8 @@ if TYPE_CHECKING:
     from .params import Params
     from .result import SimulationResult
 
-__all__ = ["DEFAULT_TOL", "ERROR_CONSTANT", "MAX_REFINEMENTS", "QUANTITIES", "SQUARE_ROOT_ORDER",
-           "SQUARE_ROOT_SAFETY", "ErrorEstimate", "QuantityEstimate", "ToleranceWarning",
-           "initial_step", "square_root_points", "estimate", "solve", "continue_estimated"]
+__all__ = ["DEFAULT_TOL", "ERROR_CONSTANT", "MAX_REFINEMENTS", "QUANTITIES", "ErrorEstimate",
+           "QuantityEstimate", "ToleranceWarning", "initial_step", "square_root_points", "estimate", "solve", "continue_estimated"]
 
 #: The tolerance used when neither ``dt`` nor ``tol`` is given.
 DEFAULT_TOL = 1e-4
@@ -97,15 +92,6 @@ PREASYMPTOTIC_ORDER = 6.0
 SAFETY = 2.0
 #: Fraction of a value's natural scale below which a value counts as zero.
 SCALE_FLOOR = 1e-3
-#: The order of the error of a run with square-root points in its delayed term: the local
-#: error of a step that ends at such a point is ``O(h^1.5)`` (``docs/numerics.md``).
-SQUARE_ROOT_ORDER = 1.5
-#: The safety factor of the estimate at :data:`SQUARE_ROOT_ORDER`: the largest ratio of the
-#: true error to ``max(|d1|, |d2| / 2^1.5) / (2^1.5 - 1)`` measured on ladders of 33 steps
-#: (``dt 2^(-k/8)``) of ten cases with square-root points, 10.5, rounded up (issue 21's
-#: case and the draws with such points of three seeds; ``docs/numerics.md``); the check
-#: on fresh draws is ``benchmarks/tolerance_check.py``.
-SQUARE_ROOT_SAFETY = 12.0
 
 
 class ToleranceWarning(UserWarning):
@@ -166,8 +152,8 @@ class ErrorEstimate:
         Why the estimate may not be reliable (empty when it is).
     square_root_points : int
         The run's torsional sticks that began while the bit slipped axially
-        (:func:`square_root_points`); when there are any, the estimate assumes the order
-        :data:`SQUARE_ROOT_ORDER`.
+        (:func:`square_root_points`), whose delayed images the kernel approached with
+        graded steps.
     """
 
     tol: float
@@ -271,12 +257,6 @@ def estimate(fine: SimulationResult, middle: SimulationResult, coarse: Simulatio
     scale = scales(params, duration)
     out, notes = {}, []
     roots = square_root_points(fine)
-    if roots:
-        notes.append(f"{roots} torsional stick(s) began while the bit slipped axially: the "
-                     "delayed term has square-root points, where the error falls only as "
-                     f"dt^{SQUARE_ROOT_ORDER:g} and erratically; the estimate assumes the "
-                     f"order {SQUARE_ROOT_ORDER:g} with the safety factor "
-                     f"{SQUARE_ROOT_SAFETY:g} (docs/numerics.md)")
     worst, largest = None, 0.0
     assumed = 4.0       # the order assumed where the run at 4 dt cannot show one
     if fine.bounced != middle.bounced or fine.status != middle.status:
@@ -333,24 +313,11 @@ def estimate(fine: SimulationResult, middle: SimulationResult, coarse: Simulatio
             if abs(d1) / max(abs(a), floor) > tol:
                 notes.append(f"{name}: the runs at dt, 2 dt and 4 dt show no convergence "
                              "(chaos, or steps too coarse)")
-        if roots:
-            # the error of square-root points may dominate whatever the orders show
-            error = max(error, _square_root_error(d1, None if c is None else c - b))
         relative = error / max(abs(a), floor)
         out[name] = QuantityEstimate(a, error, relative, order)
         if relative > largest:
             worst, largest = name, relative
     return ErrorEstimate(tol, fine.dt, largest, worst, out, attempts, "; ".join(notes), roots)
-
-
-def _square_root_error(d1: float, d2: float | None) -> float:
-    """The error at the order :data:`SQUARE_ROOT_ORDER` from the differences ``d1`` (of the
-    runs at dt and 2 dt) and ``d2`` (2 dt and 4 dt; None: not usable): each alone can
-    nearly vanish where the error is erratic, the larger of the two (``d2`` brought to
-    the step of ``d1``) seldom does."""
-    ratio = 2.0 ** SQUARE_ROOT_ORDER
-    d = abs(d1) if d2 is None else max(abs(d1), abs(d2) / ratio)
-    return SQUARE_ROOT_SAFETY * d / (ratio - 1.0)
 
 
 # -- the companions: on a second thread when it helps ----------------------------------

@@ -11,7 +11,8 @@ the capacity the driver allows (``max_events``).
 import numpy as np
 
 from .._jit import njit, njit_inline
-from .layout import I_COUNT0, I_EV_MAX, I_EVENTS, I_NEV, I_NREC, MAX_SWITCHES_PER_STEP
+from .layout import (I_COUNT0, I_EV_MAX, I_EVENTS, I_NEV, I_NREC, MAX_GRADED_PER_STEP,
+                     MAX_SWITCHES_PER_STEP)
 from .systems import sample
 
 __all__ = ["short_of_room", "record", "add_event", "store_event", "bp_push",
@@ -22,8 +23,9 @@ __all__ = ["short_of_room", "record", "add_event", "store_event", "bp_push",
 
 #: Rows of each buffer one grid step can fill at most (every switch of a step, up to
 #: MAX_SWITCHES_PER_STEP, adds an anchor, a breakpoint and an event; a torsional stick and
-#: its end add one more anchor each).
-RESERVE_ANCHORS = 4 * MAX_SWITCHES_PER_STEP + 8
+#: its end add one more anchor each; each graded sub-step, up to MAX_GRADED_PER_STEP, one
+#: anchor).
+RESERVE_ANCHORS = 4 * MAX_SWITCHES_PER_STEP + 8 + MAX_GRADED_PER_STEP
 RESERVE_BREAKPOINTS = 2 * MAX_SWITCHES_PER_STEP + 4
 RESERVE_EVENTS = 2 * MAX_SWITCHES_PER_STEP + 4
 RESERVE_SAMPLES = 2

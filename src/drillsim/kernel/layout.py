@@ -118,8 +118,14 @@ TOP_DRIVE_SLOTS = (P_J, P_KP, P_KI, P_KT, P_TLIM, P_SCHEDULE)
 # -- float scalars fs ----------------------------------------------------------------------
 F_U, F_DU, F_PHI, F_DPHI, F_Q2, F_QG, F_QD, F_QP, F_X0, F_X1, F_X2, F_X3, F_T, F_GRID0, F_DT, \
     F_TEND, F_THETA_STOP, F_TEXIT, F_ND, F_TBOUNCE, F_T_AXIAL_STICK, F_T_TORSIONAL_STICK, F_SIDE, \
-    F_DPHI_MIN, F_DPHI_MAX, F_W_MIN, F_W_MAX = range(27)
-NF = 27
+    F_DPHI_MIN, F_DPHI_MAX, F_W_MIN, F_W_MAX, F_ROOT0, F_ROOT1, F_ROOT2, F_ROOT3, F_ROOT_NEXT \
+    = range(32)
+NF = 32
+#: ``F_ROOT0..F_ROOT3``: the keys of the last four torsional sticks entered while the bit
+#: moved axially (a ring, ``F_ROOT_NEXT`` the next slot to write; NaN: empty).  The delay
+#: brings each back as a square-root point of the delayed state, which the loop approaches
+#: with graded steps (:func:`~drillsim.kernel.loop.graded_step`)
+N_ROOTS = 4
 #: ``F_W_MIN``, ``F_W_MAX``: the extremes over a segment of the quantity the system watches
 #: (:func:`~drillsim.kernel.systems.watched`: the top drive's surface torque)
 #: Length of the state ``y = (u, u', phi, phi', Q2, Qg, Qd, Qp, x0, x1, x2, x3)``, kept in
@@ -153,6 +159,9 @@ NR_TOP_DRIVE = 15
 
 #: more switches than this within one grid step is reported as chattering
 MAX_SWITCHES_PER_STEP = 64
+#: at most this many graded sub-steps towards a square-root point within one grid step
+#: (:func:`~drillsim.kernel.loop.graded_step`; about ``dt**-0.7 / 0.3`` are needed)
+MAX_GRADED_PER_STEP = 512
 
 
 def record_rows(model):

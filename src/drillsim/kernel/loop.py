@@ -22,15 +22,17 @@ from .. import history as hb
 from .._jit import njit, njit_inline
 from .buffers import add_event, bp_next, bp_pop_passed, bp_push, record, short_of_room
 from .crossing import any_crossed, event_values, first_crossing, observe_thresholds
-from .layout import (AXIAL_STICK, EV_ANGLE_STOP, EV_BOUNCE, EV_BREAKPOINT, EV_CUTOFF, EV_THRESHOLD,
-                     EV_TORSIONAL_SLIP, EV_TORSIONAL_STICK, event_tol, F_DPHI, F_DPHI_MAX,
-                     F_DPHI_MIN, F_DT, F_DU, F_GRID0, F_ND, F_PHI, F_Q2, F_QD, F_QG, F_QP, F_SIDE,
-                     F_T, F_W_MAX, F_W_MIN, F_X0, F_X1, F_X2, F_X3, F_T_AXIAL_STICK, F_T_TORSIONAL_STICK, F_TBOUNCE, F_TEND, F_TEXIT,
-                     F_THETA_STOP, F_U, FAIL_HISTORY, FAIL_NONFINITE, FAIL_ZENO, FINISHED,
-                     I_BREAKPOINTS, I_BUDGET, I_COUNT0, I_GROW, I_K, I_LOCATE_ITERS, I_MODE, I_NREC,
-                     I_RECORD_EVERY, I_RHS, I_STATUS, I_STEPS, I_STOP_MASK, I_SWITCHES,
-                     MAX_SWITCHES_PER_STEP, MODE_UNSET, P_OMEGA0, P_V0, R_T, RUNNING,
-                     SLOT_THRESHOLD, STOPPED, TORSIONAL_STICK)
+from .layout import (AXIAL_STICK, EV_ANGLE_STOP, EV_BOUNCE, EV_BREAKPOINT, EV_CUTOFF,
+                     EV_THRESHOLD, EV_TORSIONAL_SLIP, EV_TORSIONAL_STICK, FAIL_HISTORY,
+                     FAIL_NONFINITE, FAIL_ZENO, FINISHED, F_DPHI, F_DPHI_MAX, F_DPHI_MIN, F_DT,
+                     F_DU, F_GRID0, F_ND, F_PHI, F_Q2, F_QD, F_QG, F_QP, F_ROOT0, F_ROOT1,
+                     F_ROOT2, F_ROOT3, F_ROOT_NEXT, F_SIDE, F_T, F_TBOUNCE, F_TEND, F_TEXIT,
+                     F_THETA_STOP, F_T_AXIAL_STICK, F_T_TORSIONAL_STICK, F_U, F_W_MAX, F_W_MIN,
+                     F_X0, F_X1, F_X2, F_X3, I_BREAKPOINTS, I_BUDGET, I_COUNT0, I_GROW, I_K,
+                     I_LOCATE_ITERS, I_MODE, I_NREC, I_RECORD_EVERY, I_RHS, I_STATUS, I_STEPS,
+                     I_STOP_MASK, I_SWITCHES, MAX_GRADED_PER_STEP, MAX_SWITCHES_PER_STEP,
+                     MODE_UNSET, N_ROOTS, P_OMEGA0, P_V0, RUNNING, R_T, SLOT_THRESHOLD, STOPPED,
+                     TORSIONAL_STICK, event_tol)
 from .stepper import rk4
 from .switching import initial_mode, switch_rule
 from .thresholds import arm, cross, jumps, nearest, stick_crossing
@@ -38,7 +40,14 @@ from .systems import (delay_key, delayed_lookup, exact_stick, history_key, initi
                       keeps_history, stick_entry, stick_exit_mode, stick_exit_time, stick_motion,
                       switch_key, theta_of, watched)
 
-__all__ = ["run"]
+__all__ = ["run", "graded_step", "GRADE_ZONE", "GRADE_POWER", "GRADE_FLOOR"]
+
+#: The graded steps towards a square-root point (:func:`graded_step`): within
+#: ``GRADE_ZONE`` time units of it a step is at most ``dt (distance / GRADE_ZONE) **
+#: GRADE_POWER``, and never shorter than ``GRADE_FLOOR dt``
+GRADE_ZONE = 1.0
+GRADE_POWER = 0.7
+GRADE_FLOOR = 1.0 / 1024.0
 
 
 @njit_inline
@@ -50,6 +59,41 @@ def grid_target(grid0, k, dt, t_end):
         on_grid = t_target <= t_end
         t_target = t_end
     return t_target, on_grid
+
+
+@njit_inline
+def graded_step(p, tab, fs, t, y, bp_key, h, room):
+    """``(h, graded)``: the step towards the next past switch, shortened near a square root.
+
+    A torsional stick entered while the bit moved axially sets ``X' = 0`` at an instant
+    where ``Theta' = 0`` too, so one blade spacing later the delayed time, as a function
+    of the bit's angle, has a square-root point there, and ``u(tau - tau_n)`` with it.
+    Cutting the step at it (the breakpoint slot) is not enough: the steps before it see
+    the singular derivative and the scheme drops to order about 2.  When the next past
+    switch is such a point (its key in the ring ``F_ROOT*``), and it is less than
+    ``GRADE_ZONE`` away in time (its angle distance over the bit speed), the step is at
+    most ``dt (d / GRADE_ZONE) ** GRADE_POWER`` (at least ``GRADE_FLOOR dt``): graded
+    steps that restore order 4 (``docs/numerics.md``).  Not once the grid step has taken
+    ``MAX_GRADED_PER_STEP`` of them (``room`` False: the buffers hold no more).
+    """
+    if bp_key != bp_key:
+        return h, False
+    if not (bp_key == fs[F_ROOT0] or bp_key == fs[F_ROOT1] or bp_key == fs[F_ROOT2]
+            or bp_key == fs[F_ROOT3]):
+        return h, False
+    rate = p[P_OMEGA0] + y[3]
+    if not rate > 0.0 or not room:
+        return h, False
+    distance = (bp_key - delay_key(p, tab, t, y[2])) / rate
+    if not 0.0 < distance < GRADE_ZONE:
+        return h, False
+    dt = fs[F_DT]
+    hg = dt * (distance / GRADE_ZONE) ** GRADE_POWER
+    if hg < GRADE_FLOOR * dt:
+        hg = GRADE_FLOOR * dt
+    if hg < h:
+        return hg, True
+    return h, False
 
 
 @njit_inline
@@ -135,6 +179,11 @@ def apply_switch(p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, th, slot, mode,
         fs[F_TBOUNCE] = t
     elif code == EV_TORSIONAL_STICK:
         # (2.17)-(2.18): the bit stops turning and, where it moves axially, axially
+        if mode != AXIAL_STICK and keeps_history(p):
+            # X' set to 0 at Theta' = 0: a square-root point of the delayed state later
+            ring = int(fs[F_ROOT_NEXT])
+            fs[F_ROOT0 + ring] = switch_key(p, t, y[2])
+            fs[F_ROOT_NEXT] = float((ring + 1) % N_ROOTS)
         y = stick_entry(p, y)
         push_anchor(p, H, hidx, t, y)
         fs[F_TEXIT] = stick_exit_time(p, tab, t, y, nD)
@@ -181,6 +230,7 @@ def advance_to_grid(p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, th, t, y, mo
     theta_stop = fs[F_THETA_STOP]
     status = RUNNING
     switches = 0
+    substeps = 0
     while True:
         if mode == TORSIONAL_STICK and (exact_stick(p) or fs[F_TEXIT] <= t):
             if th.shape[0] > 0:
@@ -214,8 +264,11 @@ def advance_to_grid(p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, th, t, y, mo
                 continue
             break
 
-        h = t_target - t
-        targets = (bp_next(BP, bidx), theta_stop, side, th)
+        bp_key = bp_next(BP, bidx)
+        h, graded = graded_step(p, tab, fs, t, y, bp_key, t_target - t,
+                                substeps < MAX_GRADED_PER_STEP)
+        t_step = t + h if graded else t_target
+        targets = (bp_key, theta_stop, side, th)
         ev0 = event_values(mode, p, tab, t, y, nD, targets)
         ok, nD1, s1, y1 = rk4(H, hidx, p, tab, mode, t, y, nD, h)
         iss[I_RHS] += 4
@@ -233,10 +286,10 @@ def advance_to_grid(p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, th, t, y, mo
                 status = FAIL_HISTORY
                 break
         if slot < 0:
-            t_new, y_new, nD_new, s_new = t_target, y1, nD1, s1   # a plain step to the grid
+            t_new, y_new, nD_new, s_new = t_step, y1, nD1, s1   # a plain step (to the grid)
         else:
             # a switch inside the step: advance to it, switch, go on in the new mode
-            t_new = t_target if theta >= 1.0 else t + theta * h
+            t_new = t_step if theta >= 1.0 else t + theta * h
             y_new, nD_new, s_new = y_cut, nD_cut, s_cut
         if th.shape[0] > 0:
             # before the commit trims the history the piece's sub-steps read
@@ -254,6 +307,9 @@ def advance_to_grid(p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, th, t, y, mo
             status = FAIL_NONFINITE
             break
         if slot < 0:
+            if graded:
+                substeps += 1
+                continue      # a graded sub-step: the grid point is still ahead
             break
         switches += 1
         mode, status, y, side = apply_switch(
@@ -297,6 +353,7 @@ def run(p, tab, fs, iss, H, hidx, BP, bidx, rec, ev_t, ev_k, th):
         iss[I_STATUS] = FAIL_HISTORY
         return
     if mode == MODE_UNSET:
+        fs[F_ROOT0] = fs[F_ROOT1] = fs[F_ROOT2] = fs[F_ROOT3] = np.nan
         mode, y, t_exit = initial_mode(p, tab, t, y, nD)
         fs[F_TEXIT] = t_exit
         fs[F_ND] = nD
