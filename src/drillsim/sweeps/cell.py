@@ -15,6 +15,7 @@ import math
 
 import numpy as np
 
+from ..control.top_drive import TopDrive
 from ..events import Status
 from ..model import simulate
 from ..params import Params
@@ -59,6 +60,11 @@ FIELDS = {
     "mean_dphi": ("f8", NAN, "<phi'> over the window (the bit's mean speed is omega0 + it)"),
     "min_dphi": ("f8", NAN, "least phi' over the window (bit speed omega0 + phi')"),
     "max_dphi": ("f8", NAN, "largest phi' over the window"),
+    "min_surface_torque": ("f8", NAN, "with a controlled top drive: the least surface torque "
+                                      "C (Theta_top - Theta_bit) over the window, in units of C "
+                                      "(docs/control.md); NaN with the paper's drive"),
+    "max_surface_torque": ("f8", NAN, "with a controlled top drive: the largest surface torque "
+                                      "over the window; NaN with the paper's drive"),
     "error_estimate": ("f8", NAN, "with a tolerance: the largest relative error estimate of the "
                                   "window's values (drillsim.accuracy); NaN at a fixed step"),
     "error": ("U", "", "why the cell failed (the integrator's message, or the exception the "
@@ -70,8 +76,10 @@ TEXT_FIELDS = tuple(name for name, (dtype, _, _) in FIELDS.items() if dtype == "
 
 _AVERAGED = ("std_dphi", "mean_lambda_n_g", "axial_stick_fraction", "torsional_stick_fraction",
              "mean_axial_speed", "mean_weight_on_bit", "mean_torque_on_bit", "mean_rotary_power")
-#: Extremes of phi' over the window: the least of the segments' minima, the largest of their maxima.
-_EXTREMES = (("min_dphi", min), ("max_dphi", max))
+#: Extremes over the window: the least of the segments' minima, the largest of their maxima
+#: (the surface torque's only with a controlled top drive).
+_EXTREMES = (("min_dphi", min), ("max_dphi", max), ("min_surface_torque", min),
+             ("max_surface_torque", max))
 
 
 def empty_columns(n: int) -> dict:
@@ -103,8 +111,9 @@ def failed_record(dt: float, message: str) -> dict:
 def _combine(summaries, angles):
     """The window's figures from its consecutive run segments.
 
-    Time averages are weighted by the segments' durations, the extremes of ``phi'`` are
-    the extremes of the segments' extremes, and ``mean_dphi`` is the angle ``phi``
+    Time averages are weighted by the segments' durations, the extremes of ``phi'`` (and
+    of the surface torque, where the segments have it) are the extremes of the segments'
+    extremes, and ``mean_dphi`` is the angle ``phi``
     gained over the segments divided by their total duration.  ``angles`` holds
     ``(phi at the start, phi at the end)`` of each segment.
     """
@@ -120,17 +129,20 @@ def _combine(summaries, angles):
         for key in _AVERAGED:
             acc[key] += s[key] * T
         for key in extremes:
-            extremes[key].append(s[key])
+            if s.get(key) is not None:
+                extremes[key].append(s[key])
     if total <= 0:
         return dict.fromkeys(_AVERAGED + tuple(extremes) + ("mean_dphi",), NAN)
     out = {key: value / total for key, value in acc.items()}
-    out.update({key: float(pick(extremes[key])) for key, pick in _EXTREMES})
+    out.update({key: float(pick(extremes[key])) if extremes[key] else NAN
+                for key, pick in _EXTREMES})
     out["mean_dphi"] = gained / total
     return out
 
 
 def run_cell(params: Params, dt: float | None, revolutions: float, transient: float,
-             dphi0: float | None = None, tol: float | None = None) -> dict:
+             dphi0: float | None = None, tol: float | None = None,
+             top_drive: TopDrive | None = None) -> dict:
     """Simulate and classify one cell.
 
     Parameters
@@ -150,6 +162,9 @@ def run_cell(params: Params, dt: float | None, revolutions: float, transient: fl
         Instead of ``dt``: the step is chosen for this tolerance over the first segment
         (:mod:`drillsim.accuracy`), the companion runs follow the whole cell, and
         ``error_estimate`` is the largest estimate of the window's segments.
+    top_drive : drillsim.TopDrive, optional
+        The drive at the top of the string (:func:`drillsim.simulate`); with a controlled
+        one the record holds the surface torque's extremes over the window.
 
     Returns
     -------
@@ -181,7 +196,8 @@ def run_cell(params: Params, dt: float | None, revolutions: float, transient: fl
     run = None
     estimates = []
     for revs in segments:
-        run = (simulate(params, dt=dt, tol=tol, revolutions=revs, record_every=0, dphi0=dphi0)
+        run = (simulate(params, dt=dt, tol=tol, revolutions=revs, record_every=0, dphi0=dphi0,
+                        top_drive=top_drive)
                if run is None
                else run.continue_to(revolutions=revs, record_every=0))
         dt = run.dt

@@ -26,13 +26,15 @@ import numpy as np
 from .. import _validation as V
 from .._version import __version__
 from ..accuracy import initial_step
+from ..control.top_drive import TopDrive
 from ..driver import check_first_attempt, step_value, tolerance_steps
 from ..integrator import DEFAULT_TIME_LIMIT, check_duration, run_span
 from ..params import Params
 from .cell import (FIELDS, MAP_STRETCHED_STEP, empty_columns, failed_record, finish_columns,
                    map_dt, run_cell)
 from .classify import RMS_TOLERANCE
-from .grid import START_DIM, default_chunk_size, estimated_cost, make_chunks, make_grid
+from .grid import (START_DIM, default_chunk_size, describe_top_drive, estimated_cost,
+                   make_chunks, make_grid, top_drive_from)
 from .result import SweepResult
 from .store import Store, arguments_key
 
@@ -42,6 +44,11 @@ __all__ = ["sweep", "SerialExecutor", "SweepProgress", "default_workers", "pool_
 RULES_VERSION = 1
 #: The largest grid :func:`sweep` accepts unless ``max_cells`` is raised.
 DEFAULT_MAX_CELLS = 10 ** 6
+#: With a controlled top drive, the map's default step is at most this share of the drive's
+#: RK4 stability limit (:meth:`drillsim.TopDrive.stability_limit`): at half of it the
+#: scheme still damps the top's fastest motion (its factor per step 0.28 against the exact
+#: 0.25 for a real eigenvalue), where at the limit itself it would barely damp it.
+MAP_TOP_DRIVE_SHARE = 0.5
 #: Rough memory of one cell during a sweep's set-up and in its result (its parameters,
 #: its step, its records), for the message of a grid refused by ``max_cells``.
 SETUP_BYTES_PER_CELL = 1000
@@ -148,18 +155,21 @@ def _exit_with_driver(alive):
 
 
 def _run_chunk(cells, revolutions, transient, tol=None):
-    """Worker entry point: simulate the cells ``[(params dict, dt, dphi0), ...]`` of one chunk.
+    """Worker entry point: simulate the cells ``[(params dict, dt, dphi0, top drive), ...]``
+    of one chunk.
 
-    With ``tol`` the cells' ``dt`` are None and each cell chooses its step.
+    With ``tol`` the cells' ``dt`` are None and each cell chooses its step.  A cell's top
+    drive is the dict of :func:`~drillsim.sweeps.grid.describe_top_drive`, or None.
 
     A cell that raises is recorded as ``failed`` with the exception's text, and the
     chunk goes on with the next cell (on every executor: this runs in the worker).
     """
     columns = empty_columns(len(cells))
     accuracy = {} if tol is None else {"tol": tol}
-    for i, (values, dt, dphi0) in enumerate(cells):
+    for i, (values, dt, dphi0, drive) in enumerate(cells):
         try:
-            rec = run_cell(Params(**values), dt, revolutions, transient, dphi0=dphi0, **accuracy)
+            rec = run_cell(Params(**values), dt, revolutions, transient, dphi0=dphi0,
+                           top_drive=top_drive_from(drive), **accuracy)
         except Exception as exc:  # noqa: BLE001 - recorded in the cell, the sweep goes on
             rec = failed_record(math.nan if dt is None else dt, f"{type(exc).__name__}: {exc}")
         for name, value in rec.items():
@@ -170,7 +180,7 @@ def _run_chunk(cells, revolutions, transient, tol=None):
 def _failed_chunk(cells, exc):
     """The records of a chunk whose work itself failed (a worker lost, an executor error)."""
     columns = empty_columns(len(cells))
-    for i, (_, dt, _) in enumerate(cells):
+    for i, (_, dt, _, _) in enumerate(cells):
         rec = failed_record(math.nan if dt is None else dt,
                             f"the chunk's work failed: {type(exc).__name__}: {exc}")
         for name, value in rec.items():
@@ -178,12 +188,13 @@ def _failed_chunk(cells, exc):
     return finish_columns(columns)
 
 
-def _cell_dts(grid, params, dt, tol, revolutions, transient):
+def _cell_dts(grid, params, drives, dt, tol, revolutions, transient):
     """The step of every parameter cell, validated as :func:`~drillsim.simulate` validates
     it, before any work.
 
     Each step passes :func:`~drillsim.driver.step_value` (``0 < dt < tau_n0 / 4`` and
-    within the stability limit), and the longest run of a drilling cell (its transient
+    within the stability limit) and, with a controlled top drive, is within the drive's
+    stability limit (the map default: :data:`MAP_TOP_DRIVE_SHARE` of it at most), and the longest run of a drilling cell (its transient
     or half its window, :func:`~drillsim.sweeps.cell.run_cell`) passes simulate's duration
     guard at its default ``time_limit``.  With ``tol``, the step is the first one the
     tolerance search would try.  A callable ``dt`` is called once per cell; what it
@@ -191,18 +202,23 @@ def _cell_dts(grid, params, dt, tol, revolutions, transient):
     """
     longest = max(transient, 0.5 * (revolutions - transient))
     out = np.empty(len(params))
-    for flat, p in enumerate(params):
+    for flat, (p, drive) in enumerate(zip(params, drives)):
+        limit = math.inf if drive is None else drive.stability_limit()
         if tol is not None:
-            value = tolerance_steps(p, tol, initial_step)[0]
+            value = tolerance_steps(p, tol, initial_step, limit)[0]
         elif dt is None:
-            value = map_dt(p)
+            value = min(map_dt(p), MAP_TOP_DRIVE_SHARE * limit)
         elif callable(dt):
             value = dt(p)
         else:
             value = dt
-        cell = f"the cell {grid.cell_values(flat)}"
+        cell = f"the cell {grid.cell_values(flat * max(1, len(grid.starts)))}"
         try:
             value = step_value(p, value)
+            if value > limit:
+                raise ValueError(f"dt = {value!r} is beyond the stability limit of the top "
+                                 f"drive's controller: RK4 needs dt <= {limit:.6g} here "
+                                 "(docs/control.md)")
         except ValueError as exc:
             raise ValueError(f"{exc} ({cell})") from None
         try:
@@ -217,12 +233,15 @@ def _cell_dts(grid, params, dt, tol, revolutions, transient):
     return out
 
 
-def _dt_description(dt, dts):
+def _dt_description(dt, dts, top_drive=None):
     import hashlib
 
     digest = hashlib.sha256(np.ascontiguousarray(dts).tobytes()).hexdigest()
     if dt is None:
-        rule = f"map default: min({MAP_STRETCHED_STEP} / sqrt(n psi), tau_n0 / 20)"
+        rule = f"map default: min({MAP_STRETCHED_STEP} / sqrt(n psi), tau_n0 / 20"
+        if top_drive is not None and not top_drive.is_stiff:
+            rule += f", {MAP_TOP_DRIVE_SHARE:g} x the top drive's stability limit"
+        rule += ")"
     elif callable(dt):
         rule = f"callable {getattr(dt, '__qualname__', repr(dt))}"
     else:
@@ -317,7 +336,7 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
           progress: bool | Callable[[SweepProgress], object] = True,
           store: str | os.PathLike | None = None, starts: dict | None = None,
           tol: float | None = None, max_cells: int = DEFAULT_MAX_CELLS,
-          **axes) -> SweepResult:
+          top_drive: TopDrive | None = None, **axes) -> SweepResult:
     """Run the full model on every cell of a parameter grid and classify each cell.
 
     Parameters
@@ -326,8 +345,10 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
         Values of the parameters that are not swept (its :attr:`~Params.scales`
         are carried to the result).
     **axes : sequence of float
-        One or more of ``n, psi, beta, lam, W0, omega0`` with the values to sweep;
-        the grid is their Cartesian product, in the order given.
+        One or more of ``n, psi, beta, lam, W0, omega0`` with the values to sweep, and
+        with a controlled ``top_drive`` its groups ``inertia, kp, ki, kt, torque_limit``
+        (a ``(kp, ki)`` map at one operating point); the grid is their Cartesian product,
+        in the order given.
     revolutions : float
         Bit revolutions simulated per cell (the paper's maps: 300).
     transient : float, optional
@@ -377,6 +398,17 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
         the bit at rest), a finite number ``>= -1``.  Without ``starts`` every cell
         runs from the default start and the result has no start dimension.
 
+    top_drive : drillsim.TopDrive, optional
+        The drive of every cell (``docs/control.md``; default the paper's stiff drive).
+        The groups on the axes replace its own
+        (:func:`~drillsim.sweeps.grid.drive_with`: a soft-torque tuning swept over
+        ``inertia`` is tuned again for each).  The records then hold the surface torque's
+        extremes ``min_surface_torque`` and ``max_surface_torque`` (NaN without a
+        controlled drive), the result's ``top_drive`` and ``attrs["top_drive"]`` the
+        drive (:func:`~drillsim.sweeps.grid.describe_top_drive`).  The map's default step
+        is at most :data:`MAP_TOP_DRIVE_SHARE` of the drive's stability limit; a given
+        ``dt`` beyond the limit is refused.  A set-point schedule ``omega_ref`` is refused
+        (the cells run on revolutions).
     max_cells : int
         The largest grid accepted (default one million cells, a 1000 x 1000 map); a
         larger one is refused before its set-up (which alone needs about 1 kB of
@@ -403,7 +435,7 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
     """
     _check_not_bootstrapping()
     max_cells = V.integer("max_cells", max_cells, ge=1)
-    grid = make_grid(base_params, axes, starts)
+    grid = make_grid(base_params, axes, starts, top_drive)
     if grid.size > max_cells:
         raise ValueError(f"the grid has {grid.size:.4g} cells ({' x '.join(map(str, grid.shape))})"
                          f", more than max_cells = {max_cells:g}; its set-up alone would need "
@@ -492,20 +524,23 @@ def _checked_executor(executor, workers):
 
 
 def _cells(grid, run, dt):
-    """Every cell's work ``(params dict, dt, dphi0)``, its estimated cost, and the steps.
+    """Every cell's work ``(params dict, dt, dphi0, top drive)``, its estimated cost, and
+    the steps.
 
     The steps are validated for every parameter point (:func:`_cell_dts`) before any work.
     """
     n_params = int(np.prod(grid.param_shape, dtype=np.int64))
-    params = [grid.cell_params(flat * max(1, len(grid.starts))) for flat in range(n_params)]
-    param_dts = _cell_dts(grid, params, dt, run.tol, run.revolutions, run.transient)
     per_point = max(1, len(grid.starts))
+    params = [grid.cell_params(flat * per_point) for flat in range(n_params)]
+    drives = [grid.cell_top_drive(flat * per_point) for flat in range(n_params)]
+    param_dts = _cell_dts(grid, params, drives, dt, run.tol, run.revolutions, run.transient)
     cells, costs = [], np.empty(grid.size)
     for flat in range(grid.size):
         p, d = params[flat // per_point], float(param_dts[flat // per_point])
         kick = grid.cell_kick(flat)
         cells.append((p.as_dict(scales=False), None if run.tol is not None else d,
-                      None if kick is None else kick * p.omega0))
+                      None if kick is None else kick * p.omega0,
+                      describe_top_drive(drives[flat // per_point])))
         # with a tolerance: the first step it would try, and three runs (dt, 2 dt, 4 dt)
         costs[flat] = (estimated_cost(p, d, run.revolutions) if run.tol is None else
                        1.75 * estimated_cost(p, initial_step(p, run.tol), run.revolutions))
@@ -521,13 +556,15 @@ def _store_arguments(grid, run, dt, param_dts):
         "revolutions": run.revolutions,
         "transient": run.transient,
         "dt": ({"rule": f"tol = {run.tol!r}"} if run.tol is not None
-               else _dt_description(dt, param_dts)),
+               else _dt_description(dt, param_dts, grid.top_drive)),
         "chunk_size": run.chunk_size,
         "classification": {"rules_version": RULES_VERSION, "rms_tolerance": RMS_TOLERANCE},
         "fields": list(FIELDS),
     }
     if grid.starts:
         arguments["starts"] = [[name, kick] for name, kick in grid.starts]
+    if grid.top_drive is not None:
+        arguments["top_drive"] = describe_top_drive(grid.top_drive)
     return arguments
 
 
@@ -554,13 +591,14 @@ def _assemble(grid, run, columns, arguments, stats):
     columns = finish_columns(columns)
     dims = grid.dims + ((START_DIM,) if grid.starts else ())
     coords = list(grid.coords) + ([[name for name, _ in grid.starts]] if grid.starts else [])
+    attrs = {"revolutions": run.revolutions, "transient": run.transient,
+             "chunk_size": run.chunk_size, "key": arguments_key(arguments),
+             "drillsim_version": __version__, "dt": arguments["dt"]["rule"]}
+    if grid.top_drive is not None:
+        attrs["top_drive"] = arguments["top_drive"]
     return SweepResult(grid.base, dims, coords,
                        {name: values.reshape(grid.shape) for name, values in columns.items()},
-                       attrs={"revolutions": run.revolutions, "transient": run.transient,
-                              "chunk_size": run.chunk_size, "key": arguments_key(arguments),
-                              "drillsim_version": __version__,
-                              "dt": arguments["dt"]["rule"]},
-                       stats=stats, starts=dict(grid.starts) if grid.starts else None)
+                       attrs=attrs, stats=stats, starts=dict(grid.starts) if grid.starts else None)
 
 
 def _compute(todo, cells, revolutions, transient, tol, executor, workers, st, columns,

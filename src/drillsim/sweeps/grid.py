@@ -1,8 +1,9 @@
 """The grid of a parameter study: its axes, its cells and how they are batched.
 
 A grid is the Cartesian product of one or more axes, each a parameter of
-:class:`~drillsim.params.Params` with a list of values, and optionally of a
-*start* axis: named initial conditions, each the initial kick ``dphi0 / omega0``
+:class:`~drillsim.params.Params` or, with a controlled top drive, one of its groups
+(:data:`TOP_DRIVE_AXES`: a ``(kp, ki)`` map, ``docs/control.md``) with a list of values,
+and optionally of a *start* axis: named initial conditions, each the initial kick ``dphi0 / omega0``
 (see :func:`make_starts`).  Cells are numbered in C order (the last axis, the
 start axis when there is one, varies fastest), and batched into *chunks* of
 consecutive cells; a chunk is the unit of work sent to an executor and the
@@ -19,13 +20,17 @@ import math
 import numpy as np
 
 from .. import _validation as V
+from ..control.top_drive import TopDrive
 from ..params import Params
 
-__all__ = ["PARAM_NAMES", "START_DIM", "Grid", "Chunk", "make_grid",
-           "make_starts", "default_chunk_size", "make_chunks", "estimated_cost"]
+__all__ = ["PARAM_NAMES", "TOP_DRIVE_AXES", "START_DIM", "Grid", "Chunk", "make_grid",
+           "make_starts", "drive_with", "describe_top_drive", "top_drive_from", "default_chunk_size", "make_chunks", "estimated_cost"]
 
 #: The parameters a grid may vary (the six groups of :class:`Params`).
 PARAM_NAMES = ("n", "psi", "beta", "lam", "W0", "omega0")
+#: The top drive's groups a grid may vary (:class:`drillsim.TopDrive`), with a controlled
+#: ``top_drive=`` only.
+TOP_DRIVE_AXES = ("inertia", "kp", "ki", "kt", "torque_limit")
 
 #: Name of the start axis of a grid with ``starts``.
 START_DIM = "start"
@@ -46,12 +51,18 @@ class Grid:
         Names of the varied parameters, in the order given.
     coords : tuple of ndarray
         Values of each axis (float64; ``n`` holds integers stored as floats).
+    starts : tuple of (str, float)
+        The named initial kicks (:func:`make_starts`); empty without a start axis.
+    top_drive : drillsim.TopDrive or None
+        The drive of every cell, its groups on the axes of :data:`TOP_DRIVE_AXES`
+        replaced by the cell's values (:func:`drive_with`); None: the paper's drive.
     """
 
     base: Params
     dims: tuple
     coords: tuple
     starts: tuple = ()
+    top_drive: TopDrive | None = None
 
     @property
     def param_shape(self) -> tuple:
@@ -81,7 +92,13 @@ class Grid:
 
     def cell_params(self, flat: int) -> Params:
         """The full :class:`Params` of cell ``flat``."""
-        return self.base.replace(**self.cell_values(flat))
+        return self.base.replace(**{k: v for k, v in self.cell_values(flat).items()
+                                    if k in PARAM_NAMES})
+
+    def cell_top_drive(self, flat: int) -> TopDrive | None:
+        """The top drive of cell ``flat`` (None: the paper's drive)."""
+        return drive_with(self.top_drive, {k: v for k, v in self.cell_values(flat).items()
+                                           if k in TOP_DRIVE_AXES})
 
     def cell_kick(self, flat: int) -> float | None:
         """The initial kick ``dphi0 / omega0`` of cell ``flat``; None without starts."""
@@ -141,32 +158,101 @@ def make_starts(starts: dict | None) -> tuple:
     return tuple(out)
 
 
-def make_grid(base_params: Params, axes: dict, starts: dict | None = None) -> Grid:
+def drive_with(top_drive: TopDrive | None, groups: dict) -> TopDrive | None:
+    """``top_drive`` with some of its groups (:data:`TOP_DRIVE_AXES`) replaced.
+
+    A soft-torque tuning whose inertia (or torque limit) changes is tuned again for the
+    new inertia (:meth:`drillsim.TopDrive.soft_torque`); one whose gains change becomes
+    a PI with those gains (:meth:`drillsim.TopDrive.replace`).
+    """
+    if not groups:
+        return top_drive
+    if top_drive.controller == "soft_torque" and set(groups) <= {"inertia", "torque_limit"}:
+        return TopDrive.soft_torque(groups.get("inertia", top_drive.inertia),
+                                    torque_limit=groups.get("torque_limit",
+                                                            top_drive.torque_limit))
+    return top_drive.replace(**groups)
+
+
+def describe_top_drive(top_drive: TopDrive | None) -> dict | None:
+    """A top drive's groups as a dict of numbers and its controller's name (None: none).
+
+    What a store's key, a result's ``attrs["top_drive"]`` and its netCDF attribute hold
+    (JSON: an infinite ``torque_limit``, none, is None, and the stiff drive's infinite
+    ``kp`` too); :func:`top_drive_from` reads it back (a set-point schedule, which a
+    sweep refuses, is not described).
+    """
+    if top_drive is None:
+        return None
+    return {"controller": top_drive.controller,
+            **{name: (float(getattr(top_drive, name)) if math.isfinite(getattr(top_drive, name))
+                      else None) for name in TOP_DRIVE_AXES}}
+
+
+def top_drive_from(description: dict | None) -> TopDrive | None:
+    """The :class:`~drillsim.TopDrive` of a :func:`describe_top_drive` dict (None: none)."""
+    if description is None:
+        return None
+    return TopDrive(**{k: (math.inf if v is None else v) for k, v in description.items()})
+
+
+def _checked_top_drive(top_drive, dims):
+    """``top_drive`` validated for a sweep whose axes are ``dims``."""
+    if top_drive is None:
+        gains = [d for d in dims if d in TOP_DRIVE_AXES]
+        if gains:
+            raise ValueError(f"{gains[0]}: the top drive's groups are swept with a controlled "
+                             "top_drive=, e.g. top_drive=drillsim.TopDrive.pi(5.0, kp=20.0, "
+                             "ki=5.0) or TopDrive.soft_torque(5.0)")
+        return None
+    V.instance("top_drive", top_drive, TopDrive, "a drillsim.TopDrive or None")
+    if top_drive.omega_ref is not None:
+        raise ValueError("top_drive: a sweep's cells run for a number of revolutions, so a "
+                         "set-point schedule omega_ref (tabulated over a finite t_end) cannot "
+                         "be swept; give a top drive without omega_ref")
+    if top_drive.is_stiff:
+        gains = [d for d in dims if d in TOP_DRIVE_AXES]
+        if gains:
+            raise ValueError(f"{gains[0]}: the stiff top drive has no gains or inertia to "
+                             "sweep; give a controlled top_drive=, e.g. "
+                             "drillsim.TopDrive.pi(5.0, kp=20.0, ki=5.0)")
+    return top_drive
+
+
+def make_grid(base_params: Params, axes: dict, starts: dict | None = None,
+              top_drive: TopDrive | None = None) -> Grid:
     """Validate ``axes`` (name -> values) against ``base_params`` and build the grid.
 
     Every cell's parameters are validated too (e.g. a negative ``lam``), so that
     an invalid grid fails before any work is done, with the parameter named.
-    ``starts`` adds the start axis (:func:`make_starts`).
+    ``starts`` adds the start axis (:func:`make_starts`); ``top_drive`` is every cell's
+    drive, whose groups (:data:`TOP_DRIVE_AXES`) may be axes too.
     """
     V.instance("base_params", base_params, Params, "a drillsim.Params")
+    valid = PARAM_NAMES + TOP_DRIVE_AXES
     if not axes:
         raise ValueError("give at least one parameter to sweep over, e.g. W0=[...], "
-                         f"among {', '.join(PARAM_NAMES)}")
+                         f"among {', '.join(valid)}")
     dims, coords = [], []
     for name, values in axes.items():
-        if name not in PARAM_NAMES:
+        if name not in valid:
             raise ValueError(f"unknown parameter {name!r} to sweep over; valid names: "
-                             f"{', '.join(PARAM_NAMES)}")
+                             f"{', '.join(PARAM_NAMES)} (and, with a controlled top_drive=, "
+                             f"{', '.join(TOP_DRIVE_AXES)})")
         coords.append(_axis(name, values))
         dims.append(name)
+    top_drive = _checked_top_drive(top_drive, dims)
     for name, axis in zip(dims, coords):    # each value valid (Params checks its range)
         for v in axis:
             try:
-                base_params.replace(**{name: int(v) if name == "n" else float(v)})
+                if name in TOP_DRIVE_AXES:
+                    drive_with(top_drive, {name: float(v)})
+                else:
+                    base_params.replace(**{name: int(v) if name == "n" else float(v)})
             except ValueError as exc:
                 raise ValueError(f"{name}: the axis value {v.item()!r} is invalid: {exc}") from None
     return Grid(base=base_params, dims=tuple(dims), coords=tuple(coords),
-                starts=make_starts(starts))
+                starts=make_starts(starts), top_drive=top_drive)
 
 
 def default_chunk_size(size: int) -> int:

@@ -12,10 +12,11 @@ import numpy as np
 
 from .. import _validation as V
 from .._display import html_table
+from ..control.top_drive import TopDrive
 from ..params import Params
 from .cell import FIELDS, STATUSES
 from .classify import AXIAL_REGIMES, TORSIONAL_REGIMES
-from .grid import START_DIM
+from .grid import START_DIM, TOP_DRIVE_AXES, describe_top_drive, drive_with, top_drive_from
 
 if TYPE_CHECKING:
     from collections.abc import Sequence
@@ -40,12 +41,14 @@ TORSIONAL_COLORS = {"none": "black", "stick_slip": "#d95f02", "quasi_limit_cycle
                     "stable": "#1b9e77", "growing": "#7570b3"}
 
 _LABELS = {"W0": r"$\mathcal{W}_o$", "lam": r"$\lambda$", "omega0": r"$\omega_o$",
-           "psi": r"$\psi$", "beta": r"$\beta$", "n": "$n$"}
+           "psi": r"$\psi$", "beta": r"$\beta$", "n": "$n$", "inertia": "$j = J/I$",
+           "kp": r"$k_p$", "ki": r"$k_i$", "kt": r"$k_t$", "torque_limit": r"$T_\mathrm{lim}$"}
 
 #: CF ``long_name`` of the swept parameters (the coordinates of :meth:`SweepResult.to_xarray`).
 _COORD_NAMES = {"n": "number of blades", "psi": "axial-torsional stiffness ratio psi",
                 "beta": "torque-force ratio beta of the bit", "lam": "bluntness lambda",
-                "W0": "nominal weight on bit W0", "omega0": "nominal rotary speed omega0"}
+                "W0": "nominal weight on bit W0", "omega0": "nominal rotary speed omega0",
+                **{name: TopDrive.QUANTITIES[name].long_name for name in TOP_DRIVE_AXES}}
 _REGIME_NAMES = {"axial_regime": "axial regime", "torsional_regime": "torsional regime",
                  "status": "status of the cell's last run"}
 
@@ -83,7 +86,8 @@ class SweepResult:
         (``result.std_dphi``, ``result.t_bounce``, ``result.error``, ...).
     attrs : dict
         ``revolutions``, ``transient``, ``chunk_size``, ``dt`` (the rule),
-        ``key`` (hash of the arguments), ``drillsim_version``.
+        ``key`` (hash of the arguments), ``drillsim_version``; ``top_drive`` for a
+        sweep with a ``top_drive=`` (:func:`~drillsim.sweeps.grid.describe_top_drive`).
     stats : dict
         How the result was obtained (wall time, cells computed / loaded); not
         part of the result's identity and not saved.
@@ -128,8 +132,33 @@ class SweepResult:
 
     @property
     def param_dims(self) -> tuple:
-        """The swept parameters (``dims`` without ``"start"``)."""
+        """The swept parameters (``dims`` without ``"start"``), the top drive's among them."""
         return tuple(d for d in self.dims if d != START_DIM)
+
+    @property
+    def top_drive(self) -> TopDrive | None:
+        """The sweep's top drive, as given to :func:`drillsim.sweep` (a cell's, its groups
+        on the axes replaced, is :meth:`top_drive_at`); None for a sweep without
+        ``top_drive=``."""
+        return top_drive_from(self.attrs.get("top_drive"))
+
+    def _index(self, index):
+        index = tuple(np.atleast_1d(index))
+        if START_DIM in self.dims and len(index) == len(self.dims) - 1:
+            index = index + (0,)
+        return np.unravel_index(np.ravel_multi_index(index, self.shape), self.shape)
+
+    def _swept_at(self, index, names):
+        out = {}
+        for d, i in zip(self.dims, self._index(index)):
+            if d in names:
+                v = float(self.coords[d][i])
+                out[d] = int(v) if d == "n" else v
+        return out
+
+    def top_drive_at(self, index: tuple) -> TopDrive | None:
+        """The top drive of the cell at the array index ``index`` (as :meth:`params_at`)."""
+        return drive_with(self.top_drive, self._swept_at(index, TOP_DRIVE_AXES))
 
     @property
     def axial_regime(self) -> np.ndarray:
@@ -149,17 +178,8 @@ class SweepResult:
         For a sweep with starts the index may include the start position (it does
         not change the parameters) or leave it out.
         """
-        index = tuple(np.atleast_1d(index))
-        if START_DIM in self.dims and len(index) == len(self.dims) - 1:
-            index = index + (0,)
-        index = np.unravel_index(np.ravel_multi_index(index, self.shape), self.shape)
-        changes = {}
-        for d, i in zip(self.dims, index):
-            if d == START_DIM:
-                continue
-            v = float(self.coords[d][i])
-            changes[d] = int(v) if d == "n" else v
-        return self.base.replace(**changes)
+        names = set(self.param_dims) - set(TOP_DRIVE_AXES)
+        return self.base.replace(**self._swept_at(index, names))
 
     def counts(self) -> dict:
         """Number of cells of each axial and torsional regime."""
@@ -179,8 +199,7 @@ class SweepResult:
         out = []
         for index in zip(*np.nonzero(failed)):
             index = tuple(int(i) for i in index)
-            p = self.params_at(index)
-            rec = {"index": index, "params": {d: getattr(p, d) for d in self.param_dims}}
+            rec = {"index": index, "params": self._swept_at(index, self.param_dims)}
             if START_DIM in self.dims:
                 rec["start"] = str(self.coords[START_DIM][index[self.dims.index(START_DIM)]])
             rec["error"] = "" if errors is None else str(errors[index])
@@ -225,7 +244,10 @@ class SweepResult:
                 value = V.real(f"select: {d}", fixed[d])
                 index.append(int(np.argmin(np.abs(self.coords[d] - value))))
         index = tuple(index)
-        base = self.params_at(tuple(0 if isinstance(i, slice) else i for i in index))
+        first = tuple(0 if isinstance(i, slice) else i for i in index)
+        base = self.params_at(first)
+        if self.top_drive is not None:
+            attrs["top_drive"] = describe_top_drive(self.top_drive_at(first))
         starts = self.starts if START_DIM in dims else None
         return SweepResult(base, dims, coords, {k: v[index] for k, v in self.data.items()},
                            attrs=attrs, stats=self.stats, starts=starts)
@@ -280,12 +302,11 @@ class SweepResult:
         out = []
         for index in zip(*np.nonzero(differ)):
             index = tuple(int(i) for i in index)
-            p = self.params_at(index)
             outcomes = {}
             for j, start in enumerate(self.starts):
                 full = index[:axis] + (j,) + index[axis:]
                 outcomes[start] = {name: values[name][full].item() for name in by}
-            out.append({"params": {d: getattr(p, d) for d in self.param_dims},
+            out.append({"params": self._swept_at(index, self.param_dims),
                         "outcomes": outcomes})
         return out
 
