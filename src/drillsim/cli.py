@@ -781,6 +781,9 @@ def _add_advise(sub):
                      help="coarse maps, much faster, not the final numbers")
     adv.add_argument("--workers", type=int, help="processes (default: every usable core)")
     adv.add_argument("--quiet", action="store_true", help="no progress")
+    adv.add_argument("--no-tuning", action="store_true",
+                     help="skip the second map with the soft-torque tuning of the rig's "
+                          "[top_drive] (made when the rig has one with an inertia)")
 
 
 def _advise(args):
@@ -794,7 +797,7 @@ def _advise(args):
     limit = None if args.severity is None else V.real("--severity", args.severity, gt=0)
     rig = load_rig(_rig_source("rig", args.rig))
     advice = advise(rig, severity_limit=limit, quick=args.quick, workers=args.workers,
-                    progress=not args.quiet)
+                    progress=not args.quiet, tuning=not args.no_tuning)
     path = write_report(advice, out, units=args.units)
     best = advice.recommendation.best
     if best:
@@ -804,6 +807,19 @@ def _advise(args):
         f"fastest safe point {best.rpm:.0f} RPM, {wob:.1f} {w_unit}, {rop:.1f} {r_unit}"
         if best else "no point is safe from every start (the report says what each start "
                      "allows)"))
+    if advice.tuning is not None:
+        tuned, stiff = advice.tuning["recommendation"], advice.recommendation
+        best = tuned.best
+        print(f"with the soft-torque tuning of the top drive "
+              f"({advice.tuning['top_drive'].text()}): safe from every start "
+              f"{100 * tuned.safe_share:.0f} % of the map (stiff drive: "
+              f"{100 * stiff.safe_share:.0f} %); "
+              + (f"fastest safe point {best.rpm:.0f} RPM, "
+                 f"{to_display('force', best.wob_kn, args.units, 'kN')[0]:.1f} "
+                 f"{to_display('force', 1.0, args.units, 'kN')[1]}, "
+                 f"{to_display('axial_speed', best.rop_m_per_h, args.units, 'm/h')[0]:.1f} "
+                 f"{to_display('axial_speed', 1.0, args.units, 'm/h')[1]}"
+                 if best else "no point safe from every start"))
     print(f"wrote {path} (with {HTML_NAME}, {IMAGE_NAME} and {MAP_NAME} beside it)")
     return 0
 

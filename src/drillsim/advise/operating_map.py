@@ -9,7 +9,10 @@ An (RPM, WOB) grid is therefore exactly an ``(omega0, W0)`` grid of
 executor, a resumable store, progress), and converts every cell back with
 :mod:`drillsim.field.results`.  Every point is run from several starts (by default
 near the nominal equilibrium and with the bit nearly stopped: drillers meet a point
-both ways), and the map marks where their outcomes differ.
+both ways), and the map marks where their outcomes differ.  With ``top_drive=`` every
+point runs with that drive (``docs/control.md``: the rig's own, its soft-torque tuning, a
+user's gains), and the map gains the surface-torque swing a driller reads on the rig
+floor.
 
 The map's step is the sweep's (:func:`drillsim.sweeps.map_dt`) and its length
 :data:`MAP_REVOLUTIONS` bit revolutions; ``docs/drillers.md`` shows on a sample that
@@ -27,7 +30,9 @@ from .. import _validation as V
 from ..field.boundaries import boundaries
 from ..field.limits import Limits
 from ..field.results import field_results, not_drilling_results
+from ..control.top_drive import TopDrive
 from ..field.rig import Rig
+from ..field.top_drive import RigTopDrive
 from ..sweeps import START_DIM, SweepResult, sweep
 from ..sweeps.cell import STATUSES
 from .regimes import (DRILLING_REGIMES, FIELD_REGIMES, STEADY_SEVERITY, field_regime,
@@ -42,7 +47,7 @@ if TYPE_CHECKING:
     from ..sweeps.engine import SweepProgress
 
 __all__ = ["DEFAULT_STARTS", "MAP_REVOLUTIONS", "DEFAULT_RESOLUTION", "MAP_VARIABLES",
-           "map_axes", "operating_sweep", "operating_map", "map_dataset", "severity",
+           "map_axes", "map_top_drive", "operating_sweep", "operating_map", "map_dataset", "severity",
            "check_map_of", "limits_exceeded"]
 
 #: The starts of every point, the kick ``dphi0 / omega0`` near the nominal equilibrium
@@ -71,6 +76,10 @@ MAP_VARIABLES = {
     "mse_mpa": ("MPa", "mechanical specific energy W/A + <T Omega>/(A v) (Teale 1965)"),
     "bit_speed_rpm": ("rpm", "the bit's mean rotary speed over the window"),
     "max_bit_speed_rpm": ("rpm", "the bit's peak rotary speed over the window"),
+    "surface_torque_swing_kn_m": ("kN m", "with a controlled top drive: the swing max - min of "
+                                          "the surface torque over the window, what the rig "
+                                          "floor reads (NaN with the paper's stiff drive, whose "
+                                          "top is not modelled)"),
     "limit_exceeded": ("", "the first of the rig's [limits] the point exceeds (a field of "
                            "drillsim.field.Limits; empty: within every limit, or none given)"),
     "depth_of_cut_mm": ("mm", "depth drilled per bit revolution"),
@@ -81,6 +90,8 @@ MAP_VARIABLES = {
     "status": ("", "status of the point's run: " + ", ".join(STATUSES)),
     "error": ("", "why the point failed; empty otherwise"),
 }
+#: Variables a map may lack (one written before they existed) and still be read.
+_OPTIONAL_VARIABLES = ("surface_torque_swing_kn_m",)
 _FIGURES = ("severity", "torsional_stick_fraction", "rop_m_per_h", "mean_torque_kn_m",
             "mean_wob_kn", "mse_mpa", "bit_speed_rpm", "depth_of_cut_mm")
 
@@ -155,7 +166,8 @@ def operating_sweep(rig: Rig, rpm: ArrayLike | None = None, wob: ArrayLike | Non
                     dt: float | None = None, executor: cf.Executor | None = None,
                     store: str | os.PathLike | None = None,
                     progress: bool | Callable[[SweepProgress], object] = True,
-                    workers: int | None = None) -> SweepResult:
+                    workers: int | None = None,
+                    top_drive: TopDrive | RigTopDrive | None = None) -> SweepResult:
     """The dimensionless sweep behind :func:`operating_map` (same arguments).
 
     Returns
@@ -170,7 +182,19 @@ def operating_sweep(rig: Rig, rpm: ArrayLike | None = None, wob: ArrayLike | Non
                          f"{DEFAULT_STARTS}; got {starts!r}")
     return sweep(base, omega0=omega0, W0=W0, starts=starts, revolutions=revolutions,
                  transient=transient, dt=dt, executor=executor, store=store, progress=progress,
-                 workers=workers)
+                 workers=workers, top_drive=map_top_drive(rig, top_drive))
+
+
+def map_top_drive(rig: Rig, top_drive: TopDrive | RigTopDrive | None) -> TopDrive | None:
+    """The drive of a map's points: a :class:`drillsim.TopDrive` as it is, a
+    :class:`~drillsim.field.RigTopDrive` through the rig's scales
+    (:meth:`~drillsim.field.RigTopDrive.model`), or None (the paper's drive)."""
+    if isinstance(top_drive, RigTopDrive):
+        return top_drive.model(rig)
+    if top_drive is not None and not isinstance(top_drive, TopDrive):
+        raise ValueError(f"top_drive must be a drillsim.TopDrive, a drillsim.field.RigTopDrive "
+                         f"or None, got {type(top_drive).__name__}")
+    return top_drive
 
 
 def operating_map(rig: Rig, rpm: ArrayLike | None = None, wob: ArrayLike | None = None, *,
@@ -179,7 +203,8 @@ def operating_map(rig: Rig, rpm: ArrayLike | None = None, wob: ArrayLike | None 
                   dt: float | None = None, executor: cf.Executor | None = None,
                   store: str | os.PathLike | None = None,
                   progress: bool | Callable[[SweepProgress], object] = True,
-                  workers: int | None = None) -> xarray.Dataset:
+                  workers: int | None = None,
+                  top_drive: TopDrive | RigTopDrive | None = None) -> xarray.Dataset:
     """The operating map of a rig over surface RPM and weight on bit (needs xarray).
 
     Parameters
@@ -202,6 +227,10 @@ def operating_map(rig: Rig, rpm: ArrayLike | None = None, wob: ArrayLike | None 
     executor, store, progress, workers
         As in :func:`drillsim.sweep`: where the points run, the directory that makes the
         map resumable, progress, processes.
+    top_drive : drillsim.TopDrive or drillsim.field.RigTopDrive, optional
+        The drive of every point: in groups, or in field units (``rig.top_drive``, its
+        :meth:`~drillsim.field.RigTopDrive.tuned` soft-torque tuning); default the
+        paper's stiff drive (the rig's ``[top_drive]`` is used only when given here).
 
     Returns
     -------
@@ -217,7 +246,7 @@ def operating_map(rig: Rig, rpm: ArrayLike | None = None, wob: ArrayLike | None 
     rpm, wob = _default_axes(rig, rpm, wob, resolution)
     result = operating_sweep(rig, rpm, wob, starts=starts, revolutions=revolutions,
                              transient=transient, dt=dt, executor=executor, store=store,
-                             progress=progress, workers=workers)
+                             progress=progress, workers=workers, top_drive=top_drive)
     return map_dataset(rig, result, rpm=rpm, wob=wob)
 
 
@@ -277,7 +306,10 @@ def map_dataset(rig: Rig, result: SweepResult, *, rpm: ArrayLike | None = None,
         ``starts_differ`` (``rpm``, ``wob_kn``): True where the starts' regimes differ.
         Coordinates also hold ``omega0`` and ``W0`` and each start's kick
         ``start_kick``.  Attributes: the rig, its groups and analytical boundaries
-        (:func:`drillsim.field.boundaries`), the sweep's settings.
+        (:func:`drillsim.field.boundaries`), the sweep's settings (``sweep_top_drive``:
+        the drive in groups, for a map with one) and ``top_drive``: the drive in words
+        and field units (:meth:`~drillsim.field.RigTopDrive.text`; "stiff" for the
+        paper's).
 
     Notes
     -----
@@ -329,6 +361,10 @@ def map_dataset(rig: Rig, result: SweepResult, *, rpm: ArrayLike | None = None,
         cell = _cell_figures(result.params_at(index), rec, regime[index])
         for name, value in cell.items():
             figures[name][index] = value
+    swing = np.asarray(result.data["max_surface_torque"], dtype=float) \
+        - np.asarray(result.data["min_surface_torque"], dtype=float)
+    figures["surface_torque_swing_kn_m"] = np.where(
+        drilled, scales.to_field("torque", swing, "kN m"), np.nan)
     figures["max_bit_speed_rpm"] = np.where(        # a bit that does not drill turns steadily
         drilled, scales.rpm(omega0 + np.asarray(raw["max_dphi"], dtype=float)),
         np.where(regime == "not_drilling", figures["bit_speed_rpm"], np.nan))
@@ -348,7 +384,9 @@ def map_dataset(rig: Rig, result: SweepResult, *, rpm: ArrayLike | None = None,
     variables["starts_differ"] = (dims[:2], differ.astype(bool),
                                   _cf("", "the starts' regimes differ at this point"))
     b = boundaries(rig)
+    drive = result.top_drive
     attrs = {"rig_name": rig.name, "rig_source": rig.source,
+             "top_drive": _drive_text(rig, drive),
              **{f"group_{k}": getattr(groups, k) for k in ("n", "psi", "beta", "lam")},
              **{f"scales_{k}": v for k, v in groups.as_dict()["scales"].items()},
              **{f"boundary_{k}": (int(v) if isinstance(v, bool) else float(v))
@@ -366,6 +404,17 @@ def map_dataset(rig: Rig, result: SweepResult, *, rpm: ArrayLike | None = None,
                "omega0": ("rpm", result.coords["omega0"], _cf("1", "the group omega0")),
                "W0": ("wob_kn", result.coords["W0"], _cf("1", "the group W0"))}
     return xr.Dataset(variables, coords=xcoords, attrs=attrs)
+
+
+def _drive_text(rig, drive):
+    """A map's drive in words: field units, or groups for a torque-feedback drive (which
+    a rig file cannot hold)."""
+    if drive is None or drive.is_stiff:
+        return "stiff"
+    if drive.kt != 0.0:
+        return (f"{drive.controller} in groups: j = {drive.inertia:.4g}, kp = {drive.kp:.4g}, "
+                f"ki = {drive.ki:.4g}, kt = {drive.kt:.4g}, torque limit {drive.torque_limit:.4g}")
+    return RigTopDrive.of(drive, rig).text()
 
 
 def limits_exceeded(limits: Limits | None, rpm: ArrayLike, wob: ArrayLike,
@@ -406,7 +455,7 @@ def check_map_of(rig: Rig, ds: xarray.Dataset) -> None:
     except AttributeError:
         raise ValueError(f"ds must be an operating map (an xarray.Dataset of "
                          f"drillsim.advise.operating_map), got {type(ds).__name__}") from None
-    missing = sorted(set(MAP_VARIABLES) - names)
+    missing = sorted(set(MAP_VARIABLES) - names - set(_OPTIONAL_VARIABLES))
     if missing or START_DIM not in ds.dims:
         raise ValueError("ds is not an operating map: it lacks "
                          f"{', '.join(missing or [START_DIM])}")

@@ -57,6 +57,7 @@ class OperatingPoint(Display):
     mse_mpa: float
     mean_torque_kn_m: float
     regimes: dict
+    surface_torque_swing_kn_m: float = math.nan
 
     QUANTITIES = {
         "rpm": Quantity("rpm", "surface rotary speed"),
@@ -65,6 +66,8 @@ class OperatingPoint(Display):
         "severity": Quantity("1", "stick-slip severity"),
         "mse_mpa": Quantity("MPa", "mechanical specific energy"),
         "mean_torque_kn_m": Quantity("kN m", "mean torque on bit"),
+        "surface_torque_swing_kn_m": Quantity("kN m", "swing of the surface torque with a "
+                                                      "controlled top drive (NaN: stiff)"),
     }
 
     def as_dict(self) -> dict:
@@ -186,14 +189,17 @@ def safe_points(ds: xarray.Dataset, severity_limit: float = DEFAULT_SEVERITY_LIM
 
 def _point(ds, i, j, starts):
     k = [list(ds[START_DIM].values).index(s) for s in starts]
-    pick = {name: ds[name].values[i, j, k] for name in ("rop_m_per_h", "severity", "mse_mpa",
-                                                         "mean_torque_kn_m", "regime")}
+    names = ("rop_m_per_h", "severity", "mse_mpa", "mean_torque_kn_m", "regime",
+             "surface_torque_swing_kn_m")
+    pick = {name: ds[name].values[i, j, k] for name in names if name in ds}
+    swing = pick.get("surface_torque_swing_kn_m", np.array([math.nan]))
     return OperatingPoint(rpm=float(ds["rpm"].values[i]), wob_kn=float(ds["wob_kn"].values[j]),
                           rop_m_per_h=float(pick["rop_m_per_h"].min()),
                           severity=float(pick["severity"].max()),
                           mse_mpa=float(pick["mse_mpa"].max()),
                           mean_torque_kn_m=float(pick["mean_torque_kn_m"].max()),
-                          regimes={s: str(r) for s, r in zip(starts, pick["regime"])})
+                          regimes={s: str(r) for s, r in zip(starts, pick["regime"])},
+                          surface_torque_swing_kn_m=float(np.max(swing)))
 
 
 def fastest(ds: xarray.Dataset, safe: np.ndarray, starts: Sequence[str], top: int = 1) -> list:

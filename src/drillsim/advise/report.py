@@ -1,7 +1,9 @@
 """The whole advice for a rig, and its one-page report (Markdown and HTML, with the map's picture).
 
 :func:`advise` computes the operating map of a rig over its ``[operating]`` ranges,
-the recommendation at a severity limit and the design-sensitivity table;
+the recommendation at a severity limit and the design-sensitivity table, and for a rig
+with a ``[top_drive]`` the same map and recommendation with the soft-torque tuning of
+that drive (``docs/control.md``), set against the paper's stiff drive;
 :func:`write_report` writes ``report.md``, the map's picture ``operating-map.png``
 and the map itself ``operating-map.nc`` into a directory.  ``drillsim advise rig.toml``
 is these two calls.  This module draws (through :mod:`drillsim.figures.operating_map`),
@@ -41,10 +43,13 @@ if TYPE_CHECKING:
     from ..sweeps.engine import SweepProgress
 
 __all__ = ["Advice", "advise", "report_markdown", "write_report", "QUICK", "FULL",
-           "REPORT_NAME", "IMAGE_NAME", "MAP_NAME", "HTML_NAME"]
+           "REPORT_NAME", "IMAGE_NAME", "MAP_NAME", "HTML_NAME", "TUNED_IMAGE_NAME",
+           "TUNED_MAP_NAME"]
 
 #: The file names written by :func:`write_report`.
 REPORT_NAME, IMAGE_NAME, MAP_NAME = "report.md", "operating-map.png", "operating-map.nc"
+#: The picture and the map with the soft-torque tuning of the rig's top drive.
+TUNED_IMAGE_NAME, TUNED_MAP_NAME = "operating-map-soft-torque.png", "operating-map-soft-torque.nc"
 #: The self-contained HTML page of the report (its picture embedded).
 HTML_NAME = "report.html"
 
@@ -57,13 +62,20 @@ QUICK = {"resolution": (16, 12), "design_resolution": (8, 6), "revolutions": 100
 
 @dataclasses.dataclass(frozen=True, repr=False)
 class Advice(Display):
-    """Everything :func:`advise` computed: the rig, the maps, the recommendation, the designs."""
+    """Everything :func:`advise` computed: the rig, the maps, the recommendation, the designs.
+
+    ``tuning``, for a rig with a ``[top_drive]`` (and ``tuning=True``): ``{"top_drive":``
+    the proposed soft-torque tuning (a :class:`~drillsim.field.RigTopDrive`), ``"map":``
+    the operating map with it, ``"recommendation":`` its recommendation``}``; None
+    otherwise.  ``map`` and ``recommendation`` are the paper's stiff drive's.
+    """
 
     rig: Rig
     map: object
     recommendation: object
     designs: list
     settings: dict
+    tuning: dict | None = None
 
     QUANTITIES = {
         "rig_name": Quantity("", "the rig"),
@@ -110,7 +122,7 @@ def advise(rig: Rig, *, severity_limit: float | None = None, quick: bool = False
            changes: Sequence[DesignChange | str] = DEFAULT_CHANGES, designs: bool = True,
            executor: cf.Executor | None = None, workers: int | None = None,
            progress: bool | Callable[[SweepProgress], object] = True,
-           store: str | os.PathLike | None = None) -> Advice:
+           store: str | os.PathLike | None = None, tuning: bool = True) -> Advice:
     """The operating map, the recommendation and the design sensitivity of a rig.
 
     Parameters
@@ -130,6 +142,10 @@ def advise(rig: Rig, *, severity_limit: float | None = None, quick: bool = False
         As in :func:`drillsim.sweep`.
     store : str or os.PathLike, optional
         A directory that makes the main map resumable.
+    tuning : bool
+        For a rig whose ``[top_drive]`` has an inertia: map it again with the soft-torque
+        tuning of that drive (:meth:`~drillsim.field.RigTopDrive.tuned`) and recommend on
+        that map too (about the cost of the main map again); False skips it.
 
     Returns
     -------
@@ -144,12 +160,18 @@ def advise(rig: Rig, *, severity_limit: float | None = None, quick: bool = False
                workers=workers, progress=progress)
     ds = operating_map(rig, rpm=rpm, wob=wob, store=store, **run)
     rec = recommend(rig, ds, severity_limit=severity_limit)
+    tuned = None
+    if tuning and rig.top_drive is not None and rig.top_drive.controller != "stiff":
+        proposed = rig.top_drive.tuned(rig)
+        tuned_ds = operating_map(rig, rpm=rpm, wob=wob, top_drive=proposed, **run)
+        tuned = {"top_drive": proposed, "map": tuned_ds,
+                 "recommendation": recommend(rig, tuned_ds, severity_limit=severity_limit)}
     rows = []
     if designs:
         d_rpm, d_wob = _axes(rig, settings["design_resolution"])
         rows = design_sensitivity(rig, rpm=d_rpm, wob=d_wob, changes=changes,
                                   severity_limit=severity_limit, **run)
-    return Advice(rig, ds, rec, rows, settings)
+    return Advice(rig, ds, rec, rows, settings, tuned)
 
 
 class _Units:
@@ -231,6 +253,65 @@ def _startup_text(rec, kicks):
             "of the weight or of the speed set-point was not simulated.", ""]
 
 
+def _share(safe):
+    return f"{100 * float(np.mean(safe)):.0f} %"
+
+
+def _swing_text(p, u):
+    """A point's surface-torque swing, or "-" where the top is not modelled (stiff)."""
+    return "-" if not math.isfinite(p.surface_torque_swing_kn_m) else \
+        u("torque", p.surface_torque_swing_kn_m)
+
+
+def _tuning_text(advice, u, image):
+    """The section on the top drive: the proposed soft-torque tuning against the stiff drive."""
+    t = advice.tuning
+    if t is None:
+        return []
+    rig, stiff, tuned = advice.rig, advice.recommendation, t["recommendation"]
+    j = rig.top_drive.inertia / rig.inertia
+    starts = stiff.starts
+    lines = ["## The top drive's tuning", "",
+             f"The rig's top drive: {rig.top_drive.text()}. Proposed: the **soft-torque "
+             f"tuning** of its inertia, {t['top_drive'].text()} (K_p = 2 sqrt(C J), K_i = J C / "
+             f"I: j = J/I = {j:.3g}, the most damping a PI gives the string's torsional mode, "
+             f"ratio 1/(2 sqrt(j)) = {0.5 / math.sqrt(j):.3f}; drillsim's docs, 'The top "
+             "drive and its controller'). The map was run again with it, every point from "
+             "the same starts:", "",
+             f"![operating map with the soft-torque tuning]({image})", "",
+             "| top drive | safe from every start | "
+             + " | ".join(f"from '{s}' alone" for s in starts)
+             + " | fastest safe point | severity | surface-torque swing |",
+             "| --- | --- | " + " | ".join("---" for _ in starts) + " | --- | --- | --- |"]
+    for name, rec in (("stiff (the paper's)", stiff), ("soft-torque tuning", tuned)):
+        best = rec.best
+        point = ("none | - | -" if best is None else
+                 f"{best.rpm:.0f} RPM, {u('force', best.wob_kn)}, "
+                 f"{u('axial_speed', best.rop_m_per_h)} | {best.severity:.2f} | "
+                 f"{_swing_text(best, u)}")
+        lines.append(f"| {name} | {_share(rec.safe)} | "
+                     + " | ".join(_share(rec.safe_by_start[s]) for s in starts)
+                     + f" | {point} |")
+    lines += ["", "The surface-torque swing is max - min of the torque at the top of the "
+              "string over the measured window, what the rig floor reads; the stiff drive's "
+              "top is not modelled (-). The severity is the bit speed's, as above."]
+    if tuned.points:
+        cells = [(u("force", p.wob_kn), u("axial_speed", p.rop_m_per_h), _swing_text(p, u))
+                 for p in tuned.points]
+        lines += ["", "The fastest safe points with the tuning:", "",
+                  f"| RPM | WOB ({cells[0][0].split(' ', 1)[1]}) | ROP "
+                  f"({cells[0][1].split(' ', 1)[1]}) | severity | surface-torque swing |",
+                  "| --- | --- | --- | --- | --- |"]
+        lines += [f"| {p.rpm:.0f} | {c[0].split(' ', 1)[0]} | {c[1].split(' ', 1)[0]} | "
+                  f"{p.severity:.2f} | {c[2]} |" for p, c in zip(tuned.points, cells)]
+    lines += ["", "The tuning is the model's: the lumped string (one rigid BHA on a "
+              "torsional spring) under a PI on the top's speed, with no torque limit unless "
+              "[top_drive] gives one; the rig's own controller (its [top_drive] gains) is "
+              "not mapped here (drillsim.advise.operating_map(rig, top_drive=rig.top_drive) "
+              "maps it).", ""]
+    return lines
+
+
 def _limits_text(rig, u):
     """The rig's limits, as the report states them."""
     if rig.limits is None or not rig.limits.given():
@@ -249,9 +330,11 @@ def _counts(ds, k):
                      if np.any(regime == r))
 
 
-def report_markdown(advice: Advice, image: str | None = IMAGE_NAME, units: str = "si") -> str:
-    """The one-page report of an :class:`Advice` as Markdown (``image``: the map's picture;
-    ``units``: ``"si"`` or ``"imperial"``, the units of its weights, torques, rates and MSE)."""
+def report_markdown(advice: Advice, image: str | None = IMAGE_NAME, units: str = "si",
+                    tuned_image: str | None = TUNED_IMAGE_NAME) -> str:
+    """The one-page report of an :class:`Advice` as Markdown (``image``: the map's picture,
+    ``tuned_image`` the map's with the top drive's tuning; ``units``: ``"si"`` or
+    ``"imperial"``, the units of its weights, torques, rates and MSE)."""
     rig, ds, rec = advice.rig, advice.map, advice.recommendation
     u = _Units(units)
     b = boundaries(rig)
@@ -334,6 +417,7 @@ def report_markdown(advice: Advice, image: str | None = IMAGE_NAME, units: str =
               "The model itself knows no torque, power or bit-wear limit: a window that "
               "reaches the edge of the map where no limit is given is bounded by the range "
               "explored, not by the model.", ""]
+    lines += _tuning_text(advice, u, tuned_image)
     if advice.designs:
         d = advice.designs[0].recommendation
         lines += ["## What would change it", "",
@@ -368,7 +452,8 @@ def _line_text(m, u):
 
 
 def write_report(advice: Advice, out: str | os.PathLike, units: str = "si") -> Path:
-    """Write ``report.md``, ``report.html``, ``operating-map.png`` and ``operating-map.nc``.
+    """Write ``report.md``, ``report.html``, ``operating-map.png`` and ``operating-map.nc``
+    (and, with a tuning of the top drive, ``operating-map-soft-torque.png`` and ``.nc``).
 
     ``report.html`` is the same report as one self-contained page, the picture embedded
     (:mod:`drillsim.advise.html`).
@@ -394,18 +479,23 @@ def write_report(advice: Advice, out: str | os.PathLike, units: str = "si") -> P
     units = check_system(units)
     out = V.output_directory("out", out)
     out.mkdir(parents=True, exist_ok=True)
-    fig = plot_operating_map(advice.map, severity_limit=advice.recommendation.severity_limit,
-                             units=units)
-    picture = io.BytesIO()
-    fig.savefig(picture, format="png", dpi=110)
-    (out / IMAGE_NAME).write_bytes(picture.getvalue())
-    tmp = out / f".tmp-{os.getpid()}-{MAP_NAME}"
-    advice.map.assign_attrs(report_units=units).to_netcdf(tmp)
-    os.replace(tmp, out / MAP_NAME)
+    maps = [(advice.map, IMAGE_NAME, MAP_NAME)]
+    if advice.tuning is not None:
+        maps.append((advice.tuning["map"], TUNED_IMAGE_NAME, TUNED_MAP_NAME))
+    pictures = {}
+    for ds, image, name in maps:
+        fig = plot_operating_map(ds, severity_limit=advice.recommendation.severity_limit,
+                                 units=units)
+        picture = io.BytesIO()
+        fig.savefig(picture, format="png", dpi=110)
+        pictures[image] = picture.getvalue()
+        (out / image).write_bytes(pictures[image])
+        tmp = out / f".tmp-{os.getpid()}-{name}"
+        ds.assign_attrs(report_units=units).to_netcdf(tmp)
+        os.replace(tmp, out / name)
     path = out / REPORT_NAME
     text = report_markdown(advice, IMAGE_NAME, units)
     path.write_text(text, encoding="utf-8")
-    page = markdown_to_html(text, f"drillsim advise: {advice.rig.name or 'a rig'}",
-                            {IMAGE_NAME: picture.getvalue()})
+    page = markdown_to_html(text, f"drillsim advise: {advice.rig.name or 'a rig'}", pictures)
     (out / HTML_NAME).write_text(page, encoding="utf-8")
     return path.resolve()

@@ -6,6 +6,8 @@
 - :mod:`~drillsim.field.rig`: a rig (string, bit, rock, operating ranges) and its
   TOML file format, with units written out (:mod:`~drillsim.field.units`);
 - :mod:`~drillsim.field.limits`: what the top drive, the bit and the hole allow;
+- :mod:`~drillsim.field.top_drive`: :class:`RigTopDrive`, the rig's top drive and its
+  speed controller in field units, to the model's groups and back;
 - :mod:`~drillsim.field.groups`: :func:`from_physical`, the dimensionless groups
   from the lumped quantities, every input checked against its range;
 - :mod:`~drillsim.field.scales`: :class:`PhysicalScales`, dimensionless values to
@@ -38,8 +40,9 @@ from .scales import PhysicalScales
 from .sensitivity import (DEFAULT_CHANGES, DesignChange, SensitivityRow, sensitivity,
                           sensitivity_table)
 from .string import STEEL_DENSITY, STEEL_SHEAR_MODULUS, DrillString, Segment, polar_moment
+from .top_drive import RigTopDrive
 
-__all__ = ["Bit", "Rock", "FieldBoundaries", "boundaries", "RANGES", "from_physical",
+__all__ = ["RigTopDrive", "Bit", "Rock", "FieldBoundaries", "boundaries", "RANGES", "from_physical",
            "FieldResults", "field_results", "mechanical_specific_energy", "not_drilling_results",
            "result_in_field_units", "run_means", "OperatingRange", "Rig", "RigFileError",
            "load_rig", "loads_rig", "bundled_rigs", "bundled_rig_path",

@@ -43,6 +43,13 @@ of :mod:`drillsim.field.units`), and every dimensionless one as a number::
     rop = "60 m/h"
     severity = 0.5
 
+    [top_drive]                                 # optional (drillsim.field.top_drive)
+    controller = "pi"                           # pi | soft_torque | stiff
+    inertia = "2900 kg m^2"
+    kp = "38 kN m s/rad"                        # pi only
+    ki = "100 kN m/rad"                         # pi only
+    torque_limit = "60 kN m"                    # optional
+
 Why strings with units: the number and its unit stay side by side, so neither
 can be lost or guessed when a line is copied, a bare number is refused, mixed
 units (diameters in inches, lengths in metres) read naturally, and a unit of the
@@ -76,8 +83,10 @@ from .bit import Bit, Rock
 from .groups import RANGES, from_physical
 from .limits import LIMIT_KEYS, Limits
 from .string import DrillString, Segment
+from .top_drive import RIG_CONTROLLERS, RigTopDrive
 
 if TYPE_CHECKING:
+    from ..control.top_drive import TopDrive
     from ..params import Params
 
 __all__ = ["Rig", "OperatingRange", "load_rig", "loads_rig", "RigFileError", "bundled_rigs",
@@ -132,6 +141,9 @@ class Rig:
     operating : OperatingRange, optional
     limits : Limits, optional
         What the top drive, the bit and the hole allow (:mod:`drillsim.field.limits`).
+    top_drive : RigTopDrive, optional
+        The top drive and its speed controller (:mod:`drillsim.field.top_drive`); None:
+        not given (the paper's stiff drive is what the model then runs).
     name, source : str
         A name, and where the numbers come from.
 
@@ -149,6 +161,7 @@ class Rig:
     name: str = ""
     source: str = ""
     limits: Limits | None = None
+    top_drive: RigTopDrive | None = None
 
     def __post_init__(self):
         for name, cls in (("string", DrillString), ("bit", Bit), ("rock", Rock)):
@@ -161,6 +174,8 @@ class Rig:
             raise ValueError("operating must be a drillsim.field.OperatingRange or None")
         if self.limits is not None and not isinstance(self.limits, Limits):
             raise ValueError("limits must be a drillsim.field.Limits or None")
+        if self.top_drive is not None and not isinstance(self.top_drive, RigTopDrive):
+            raise ValueError("top_drive must be a drillsim.field.RigTopDrive or None")
         widest = max(s.outer_diameter for s in self.string.segments)
         if widest >= 2.0 * self.bit.radius:
             raise ValueError(f"the string (outer diameter up to {widest:g} m) does not fit in the "
@@ -207,6 +222,11 @@ class Rig:
             friction_coefficient=b.friction_coefficient, gamma=b.gamma,
             weight_on_bit=weight * 1e3, rpm=rpm)
 
+    def model_top_drive(self) -> TopDrive | None:
+        """The rig's ``[top_drive]`` as a :class:`drillsim.TopDrive` in the model's groups
+        (:meth:`RigTopDrive.model <drillsim.field.RigTopDrive.model>`); None if not given."""
+        return None if self.top_drive is None else self.top_drive.model(self)
+
     def operating_point(self, params: Params) -> tuple:
         """``(rpm, wob_kn)`` of dimensionless groups of this rig (inverse of :meth:`params`)."""
         s = self.params(rpm=1.0, wob_kn=0.0).scales
@@ -242,6 +262,8 @@ _QUANTITY_KEYS = {
     "rock": {"specific_energy": "stress"},
     "limits": {k: kind for k, (_, kind, _, _) in LIMIT_KEYS.items()
                if kind is not None and k not in ("rpm", "wob")},
+    "top_drive": {"inertia": "inertia", "kp": "rotary_damping", "ki": "stiffness",
+                  "torque_limit": "torque"},
 }
 _NUMBER_KEYS = {"bit": ("blades", "friction_coefficient", "gamma"), "rock": ("zeta",)}
 _TABLES = {"rig": ("name", "source"), "steel": ("shear_modulus", "density"),
@@ -250,9 +272,15 @@ _TABLES = {"rig": ("name", "source"), "steel": ("shear_modulus", "density"),
            "bit": ("diameter", "radius", "blades", "wearflat_length", "contact_stress",
                    "friction_coefficient", "gamma", "mass", "inertia"),
            "rock": ("specific_energy", "zeta"), "operating": ("rpm", "wob"),
-           "limits": tuple(LIMIT_KEYS)}
+           "limits": tuple(LIMIT_KEYS),
+           "top_drive": ("controller", "inertia", "kp", "ki", "torque_limit")}
 _OPTIONAL = {"rig": ("source",), "segment": ("shear_modulus", "density"),
-             "bit": ("diameter", "radius", "mass", "inertia"), "limits": tuple(LIMIT_KEYS)}
+             "bit": ("diameter", "radius", "mass", "inertia"), "limits": tuple(LIMIT_KEYS),
+             "top_drive": ("inertia", "kp", "ki", "torque_limit")}
+#: The keys each controller of ``[top_drive]`` needs, and those it may have.
+_TOP_DRIVE_KEYS = {"pi": (("inertia", "kp", "ki"), ("torque_limit",)),
+                   "soft_torque": (("inertia",), ("torque_limit",)),
+                   "stiff": ((), ())}
 
 
 class _Reader:
@@ -329,6 +357,8 @@ class _Reader:
                           operating=(self.operating(data["operating"]) if "operating" in data
                                      else None),
                           limits=self.limits(data["limits"]) if "limits" in data else None,
+                          top_drive=(self.top_drive(data["top_drive"]) if "top_drive" in data
+                                     else None),
                           name=info["name"], source=info.get("source", ""))
 
     def string(self, segments, steel):
@@ -396,6 +426,33 @@ class _Reader:
                 values[name] = self.quantity(data, "limits", key, "[limits]") \
                     / units.factor(kind, unit)
         return self.build("[limits]", Limits, **values)
+
+
+    def top_drive(self, data):
+        where = "[top_drive]"
+        self.table(data, "top_drive")
+        controller = data["controller"]
+        if not isinstance(controller, str) or controller not in RIG_CONTROLLERS:
+            self.fail(where, f"controller = {controller!r} is not a controller; valid: "
+                      f"{', '.join(repr(c) for c in RIG_CONTROLLERS)}")
+        needed, allowed = _TOP_DRIVE_KEYS[controller]
+        for key in needed:
+            if key not in data:
+                self.fail(where, f"missing key {key!r} (controller = {controller!r} needs "
+                          f"{', '.join(needed)}){self._example('top_drive', key)}")
+        extra = [k for k in data if k != "controller" and k not in needed + allowed]
+        if extra:
+            why = {"soft_torque": "the soft-torque tuning sets its own gains from the inertia "
+                                  "and the string (docs/control.md); for gains of your own "
+                                  "give controller = \"pi\"",
+                   "stiff": "the stiff drive is the paper's: the top turns at the set speed"}
+            self.fail(where, f"{extra[0]!r} does not go with controller = {controller!r}: "
+                      f"{why.get(controller, '')}")
+        values = {k: self.quantity(data, "top_drive", k, where) for k in data
+                  if k != "controller"}
+        if "torque_limit" in values:
+            values["torque_limit_kn_m"] = values.pop("torque_limit") / 1e3
+        return self.build(where, RigTopDrive, controller=controller, **values)
 
 
 def loads_rig(text: str, origin: str = "<rig>") -> Rig:

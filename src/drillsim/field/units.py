@@ -65,6 +65,7 @@ UNITS = {
                 "ppg": _POUND / _GALLON},
     "inertia": {"kg m^2": 1.0, "lb ft^2": _POUND * _FOOT ** 2},
     "stiffness": {"N m/rad": 1.0, "kN m/rad": 1e3, "ft lbf/rad": _FOOT * _POUND_FORCE},
+    "rotary_damping": {"N m s/rad": 1.0, "kN m s/rad": 1e3, "ft lbf s/rad": _FOOT * _POUND_FORCE},
     "rotary_speed": {"rad/s": 1.0, "rpm": 2.0 * math.pi / 60.0},
     "axial_speed": {"m/s": 1.0, "m/h": 1.0 / 3600.0, "ft/h": _FOOT / 3600.0},
     "power": {"W": 1.0, "kW": 1e3, "hp": 550.0 * _FOOT * _POUND_FORCE},   # mechanical hp
@@ -92,6 +93,8 @@ ALIASES = {
                 "lb/gal": "ppg"},
     "inertia": {"lbm ft^2": "lb ft^2"},
     "stiffness": {"Nm/rad": "N m/rad", "kNm/rad": "kN m/rad", "ft lb/rad": "ft lbf/rad"},
+    "rotary_damping": {"Nms/rad": "N m s/rad", "kNms/rad": "kN m s/rad",
+                       "ft lb s/rad": "ft lbf s/rad"},
     "rotary_speed": {"rev/min": "rpm", "r/min": "rpm", "revs/min": "rpm", "1/min": "rpm"},
     "axial_speed": {"m/hr": "m/h", "ft/hr": "ft/h", "fph": "ft/h"},
     "power": {"horsepower": "hp"},

@@ -168,8 +168,9 @@ def _run_chunk(cells, revolutions, transient, tol=None):
     accuracy = {} if tol is None else {"tol": tol}
     for i, (values, dt, dphi0, drive) in enumerate(cells):
         try:
+            drive = {} if drive is None else {"top_drive": top_drive_from(drive)}
             rec = run_cell(Params(**values), dt, revolutions, transient, dphi0=dphi0,
-                           top_drive=top_drive_from(drive), **accuracy)
+                           **accuracy, **drive)
         except Exception as exc:  # noqa: BLE001 - recorded in the cell, the sweep goes on
             rec = failed_record(math.nan if dt is None else dt, f"{type(exc).__name__}: {exc}")
         for name, value in rec.items():
