@@ -272,9 +272,9 @@ def _tuning_text(advice, u, image):
     j = rig.top_drive.inertia / rig.inertia
     starts = stiff.starts
     lines = ["## The top drive's tuning", "",
-             f"The rig's top drive: {rig.top_drive.text()}. Proposed: the **soft-torque "
-             f"tuning** of its inertia, {t['top_drive'].text()} (K_p = 2 sqrt(C J), K_i = J C / "
-             f"I: j = J/I = {j:.3g}, the most damping a PI gives the string's torsional mode, "
+             f"The rig's top drive: {rig.top_drive.text()}. Proposed: **{t['top_drive'].text()}**"
+             f" (K_p = 2 sqrt(C J), K_i = J C / I with the string's C and the BHA's I: "
+             f"j = J/I = {j:.3g}, the most damping a PI gives the string's torsional mode, "
              f"ratio 1/(2 sqrt(j)) = {0.5 / math.sqrt(j):.3f}; drillsim's docs, 'The top "
              "drive and its controller'). The map was run again with it, every point from "
              "the same starts:", "",
