@@ -21,6 +21,7 @@ the regimes do not change against the paper's 300.
 
 from __future__ import annotations
 
+import json
 import math
 from typing import TYPE_CHECKING
 
@@ -394,7 +395,8 @@ def map_dataset(rig: Rig, result: SweepResult, *, rpm: ArrayLike | None = None,
              "steady_severity": STEADY_SEVERITY,
              **{f"limit_{k}": (list(v) if isinstance(v, tuple) else v)
                 for k, v in ({} if limits is None else limits.given()).items()},
-             **{f"sweep_{k}": (v if isinstance(v, (int, float, str)) else str(v))
+             **{f"sweep_{k}": (v if isinstance(v, (int, float, str))
+                               else json.dumps(v) if isinstance(v, dict) else str(v))
                 for k, v in result.attrs.items()}}
     xcoords = {"rpm": ("rpm", coords["rpm"], _cf("rpm", "surface rotary speed")),
                "wob_kn": ("wob_kn", coords["wob_kn"], _cf("kN", "weight on bit")),

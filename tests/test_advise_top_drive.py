@@ -1,0 +1,86 @@
+"""Operating maps with a top drive, and advise's soft-torque tuning against the stiff drive
+(drillsim.advise with top_drive=, docs/control.md "For drillers")."""
+
+import numpy as np
+import pytest
+
+from drillsim.advise import operating_map, operating_sweep, recommend
+from drillsim.advise import report as R
+from drillsim.field import RigTopDrive, load_rig
+from drillsim.sweeps import SerialExecutor
+
+WELL_B = load_rig("well-b-pdc-8.5in")
+RPM, WOB = [120.0, 200.0], [40.0, 80.0]
+RUN = dict(revolutions=40, progress=False, executor=SerialExecutor())
+
+
+@pytest.fixture(scope="module")
+def tuned_map():
+    return operating_map(WELL_B, RPM, WOB, top_drive=WELL_B.top_drive.tuned(WELL_B), **RUN)
+
+
+def test_the_maps_surface_torque_swing_is_the_sweeps_in_kn_m(tuned_map):
+    result = operating_sweep(WELL_B, RPM, WOB, top_drive=WELL_B.top_drive.tuned(WELL_B), **RUN)
+    swing = (result.max_surface_torque - result.min_surface_torque) * WELL_B.stiffness / 1e3
+    drilled = np.isin(tuned_map["regime"].values, ("stick_slip", "torsional_vibration",
+                                                   "axial_vibration_only", "smooth"))
+    assert drilled.any()
+    got = tuned_map["surface_torque_swing_kn_m"].values
+    np.testing.assert_allclose(got[drilled], swing[drilled], rtol=1e-12)
+    assert np.all(np.isnan(got[~drilled]))
+    assert tuned_map["surface_torque_swing_kn_m"].attrs["units"] == "kN m"
+    assert tuned_map.attrs["top_drive"].startswith("soft-torque tuning, inertia 2900 kg m^2")
+    assert '"controller": "soft_torque"' in tuned_map.attrs["sweep_top_drive"]
+
+
+def test_a_drive_in_groups_or_in_field_units_gives_the_same_map(tuned_map):
+    groups = operating_map(WELL_B, RPM, WOB, top_drive=WELL_B.top_drive.tuned(WELL_B)
+                           .model(WELL_B), **RUN)
+    np.testing.assert_array_equal(groups["severity"].values, tuned_map["severity"].values)
+    stiff = operating_map(WELL_B, RPM, WOB, **RUN)
+    assert stiff.attrs["top_drive"] == "stiff"
+    assert np.all(np.isnan(stiff["surface_torque_swing_kn_m"].values))
+    # the drive changes the map
+    assert not np.array_equal(stiff["severity"].values, tuned_map["severity"].values,
+                              equal_nan=True)
+    with pytest.raises(ValueError, match="top_drive must be"):
+        operating_map(WELL_B, RPM, WOB, top_drive="soft", **RUN)
+
+
+def test_a_recommended_point_carries_its_surface_torque_swing(tuned_map):
+    rec = recommend(WELL_B, tuned_map, severity_limit=5.0)
+    assert rec.best is not None
+    i = list(tuned_map["rpm"].values).index(rec.best.rpm)
+    j = list(tuned_map["wob_kn"].values).index(rec.best.wob_kn)
+    assert rec.best.surface_torque_swing_kn_m == pytest.approx(
+        float(tuned_map["surface_torque_swing_kn_m"].values[i, j].max()), rel=1e-15)
+
+
+def test_advise_maps_the_tuning_and_reports_it_against_the_stiff_drive(monkeypatch, tmp_path):
+    monkeypatch.setattr(R, "QUICK", dict(R.QUICK, resolution=(3, 2), revolutions=30))
+    advice = R.advise(WELL_B, quick=True, designs=False, severity_limit=5.0, **{
+        k: v for k, v in RUN.items() if k != "revolutions"})
+    t = advice.tuning
+    assert t["top_drive"] == WELL_B.top_drive.tuned(WELL_B)
+    assert t["map"].attrs["top_drive"].startswith("soft-torque tuning")
+    text = R.report_markdown(advice)
+    section = text[text.index("## The top drive's tuning"):]
+    stiff, tuned = advice.recommendation, t["recommendation"]
+    for name, rec in (("stiff (the paper's)", stiff), ("soft-torque tuning", tuned)):
+        row = next(line for line in section.splitlines() if line.startswith(f"| {name} |"))
+        assert f"| {100 * rec.safe_share:.0f} % |" in row
+        if rec.best is not None:
+            assert f"{rec.best.rpm:.0f} RPM" in row
+    assert "K_p = 2.65 kN m s/rad, K_i = 6.47 kN m/rad" in section
+    assert "1/(2 sqrt(j)) = 0.153" in section
+    path = R.write_report(advice, tmp_path / "out")
+    assert (path.parent / R.TUNED_MAP_NAME).is_file()
+    assert (path.parent / R.TUNED_IMAGE_NAME).is_file()
+    # a rig without [top_drive], a stiff one, or tuning=False: no second map, no section
+    run = {k: v for k, v in RUN.items() if k != "revolutions"}
+    for rig, tuning in ((WELL_B.replace(top_drive=None), True),
+                        (WELL_B.replace(top_drive=RigTopDrive("stiff")), True), (WELL_B, False)):
+        plain = R.advise(rig, quick=True, designs=False, tuning=tuning, **run)
+        assert plain.tuning is None
+        assert "## The top drive's tuning" not in R.report_markdown(plain)
+
