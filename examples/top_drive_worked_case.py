@@ -1,0 +1,109 @@
+"""The worked case's top drive: the safe window with the stiff drive, the soft-torque tuning
+and the rig's own PI, from both starts (docs/control.md "For drillers").
+
+``drillsim advise well-b-pdc-8.5in --out advice`` maps the rig with the paper's stiff drive
+and with the soft-torque tuning of its ``[top_drive]`` and writes both maps beside its
+report; this script reads them back (``--from advice``) or computes them (the advise
+maps' 50 x 50 points, 150 revolutions, two starts), maps the rig's own PI too (its
+``[top_drive]`` gains, ``--own``), and prints for each drive, at the severity limits 0.5
+and 1: the share of the map safe from every start and from each start alone, the fastest
+safe point with its severity and its surface-torque swing; then a ``(kp, ki)`` map at one
+operating point (``--gains RPM,WOB``), from both starts::
+
+    drillsim advise well-b-pdc-8.5in --out advice
+    python examples/top_drive_worked_case.py --from advice --own --gains 150,80
+"""
+
+import argparse
+import pathlib
+
+import numpy as np
+
+from drillsim import TopDrive, advise, field, sweep
+
+RIG = "well-b-pdc-8.5in"
+LIMITS = (0.5, 1.0)
+
+
+def drive_lines(rig, name, ds) -> list:
+    """The safe shares and fastest safe points of one map at the severity limits (Markdown)."""
+    out = []
+    for limit in LIMITS:
+        rec = advise.recommend(rig, ds, severity_limit=limit)
+        shares = ", ".join(f"'{s}' alone {100 * rec.safe_by_start[s].mean():.0f} %"
+                           for s in rec.starts)
+        best = rec.best
+        point = ("no point safe from every start" if best is None else
+                 f"fastest safe {best.rpm:.0f} RPM and {best.wob_kn:.1f} kN, "
+                 f"{best.rop_m_per_h:.1f} m/h, severity {best.severity:.2f}, surface-torque "
+                 + ("swing not modelled" if not np.isfinite(best.surface_torque_swing_kn_m)
+                    else f"swing {best.surface_torque_swing_kn_m:.2f} kN m"))
+        out.append(f"- {name}, severity at most {limit:g}: safe from every start "
+                   f"{100 * rec.safe_share:.0f} % of the map ({shares}); {point}")
+    return out
+
+
+def gain_lines(rig, rpm, wob, kp, ki, revolutions) -> list:
+    """A (kp, ki) map at one operating point from both starts: where the bit never sticks."""
+    base = rig.params(rpm=rpm, wob_kn=wob)
+    j = rig.top_drive.inertia / rig.inertia
+    res = sweep(base, top_drive=TopDrive.pi(j, 1.0, 1.0), kp=kp, ki=ki,
+                starts=advise.DEFAULT_STARTS, revolutions=revolutions, progress=False)
+    finished = np.all(res.status == "finished", axis=-1)
+    free = np.all(res.torsional_stick_fraction == 0.0, axis=-1) & finished
+    sev = advise.severity(res.max_dphi, res.min_dphi, res.mean_dphi, base.omega0)
+    calm = free & np.all(sev <= LIMITS[0], axis=-1)
+    soft = TopDrive.soft_torque(j)
+    out = [f"- the (kp, ki) map at {rpm:g} RPM and {wob:g} kN (j = {j:.3g}, {len(kp)} x "
+           f"{len(ki)} gains, {revolutions:g} revolutions from both starts): the bit never "
+           f"sticks from either start at {int(free.sum())} of {free.size} gain pairs, and its "
+           f"severity is at most {LIMITS[0]:g} from both at {int(calm.sum())}"]
+    for i, a in enumerate(kp):
+        row = "".join("o" if calm[i, k] else "s" if free[i, k] else "x" for k in range(len(ki)))
+        out.append(f"  - kp = {a:8.3g}: {row}")
+    out.append(f"  - (o: no stick and severity at most {LIMITS[0]:g} from both starts, s: no "
+               f"stick but a larger swing, x: stick-slip (or a bounce) from one start at least; ki from "
+               f"{ki[0]:.3g} to {ki[-1]:.3g}; the soft-torque tuning is kp = {soft.kp:.3g}, "
+               f"ki = {soft.ki:.3g}; the rig's own PI kp = {rig.model_top_drive().kp:.3g}, "
+               f"ki = {rig.model_top_drive().ki:.3g})")
+    return out
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--from", dest="source", metavar="DIR",
+                        help="read the maps of a `drillsim advise` output directory")
+    parser.add_argument("--own", action="store_true", help="map the rig's own PI too")
+    parser.add_argument("--gains", metavar="RPM,WOB", help="a (kp, ki) map at this point")
+    parser.add_argument("--resolution", type=int, default=advise.DEFAULT_RESOLUTION)
+    args = parser.parse_args(argv)
+    rig = field.load_rig(RIG)
+    rpm = np.linspace(*rig.operating.rpm, args.resolution)
+    wob = np.linspace(*rig.operating.wob_kn, args.resolution)
+    run = dict(rpm=rpm, wob=wob, progress=False)
+    if args.source:
+        import xarray
+
+        folder = pathlib.Path(args.source)
+        maps = {"stiff": xarray.load_dataset(folder / advise.report.MAP_NAME),
+                "soft-torque tuning": xarray.load_dataset(folder / advise.report.TUNED_MAP_NAME)}
+    else:
+        maps = {"stiff": advise.operating_map(rig, **run),
+                "soft-torque tuning": advise.operating_map(
+                    rig, top_drive=rig.top_drive.tuned(rig), **run)}
+    if args.own:
+        maps["the rig's own PI"] = advise.operating_map(rig, top_drive=rig.top_drive, **run)
+    print(f"The top drive: {rig.top_drive.text()}; its tuning: "
+          f"{rig.top_drive.tuned(rig).text()}")
+    for name, ds in maps.items():
+        print("\n".join(drive_lines(rig, name, ds)))
+    if args.gains:
+        at_rpm, at_wob = (float(v) for v in args.gains.split(","))
+        kp = np.geomspace(0.5, 200.0, 12)
+        ki = np.concatenate([[0.0], np.geomspace(0.5, 200.0, 11)])
+        print("\n".join(gain_lines(rig, at_rpm, at_wob, kp, ki, advise.MAP_REVOLUTIONS)))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
