@@ -7,11 +7,12 @@ report; this script reads them back (``--from advice``) or computes them (the ad
 maps' 50 x 50 points, 150 revolutions, two starts), maps the rig's own PI too (its
 ``[top_drive]`` gains, ``--own``), and prints for each drive, at the severity limits 0.5
 and 1: the share of the map safe from every start and from each start alone, the fastest
-safe point with its severity and its surface-torque swing; then a ``(kp, ki)`` map at one
-operating point (``--gains RPM,WOB``), from both starts::
+safe point with its severity and its surface-torque swing; then one point run longer from
+the nearly stopped bit with each drive (``--longer RPM,WOB``), and a ``(kp, ki)`` map at
+one operating point (``--gains RPM,WOB``), from both starts::
 
     drillsim advise well-b-pdc-8.5in --out advice
-    python examples/top_drive_worked_case.py --from advice --own --gains 150,80
+    python examples/top_drive_worked_case.py --from advice --own --longer 240,120 --gains 150,80
 """
 
 import argparse
@@ -20,6 +21,8 @@ import pathlib
 import numpy as np
 
 from drillsim import TopDrive, advise, field, sweep
+from drillsim.sweeps import map_dt, run_cell
+from drillsim.sweeps.engine import MAP_TOP_DRIVE_SHARE
 
 RIG = "well-b-pdc-8.5in"
 LIMITS = (0.5, 1.0)
@@ -43,6 +46,33 @@ def drive_lines(rig, name, ds) -> list:
     return out
 
 
+def longer_lines(rig, rpm, wob, revolutions=(150, 300, 600)) -> list:
+    """One point run from the nearly stopped start for longer and longer, with each drive: the
+    severity and the surface-torque swing over the window (the last five sixths), and the
+    rms ratio of its halves (below 1: the oscillation decays)."""
+    p = rig.params(rpm=rpm, wob_kn=wob)
+    kick = advise.DEFAULT_STARTS["nearly_stopped"] * p.omega0
+    drives = {"stiff": None, "soft-torque tuning": rig.top_drive.tuned(rig).model(rig),
+              "the rig's own PI": rig.model_top_drive()}
+    out = [f"- at {rpm:g} RPM and {wob:g} kN from the nearly stopped bit (revolutions: "
+           "severity, surface-torque swing, rms ratio of the window's halves):"]
+    for name, drive in drives.items():
+        dt = map_dt(p) if drive is None else min(map_dt(p),
+                                                   MAP_TOP_DRIVE_SHARE * drive.stability_limit())
+        parts = []
+        for revs in revolutions:
+            rec = run_cell(p, dt, revs, revs / 6.0, dphi0=kick,
+                           **({} if drive is None else {"top_drive": drive}))
+            sev = float(advise.severity(rec["max_dphi"], rec["min_dphi"], rec["mean_dphi"],
+                                        p.omega0))
+            swing = (rec["max_surface_torque"] - rec["min_surface_torque"]) * rig.stiffness / 1e3
+            parts.append(f"{revs}: {sev:.3f}, "
+                         + ("-" if drive is None else f"{swing:.2f} kN m")
+                         + f", {rec['rms_ratio']:.3f}")
+        out.append(f"  - {name}: " + "; ".join(parts))
+    return out
+
+
 def gain_lines(rig, rpm, wob, kp, ki, revolutions) -> list:
     """A (kp, ki) map at one operating point from both starts: where the bit never sticks."""
     base = rig.params(rpm=rpm, wob_kn=wob)
@@ -58,11 +88,14 @@ def gain_lines(rig, rpm, wob, kp, ki, revolutions) -> list:
            f"{len(ki)} gains, {revolutions:g} revolutions from both starts): the bit never "
            f"sticks from either start at {int(free.sum())} of {free.size} gain pairs, and its "
            f"severity is at most {LIMITS[0]:g} from both at {int(calm.sum())}"]
+    out.append("  - ki = " + ", ".join(f"{b:.3g}" for b in ki) + " (the columns)")
     for i, a in enumerate(kp):
-        row = "".join("o" if calm[i, k] else "s" if free[i, k] else "x" for k in range(len(ki)))
+        row = "".join("b" if not finished[i, k] else "o" if calm[i, k] else
+                      "s" if free[i, k] else "x" for k in range(len(ki)))
         out.append(f"  - kp = {a:8.3g}: {row}")
     out.append(f"  - (o: no stick and severity at most {LIMITS[0]:g} from both starts, s: no "
-               f"stick but a larger swing, x: stick-slip (or a bounce) from one start at least; ki from "
+               f"stick but a larger swing, x: stick-slip from one start at least, b: a bounce "
+               f"or a failure from one start at least; ki from "
                f"{ki[0]:.3g} to {ki[-1]:.3g}; the soft-torque tuning is kp = {soft.kp:.3g}, "
                f"ki = {soft.ki:.3g}; the rig's own PI kp = {rig.model_top_drive().kp:.3g}, "
                f"ki = {rig.model_top_drive().ki:.3g})")
@@ -74,6 +107,8 @@ def main(argv=None) -> int:
     parser.add_argument("--from", dest="source", metavar="DIR",
                         help="read the maps of a `drillsim advise` output directory")
     parser.add_argument("--own", action="store_true", help="map the rig's own PI too")
+    parser.add_argument("--longer", metavar="RPM,WOB",
+                        help="this point run longer from the nearly stopped bit")
     parser.add_argument("--gains", metavar="RPM,WOB", help="a (kp, ki) map at this point")
     parser.add_argument("--resolution", type=int, default=advise.DEFAULT_RESOLUTION)
     args = parser.parse_args(argv)
@@ -97,6 +132,9 @@ def main(argv=None) -> int:
           f"{rig.top_drive.tuned(rig).text()}")
     for name, ds in maps.items():
         print("\n".join(drive_lines(rig, name, ds)))
+    if args.longer:
+        at_rpm, at_wob = (float(v) for v in args.longer.split(","))
+        print("\n".join(longer_lines(rig, at_rpm, at_wob)))
     if args.gains:
         at_rpm, at_wob = (float(v) for v in args.gains.split(","))
         kp = np.geomspace(0.5, 200.0, 12)
