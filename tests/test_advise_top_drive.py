@@ -84,3 +84,20 @@ def test_advise_maps_the_tuning_and_reports_it_against_the_stiff_drive(monkeypat
         assert plain.tuning is None
         assert "## The top drive's tuning" not in R.report_markdown(plain)
 
+
+
+def test_the_cli_prints_the_tuned_window_and_no_tuning_skips_it(monkeypatch, tmp_path, capsys):
+    from drillsim.cli import main
+
+    monkeypatch.setitem(R.QUICK, "resolution", (3, 2))
+    monkeypatch.setitem(R.QUICK, "design_resolution", (2, 2))
+    monkeypatch.setitem(R.QUICK, "revolutions", 20)
+    args = ["advise", "well-b-pdc-8.5in", "--quick", "--workers", "1", "--quiet"]
+    assert main(args + ["--out", str(tmp_path / "a")]) == 0
+    out = capsys.readouterr().out
+    assert ("with the soft-torque tuning of the top drive (soft-torque tuning, inertia 2900 "
+            "kg m^2, K_p = 2.65 kN m s/rad, K_i = 6.47 kN m/rad): safe from every start") in out
+    assert (tmp_path / "a" / R.TUNED_MAP_NAME).is_file()
+    assert main(args + ["--out", str(tmp_path / "b"), "--no-tuning"]) == 0
+    assert "soft-torque" not in capsys.readouterr().out
+    assert not (tmp_path / "b" / R.TUNED_MAP_NAME).exists()
