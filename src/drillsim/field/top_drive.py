@@ -103,7 +103,7 @@ class RigTopDrive(Display):
                 object.__setattr__(self, name, value)
             if not self.kp > 0:
                 raise ValueError(f"kp = {self.kp!r}: a PI needs a proportional gain > 0 N m s/rad")
-        if not (self.torque_limit_kn_m == math.inf):
+        if self.torque_limit_kn_m != math.inf:
             object.__setattr__(self, "torque_limit_kn_m",
                                check_range("torque_limit", self.torque_limit_kn_m,
                                            *TORQUE_LIMIT_RANGE, "kN m"))
