@@ -48,8 +48,8 @@ if TYPE_CHECKING:
     from ..sweeps.engine import SweepProgress
 
 __all__ = ["DEFAULT_STARTS", "MAP_REVOLUTIONS", "DEFAULT_RESOLUTION", "MAP_VARIABLES",
-           "map_axes", "map_top_drive", "operating_sweep", "operating_map", "map_dataset", "severity",
-           "check_map_of", "limits_exceeded"]
+           "map_axes", "map_top_drive", "operating_sweep", "operating_map", "map_dataset",
+           "severity", "check_map_of", "limits_exceeded"]
 
 #: The starts of every point, the kick ``dphi0 / omega0`` near the nominal equilibrium
 #: (drillsim's default start), and the bit turning at 5 % of its nominal speed.

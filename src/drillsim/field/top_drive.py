@@ -160,7 +160,8 @@ class RigTopDrive(Display):
         name = {"pi": "PI", "soft_torque": "soft-torque tuning"}[self.controller]
         parts = [f"{name}, inertia {self.inertia:.0f} kg m^2"]
         if not math.isnan(self.kp):
-            parts.append(f"K_p = {self.kp / 1e3:.3g} kN m s/rad, K_i = {self.ki / 1e3:.3g} kN m/rad")
+            parts.append(f"K_p = {self.kp / 1e3:.3g} kN m s/rad, "
+                         f"K_i = {self.ki / 1e3:.3g} kN m/rad")
         if math.isfinite(self.torque_limit_kn_m):
             parts.append(f"torque limit {self.torque_limit_kn_m:.3g} kN m")
         return ", ".join(parts)

@@ -195,9 +195,10 @@ def _cell_dts(grid, params, drives, dt, tol, revolutions, transient):
 
     Each step passes :func:`~drillsim.driver.step_value` (``0 < dt < tau_n0 / 4`` and
     within the stability limit) and, with a controlled top drive, is within the drive's
-    stability limit (the map default: :data:`MAP_TOP_DRIVE_SHARE` of it at most), and the longest run of a drilling cell (its transient
-    or half its window, :func:`~drillsim.sweeps.cell.run_cell`) passes simulate's duration
-    guard at its default ``time_limit``.  With ``tol``, the step is the first one the
+    stability limit (the map default: :data:`MAP_TOP_DRIVE_SHARE` of it at most), and the
+    longest run of a drilling cell (its transient or half its window,
+    :func:`~drillsim.sweeps.cell.run_cell`) passes simulate's duration guard at its
+    default ``time_limit``.  With ``tol``, the step is the first one the
     tolerance search would try.  A callable ``dt`` is called once per cell; what it
     raises propagates unchanged.
     """

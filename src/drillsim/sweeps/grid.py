@@ -3,8 +3,8 @@
 A grid is the Cartesian product of one or more axes, each a parameter of
 :class:`~drillsim.params.Params` or, with a controlled top drive, one of its groups
 (:data:`TOP_DRIVE_AXES`: a ``(kp, ki)`` map, ``docs/control.md``) with a list of values,
-and optionally of a *start* axis: named initial conditions, each the initial kick ``dphi0 / omega0``
-(see :func:`make_starts`).  Cells are numbered in C order (the last axis, the
+and optionally of a *start* axis: named initial conditions, each the initial kick
+``dphi0 / omega0`` (see :func:`make_starts`).  Cells are numbered in C order (the last axis, the
 start axis when there is one, varies fastest), and batched into *chunks* of
 consecutive cells; a chunk is the unit of work sent to an executor and the
 unit written to a store.  The chunk layout depends only on the grid and the
@@ -24,7 +24,8 @@ from ..control.top_drive import TopDrive
 from ..params import Params
 
 __all__ = ["PARAM_NAMES", "TOP_DRIVE_AXES", "START_DIM", "Grid", "Chunk", "make_grid",
-           "make_starts", "drive_with", "describe_top_drive", "top_drive_from", "default_chunk_size", "make_chunks", "estimated_cost"]
+           "make_starts", "drive_with", "describe_top_drive", "top_drive_from",
+           "default_chunk_size", "make_chunks", "estimated_cost"]
 
 #: The parameters a grid may vary (the six groups of :class:`Params`).
 PARAM_NAMES = ("n", "psi", "beta", "lam", "W0", "omega0")

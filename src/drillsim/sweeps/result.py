@@ -246,8 +246,9 @@ class SweepResult:
         index = tuple(index)
         first = tuple(0 if isinstance(i, slice) else i for i in index)
         base = self.params_at(first)
-        if self.top_drive is not None:
-            attrs["top_drive"] = describe_top_drive(self.top_drive_at(first))
+        gains = {d: v for d, v in self._swept_at(first, TOP_DRIVE_AXES).items() if d in fixed}
+        if gains:       # the drive with the fixed groups is the selection's
+            attrs["top_drive"] = describe_top_drive(drive_with(self.top_drive, gains))
         starts = self.starts if START_DIM in dims else None
         return SweepResult(base, dims, coords, {k: v[index] for k, v in self.data.items()},
                            attrs=attrs, stats=self.stats, starts=starts)
