@@ -9,14 +9,19 @@ maps' 50 x 50 points, 150 revolutions, two starts), maps the rig's own PI too (i
 and 1: the share of the map safe from every start and from each start alone, the fastest
 safe point with its severity and its surface-torque swing; then one point run longer from
 the nearly stopped bit with each drive (``--longer RPM,WOB``), and a ``(kp, ki)`` map at
-one operating point (``--gains RPM,WOB``), from both starts::
+one operating point (``--gains RPM,WOB``), from both starts; and with ``--drawn N`` the
+same comparison on N rigs drawn at random (those of ``examples/advise_checks.py``, each
+with a top drive of an inertia drawn from 500 to 3000 kg m^2 and its soft-torque tuning,
+12 x 12 points)::
 
     drillsim advise well-b-pdc-8.5in --out advice
-    python examples/top_drive_worked_case.py --from advice --own --longer 240,120 --gains 150,80
+    python examples/top_drive_worked_case.py --from advice --own --longer 240,120 --gains 100,50
+    python examples/top_drive_worked_case.py --from advice --drawn 4
 """
 
 import argparse
 import pathlib
+import sys
 
 import numpy as np
 
@@ -102,6 +107,36 @@ def gain_lines(rig, rpm, wob, kp, ki, revolutions) -> list:
     return out
 
 
+def drawn_lines(count, resolution=12, seed=2009) -> list:
+    """Stiff against the soft-torque tuning on ``count`` drawn rigs (module docstring)."""
+    sys.path.insert(0, str(pathlib.Path(__file__).parent))
+    from advise_checks import drawn_rig
+
+    rng = np.random.default_rng(seed)
+    out = []
+    for k in range(count):
+        rig = drawn_rig(rng, k + 1)
+        inertia = float(rng.uniform(500.0, 3000.0))
+        rig = rig.replace(top_drive=field.RigTopDrive("soft_torque", inertia))
+        j = inertia / rig.inertia
+        shares = []
+        for drive in (None, rig.top_drive):
+            ds = advise.operating_map(rig, resolution=resolution, top_drive=drive,
+                                      progress=False)
+            rec = advise.recommend(rig, ds, severity_limit=LIMITS[0])
+            best = rec.best
+            shares.append(f"{100 * rec.safe_share:.0f} % ("
+                          + ", ".join(f"{100 * rec.safe_by_start[s].mean():.0f} %"
+                                      for s in rec.starts)
+                          + "; fastest " + ("none" if best is None else
+                                            f"{best.rpm:.0f} RPM, {best.wob_kn:.1f} kN, "
+                                            f"{best.rop_m_per_h:.1f} m/h") + ")")
+        out.append(f"- {rig.name} (J = {inertia:.0f} kg m^2, j = {j:.3g}): safe from both "
+                   f"starts (from each alone) with the stiff drive {shares[0]}, with the "
+                   f"tuning {shares[1]}")
+    return out
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--from", dest="source", metavar="DIR",
@@ -110,6 +145,8 @@ def main(argv=None) -> int:
     parser.add_argument("--longer", metavar="RPM,WOB",
                         help="this point run longer from the nearly stopped bit")
     parser.add_argument("--gains", metavar="RPM,WOB", help="a (kp, ki) map at this point")
+    parser.add_argument("--drawn", type=int, default=0, metavar="N",
+                        help="the comparison on N drawn rigs")
     parser.add_argument("--resolution", type=int, default=advise.DEFAULT_RESOLUTION)
     args = parser.parse_args(argv)
     rig = field.load_rig(RIG)
@@ -140,6 +177,8 @@ def main(argv=None) -> int:
         kp = np.geomspace(0.5, 200.0, 12)
         ki = np.concatenate([[0.0], np.geomspace(0.5, 200.0, 11)])
         print("\n".join(gain_lines(rig, at_rpm, at_wob, kp, ki, advise.MAP_REVOLUTIONS)))
+    if args.drawn:
+        print("\n".join(drawn_lines(args.drawn)))
     return 0
 
 
