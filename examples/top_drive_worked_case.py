@@ -112,11 +112,12 @@ def drawn_lines(count, resolution=12, seed=2009) -> list:
     sys.path.insert(0, str(pathlib.Path(__file__).parent))
     from advise_checks import drawn_rig
 
-    rng = np.random.default_rng(seed)
+    rng = np.random.default_rng(seed)          # the rigs of advise_checks.py, in its order
+    inertias = np.random.default_rng(seed + 1)
     out = []
     for k in range(count):
         rig = drawn_rig(rng, k + 1)
-        inertia = float(rng.uniform(500.0, 3000.0))
+        inertia = float(inertias.uniform(500.0, 3000.0))
         rig = rig.replace(top_drive=field.RigTopDrive("soft_torque", inertia))
         j = inertia / rig.inertia
         shares = []
