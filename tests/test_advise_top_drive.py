@@ -101,3 +101,29 @@ def test_the_cli_prints_the_tuned_window_and_no_tuning_skips_it(monkeypatch, tmp
     assert main(args + ["--out", str(tmp_path / "b"), "--no-tuning"]) == 0
     assert "soft-torque" not in capsys.readouterr().out
     assert not (tmp_path / "b" / R.TUNED_MAP_NAME).exists()
+
+
+@pytest.mark.slow
+def test_the_control_page_shows_the_gain_map_and_the_drawn_rigs_as_computed():
+    # examples/top_drive_worked_case.py's (kp, ki) map at 100 RPM and 50 kN and its four
+    # drawn rigs (about a minute): their lines are on docs/control.md as computed
+    import pathlib
+
+    from _examples import load_example
+
+    example = load_example("top_drive_worked_case")
+    text = (pathlib.Path(__file__).resolve().parents[1] / "docs" / "control.md").read_text()
+    kp = np.geomspace(0.5, 200.0, 12)
+    ki = np.concatenate([[0.0], np.geomspace(0.5, 200.0, 11)])
+    lines = example.gain_lines(WELL_B, 100.0, 50.0, kp, ki, 150)
+    grid = [line[4:] for line in lines if line.startswith(("  - ki =", "  - kp ="))]
+    assert len(grid) == 13
+    for line in grid + example.drawn_lines(4):
+        assert line in text, f"docs/control.md lacks the line: {line}"
+    assert "the bit never sticks from either start at 64 of 144 gain pairs" in lines[0]
+    # the longer runs from the nearly stopped bit at 240 RPM and 120 kN: the table's cells
+    for line in example.longer_lines(WELL_B, 240.0, 120.0)[1:]:
+        for part in line.split(": ", 1)[1].split("; "):
+            sev, swing, _ = part.split(": ", 1)[1].split(", ")
+            cell = sev if swing == "-" else f"{sev}, {swing}"
+            assert f"| {cell} |" in text, f"docs/control.md lacks the cell: {cell}"
