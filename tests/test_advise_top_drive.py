@@ -127,3 +127,18 @@ def test_the_control_page_shows_the_gain_map_and_the_drawn_rigs_as_computed():
             sev, swing, _ = part.split(": ", 1)[1].split(", ")
             cell = sev if swing == "-" else f"{sev}, {swing}"
             assert f"| {cell} |" in text, f"docs/control.md lacks the cell: {cell}"
+
+
+def test_the_report_says_when_the_fastest_points_swing_is_dying_out(tuned_map):
+    rec = recommend(WELL_B, tuned_map, severity_limit=5.0)
+    ds = tuned_map.copy(deep=True)
+    i = list(ds["rpm"].values).index(rec.best.rpm)
+    j = list(ds["wob_kn"].values).index(rec.best.wob_kn)
+    ds["severity"].values[i, j] = [0.01, 0.4]
+    ds["rms_ratio"].values[i, j] = [0.5, 0.25]
+    [_, text] = R._dying_text(ds, rec.best)
+    assert "from 'nearly_stopped' the rms of the window's second half is 0.25" in text
+    assert "near_equilibrium" not in text          # steady there: nothing to say
+    ds["rms_ratio"].values[i, j] = [0.5, 1.2]       # still growing: not dying out
+    assert R._dying_text(ds, rec.best) == []
+    assert R._dying_text(ds, None) == []

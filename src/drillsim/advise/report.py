@@ -27,6 +27,7 @@ from ..field.boundaries import boundaries
 from ..field.rig import Rig
 from ..field.sensitivity import DEFAULT_CHANGES
 from ..field.units import check_system, to_display
+from ..sweeps import START_DIM
 from .html import markdown_to_html
 from .operating_map import DEFAULT_RESOLUTION, DEFAULT_STARTS, MAP_REVOLUTIONS, operating_map
 from .recommend import default_severity, recommend
@@ -263,6 +264,26 @@ def _swing_text(p, u):
         u("torque", p.surface_torque_swing_kn_m)
 
 
+def _dying_text(ds, best):
+    """Where the tuned map's fastest point still swings (beyond the steady severity) from a
+    start but its swing is dying out (rms ratio of the window's halves below 1): say so."""
+    if best is None:
+        return []
+    i = int(np.flatnonzero(ds["rpm"].values == best.rpm)[0])
+    j = int(np.flatnonzero(ds["wob_kn"].values == best.wob_kn)[0])
+    dying = [(str(s), float(r)) for s, sev, r in zip(ds[START_DIM].values,
+                                                     ds["severity"].values[i, j],
+                                                     ds["rms_ratio"].values[i, j])
+             if sev > STEADY_SEVERITY and r < 1.0]
+    if not dying:
+        return []
+    parts = ", ".join(f"from '{s}' the rms of the window's second half is {r:.2g} of the first's"
+                      for s, r in dying)
+    return ["", f"At the fastest point the swing is dying out ({parts}): its severity and its "
+                "surface-torque swing are those of the window, and a longer run settles "
+                "lower."]
+
+
 def _tuning_text(advice, u, image):
     """The section on the top drive: the proposed soft-torque tuning against the stiff drive."""
     t = advice.tuning
@@ -295,6 +316,7 @@ def _tuning_text(advice, u, image):
     lines += ["", "The surface-torque swing is max - min of the torque at the top of the "
               "string over the measured window, what the rig floor reads; the stiff drive's "
               "top is not modelled (-). The severity is the bit speed's, as above."]
+    lines += _dying_text(t["map"], tuned.best)
     if tuned.points:
         cells = [(u("force", p.wob_kn), u("axial_speed", p.rop_m_per_h), _swing_text(p, u))
                  for p in tuned.points]
