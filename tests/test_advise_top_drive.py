@@ -142,3 +142,17 @@ def test_the_report_says_when_the_fastest_points_swing_is_dying_out(tuned_map):
     ds["rms_ratio"].values[i, j] = [0.5, 1.2]       # still growing: not dying out
     assert R._dying_text(ds, rec.best) == []
     assert R._dying_text(ds, None) == []
+
+
+def test_a_sweep_saved_without_the_surface_torque_still_makes_a_map(tmp_path):
+    from drillsim.advise import map_dataset
+    from drillsim.sweeps import SweepResult
+
+    result = operating_sweep(WELL_B, RPM, WOB, **RUN)
+    old = SweepResult(result.base, result.dims, [result.coords[d] for d in result.dims],
+                      {k: v for k, v in result.data.items() if "surface_torque" not in k},
+                      attrs=result.attrs, starts=result.starts)
+    ds = map_dataset(WELL_B, old, rpm=RPM, wob=WOB)
+    assert np.all(np.isnan(ds["surface_torque_swing_kn_m"].values))
+    np.testing.assert_array_equal(ds["severity"].values,
+                                  map_dataset(WELL_B, result, rpm=RPM, wob=WOB)["severity"].values)

@@ -362,8 +362,9 @@ def map_dataset(rig: Rig, result: SweepResult, *, rpm: ArrayLike | None = None,
         cell = _cell_figures(result.params_at(index), rec, regime[index])
         for name, value in cell.items():
             figures[name][index] = value
-    swing = np.asarray(result.data["max_surface_torque"], dtype=float) \
-        - np.asarray(result.data["min_surface_torque"], dtype=float)
+    none = np.full(shape, np.nan)           # a sweep saved before the surface torque was kept
+    swing = np.asarray(result.data.get("max_surface_torque", none), dtype=float) \
+        - np.asarray(result.data.get("min_surface_torque", none), dtype=float)
     figures["surface_torque_swing_kn_m"] = np.where(
         drilled, scales.to_field("torque", swing, "kN m"), np.nan)
     figures["max_bit_speed_rpm"] = np.where(        # a bit that does not drill turns steadily
