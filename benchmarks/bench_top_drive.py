@@ -10,10 +10,10 @@ In ONE run it measures
    Figure 11 case to ``t_end = 100``: at the fixed step ``default_dt`` (record_every=0
    and 1) and at the default tolerance, best of several repeats, interleaved;
 2. a ``(kp, ki)`` map at the Figure 11 case's point (``j = 5``, ``kp`` and ``ki`` on
-   logarithmic axes around the soft-torque tuning), each cell from the paper's start and
-   from the nearly stopped bit (``phi'(0) = -0.9 omega0``), 200 time units at
-   ``default_dt``, on ``--workers`` processes: the wall time, and the share of cells
-   free of torsional stick (no stick over the last 100 units) from both starts.
+   logarithmic axes around the soft-torque tuning) by :func:`drillsim.sweep`, each cell
+   from the paper's start and from the nearly stopped bit (``phi'(0) = -0.9 omega0``),
+   100 bit revolutions at the map step, on ``--workers`` processes: the wall time, and
+   the share of cells free of torsional stick over the window from both starts.
 
 Options: ``--quick`` (a 6 x 6 map, one repeat), ``--no-write`` (print only).
 """
@@ -21,8 +21,6 @@ Options: ``--quick`` (a 6 x 6 map, one repeat), ``--no-write`` (print only).
 from __future__ import annotations
 
 import argparse
-import itertools
-import multiprocessing
 import os
 import sys
 import time
@@ -39,7 +37,9 @@ SECTION = "top_drive"
 COMMAND = "python benchmarks/bench_top_drive.py"
 FIG11 = drillsim.Params.preset("fig11")
 INERTIA = 5.0
-T_MAP = 200.0
+#: the map's cells: bit revolutions (the sweep's transient is a sixth of them) and starts
+REVOLUTIONS = 100
+STARTS = {"near_equilibrium": 1e-3, "nearly_stopped": -0.9}
 
 
 def _timed(fn, repeats):
@@ -65,28 +65,17 @@ def cost(repeats):
     return rows
 
 
-def _cell(args):
-    kp, ki = args
-    top = TopDrive.pi(INERTIA, kp, ki)
-    dt = drillsim.default_dt(FIG11)
-    free = []
-    for dphi0 in (1e-3 * FIG11.omega0, -0.9 * FIG11.omega0):
-        r = drillsim.simulate(FIG11, T_MAP / 2, dt=dt, dphi0=dphi0, top_drive=top,
-                              record_every=0)
-        rest = r.continue_to(T_MAP, record_every=0)
-        free.append(rest.summary()["torsional_stick_fraction"] == 0.0)
-    return free
-
-
 def gain_map(n, workers):
+    """The map through :func:`drillsim.sweep` (the map step, ``REVOLUTIONS`` bit
+    revolutions of which the first sixth is the transient), from both starts."""
     kps = 2.0 * np.sqrt(INERTIA) * np.logspace(-1.0, 1.0, n)
     kis = INERTIA * np.logspace(-1.5, 1.0, n)
-    cells = list(itertools.product(kps, kis))
     start = time.perf_counter()
-    with multiprocessing.get_context("fork").Pool(workers) as pool:
-        out = pool.map(_cell, cells, chunksize=max(1, len(cells) // (8 * workers)))
+    result = drillsim.sweep(FIG11, top_drive=TopDrive.pi(INERTIA, 1.0, 1.0), kp=kps, ki=kis,
+                            starts=STARTS, revolutions=REVOLUTIONS, workers=workers,
+                            progress=False)
     seconds = time.perf_counter() - start
-    free = np.array(out).reshape(n, n, 2)
+    free = result.torsional_stick_fraction == 0.0
     return seconds, free, kps, kis
 
 
@@ -111,11 +100,12 @@ def body(info, quick, n, workers):
     lines += [
         "",
         f"A {n} x {n} `(kp, ki)` map at j = {INERTIA:g} (kp from {kps[0]:.3g} to {kps[-1]:.3g}, "
-        f"ki from {kis[0]:.3g} to {kis[-1]:.3g}, logarithmic), each cell from the paper's "
-        f"start and from the nearly stopped bit, {T_MAP:g} time units at default_dt, on "
-        f"{workers} processes: **{seconds:.1f} s** ({2 * n * n} runs). Free of torsional "
-        f"stick over the last {T_MAP / 2:g} units: {free[..., 0].mean():.0%} of the cells from "
-        f"the paper's start, {free[..., 1].mean():.0%} from the nearly stopped bit, "
+        f"ki from {kis[0]:.3g} to {kis[-1]:.3g}, logarithmic) by `drillsim.sweep` with the "
+        f"top drive, each cell from the paper's start and from the nearly stopped bit, "
+        f"{REVOLUTIONS} bit revolutions at the map step, on {workers} processes: "
+        f"**{seconds:.1f} s** ({2 * n * n} runs, the pool's start included). Free of "
+        f"torsional stick over the window: {free[..., 0].mean():.0%} of the cells from the "
+        f"paper's start, {free[..., 1].mean():.0%} from the nearly stopped bit, "
         f"{both.mean():.0%} from both.",
     ]
     return "\n".join(lines)
