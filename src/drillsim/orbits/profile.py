@@ -39,7 +39,8 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from .. import contact
-from ..dense import hermite, hermite_slope
+from .. import history as hb
+from .._jit import njit
 from ..params import Params
 
 if TYPE_CHECKING:
@@ -63,47 +64,61 @@ class StructureChange(ValueError):
     """A trace has a different number of kinks from the profile it is read onto."""
 
 
-def _hermite_rate(y0, y1, m0, m1, h, s):
-    """Derivative per unit of the abscissa of :func:`~drillsim.dense.hermite` (0 length: 1)."""
-    return hermite_slope(y0, y1, m0, m1, np.where(h > 0.0, h, 1.0), s)
-
-
 def _read_curve(tau, theta, x, dx, dtheta, angles):
     """Time, ``x``, ``X'`` and ``Theta'`` where the angle equals each of ``angles``.
 
     The curve is given by Hermite anchors in time (``x`` with rates ``dx``, ``theta``
     with rates ``dtheta``), as :mod:`drillsim.history` interpolates.  The anchor interval
     holding each angle is inverted for its time (safeguarded Newton on the Hermite cubic
-    of ``theta``) and the other values are the Hermite values there.  An angle before the
-    first anchor is read on the first interval's cubic continued (the profile starts a
-    little before the oldest point the integrator asks for).
+    of ``theta``, compiled: the orbit tools read profiles thousands of times) and the
+    other values are the Hermite values there.  An angle before the first anchor is read
+    on the first interval's cubic continued (the profile starts a little before the
+    oldest point the integrator asks for).
     """
-    angles = np.asarray(angles, dtype=float)
-    i = _segments(theta, angles)
-    h = tau[i + 1] - tau[i]
-    th0, th1 = theta[i], theta[i + 1]
-    m0, m1 = dtheta[i], dtheta[i + 1]
-    target = angles - th0
-    span = th1 - th0
-    lo = np.where(angles < theta[0], -1.0, 0.0)
-    hi = np.ones_like(angles)
-    s = np.clip(np.where(span > 0.0, target / np.where(span > 0.0, span, 1.0), 1.0), lo, hi)
-    for _ in range(_INVERT_STEPS):
-        f = hermite(0.0, span, m0, m1, h, s) - target
-        lo = np.where(f < 0.0, s, lo)
-        hi = np.where(f >= 0.0, s, hi)
-        df = h * _hermite_rate(0.0, span, m0, m1, h, s)
-        step = np.where(df > 0.0, f / np.where(df > 0.0, df, 1.0), 0.0)
-        new = s - step
-        new = np.where((df <= 0.0) | (new < lo) | (new > hi), 0.5 * (lo + hi), new)
-        moved = np.max(np.abs(new - s)) if s.size else 0.0
-        s = new
-        if moved <= 1e-15:
-            break
-    s = np.where(span > 0.0, s, 1.0)
-    return (tau[i] + s * h, hermite(x[i], x[i + 1], dx[i], dx[i + 1], h, s),
-            _hermite_rate(x[i], x[i + 1], dx[i], dx[i + 1], h, s),
-            np.maximum(_hermite_rate(th0, th1, m0, m1, h, s), 0.0))
+    arrays = [np.ascontiguousarray(a, dtype=float) for a in (tau, theta, x, dx, dtheta)]
+    angles = np.atleast_1d(np.asarray(angles, dtype=float))
+    out = np.empty((4, angles.size))
+    _read_curve_at(*arrays, angles, out)
+    return out[0], out[1], out[2], out[3]
+
+
+@njit
+def _read_curve_at(tau, theta, x, dx, dtheta, angles, out):
+    """:func:`_read_curve` into the rows of ``out``: time, ``x``, ``X'``, ``Theta'``."""
+    n = angles.size
+    last = theta.size - 2
+    for k in range(n):
+        a = angles[k]
+        i = min(max(np.searchsorted(theta, a, side="right") - 1, 0), last)
+        h = tau[i + 1] - tau[i]
+        hr = h if h > 0.0 else 1.0      # the rates of a zero-length interval: per unit
+        th0, th1, m0, m1 = theta[i], theta[i + 1], dtheta[i], dtheta[i + 1]
+        target = a - th0
+        span = th1 - th0
+        lo = -1.0 if a < theta[0] else 0.0
+        hi = 1.0
+        s = target / span if span > 0.0 else 1.0
+        s = min(max(s, lo), hi)
+        for _ in range(_INVERT_STEPS):
+            f = hb.hermite(0.0, span, m0, m1, h, s) - target
+            if f < 0.0:
+                lo = s
+            else:
+                hi = s
+            df = h * hb.hermite_slope(0.0, span, m0, m1, hr, s)
+            new = s - f / df if df > 0.0 else 0.5 * (lo + hi)
+            if new < lo or new > hi:
+                new = 0.5 * (lo + hi)
+            moved = abs(new - s)
+            s = new
+            if moved <= 1e-15:
+                break
+        if not span > 0.0:
+            s = 1.0
+        out[0, k] = tau[i] + s * h
+        out[1, k] = hb.hermite(x[i], x[i + 1], dx[i], dx[i + 1], h, s)
+        out[2, k] = hb.hermite_slope(x[i], x[i + 1], dx[i], dx[i + 1], hr, s)
+        out[3, k] = max(hb.hermite_slope(th0, th1, m0, m1, hr, s), 0.0)
 
 
 def _segments(knots, at):
