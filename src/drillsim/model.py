@@ -161,9 +161,10 @@ def _anchor_array(history, params, state):
     u0, phi0 = state[0], state[2]
     if abs(a[-1, 1] - u0) > 1e-12 * (1 + abs(u0)) or abs(a[-1, 3] - phi0) > 1e-12 * (1 + abs(phi0)):
         raise ValueError("the last anchor (tau = 0) must match state0 in position (u, phi)")
-    rows = [[r[0], params.omega0 * r[0] + r[3], r[1], r[2], r[3], r[4]] for r in a]
-    kinks = [] if a.shape[1] == 5 else [row for row, flag in zip(rows, a[:, 5]) if flag]
-    return rows, kinks
+    table = np.column_stack([a[:, 0], params.omega0 * a[:, 0] + a[:, 3], a[:, 1], a[:, 2],
+                             a[:, 3], a[:, 4]])
+    kinks = [] if a.shape[1] == 5 else table[a[:, 5] != 0.0].tolist()
+    return table.tolist(), kinks
 
 
 def _time_history(params, state, history, dt, span):
