@@ -1,0 +1,153 @@
+"""The maps' boundaries as curves (drillsim.boundaries): a boundary tracker checked by the map's runs.
+
+The fast tests follow short curves at a coarse tolerance and few revolutions; the
+checks of docs/maps.md's numbers (omega0 from 1 to 12, tol = 1e-4, 300 revolutions,
+checked by an independent scan and bisection) are marked slow.
+"""
+
+import numpy as np
+import pytest
+
+from drillsim import maps
+from drillsim.boundaries import BoundaryCurve, locate, side, track_boundary
+from drillsim.sweeps import SweepResult
+from drillsim.sweeps.cell import map_dt, run_cell
+from drillsim.sweeps.classify import AXIAL_REGIMES, TORSIONAL_REGIMES
+
+BASE = maps.FIG06_BASE      # n = 6, psi = 63.1, beta = 0.276, lam = 2
+
+
+def labels(params, revolutions, transient):
+    rec = run_cell(params, map_dt(params), revolutions, transient)
+    return AXIAL_REGIMES[rec["axial"]], TORSIONAL_REGIMES[rec["torsional"]]
+
+
+def test_side_rules():
+    assert side("bouncing", "bouncing", "none")
+    assert not side("bouncing", "limit_cycle", "stick_slip")
+    assert side("stick_slip", "limit_cycle", "stick_slip")
+    assert side("stick_slip", "bouncing", "none")
+    assert not side("stick_slip", "limit_cycle", "growing")
+    assert not side("stick_slip", "not_drilling", "none")
+    with pytest.raises(ValueError, match="failed"):
+        side("bouncing", "failed", "none")
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    ({"boundary": "fold"}, "boundary = 'fold' is not valid"),
+    ({"y": "omega0"}, "x and y must be different"),
+    ({"y": "n"}, "y = 'n' is not valid"),
+    ({"y_range": (4.0, 3.0)}, "y_range"),
+    ({"y_range": (2.0, 8.0), "tol": 7.0}, "tol = 7.0 is out of range"),
+    ({"x_values": []}, "x_values must be a non-empty"),
+    ({"x_values": [-1.0, 2.0]}, "omega0"),
+    ({"guess": 9.0}, "guess = 9.0 is out of range"),
+    ({"revolutions": 0}, "revolutions = 0 is out of range"),
+    ({"transient": 60}, "transient = 60 is out of range"),
+])
+def test_bad_arguments_are_named(kwargs, message):
+    args = {"boundary": "bouncing", "x_values": [3.0], "y_range": (2.0, 8.0),
+            "revolutions": 60.0} | kwargs
+    boundary = args.pop("boundary")
+    with pytest.raises(ValueError, match=message):
+        track_boundary(BASE, boundary, **args)
+
+
+def test_bouncing_brackets_hold_on_the_maps_own_runs():
+    """Each point's bracket: the map's run does not bounce at lower and bounces at upper."""
+    revolutions, transient = 60.0, 10.0
+    curve = track_boundary(BASE, "bouncing", x_values=[3.0, 3.5, 4.0], y_range=(2.0, 8.0),
+                           guess=4.0, tol=0.005, revolutions=revolutions, transient=transient)
+    assert curve.status.tolist() == ["found"] * 3
+    assert np.all(curve.upper - curve.lower <= 0.005)
+    assert np.all(curve.above == "bouncing")
+    for xv, lo, hi in zip(curve.x, curve.lower, curve.upper):
+        p = BASE.replace(omega0=float(xv))
+        assert labels(p.replace(W0=float(lo)), revolutions, transient)[0] != "bouncing"
+        assert labels(p.replace(W0=float(hi)), revolutions, transient)[0] == "bouncing"
+    # the paper's prediction below omega_s: W0 = 2 lam (4.20), the map's just above it
+    assert np.all((curve.y > 2 * BASE.lam) & (curve.y < 2.2 * BASE.lam))
+    # the secant predictor and the adapted bracket cost fewer runs than the first point's
+    assert curve.runs[-1] < curve.runs[0]
+
+
+def test_locate_is_an_independent_check_of_the_tracker():
+    """At omega0 = 6 (the map's 300 revolutions) the side changes once near the onset."""
+    curve = track_boundary(BASE, "bouncing", x_values=[5.5, 6.0], y_range=(2.0, 8.0),
+                           guess=4.0, tol=0.002)
+    status, lower, upper, above, runs = locate(BASE.replace(omega0=6.0), "bouncing",
+                                               y_range=(2.0, 8.0), scan_step=0.1, tol=0.002)
+    assert status == "found" and above == "bouncing" and runs > curve.runs[-1]
+    assert abs(0.5 * (lower + upper) - curve.y[-1]) <= 0.002
+
+
+def test_fewer_revolutions_move_the_onset():
+    """Bouncing "within the run": at 60 revolutions the side changes more than once near the
+    onset at omega0 = 4, and the tracker's crossing is not the scan's (docs/maps.md)."""
+    kwargs = {"revolutions": 60.0, "transient": 10.0, "tol": 0.002, "y_range": (2.0, 8.0)}
+    curve = track_boundary(BASE, "bouncing", x_values=[3.5, 4.0], guess=4.0, **kwargs)
+    _, lower, upper, _, _ = locate(BASE.replace(omega0=4.0), "bouncing", scan_step=0.1,
+                                   **kwargs)
+    # yes at the tracker's upper, no at the scan's lower above it, yes at the scan's upper
+    assert curve.upper[-1] < lower
+
+
+def test_stick_slip_onset_at_fig6_speed():
+    """At omega0 = 4 the stick-slip band starts above W0 = lam (Fig. 6's ``growing`` cells)."""
+    curve = track_boundary(BASE, "stick_slip", x_values=[4.0], y_range=(2.0, 8.0),
+                           scan_step=0.2, tol=0.01)
+    assert curve.status[0] == "found" and curve.above[0] == "stick_slip"
+    assert 2.0 < curve.lower[0] < curve.upper[0] < 2.5
+    p = BASE.replace(omega0=4.0)
+    assert labels(p.replace(W0=float(curve.lower[0])), 300, 50)[1] == "growing"
+    assert labels(p.replace(W0=float(curve.upper[0])), 300, 50)[1] == "stick_slip"
+
+
+def test_no_boundary_in_range_is_said():
+    """Above omega_s the axial equilibrium is stable: no bouncing up to 4 lam."""
+    curve = track_boundary(BASE, "bouncing", x_values=[10.0], y_range=(2.0, 8.0), guess=4.0,
+                           tol=0.01, revolutions=60.0)
+    assert curve.status.tolist() == ["none"] and np.isnan(curve.y[0]) and curve.runs[0] == 1
+
+
+def _curve(status, lower, upper):
+    n = len(status)
+    return BoundaryCurve("bouncing", "omega0", "W0", BASE, np.array([1.0, 2.0, 3.0][:n]),
+                         np.array(lower, float), np.array(upper, float), np.full(n, ""),
+                         np.array(status), np.ones(n, int), 0.01, 300.0, 50.0, 0.0)
+
+
+def test_agreement_counts_cells_on_the_same_side():
+    curve = _curve(["found", "none", "found"], [4.1, np.nan, 4.5], [4.11, np.nan, 4.51])
+    W0 = np.array([4.0, 4.2, 4.4, 4.6])
+    axial = np.array([["limit_cycle", "bouncing", "bouncing", "bouncing"],     # agrees
+                      ["limit_cycle", "limit_cycle", "bouncing", "failed"],     # one differs
+                      ["limit_cycle", "limit_cycle", "limit_cycle", "bouncing"]])
+    data = {"axial": np.vectorize(AXIAL_REGIMES.index)(axial),
+            "torsional": np.zeros(axial.shape, int)}
+    result = SweepResult(BASE, ("omega0", "W0"), [curve.x, W0], data,
+                         attrs={"revolutions": 300.0, "transient": 50.0})
+    a = curve.agreement(result)
+    assert a["cells"] == 11 and a["failed"] == 1
+    assert a["disagree"] == [(2.0, 4.4, True)]
+    assert a["agree"] == pytest.approx(10 / 11)
+    with pytest.raises(ValueError, match="revolutions"):
+        curve.agreement(SweepResult(BASE, ("omega0", "W0"), [curve.x, W0], data,
+                                    attrs={"revolutions": 60.0}))
+    with pytest.raises(ValueError, match="not a point of the curve"):
+        curve.agreement(SweepResult(BASE, ("omega0", "W0"), [[1.0, 2.5, 3.0], W0], data))
+
+
+@pytest.mark.slow
+def test_bouncing_onset_over_1_to_12_checked_by_bisection():
+    """docs/maps.md: the bouncing onset over omega0 in [1, 12] to 1e-4, checked at fixed omega0."""
+    xs = np.round(np.linspace(1.0, 12.0, 45), 10)
+    curve = track_boundary(BASE, "bouncing", x_values=xs, y_range=(2.0, 8.0), guess=4.0)
+    assert np.all(curve.upper - curve.lower <= 1e-4)
+    for omega0 in (2.0, 4.0, 6.0, 8.0):
+        status, lower, upper, _, _ = locate(BASE.replace(omega0=omega0), "bouncing",
+                                            y_range=(2.0, 8.0), scan_step=0.05)
+        i = int(np.flatnonzero(curve.x == omega0)[0])
+        assert status == "found"
+        assert abs(0.5 * (lower + upper) - curve.y[i]) <= 1e-4
+    assert np.all(curve.status[curve.x > BASE.omega_s] == "none")
