@@ -5,6 +5,8 @@ checks of docs/maps.md's numbers (omega0 from 1 to 12, tol = 1e-4, 300 revolutio
 checked by an independent scan and bisection) are marked slow.
 """
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -151,3 +153,20 @@ def test_bouncing_onset_over_1_to_12_checked_by_bisection():
         assert status == "found"
         assert abs(0.5 * (lower + upper) - curve.y[i]) <= 1e-4
     assert np.all(curve.status[curve.x > BASE.omega_s] == "none")
+
+
+def test_example_draws_curves_over_both_maps(tmp_path):
+    from _examples import load_example
+
+    example = load_example("boundaries_fig06")
+    curve = _curve(["found", "none", "found"], [4.1, np.nan, 4.5], [4.11, np.nan, 4.51])
+    stick = dataclasses.replace(curve, boundary="stick_slip",
+                                above=np.array(["stick_slip", "", "bouncing"]))
+    W0 = np.array([4.0, 4.2, 4.4, 4.6])
+    data = {"axial": np.full((3, 4), AXIAL_REGIMES.index("limit_cycle")),
+            "torsional": np.full((3, 4), TORSIONAL_REGIMES.index("stick_slip"))}
+    result = SweepResult(BASE, ("omega0", "W0"), [curve.x, W0], data)
+    fig = example.draw(result, [curve, stick])
+    assert [len(ax.get_lines()) for ax in fig.axes] == [3, 4]
+    fig.savefig(tmp_path / "b.png")
+    assert (tmp_path / "b.png").stat().st_size > 5_000

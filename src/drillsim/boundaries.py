@@ -64,6 +64,7 @@ import typing
 import numpy as np
 
 from . import _validation as V
+from .maps import FIG06_BASE
 from .params import Params
 from .sweeps.cell import map_dt, run_cell
 from .sweeps.classify import AXIAL_REGIMES, TORSIONAL_REGIMES
@@ -73,8 +74,8 @@ if typing.TYPE_CHECKING:
 
     from .sweeps import SweepResult
 
-__all__ = ["BOUNDARIES", "PARAMETERS", "POINT_STATUSES", "BoundaryCurve", "side",
-           "locate", "track_boundary"]
+__all__ = ["BOUNDARIES", "PARAMETERS", "POINT_STATUSES", "FIG06_W0_RANGE", "BoundaryCurve",
+           "side", "locate", "track_boundary", "fig06_boundary"]
 
 #: The boundaries that can be followed, and what the "yes" side of a cell is.
 BOUNDARIES = {
@@ -87,6 +88,9 @@ PARAMETERS = ("omega0", "W0", "lam", "beta", "psi")
 #: ``none`` (no "yes" side up to the top of ``y_range``), ``below`` (the "yes" side
 #: already at the bottom of ``y_range``).
 POINT_STATUSES = ("found", "none", "below")
+#: Where :func:`fig06_boundary` looks: ``W0`` from ``lam`` to ``4 lam`` on Figure 6's base
+#: (``lam = 2``), the range of ``W0 / lam`` of Figure 21's map.
+FIG06_W0_RANGE = (2.0, 8.0)
 
 
 def side(boundary: str, axial: str, torsional: str) -> bool:
@@ -459,3 +463,18 @@ def track_boundary(base: Params, boundary: str, *, x: str = "omega0",
     return BoundaryCurve(boundary, x, y, base, xs, lower, upper, above.astype(str),
                          status.astype(str), runs, tol, revolutions, transient,
                          time.perf_counter() - start)
+
+
+def fig06_boundary(boundary: str, omega0_values: Sequence[float], *, tol: float = 1e-4,
+                   **kwargs) -> BoundaryCurve:
+    """A boundary in ``(omega0, W0)`` on Figure 6's base (:data:`drillsim.maps.FIG06_BASE`).
+
+    ``W0`` is sought in :data:`FIG06_W0_RANGE`; the bouncing onset starts from the
+    paper's prediction ``W0 = 2 lam`` (4.20), the stick-slip boundary from a scan of
+    ``W0`` at 0.05 (half the width of the Figure 6 map's cells, 0.1).  The runs are the maps' (300 revolutions, 50 of
+    transient, the step :func:`~drillsim.sweeps.cell.map_dt`) unless ``kwargs`` (passed
+    to :func:`track_boundary`) say otherwise.
+    """
+    start = {"guess": 2.0 * FIG06_BASE.lam} if boundary == "bouncing" else {"scan_step": 0.05}
+    return track_boundary(FIG06_BASE, boundary, x="omega0", x_values=omega0_values, y="W0",
+                          y_range=FIG06_W0_RANGE, tol=tol, **(start | kwargs))

@@ -1,0 +1,89 @@
+"""The bouncing onset and the stick-slip boundary as curves over a brute-force map.
+
+Figure 6's base (n = 6, beta = 0.276, psi = 63.1, lam = 2) in the (omega0, W0) plane:
+the map is Figure 21's grid on that base (omega0 from 1 to 12, W0 / lam from 1.05 to 4,
+300 revolutions per cell, :func:`drillsim.maps.fig21_data`), the curves are
+:func:`drillsim.boundaries.fig06_boundary` followed at the map's columns of omega0 to
+``tol`` in W0, with the same runs as the cells.  It prints, per curve, the share of the
+map's cells the curve puts on the same side as the map, and draws the curves over the
+axial and the torsional regimes::
+
+    python examples/boundaries_fig06.py --quick   # 12 x 10 cells, tol = 1e-3
+    python examples/boundaries_fig06.py           # 45 x 40 cells, tol = 1e-4
+
+It writes ``boundaries_fig06.npz`` (the map) and ``boundaries_fig06.png`` into ``--out``.
+"""
+
+import argparse
+from pathlib import Path
+
+import numpy as np
+
+from drillsim import maps
+from drillsim.boundaries import fig06_boundary
+from drillsim.figures.notation import label
+from drillsim.figures.style import LEGEND_SIZE, new_figure
+from drillsim.sweeps import SweepResult
+
+
+def draw(result, curves):
+    """The axial map with the bouncing onset, the torsional map with the stick-slip boundary."""
+    base = result.base
+    fig = new_figure((11.5, 4.8), rf"Figure 6's base in the $(\omega_o, \mathcal{{W}}_o)$ "
+                                  rf"plane ($\lambda$ = {base.lam:g}): the boundaries as curves")
+    axes = fig.subplots(1, 2, sharey=True)
+    for ax, quantity, curve in zip(axes, ("axial_regime", "torsional_regime"), curves):
+        result.plot(quantity, x="omega0", y="W0", ax=ax)
+        regimes = ax.get_legend()
+        y = np.where(curve.status == "found", curve.y, np.nan)
+        if curve.boundary == "stick_slip":
+            stick = curve.above == "stick_slip"
+            ax.plot(curve.x, np.where(stick, y, np.nan), "k-", lw=2,
+                    label="onset of stick-slip (tracked)")
+            ax.plot(curve.x, np.where(stick, np.nan, y), "k:", lw=2,
+                    label="... where it is the bouncing onset")
+        else:
+            ax.plot(curve.x, y, "k-", lw=2, label="bouncing onset (tracked)")
+        ax.axhline(2 * base.lam, color="r", ls=":", lw=1.2, label=r"$\mathcal{W}_o = 2\lambda$ (4.20)")
+        ax.axvline(base.omega_s, color="r", ls="--", lw=1.2, label=label("omega_s"))
+        ax.set_xlabel(label("omega0"))
+        ax.legend(loc="upper right", fontsize=LEGEND_SIZE, framealpha=0.9)
+        regimes.set_loc("lower right")
+        ax.add_artist(regimes)
+    axes[0].set_ylabel(label("W0"))
+    return fig
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.strip().splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="12 x 10 cells, tol = 1e-3")
+    parser.add_argument("--out", default="figures", help="output directory (default: %(default)s)")
+    parser.add_argument("--workers", type=int, default=None, help="processes for the map")
+    parser.add_argument("--load", default=None, metavar="NPZ", help="a map saved before")
+    args = parser.parse_args(argv)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    resolution, tol = ((12, 10), 1e-3) if args.quick else ((45, 40), 1e-4)
+    if args.load:
+        result = SweepResult.load(args.load)
+    else:
+        result = maps.fig21_data(resolution, base=maps.FIG06_BASE, workers=args.workers,
+                                 progress=False)
+        result.save(out / "boundaries_fig06.npz")
+    curves = [fig06_boundary(kind, result.coords["omega0"], tol=tol)
+              for kind in ("bouncing", "stick_slip")]
+    for curve in curves:
+        a = curve.agreement(result)
+        print(f"{curve.boundary}: {curve.runs.sum()} runs in {curve.seconds:.1f} s; "
+              f"{100 * a['agree']:.1f} % of {a['cells']} cells on the map's side "
+              f"({len(a['disagree'])} not: {a['disagree']})")
+        for row in zip(curve.x, curve.lower, curve.upper, curve.above, curve.status, curve.runs):
+            print("  omega0 = {:.4g}: W0 in ({:.6f}, {:.6f}] {} {} {}".format(*row))
+    png = out / "boundaries_fig06.png"
+    draw(result, curves).savefig(png, dpi=150)
+    print(f"wrote {png.resolve()}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
