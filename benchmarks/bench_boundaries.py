@@ -46,7 +46,7 @@ def measure(boundary, omega0, checks, tol):
     rows = []
     for w in checks:
         start = time.perf_counter()
-        status, lower, upper, above, runs = locate(
+        _, lower, upper, above, runs = locate(
             maps.FIG06_BASE.replace(omega0=float(w)), boundary, y_range=FIG06_W0_RANGE,
             scan_step=0.05, tol=tol)
         i = int(np.flatnonzero(np.isclose(curve.x, w))[0])

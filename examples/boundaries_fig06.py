@@ -6,12 +6,14 @@ the map is Figure 21's grid on that base (omega0 from 1 to 12, W0 / lam from 1.0
 :func:`drillsim.boundaries.fig06_boundary` followed at the map's columns of omega0 to
 ``tol`` in W0, with the same runs as the cells.  It prints, per curve, the share of the
 map's cells the curve puts on the same side as the map, and draws the curves over the
-axial and the torsional regimes::
+axial and the torsional regimes.  Then Figure 6 itself (the (W0, lam) map at omega0 = 4,
+:func:`drillsim.maps.fig06_data`, its step) with the bouncing onset followed along lam::
 
-    python examples/boundaries_fig06.py --quick   # 12 x 10 cells, tol = 1e-3
-    python examples/boundaries_fig06.py           # 45 x 40 cells, tol = 1e-4
+    python examples/boundaries_fig06.py --quick   # 12 x 10 and 20 x 20 cells, tol = 1e-3
+    python examples/boundaries_fig06.py           # 45 x 40 and 50 x 50 cells, tol = 1e-4
 
-It writes ``boundaries_fig06.npz`` (the map) and ``boundaries_fig06.png`` into ``--out``.
+It writes ``boundaries_fig06.npz`` and ``boundaries_fig06_lam.npz`` (the maps),
+``boundaries_fig06.png`` and ``boundaries_fig06_lam.png`` into ``--out``.
 """
 
 import argparse
@@ -20,7 +22,8 @@ from pathlib import Path
 import numpy as np
 
 from drillsim import maps
-from drillsim.boundaries import fig06_boundary
+from drillsim.boundaries import fig06_boundary, track_boundary
+from drillsim.figures.maps import plot_fig06
 from drillsim.figures.notation import label
 from drillsim.figures.style import LEGEND_SIZE, new_figure
 from drillsim.sweeps import SweepResult
@@ -54,34 +57,66 @@ def draw(result, curves):
     return fig
 
 
+def fig6_curve(result, tol):
+    """The bouncing onset along Figure 6's columns of lam, from W0 = 2 lam, at Figure 6's step."""
+    return track_boundary(maps.FIG06_BASE, "bouncing", x="lam", x_values=result.coords["lam"],
+                          y="W0", y_range=(0.1, 10.0), guess=lambda lam: 2.0 * lam, tol=tol,
+                          dt=maps.fig06_dt())
+
+
+def draw_fig6(result, curve):
+    """Figure 6 as the gallery draws it, with the tracked bouncing onset over it."""
+    fig = plot_fig06(result)
+    ax = fig.axes[0]
+    found = curve.status == "found"
+    (line,) = ax.plot(curve.y[found], curve.x[found], "k-", lw=2,
+                      label="bouncing onset (tracked)")
+    ax.legend(handles=[*ax.get_legend().legend_handles, line], loc="upper left",
+              fontsize=LEGEND_SIZE, framealpha=0.9)
+    return fig
+
+
+def report(curve, result):
+    """Print the curve's cost, its agreement with the map and its points."""
+    a = curve.agreement(result)
+    print(f"{curve.boundary} along {curve.x_name}: {curve.runs.sum()} runs in "
+          f"{curve.seconds:.1f} s; {100 * a['agree']:.1f} % of {a['cells']} cells on the map's "
+          f"side ({len(a['disagree'])} not: {a['disagree']})")
+    for row in zip(curve.x, curve.lower, curve.upper, curve.above, curve.status, curve.runs):
+        print(f"  {curve.x_name} = {row[0]:.4g}: {curve.y_name} in ({row[1]:.6f}, "
+              f"{row[2]:.6f}] {row[3]} {row[4]} {row[5]}")
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.strip().splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="12 x 10 cells, tol = 1e-3")
     parser.add_argument("--out", default="figures", help="output directory (default: %(default)s)")
     parser.add_argument("--workers", type=int, default=None, help="processes for the map")
-    parser.add_argument("--load", default=None, metavar="NPZ", help="a map saved before")
+    parser.add_argument("--load", default=None, metavar="DIR",
+                        help="the directory of the two maps saved before")
     args = parser.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    resolution, tol = ((12, 10), 1e-3) if args.quick else ((45, 40), 1e-4)
+    resolution, fig6_resolution, tol = ((12, 10), 20, 1e-3) if args.quick else \
+        ((45, 40), 50, 1e-4)
     if args.load:
-        result = SweepResult.load(args.load)
+        result, fig6 = (SweepResult.load(Path(args.load) / f"boundaries_fig06{suffix}.npz")
+                        for suffix in ("", "_lam"))
     else:
         result = maps.fig21_data(resolution, base=maps.FIG06_BASE, workers=args.workers,
                                  progress=False)
         result.save(out / "boundaries_fig06.npz")
+        fig6 = maps.fig06_data(fig6_resolution, workers=args.workers, progress=False)
+        fig6.save(out / "boundaries_fig06_lam.npz")
     curves = [fig06_boundary(kind, result.coords["omega0"], tol=tol)
               for kind in ("bouncing", "stick_slip")]
-    for curve in curves:
-        a = curve.agreement(result)
-        print(f"{curve.boundary}: {curve.runs.sum()} runs in {curve.seconds:.1f} s; "
-              f"{100 * a['agree']:.1f} % of {a['cells']} cells on the map's side "
-              f"({len(a['disagree'])} not: {a['disagree']})")
-        for row in zip(curve.x, curve.lower, curve.upper, curve.above, curve.status, curve.runs):
-            print("  omega0 = {:.4g}: W0 in ({:.6f}, {:.6f}] {} {} {}".format(*row))
-    png = out / "boundaries_fig06.png"
-    draw(result, curves).savefig(png, dpi=150)
-    print(f"wrote {png.resolve()}")
+    lam_curve = fig6_curve(fig6, tol)
+    for curve, on in zip((*curves, lam_curve), (result, result, fig6)):
+        report(curve, on)
+    for name, fig in (("boundaries_fig06", draw(result, curves)),
+                      ("boundaries_fig06_lam", draw_fig6(fig6, lam_curve))):
+        fig.savefig(out / f"{name}.png", dpi=150)
+        print(f"wrote {(out / name).resolve()}.png")
     return 0
 
 

@@ -366,7 +366,7 @@ def locate(base: Params, boundary: str, *, y: str = "W0", y_range: tuple[float, 
 
 def track_boundary(base: Params, boundary: str, *, x: str = "omega0",
                    x_values: Sequence[float], y: str = "W0", y_range: tuple[float, float],
-                   tol: float = 1e-4, guess: float | None = None,
+                   tol: float = 1e-4, guess: float | Callable[[float], float] | None = None,
                    scan_step: float | None = None, width: float = 0.05,
                    revolutions: float = 300, transient: float | None = None,
                    dt: float | Callable[[Params], float] | None = None) -> BoundaryCurve:
@@ -388,10 +388,10 @@ def track_boundary(base: Params, boundary: str, *, x: str = "omega0",
         the bottom (e.g. ``y = W0`` from ``lam``, where the bit does not drill).
     tol : float
         Width of each point's bracket (default 1e-4), ``0 < tol < high - low``.
-    guess : float, optional
+    guess : float or callable, optional
         Where to look first (and after a point without boundary), e.g. the paper's
-        ``W0 = 2 lam`` for the bouncing onset; without it, a scan of ``y_range`` at
-        ``scan_step``.
+        ``W0 = 2 lam`` for the bouncing onset, or a function of ``x`` (``lambda lam: 2 *
+        lam`` along ``x = "lam"``); without it, a scan of ``y_range`` at ``scan_step``.
     scan_step : float, optional
         Step of the scan where there is nothing to predict from (default: a twentieth
         of ``y_range``).
@@ -421,7 +421,7 @@ def track_boundary(base: Params, boundary: str, *, x: str = "omega0",
     for xv in (xs.min(), xs.max()):      # Params names a parameter out of its range
         for yv in y_range:
             base.replace(**{x: float(xv), y: yv})
-    if guess is not None:
+    if guess is not None and not callable(guess):
         guess = V.real("guess", guess, ge=y_range[0], le=y_range[1],
                        valid=f"{y_range[0]:g} <= guess <= {y_range[1]:g} (y_range)")
     scan_step = (y_range[1] - y_range[0]) / 20.0 if scan_step is None else \
@@ -443,7 +443,7 @@ def track_boundary(base: Params, boundary: str, *, x: str = "omega0",
         elif history:
             predicted = history[-1][1]
         else:
-            predicted = guess
+            predicted = V.real("guess(x)", guess(xv)) if callable(guess) else guess
         predicted = None if predicted is None else min(max(predicted, y_range[0]), y_range[1])
         if not history and not cell(xv, y_range[1])[0]:
             found = ("none", math.nan, math.nan, "")
