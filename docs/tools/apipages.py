@@ -51,7 +51,7 @@ SECTIONS = [
     ("Maps", "Sweeps over parameter grids, resumable and parallel, and their maps.",
      ["drillsim.sweeps", "drillsim.sweeps.engine", "drillsim.sweeps.grid",
       "drillsim.sweeps.cell", "drillsim.sweeps.store", "drillsim.sweeps.classify",
-      "drillsim.sweeps.result", "drillsim.maps"]),
+      "drillsim.sweeps.result", "drillsim.maps", "drillsim.boundaries"]),
     ("Periodic orbits, continuation and hysteresis", "Beyond the paper: docs/orbits.md.",
      ["drillsim.orbits", "drillsim.orbits.shooting", "drillsim.orbits.section",
       "drillsim.orbits.profile", "drillsim.orbits.krylov", "drillsim.orbits.measure",

@@ -226,7 +226,7 @@ class _Cell:
         self.runs = 0
 
     def __call__(self, x, y):
-        """``(side, axial regime)`` of the map's cell at ``(x, y)``."""
+        """``(side, regime)`` of the map's cell at ``(x, y)``: ``bouncing`` or the torsional one."""
         changes = {self.y_name: y} if self.x_name is None else {self.x_name: x, self.y_name: y}
         p = self.base.replace(**changes)
         dt = map_dt(p) if self.dt is None else self.dt(p) if callable(self.dt) else self.dt
@@ -326,8 +326,8 @@ def locate(base: Params, boundary: str, *, y: str = "W0", y_range: tuple[float, 
     """The least ``y`` on the "yes" side of ``boundary`` at ``base``, by scan and bisection.
 
     The independent check of :func:`track_boundary` at one value of the other
-    parameter: no prediction, a scan up from ``y_range[0]`` at ``scan_step`` (the map's
-    cell width: the first cell the map would put on the "yes" side), then bisection of
+    parameter: no prediction, a scan up from ``y_range[0]`` at ``scan_step`` (at a map's
+    cell width, the first value of that grid on the "yes" side), then bisection of
     that step to ``tol``.
 
     Parameters
@@ -350,8 +350,8 @@ def locate(base: Params, boundary: str, *, y: str = "W0", y_range: tuple[float, 
 
     Returns
     -------
-    (status, lower, upper, above, runs)
-        ``status`` one of :data:`POINT_STATUSES`; ``lower``, ``upper`` the bracket (NaN
+    tuple
+        ``(status, lower, upper, above, runs)``: ``status`` one of :data:`POINT_STATUSES`; ``lower``, ``upper`` the bracket (NaN
         unless found); ``above`` the regime at ``upper``; ``runs`` the runs made.
     """
     y_range, tol, revolutions, transient, dt = _settings(
