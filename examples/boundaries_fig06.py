@@ -4,7 +4,8 @@ Figure 6's base (n = 6, beta = 0.276, psi = 63.1, lam = 2) in the (omega0, W0) p
 the map is Figure 21's grid on that base (omega0 from 1 to 12, W0 / lam from 1.05 to 4,
 300 revolutions per cell, :func:`drillsim.maps.fig21_data`), the curves are
 :func:`drillsim.boundaries.fig06_boundary` followed at the map's columns of omega0 to
-``tol`` in W0, with the same runs as the cells.  It prints, per curve, the share of the
+``tol`` in W0 (and, for the end of stick-slip, at its rows of W0 to ``tol`` in omega0),
+with the same runs as the cells.  It prints, per curve, the share of the
 map's cells the curve puts on the same side as the map, and draws the curves over the
 axial and the torsional regimes.  Then Figure 6 itself (the (W0, lam) map at omega0 = 4,
 :func:`drillsim.maps.fig06_data`, its step) with the bouncing onset followed along lam::
@@ -29,8 +30,12 @@ from drillsim.figures.style import LEGEND_SIZE, new_figure
 from drillsim.sweeps import SweepResult
 
 
-def draw(result, curves):
-    """The axial map with the bouncing onset, the torsional map with the stick-slip boundary."""
+def draw(result, curves, end):
+    """The axial map with the bouncing onset, the torsional map with the stick-slip boundary.
+
+    ``end`` is the stick-slip boundary along W0 (where stick or bounce ends as omega0
+    grows), drawn over the torsional map too.
+    """
     base = result.base
     fig = new_figure((11.5, 4.8), rf"Figure 6's base in the $(\omega_o, \mathcal{{W}}_o)$ "
                                   rf"plane ($\lambda$ = {base.lam:g}): the boundaries as curves")
@@ -45,6 +50,9 @@ def draw(result, curves):
                     label="onset of stick-slip (tracked)")
             ax.plot(curve.x, np.where(stick, np.nan, y), "k:", lw=2,
                     label="... where it is the bouncing onset")
+            found = end.status == "found"
+            ax.plot(end.y[found], end.x[found], "w-", lw=2,
+                    label="end of stick or bounce in omega0 (tracked)")
         else:
             ax.plot(curve.x, y, "k-", lw=2, label="bouncing onset (tracked)")
         ax.axhline(2 * base.lam, color="r", ls=":", lw=1.2, label=r"$\mathcal{W}_o = 2\lambda$ (4.20)")
@@ -110,10 +118,11 @@ def main(argv=None):
         fig6.save(out / "boundaries_fig06_lam.npz")
     curves = [fig06_boundary(kind, result.coords["omega0"], tol=tol)
               for kind in ("bouncing", "stick_slip")]
+    end = fig06_boundary("stick_slip", result.coords["W0"], along="W0", tol=tol)
     lam_curve = fig6_curve(fig6, tol)
-    for curve, on in zip((*curves, lam_curve), (result, result, fig6)):
+    for curve, on in zip((*curves, end, lam_curve), (result, result, result, fig6)):
         report(curve, on)
-    for name, fig in (("boundaries_fig06", draw(result, curves)),
+    for name, fig in (("boundaries_fig06", draw(result, curves, end)),
                       ("boundaries_fig06_lam", draw_fig6(fig6, lam_curve))):
         fig.savefig(out / f"{name}.png", dpi=150)
         print(f"wrote {(out / name).resolve()}.png")

@@ -106,6 +106,18 @@ def test_stick_slip_onset_at_fig6_speed():
     assert labels(p.replace(W0=float(curve.upper[0])), 300, 50)[1] == "stick_slip"
 
 
+def test_end_of_stick_slip_in_omega0_has_its_yes_side_below():
+    """yes_above=False: at fixed W0 the run has stick below omega0* and none above it."""
+    curve = track_boundary(BASE, "stick_slip", x="W0", x_values=[3.0], y="omega0",
+                           y_range=(3.0, 9.0), scan_step=0.5, tol=0.01, yes_above=False)
+    assert curve.status[0] == "found" and 5.0 < curve.y[0] < 6.5
+    p = BASE.replace(W0=3.0)
+    assert labels(p.replace(omega0=float(curve.lower[0])), 300, 50)[1] == "stick_slip"
+    assert labels(p.replace(omega0=float(curve.upper[0])), 300, 50) == ("limit_cycle",
+                                                                       curve.above[0])
+    assert curve.labels_at(3.0, [4.0, 7.0]).tolist() == [True, False]
+
+
 def test_no_boundary_in_range_is_said():
     """Above omega_s the axial equilibrium is stable: no bouncing up to 4 lam."""
     curve = track_boundary(BASE, "bouncing", x_values=[10.0], y_range=(2.0, 8.0), guess=4.0,
@@ -131,9 +143,13 @@ def test_agreement_counts_cells_on_the_same_side():
     result = SweepResult(BASE, ("omega0", "W0"), [curve.x, W0], data,
                          attrs={"revolutions": 300.0, "transient": 50.0})
     a = curve.agreement(result)
-    assert a["cells"] == 11 and a["failed"] == 1
+    assert a["cells"] == 11 and a["failed"] == 1 and a["outside"] == 0
     assert a["disagree"] == [(2.0, 4.4, True)]
     assert a["agree"] == pytest.approx(10 / 11)
+    narrow = dataclasses.replace(curve, y_range=(4.1, 8.0))
+    assert narrow.agreement(result)["outside"] == 3
+    falling = dataclasses.replace(curve, yes_above=False)
+    assert falling.agreement(result)["agree"] == pytest.approx(1 / 11)
     with pytest.raises(ValueError, match="revolutions"):
         curve.agreement(SweepResult(BASE, ("omega0", "W0"), [curve.x, W0], data,
                                     attrs={"revolutions": 60.0}))
@@ -186,7 +202,8 @@ def test_example_draws_curves_over_both_maps(tmp_path):
     data = {"axial": np.full((3, 4), AXIAL_REGIMES.index("limit_cycle")),
             "torsional": np.full((3, 4), TORSIONAL_REGIMES.index("stick_slip"))}
     result = SweepResult(BASE, ("omega0", "W0"), [curve.x, W0], data)
-    fig = example.draw(result, [curve, stick])
-    assert [len(ax.get_lines()) for ax in fig.axes] == [3, 4]
+    end = dataclasses.replace(curve, x_name="W0", y_name="omega0", x=W0[:3], yes_above=False)
+    fig = example.draw(result, [curve, stick], end)
+    assert [len(ax.get_lines()) for ax in fig.axes] == [3, 5]
     fig.savefig(tmp_path / "b.png")
     assert (tmp_path / "b.png").stat().st_size > 5_000

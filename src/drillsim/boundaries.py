@@ -74,7 +74,8 @@ if typing.TYPE_CHECKING:
 
     from .sweeps import SweepResult
 
-__all__ = ["BOUNDARIES", "PARAMETERS", "POINT_STATUSES", "FIG06_W0_RANGE", "BoundaryCurve",
+__all__ = ["BOUNDARIES", "PARAMETERS", "POINT_STATUSES", "FIG06_W0_RANGE",
+           "FIG06_OMEGA0_RANGE", "BoundaryCurve",
            "side", "locate", "track_boundary", "fig06_boundary"]
 
 #: The boundaries that can be followed, and what the "yes" side of a cell is.
@@ -91,6 +92,9 @@ POINT_STATUSES = ("found", "none", "below")
 #: Where :func:`fig06_boundary` looks: ``W0`` from ``lam`` to ``4 lam`` on Figure 6's base
 #: (``lam = 2``), the range of ``W0 / lam`` of Figure 21's map.
 FIG06_W0_RANGE = (2.0, 8.0)
+#: Where :func:`fig06_boundary` looks along ``W0``: ``omega0`` from 3 (inside the
+#: stick-slip band, which starts near omega0 = 2.2 from the paper's start) to 12.
+FIG06_OMEGA0_RANGE = (3.0, 12.0)
 
 
 def side(boundary: str, axial: str, torsional: str) -> bool:
@@ -121,8 +125,8 @@ class BoundaryCurve:
     """A boundary ``y*(x)`` found at given values of ``x`` (:func:`track_boundary`).
 
     At ``x[i]`` the cell's run is on the "no" side at ``lower[i]`` and on the "yes" side at
-    ``upper[i]``, with ``upper[i] - lower[i] <= tol`` where ``status[i] == "found"``
-    (NaN otherwise).
+    ``upper[i]`` (the other way round if not :attr:`yes_above`), with ``upper[i] -
+    lower[i] <= tol`` where ``status[i] == "found"`` (NaN otherwise).
     """
 
     boundary: str          #: one of :data:`BOUNDARIES`
@@ -132,13 +136,15 @@ class BoundaryCurve:
     x: np.ndarray          #: values of ``x``
     lower: np.ndarray      #: largest ``y`` run on the "no" side (NaN unless found)
     upper: np.ndarray      #: least ``y`` run on the "yes" side (NaN unless found)
-    above: np.ndarray      #: the regime found at ``upper`` ('bouncing' or 'stick_slip'; '' if none)
+    above: np.ndarray      #: the regime found at ``upper`` ('bouncing', a torsional one; '' if none)
     status: np.ndarray     #: one of :data:`POINT_STATUSES` per point
     runs: np.ndarray       #: runs of the model per point
     tol: float             #: the width asked of a bracket
     revolutions: float     #: bit revolutions of each run (the map's)
     transient: float       #: revolutions discarded (the map's)
     seconds: float         #: wall time of the whole curve
+    y_range: tuple = (0.0, math.inf)  #: where ``y*`` was sought
+    yes_above: bool = True  #: the "yes" side lies at ``y >= y*`` (else at ``y < y*``)
 
     @property
     def y(self) -> np.ndarray:
@@ -148,17 +154,18 @@ class BoundaryCurve:
     def labels_at(self, x: float, ys: Sequence[float]) -> np.ndarray:
         """The side the curve gives cells at ``x`` (one of :attr:`x`) and each of ``ys``.
 
-        A cell is on the "yes" side where ``y >= upper`` at a point found, everywhere
-        where the point's status is ``below``, nowhere where it is ``none``; a cell
-        inside a bracket (within ``tol`` of the boundary) takes the midpoint's side.
+        A cell is on the "yes" side where ``y >= y*`` at a point found, everywhere
+        where the point's status is ``below``, nowhere where it is ``none``, the other way
+        round if not :attr:`yes_above`; a cell inside a bracket (within ``tol`` of the
+        boundary) takes the midpoint's side.
         """
         i = self._index(x)
         ys = np.asarray(ys, dtype=float)
-        if self.status[i] == "none":
-            return np.zeros(ys.shape, dtype=bool)
-        if self.status[i] == "below":
-            return np.ones(ys.shape, dtype=bool)
-        return ys >= self.y[i]
+        if self.status[i] == "found":
+            above = ys >= self.y[i]
+        else:
+            above = np.full(ys.shape, self.status[i] == "below")
+        return above if self.yes_above else ~above
 
     def agreement(self, result: SweepResult) -> dict:
         """The share of a map's cells the curve puts on the same side as the map.
@@ -173,9 +180,9 @@ class BoundaryCurve:
         Returns
         -------
         dict
-            ``cells`` (cells compared: not failed), ``agree`` (their share on the same
-            side), ``disagree`` (a list of ``(x, y, map side)`` of the others) and
-            ``failed`` (cells left out).
+            ``cells`` (cells compared: not failed, ``y`` within :attr:`y_range`),
+            ``agree`` (their share on the same side), ``disagree`` (a list of ``(x, y, map
+            side)`` of the others), ``failed`` and ``outside`` (cells left out).
         """
         if set(result.dims) != {self.x_name, self.y_name}:
             raise ValueError(f"result: a map over ({self.x_name}, {self.y_name}) is needed, "
@@ -193,11 +200,14 @@ class BoundaryCurve:
         if result.dims[0] != self.x_name:
             axial, torsional = axial.T, torsional.T
         ys = result.coords[self.y_name]
-        cells = failed = 0
+        cells = failed = outside = 0
         disagree = []
         for i, xv in enumerate(result.coords[self.x_name]):
             curve = self.labels_at(float(xv), ys)
             for j, yv in enumerate(ys):
+                if not self.y_range[0] <= yv <= self.y_range[1]:
+                    outside += 1
+                    continue
                 if axial[i, j] == "failed":
                     failed += 1
                     continue
@@ -206,7 +216,8 @@ class BoundaryCurve:
                 if on_map != curve[j]:
                     disagree.append((float(xv), float(yv), on_map))
         share = (cells - len(disagree)) / cells if cells else float("nan")
-        return {"cells": cells, "agree": share, "disagree": disagree, "failed": failed}
+        return {"cells": cells, "agree": share, "disagree": disagree, "failed": failed,
+                "outside": outside}
 
     def _index(self, x):
         hits = np.flatnonzero(np.isclose(self.x, x, rtol=0.0, atol=1e-9 * max(1.0, abs(x))))
@@ -219,14 +230,19 @@ class BoundaryCurve:
 class _Cell:
     """The map's run at one ``(x, y)`` (``x_name`` None: at ``y`` alone): side and runs made."""
 
-    def __init__(self, boundary, base, x_name, y_name, dt, revolutions, transient):
-        self.boundary, self.base = boundary, base
+    def __init__(self, boundary, base, x_name, y_name, dt, revolutions, transient,
+                 yes_above=True):
+        self.boundary, self.base, self.yes_above = boundary, base, yes_above
         self.x_name, self.y_name = x_name, y_name
         self.dt, self.revolutions, self.transient = dt, revolutions, transient
         self.runs = 0
 
     def __call__(self, x, y):
-        """``(side, regime)`` of the map's cell at ``(x, y)``: ``bouncing`` or the torsional one."""
+        """``(side, regime)`` of the map's cell at ``(x, y)``: ``bouncing`` or the torsional one.
+
+        The side is whether the cell lies above the boundary: the "yes" side if
+        ``yes_above``, the "no" side otherwise.
+        """
         changes = {self.y_name: y} if self.x_name is None else {self.x_name: x, self.y_name: y}
         p = self.base.replace(**changes)
         dt = map_dt(p) if self.dt is None else self.dt(p) if callable(self.dt) else self.dt
@@ -236,8 +252,8 @@ class _Cell:
         if axial == "failed":
             raise RuntimeError(f"the run at {p!r} failed ({rec['error']}); a boundary through "
                                "a failed cell is not defined")
-        return side(self.boundary, axial, torsional), (axial if axial == "bouncing"
-                                                       else torsional)
+        return (side(self.boundary, axial, torsional) == self.yes_above,
+                axial if axial == "bouncing" else torsional)
 
 
 def _bisect(cell, x, lower, upper, label, tol):
@@ -368,7 +384,7 @@ def track_boundary(base: Params, boundary: str, *, x: str = "omega0",
                    x_values: Sequence[float], y: str = "W0", y_range: tuple[float, float],
                    tol: float = 1e-4, guess: float | Callable[[float], float] | None = None,
                    scan_step: float | None = None, width: float = 0.05,
-                   revolutions: float = 300, transient: float | None = None,
+                   yes_above: bool = True, revolutions: float = 300, transient: float | None = None,
                    dt: float | Callable[[Params], float] | None = None) -> BoundaryCurve:
     """Follow ``boundary`` as a curve ``y*(x)`` by secant prediction and bisection.
 
@@ -398,6 +414,12 @@ def track_boundary(base: Params, boundary: str, *, x: str = "omega0",
     width : float
         Half-width of the first bracket around ``guess`` (default 0.05); later
         half-widths adapt to the predictor's miss (module docstring).
+    yes_above : bool
+        The "yes" side lies above the boundary (default), as the bouncing onset in
+        ``W0``; ``False`` for a boundary the "yes" side lies below, as the end of
+        stick-slip in ``omega0`` at fixed ``W0``.  The tracker then follows the least
+        ``y`` on the "no" side, and ``status`` ``none`` / ``below`` say the "no" side is
+        nowhere / everywhere in range.
     revolutions, transient, dt
         The map's run (:func:`drillsim.sweep`'s arguments of the same names).
 
@@ -427,7 +449,8 @@ def track_boundary(base: Params, boundary: str, *, x: str = "omega0",
     scan_step = (y_range[1] - y_range[0]) / 20.0 if scan_step is None else \
         V.real("scan_step", scan_step, gt=0)
     width = V.real("width", width, gt=0)
-    cell = _Cell(boundary, base, x, y, dt, revolutions, transient)
+    yes_above = V.choice("yes_above", yes_above, (True, False))
+    cell = _Cell(boundary, base, x, y, dt, revolutions, transient, yes_above)
     n = xs.size
     lower, upper = np.full(n, np.nan), np.full(n, np.nan)
     above, status = np.full(n, "", dtype=object), np.full(n, "", dtype=object)
@@ -462,19 +485,28 @@ def track_boundary(base: Params, boundary: str, *, x: str = "omega0",
             history, h = [], width
     return BoundaryCurve(boundary, x, y, base, xs, lower, upper, above.astype(str),
                          status.astype(str), runs, tol, revolutions, transient,
-                         time.perf_counter() - start)
+                         time.perf_counter() - start, y_range, yes_above)
 
 
-def fig06_boundary(boundary: str, omega0_values: Sequence[float], *, tol: float = 1e-4,
-                   **kwargs) -> BoundaryCurve:
+def fig06_boundary(boundary: str, values: Sequence[float], *, along: str = "omega0",
+                   tol: float = 1e-4, **kwargs) -> BoundaryCurve:
     """A boundary in ``(omega0, W0)`` on Figure 6's base (:data:`drillsim.maps.FIG06_BASE`).
 
-    ``W0`` is sought in :data:`FIG06_W0_RANGE`; the bouncing onset starts from the
-    paper's prediction ``W0 = 2 lam`` (4.20), the stick-slip boundary from a scan of
-    ``W0`` at 0.05 (half the width of the Figure 6 map's cells, 0.1).  The runs are the maps' (300 revolutions, 50 of
-    transient, the step :func:`~drillsim.sweeps.cell.map_dt`) unless ``kwargs`` (passed
-    to :func:`track_boundary`) say otherwise.
+    ``along="omega0"``: ``W0*(omega0)`` at the given values of omega0, ``W0`` sought in
+    :data:`FIG06_W0_RANGE`; the bouncing onset starts from the paper's prediction ``W0 =
+    2 lam`` (4.20), the stick-slip boundary from a scan of ``W0`` at 0.05 (half the width
+    of the Figure 6 map's cells, 0.1).  ``along="W0"``: ``omega0*(W0)`` at the given
+    values of W0, where the "yes" side (stick or bounce) ends as omega0 grows
+    (``yes_above=False``), sought for omega0 in :data:`FIG06_OMEGA0_RANGE` from a scan at
+    0.25 (the omega0 step of Figure 21's grid).  The runs are the maps' (300 revolutions,
+    50 of transient, the step :func:`~drillsim.sweeps.cell.map_dt`) unless ``kwargs``
+    (passed to :func:`track_boundary`) say otherwise.
     """
+    V.choice("along", along, ("omega0", "W0"))
+    if along == "W0":
+        return track_boundary(FIG06_BASE, boundary, x="W0", x_values=values, y="omega0",
+                              y_range=FIG06_OMEGA0_RANGE, tol=tol,
+                              **({"scan_step": 0.25, "yes_above": False} | kwargs))
     start = {"guess": 2.0 * FIG06_BASE.lam} if boundary == "bouncing" else {"scan_step": 0.05}
-    return track_boundary(FIG06_BASE, boundary, x="omega0", x_values=omega0_values, y="W0",
+    return track_boundary(FIG06_BASE, boundary, x="omega0", x_values=values, y="W0",
                           y_range=FIG06_W0_RANGE, tol=tol, **(start | kwargs))
