@@ -24,6 +24,10 @@ The boundaries (:data:`BOUNDARIES`), each a yes/no *side* of one cell's labels:
     "not within the map's revolutions" (the regime ``growing``), so this boundary depends
     on ``revolutions`` and on the start, which are the map's.
 
+Where the "yes" side lies *below* the boundary, as for the end of stick-slip in
+``omega0`` at fixed ``W0`` (stick below, none above), ``yes_above=False`` follows the
+least ``y`` on the "no" side instead.
+
 Method
 ------
 The side of a cell is a label of one run, a step function of ``y``: there is no
