@@ -89,9 +89,9 @@ BOUNDARIES = {
 }
 #: The parameters a boundary can be followed in (``x``) and located along (``y``).
 PARAMETERS = ("omega0", "W0", "lam", "beta", "psi")
-#: The status of one point of a curve: ``found`` (a change of side within ``tol``),
-#: ``none`` (no "yes" side up to the top of ``y_range``), ``below`` (the "yes" side
-#: already at the bottom of ``y_range``).
+#: Each point's status, one of ``found`` (a change of side within ``tol``), ``none``
+#: (no "yes" side up to the top of ``y_range``) and ``below`` (the "yes" side already
+#: at the bottom of ``y_range``), read the other way round if not ``yes_above``.
 POINT_STATUSES = ("found", "none", "below")
 #: Where :func:`fig06_boundary` looks: ``W0`` from ``lam`` to ``4 lam`` on Figure 6's base
 #: (``lam = 2``), the range of ``W0 / lam`` of Figure 21's map.
@@ -152,7 +152,7 @@ class BoundaryCurve:
 
     @property
     def y(self) -> np.ndarray:
-        """The boundary: the midpoint of each bracket (NaN unless found)."""
+        """Midpoints of the brackets, the boundary ``y*`` (NaN unless found)."""
         return 0.5 * (self.lower + self.upper)
 
     def labels_at(self, x: float, ys: Sequence[float]) -> np.ndarray:
