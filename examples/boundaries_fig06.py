@@ -8,13 +8,15 @@ the map is Figure 21's grid on that base (omega0 from 1 to 12, W0 / lam from 1.0
 with the same runs as the cells.  It prints, per curve, the share of the
 map's cells the curve puts on the same side as the map, and draws the curves over the
 axial and the torsional regimes.  Then Figure 6 itself (the (W0, lam) map at omega0 = 4,
-:func:`drillsim.maps.fig06_data`, its step) with the bouncing onset followed along lam::
+:func:`drillsim.maps.fig06_data`, its step) with the bouncing onset followed along lam,
+and Figure 21 (lam = 2.3, :func:`drillsim.maps.fig21_data`) with the bouncing onset
+followed along omega0::
 
-    python examples/boundaries_fig06.py --quick   # 12 x 10 and 20 x 20 cells, tol = 1e-3
-    python examples/boundaries_fig06.py           # 45 x 40 and 50 x 50 cells, tol = 1e-4
+    python examples/boundaries_fig06.py --quick   # 12 x 10, 20 x 20, 12 x 10 cells, tol = 1e-3
+    python examples/boundaries_fig06.py           # 45 x 40, 50 x 50, 45 x 40 cells, tol = 1e-4
 
-It writes ``boundaries_fig06.npz`` and ``boundaries_fig06_lam.npz`` (the maps),
-``boundaries_fig06.png`` and ``boundaries_fig06_lam.png`` into ``--out``.
+It writes the maps (``boundaries_fig06.npz``, ``boundaries_fig06_lam.npz``,
+``boundaries_fig21.npz``) and their pictures (the same names, ``.png``) into ``--out``.
 """
 
 import argparse
@@ -24,7 +26,7 @@ import numpy as np
 
 from drillsim import maps
 from drillsim.boundaries import fig06_boundary, track_boundary
-from drillsim.figures.maps import plot_fig06
+from drillsim.figures.maps import plot_fig06, plot_fig21
 from drillsim.figures.notation import label
 from drillsim.figures.style import LEGEND_SIZE, new_figure
 from drillsim.sweeps import SweepResult
@@ -72,6 +74,14 @@ def fig6_curve(result, tol):
                           dt=maps.fig06_dt())
 
 
+def add_to_legend(ax, line):
+    """The legend the gallery drew in ``ax``, with ``line`` added at its end."""
+    old = ax.get_legend()
+    ax.legend([*old.legend_handles, line], [*(t.get_text() for t in old.get_texts()),
+                                            line.get_label()],
+              loc="upper left", fontsize=LEGEND_SIZE, framealpha=0.9)
+
+
 def draw_fig6(result, curve):
     """Figure 6 as the gallery draws it, with the tracked bouncing onset over it."""
     fig = plot_fig06(result)
@@ -79,8 +89,24 @@ def draw_fig6(result, curve):
     found = curve.status == "found"
     (line,) = ax.plot(curve.y[found], curve.x[found], "k-", lw=2,
                       label="bouncing onset (tracked)")
-    ax.legend(handles=[*ax.get_legend().legend_handles, line], loc="upper left",
-              fontsize=LEGEND_SIZE, framealpha=0.9)
+    add_to_legend(ax, line)
+    return fig
+
+
+def fig21_curve(result, tol):
+    """The bouncing onset along Figure 21's columns of omega0, W0 from lam to 4 lam."""
+    base = result.base
+    return track_boundary(base, "bouncing", x_values=result.coords["omega0"],
+                          y_range=(base.lam, 4.0 * base.lam), guess=2.0 * base.lam, tol=tol)
+
+
+def draw_fig21(result, curve):
+    """Figure 21 as the gallery draws it, with the tracked bouncing onset over both panels."""
+    fig = plot_fig21(result)
+    y = np.where(curve.status == "found", curve.y / result.base.lam, np.nan)
+    for ax in fig.axes[:2]:
+        (line,) = ax.plot(curve.x, y, "b-", lw=1.5, label="bouncing onset (tracked)")
+        add_to_legend(ax, line)
     return fig
 
 
@@ -101,29 +127,32 @@ def main(argv=None):
     parser.add_argument("--out", default="figures", help="output directory (default: %(default)s)")
     parser.add_argument("--workers", type=int, default=None, help="processes for the map")
     parser.add_argument("--load", default=None, metavar="DIR",
-                        help="the directory of the two maps saved before")
+                        help="the directory of the three maps saved before")
     args = parser.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     resolution, fig6_resolution, tol = ((12, 10), 20, 1e-3) if args.quick else \
         ((45, 40), 50, 1e-4)
+    names = ("boundaries_fig06", "boundaries_fig06_lam", "boundaries_fig21")
     if args.load:
-        result, fig6 = (SweepResult.load(Path(args.load) / f"boundaries_fig06{suffix}.npz")
-                        for suffix in ("", "_lam"))
+        result, fig6, fig21 = (SweepResult.load(Path(args.load) / f"{name}.npz")
+                               for name in names)
     else:
         result = maps.fig21_data(resolution, base=maps.FIG06_BASE, workers=args.workers,
                                  progress=False)
-        result.save(out / "boundaries_fig06.npz")
         fig6 = maps.fig06_data(fig6_resolution, workers=args.workers, progress=False)
-        fig6.save(out / "boundaries_fig06_lam.npz")
+        fig21 = maps.fig21_data(resolution, workers=args.workers, progress=False)
+        for name, computed in zip(names, (result, fig6, fig21)):
+            computed.save(out / f"{name}.npz")
     curves = [fig06_boundary(kind, result.coords["omega0"], tol=tol)
               for kind in ("bouncing", "stick_slip")]
     end = fig06_boundary("stick_slip", result.coords["W0"], along="W0", tol=tol)
-    lam_curve = fig6_curve(fig6, tol)
-    for curve, on in zip((*curves, end, lam_curve), (result, result, result, fig6)):
+    lam_curve, curve21 = fig6_curve(fig6, tol), fig21_curve(fig21, tol)
+    for curve, on in zip((*curves, end, lam_curve, curve21),
+                         (result, result, result, fig6, fig21)):
         report(curve, on)
-    for name, fig in (("boundaries_fig06", draw(result, curves, end)),
-                      ("boundaries_fig06_lam", draw_fig6(fig6, lam_curve))):
+    for name, fig in zip(names, (draw(result, curves, end), draw_fig6(fig6, lam_curve),
+                                 draw_fig21(fig21, curve21))):
         fig.savefig(out / f"{name}.png", dpi=150)
         print(f"wrote {(out / name).resolve()}.png")
     return 0

@@ -207,3 +207,6 @@ def test_example_draws_curves_over_both_maps(tmp_path):
     assert [len(ax.get_lines()) for ax in fig.axes] == [3, 5]
     fig.savefig(tmp_path / "b.png")
     assert (tmp_path / "b.png").stat().st_size > 5_000
+    fig21 = example.draw_fig21(result, curve)
+    assert all("bouncing onset (tracked)" in [t.get_text() for t in ax.get_legend().get_texts()]
+               for ax in fig21.axes[:2])
