@@ -23,7 +23,7 @@ inside the steps, order 4) and chooses the step:
    **Square-root points.**  A run whose torsional sticks began while the bit slipped
    axially (:func:`square_root_points`) has, one blade spacing after each, a
    square-root point of the delayed term; the kernel grades its steps towards each
-   (:func:`drillsim.kernel.loop.graded_step`), which keeps the order 4 there, so the
+   (``graded_step`` of :mod:`drillsim.kernel.loop`), which keeps the order 4 there, so the
    estimate treats such a run as any other (``docs/numerics.md``, "Where the order
    drops"); the count is kept in the estimate.
 3. **Refinement.**  If the largest relative estimate exceeds ``tol``, the step is

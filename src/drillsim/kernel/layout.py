@@ -124,7 +124,7 @@ NF = 32
 #: ``F_ROOT0..F_ROOT3``: the keys of the last four torsional sticks entered while the bit
 #: moved axially (a ring, ``F_ROOT_NEXT`` the next slot to write; NaN: empty).  The delay
 #: brings each back as a square-root point of the delayed state, which the loop approaches
-#: with graded steps (:func:`~drillsim.kernel.loop.graded_step`)
+#: with graded steps (``graded_step`` of :mod:`drillsim.kernel.loop`)
 N_ROOTS = 4
 #: ``F_W_MIN``, ``F_W_MAX``: the extremes over a segment of the quantity the system watches
 #: (:func:`~drillsim.kernel.systems.watched`: the top drive's surface torque)
@@ -155,12 +155,13 @@ R_T, R_U, R_DU, R_PHI, R_DPHI, R_TAUN, R_G, R_DELTA, R_WOB, R_TORQUE, R_MODE, \
 #: speed, the motor torque, the surface torque and the controller's integral), so a
 #: record has ``NR`` or ``NR_TOP_DRIVE`` rows (:func:`record_rows`)
 NR = 11
+#: The rows a top drive's record has (the bit's and its four)
 NR_TOP_DRIVE = 15
 
 #: more switches than this within one grid step is reported as chattering
 MAX_SWITCHES_PER_STEP = 64
 #: at most this many graded sub-steps towards a square-root point within one grid step
-#: (:func:`~drillsim.kernel.loop.graded_step`; about ``dt**-0.7 / 0.3`` are needed)
+#: (``graded_step`` of :mod:`drillsim.kernel.loop`; about ``dt**-0.7 / 0.3`` are needed)
 MAX_GRADED_PER_STEP = 512
 
 

@@ -147,10 +147,11 @@ class Trace:
         Number of blades.
     dt : float
         The integrator's step.
-    top : ndarray, shape (0,) or (2,)
+    top : ndarray
         Under a top drive (``docs/control.md``), its speed deviation ``chi'`` and the
-        controller's integral ``z`` at the exit (its angle is fixed there: the string's
-        torque just overcomes the reaction); empty for the paper's stiff drive.
+        controller's integral ``z`` at the exit, two numbers (its angle is fixed there:
+        the string's torque just overcomes the reaction); empty for the paper's stiff
+        drive.
     """
 
     tau: np.ndarray
@@ -264,8 +265,9 @@ class Profile:
         kept so that the history is a faithful past).
     n : int
         Number of blades.
-    top : ndarray, shape (0,) or (2,)
-        Under a top drive, its ``(chi', z)`` at the exit (:attr:`Trace.top`): unknowns too.
+    top : ndarray
+        Under a top drive, its ``(chi', z)`` at the exit (:attr:`Trace.top`; empty for the
+        stiff drive): unknowns too.
     """
 
     bounds: np.ndarray

@@ -133,10 +133,13 @@ class FullSection:
         self.max_time = MAX_SLIP_PERIODS * 2.0 * math.pi
 
     def start(self, state) -> dict:
-        """The top drive's arguments of :func:`drillsim.simulate` from a section state: none
-        for the stiff drive; else the drive and its state at the exit, the angle where the
-        string's torque equals the reaction (``chi - phi = -phi(0)``, :func:`section_history`
-        putting ``phi(0)`` at the reaction)."""
+        """The top drive's arguments of :func:`drillsim.simulate` from a section state.
+
+        None for the stiff drive; else the drive and its state at the exit, at the angle
+        where the string's torque equals the reaction (``chi - phi = -phi(0)``, with
+        :func:`~drillsim.orbits.profile.section_history` putting ``phi(0)`` at the
+        reaction).
+        """
         if self.top_drive is None:
             return {}
         top = np.asarray(state.top, dtype=float)

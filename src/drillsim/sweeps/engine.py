@@ -195,7 +195,7 @@ def _cell_dts(grid, params, drives, dt, tol, revolutions, transient):
 
     Each step passes :func:`~drillsim.driver.step_value` (``0 < dt < tau_n0 / 4`` and
     within the stability limit) and, with a controlled top drive, is within the drive's
-    stability limit (the map default: :data:`MAP_TOP_DRIVE_SHARE` of it at most), and the
+    stability limit (the map default: ``MAP_TOP_DRIVE_SHARE`` of it at most), and the
     longest run of a drilling cell (its transient or half its window,
     :func:`~drillsim.sweeps.cell.run_cell`) passes simulate's duration guard at its
     default ``time_limit``.  With ``tol``, the step is the first one the
@@ -408,7 +408,7 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
         extremes ``min_surface_torque`` and ``max_surface_torque`` (NaN without a
         controlled drive), the result's ``top_drive`` and ``attrs["top_drive"]`` the
         drive (:func:`~drillsim.sweeps.grid.describe_top_drive`).  The map's default step
-        is at most :data:`MAP_TOP_DRIVE_SHARE` of the drive's stability limit; a given
+        is at most ``MAP_TOP_DRIVE_SHARE`` (0.5) of the drive's stability limit; a given
         ``dt`` beyond the limit is refused.  A set-point schedule ``omega_ref`` is refused
         (the cells run on revolutions).
     max_cells : int
