@@ -33,6 +33,7 @@ from .._display import Display, Quantity
 if TYPE_CHECKING:
     from collections.abc import Callable
     from numpy.typing import ArrayLike
+    from ..params import Params
 
 __all__ = ["TopDrive", "CONTROLLERS", "ramp", "at_rest"]
 
@@ -211,7 +212,7 @@ def ramp(omega0: float, duration: float) -> Callable[[ArrayLike], np.ndarray]:
     return _Ramp(omega0, duration)
 
 
-def at_rest(params, top_drive: TopDrive) -> tuple:
+def at_rest(params: Params, top_drive: TopDrive) -> tuple:
     """``(state0, top_state0)`` of a string at rest: bit and top stopped, the string untwisted.
 
     The bit is at rest on the rock (``Theta' = 0``, ``X' = 0``), the top drive too, the

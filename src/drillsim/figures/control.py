@@ -18,6 +18,8 @@ draws them and checks its claims.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from ..claims import Claim, Verdict
@@ -27,6 +29,9 @@ from ..model import default_dt, simulate
 from ..params import Params
 from . import GalleryEntry
 from .style import finish_axes, new_figure, shade
+
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
 
 __all__ = ["time_series_data", "time_series_figure", "time_series_verdict", "gain_map_data",
            "gain_map_figure", "gain_map_verdict", "GALLERY"]
@@ -65,7 +70,7 @@ def time_series_data(quick: bool = False) -> dict:
     return data
 
 
-def time_series_figure(data: dict):
+def time_series_figure(data: dict) -> Figure:
     """Three panels: the bit speed (stiff and soft-torque), the torques, the top's speed."""
     fig = new_figure((7.0, 6.2), "The top drive's remedy on Figure 11's case "
                      f"(soft-torque tuning, $J/I = {INERTIA:g}$), from the nearly stopped bit")
@@ -129,7 +134,7 @@ def gain_map_data(quick: bool = False) -> dict:
                 "torsional_stick_fraction"] for _, f in STARTS.values()])}
 
 
-def gain_map_figure(data: dict):
+def gain_map_figure(data: dict) -> Figure:
     """Two panels (the starts): stick fraction in colour, linear damping in contours."""
     fig = new_figure((8.2, 3.8), f"Stick-slip against the PI gains, Figure 11's case, "
                      f"$J/I = {INERTIA:g}$ (second half of {data['t_end']:g} time units)")

@@ -132,7 +132,7 @@ class FullSection:
         self.top_drive = None if top_drive is None or top_drive.is_stiff else top_drive
         self.max_time = MAX_SLIP_PERIODS * 2.0 * math.pi
 
-    def start(self, state) -> dict:
+    def start(self, state: Profile | Trace) -> dict:
         """The top drive's arguments of :func:`drillsim.simulate` from a section state.
 
         None for the stiff drive; else the drive and its state at the exit, at the angle
