@@ -15,6 +15,7 @@ import pytest
 
 from drillsim import Params
 from drillsim.sweeps import FIELDS, SerialExecutor, StoreMismatchError, sweep
+from drillsim.sweeps.engine import pool_context
 
 FIG6 = Params(n=6, psi=63.1, beta=0.276, lam=2.0, W0=3.0, omega0=4.0)
 # a small grid with every axial regime but "equilibrium" at omega0 = 4, and omega0 = 10 for it
@@ -44,7 +45,9 @@ def test_grid_has_the_regimes(serial):
 
 
 def test_process_pool_identical(serial):
-    with cf.ProcessPoolExecutor(max_workers=2) as ex:
+    # a user's own pool, started as drillsim starts its own (a fork of this process, which
+    # has the tolerance's companion thread, is what Python 3.12 warns about)
+    with cf.ProcessPoolExecutor(max_workers=2, mp_context=pool_context()) as ex:
         pooled = sweep(FIG6, executor=ex, **GRID, **KW)
     assert_identical(serial, pooled)
 
