@@ -31,7 +31,7 @@ import sys
 import time
 
 __all__ = ["REPO", "DOC", "machine_info", "machine_markdown", "stamp", "replace_section",
-           "best_of", "run_python", "c_compiler"]
+           "best_of", "run_python", "c_compiler", "section_main"]
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DOC = os.path.join(REPO, "docs", "performance.md")
@@ -181,6 +181,30 @@ def replace_section(name: str, body: str, info: dict | None = None, path: str = 
         f.write(text)
     os.replace(tmp, path)
     return path
+
+
+def section_main(doc: str, name: str, body, argv=None, options=()) -> int:
+    """The command line of a script that writes the one section ``name``.
+
+    ``--quick`` (a smoke test, printed only) and ``--no-write`` (print only), and the
+    script's own ``options`` (pairs ``(flag, add_argument keywords)``); ``body(info,
+    args)`` makes the section's text.  Returns the exit status.
+    """
+    import argparse
+
+    parser = argparse.ArgumentParser(description=doc.strip().splitlines()[0])
+    parser.add_argument("--quick", action="store_true")
+    parser.add_argument("--no-write", action="store_true")
+    for flag, keywords in options:
+        parser.add_argument(flag, **keywords)
+    args = parser.parse_args(argv)
+    info = machine_info()
+    text = body(info, args)
+    if args.quick or args.no_write:
+        print(text)
+    else:
+        print(f"wrote {replace_section(name, text, info)}")
+    return 0
 
 
 def fmt_time(sec) -> str:

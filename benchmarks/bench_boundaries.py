@@ -21,7 +21,6 @@ minute and a half on a 2-core machine.
 
 from __future__ import annotations
 
-import argparse
 import os
 import sys
 import time
@@ -98,17 +97,7 @@ def body(info, quick):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.strip().splitlines()[0])
-    parser.add_argument("--quick", action="store_true")
-    parser.add_argument("--no-write", action="store_true")
-    args = parser.parse_args(argv)
-    info = R.machine_info()
-    text = body(info, args.quick)
-    if args.quick or args.no_write:
-        print(text)
-    else:
-        print(f"wrote {R.replace_section(SECTION, text, info)}")
-    return 0
+    return R.section_main(__doc__, SECTION, lambda info, a: body(info, a.quick), argv)
 
 
 if __name__ == "__main__":

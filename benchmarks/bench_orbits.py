@@ -30,7 +30,6 @@ Options: ``--quick`` (one repeat, a 20-point continuation, 3 draws; implies
 
 from __future__ import annotations
 
-import argparse
 import os
 import sys
 import time
@@ -162,19 +161,10 @@ def body(info, quick, draws, seed):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.strip().splitlines()[0])
-    parser.add_argument("--quick", action="store_true")
-    parser.add_argument("--no-write", action="store_true")
-    parser.add_argument("--draws", type=int, default=12)
-    parser.add_argument("--seed", type=int, default=2009)
-    args = parser.parse_args(argv)
-    info = R.machine_info()
-    text = body(info, args.quick, 3 if args.quick else args.draws, args.seed)
-    if args.quick or args.no_write:
-        print(text)
-    else:
-        print(f"wrote {R.replace_section(SECTION, text, info)}")
-    return 0
+    return R.section_main(
+        __doc__, SECTION, lambda info, a: body(info, a.quick, 3 if a.quick else a.draws, a.seed),
+        argv, options=(("--draws", dict(type=int, default=12)),
+                       ("--seed", dict(type=int, default=2009))))
 
 
 if __name__ == "__main__":

@@ -20,7 +20,6 @@ Options: ``--quick`` (a 6 x 6 map, one repeat), ``--no-write`` (print only).
 
 from __future__ import annotations
 
-import argparse
 import os
 import sys
 import time
@@ -112,19 +111,10 @@ def body(info, quick, n, workers):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__.strip().splitlines()[0])
-    parser.add_argument("--quick", action="store_true")
-    parser.add_argument("--no-write", action="store_true")
-    parser.add_argument("--grid", type=int, default=50)
-    parser.add_argument("--workers", type=int, default=2)
-    args = parser.parse_args(argv)
-    info = R.machine_info()
-    text = body(info, args.quick, 6 if args.quick else args.grid, args.workers)
-    if args.quick or args.no_write:
-        print(text)
-    else:
-        print(f"wrote {R.replace_section(SECTION, text, info)}")
-    return 0
+    return R.section_main(
+        __doc__, SECTION,
+        lambda info, a: body(info, a.quick, 6 if a.quick else a.grid, a.workers), argv,
+        options=(("--grid", dict(type=int, default=50)), ("--workers", dict(type=int, default=2))))
 
 
 if __name__ == "__main__":

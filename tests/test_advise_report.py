@@ -12,13 +12,10 @@ from drillsim.field.sensitivity import DEFAULT_CHANGES  # noqa: E402
 from drillsim.figures.operating_map import plot_operating_map  # noqa: E402
 
 
-def test_the_report_and_the_picture_in_imperial_units_flag_the_maps_edge(tmp_path):
-    rig = field.load_rig("well-b-pdc-8.5in")
-    ds = advise.operating_map(rig, resolution=(8, 6), revolutions=100, progress=False)
-    rec = advise.recommend(rig, ds)
-    settings = dict(advise.report.QUICK, severity_limit=rec.severity_limit, quick=True,
-                    starts=dict(advise.DEFAULT_STARTS))
-    advice = advise.Advice(rig, ds, rec, [], settings)
+def test_the_report_and_the_picture_in_imperial_units_flag_the_maps_edge(tmp_path,
+                                                                        quick_advice):
+    advice = quick_advice
+    ds, rec = advice.map, advice.recommendation
     si, imperial = (advise.report_markdown(advice, units=u) for u in ("si", "imperial"))
     assert "27.0 klbf" in imperial and "120.0 kN" in si                  # the map's top WOB
     assert " ft/h" in imperial and " psi" in imperial and " ft lbf" in imperial

@@ -10,20 +10,16 @@ import pytest
 
 xarray = pytest.importorskip("xarray")
 
-from drillsim import advise, field  # noqa: E402
+from drillsim import advise  # noqa: E402
 
 DRILLING = ("stick_slip", "torsional_vibration", "axial_vibration_only", "smooth")
 
 
 @pytest.fixture(scope="module")
-def written(tmp_path_factory):
-    rig = field.load_rig("well-b-pdc-8.5in")
-    ds = advise.operating_map(rig, resolution=(8, 6), revolutions=100, progress=False)
-    rec = advise.recommend(rig, ds)
-    settings = dict(advise.report.QUICK, severity_limit=rec.severity_limit, quick=True,
-                    starts=dict(advise.DEFAULT_STARTS))
+def written(tmp_path_factory, quick_advice):
+    rec = quick_advice.recommendation
     out = tmp_path_factory.mktemp("advice")
-    path = advise.write_report(advise.Advice(rig, ds, rec, [], settings), out)
+    path = advise.write_report(quick_advice, out)
     text = path.read_text(encoding="utf-8")
     with xarray.open_dataset(out / "operating-map.nc") as back:
         data = back.load()

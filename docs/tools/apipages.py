@@ -24,6 +24,8 @@ import pkgutil
 import re
 from pathlib import Path
 
+from pagefiles import write_pages
+
 #: The groups of the index, in order: (heading, one sentence, modules).
 SECTIONS = [
     ("Parameters and simulation", "A parameter set, a run and what it returns.",
@@ -339,16 +341,4 @@ def pages() -> dict[str, str]:
 
 def write(docs: Path) -> list[str]:
     """Write :func:`pages` under ``docs`` (a file only where its text changed); the paths."""
-    written = []
-    (docs / "api").mkdir(exist_ok=True)
-    keep = set()
-    for rel, text in pages().items():
-        path = docs / rel
-        keep.add(path)
-        if not path.exists() or path.read_text(encoding="utf-8") != text:
-            path.write_text(text, encoding="utf-8")
-            written.append(rel)
-    for stale in (docs / "api").glob("*.md"):     # a module that was removed or renamed
-        if stale not in keep:
-            stale.unlink()
-    return written
+    return write_pages(docs, "api", pages())

@@ -15,6 +15,8 @@ import ast
 import re
 from pathlib import Path
 
+from pagefiles import write_pages
+
 DOCS = Path(__file__).resolve().parents[1]
 EXAMPLES = DOCS.parent / "examples"
 
@@ -111,15 +113,4 @@ def pages() -> dict[str, str]:
 
 def write(docs: Path = DOCS) -> list[str]:
     """Write :func:`pages` under ``docs`` (a file only where it changed)."""
-    (docs / "examples").mkdir(exist_ok=True)
-    written, keep = [], set()
-    for rel, text in pages().items():
-        path = docs / rel
-        keep.add(path)
-        if not path.exists() or path.read_text(encoding="utf-8") != text:
-            path.write_text(text, encoding="utf-8")
-            written.append(rel)
-    for stale in (docs / "examples").glob("*.md"):
-        if stale not in keep:
-            stale.unlink()
-    return written
+    return write_pages(docs, "examples", pages())

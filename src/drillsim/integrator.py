@@ -193,8 +193,7 @@ class Integrator:
         if (top_drive is not None) != (model == Model.TOP_DRIVE):
             raise ValueError("top_drive: the controller's values are given for, and only for, "
                              "Model.TOP_DRIVE")
-        self.p = (L.parameter_vector(params, model, x0, dx, cutoff, top_drive)
-                  if top_drive is not None else L.parameter_vector(params, model, x0, dx, cutoff))
+        self.p = L.parameter_vector(params, model, x0, dx, cutoff, top_drive)
         if model == Model.REDUCED:
             self.H, self.hidx = _empty_history()
         else:

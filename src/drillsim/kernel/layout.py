@@ -171,11 +171,11 @@ def record_rows(model):
 
 
 def parameter_vector(params, model=Model.FULL, table_x0=0.0, table_dx=1.0, cutoff=np.inf,
-                     top_drive=(0.0, 0.0, 0.0, 0.0, np.inf, 0.0)):
+                     top_drive=None):
     """The kernel's parameters for a :class:`~drillsim.params.Params`, as a tuple.
 
     ``top_drive`` is ``(J / I, kp, ki, kt, torque limit, schedule)``
-    (:data:`TOP_DRIVE_SLOTS`), read by the top-drive system only.  A tuple of floats is
+    (:data:`TOP_DRIVE_SLOTS`), read by the top-drive system only, or None (no top drive).  A tuple of floats is
     passed to compiled functions by value; an array would cost a reference-count update
     at every call of the hot loop.
     """
@@ -196,7 +196,8 @@ def parameter_vector(params, model=Model.FULL, table_x0=0.0, table_dx=1.0, cutof
     p[P_TDX] = table_dx
     p[P_WC] = cutoff
     p[P_T0] = params.T0
-    for slot, value in zip(TOP_DRIVE_SLOTS, top_drive):
+    p[P_TLIM] = np.inf
+    for slot, value in zip(TOP_DRIVE_SLOTS, top_drive or ()):
         p[slot] = value
     return tuple(float(v) for v in p)
 

@@ -199,8 +199,8 @@ def top_drive_from(description: dict | None) -> TopDrive | None:
 
 def _checked_top_drive(top_drive, dims):
     """``top_drive`` validated for a sweep whose axes are ``dims``."""
+    gains = [d for d in dims if d in TOP_DRIVE_AXES]
     if top_drive is None:
-        gains = [d for d in dims if d in TOP_DRIVE_AXES]
         if gains:
             raise ValueError(f"{gains[0]}: the top drive's groups are swept with a controlled "
                              "top_drive=, e.g. top_drive=drillsim.TopDrive.pi(5.0, kp=20.0, "
@@ -211,12 +211,10 @@ def _checked_top_drive(top_drive, dims):
         raise ValueError("top_drive: a sweep's cells run for a number of revolutions, so a "
                          "set-point schedule omega_ref (tabulated over a finite t_end) cannot "
                          "be swept; give a top drive without omega_ref")
-    if top_drive.is_stiff:
-        gains = [d for d in dims if d in TOP_DRIVE_AXES]
-        if gains:
-            raise ValueError(f"{gains[0]}: the stiff top drive has no gains or inertia to "
-                             "sweep; give a controlled top_drive=, e.g. "
-                             "drillsim.TopDrive.pi(5.0, kp=20.0, ki=5.0)")
+    if top_drive.is_stiff and gains:
+        raise ValueError(f"{gains[0]}: the stiff top drive has no gains or inertia to "
+                         "sweep; give a controlled top_drive=, e.g. "
+                         "drillsim.TopDrive.pi(5.0, kp=20.0, ki=5.0)")
     return top_drive
 
 
