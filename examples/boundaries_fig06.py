@@ -28,7 +28,7 @@ from drillsim import maps
 from drillsim.boundaries import fig06_boundary, track_boundary
 from drillsim.figures.maps import plot_fig06, plot_fig21
 from drillsim.figures.notation import label
-from drillsim.figures.style import LEGEND_SIZE, new_figure
+from drillsim.figures.style import LEGEND_SIZE, add_to_legend, new_figure
 from drillsim.sweeps import SweepResult
 
 
@@ -72,14 +72,6 @@ def fig6_curve(result, tol):
     return track_boundary(maps.FIG06_BASE, "bouncing", x="lam", x_values=result.coords["lam"],
                           y="W0", y_range=(0.1, 10.0), guess=lambda lam: 2.0 * lam, tol=tol,
                           dt=maps.fig06_dt())
-
-
-def add_to_legend(ax, line):
-    """The legend the gallery drew in ``ax``, with ``line`` added at its end."""
-    old = ax.get_legend()
-    ax.legend([*old.legend_handles, line], [*(t.get_text() for t in old.get_texts()),
-                                            line.get_label()],
-              loc="upper left", fontsize=LEGEND_SIZE, framealpha=0.9)
 
 
 def draw_fig6(result, curve):

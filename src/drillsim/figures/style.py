@@ -20,7 +20,7 @@ if TYPE_CHECKING:
     from numpy.typing import ArrayLike
 
 __all__ = ["new_figure", "finish_axes", "shade", "log_ticks", "legend_in_empty_space",
-           "points_under", "cell_edges", "CORNERS", "TITLE_SIZE", "LEGEND_SIZE",
+           "points_under", "cell_edges", "add_to_legend", "CORNERS", "TITLE_SIZE", "LEGEND_SIZE",
            "STICK_GREY"]
 
 #: Font size of axes titles and of the figure's title.
@@ -120,3 +120,12 @@ def cell_edges(centres: ArrayLike) -> np.ndarray:
         return np.array([c[0] - 0.5, c[0] + 0.5])
     mid = 0.5 * (c[1:] + c[:-1])
     return np.concatenate([[2 * c[0] - mid[0]], mid, [2 * c[-1] - mid[-1]]])
+
+
+def add_to_legend(ax: Axes, *artists, loc: str = "upper left") -> None:
+    """Redraw the legend already in ``ax`` with ``artists`` (labelled lines) added at its end,
+    at ``loc``: a curve drawn over a gallery figure joins the figure's own legend."""
+    old = ax.get_legend()
+    ax.legend([*old.legend_handles, *artists],
+              [*(t.get_text() for t in old.get_texts()), *(a.get_label() for a in artists)],
+              loc=loc, fontsize=LEGEND_SIZE, framealpha=0.9)
