@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import contextlib
 
-__all__ = ["one_thread"]
+__all__ = ["one_thread", "one_thread_from_now"]
 
 _controller = None
 
@@ -35,3 +35,14 @@ def one_thread():
     """A block in which the BLAS uses one thread (a no-op without threadpoolctl)."""
     with _limits():
         yield
+
+
+def one_thread_from_now() -> None:
+    """Limit the BLAS to one thread for the rest of this process (a worker that shares the
+    cores with others, :func:`drillsim.gallery.build_gallery`); a no-op without
+    threadpoolctl."""
+    try:
+        import threadpoolctl
+    except ImportError:
+        return
+    threadpoolctl.threadpool_limits(limits=1, user_api="blas")

@@ -58,6 +58,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ._cores import usable_cores
 from ._jit import NUMBA_ENABLED
 from .events import EventKind, Mode, Model, Status
 
@@ -337,8 +338,7 @@ def _companion_pool():
 
 
 def _parallel() -> bool:
-    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
-    return NUMBA_ENABLED and (cores or 1) > 1
+    return NUMBA_ENABLED and usable_cores() > 1
 
 
 def _in_parallel(main, companions):

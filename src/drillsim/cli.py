@@ -803,6 +803,9 @@ def _add_figures(sub):
     figs.add_argument("--redraw", action="store_true",
                       help="redraw from the data of a previous build in --out (DIR/data), "
                            "without computing")
+    figs.add_argument("--workers", type=int, metavar="N",
+                      help="processes computing the figures (default: every usable core; 1: "
+                           "in this process)")
 
 
 _FIGURE_KEY = re.compile(r"^[a-z0-9][a-z0-9-]*$")
@@ -822,6 +825,8 @@ def _figures(args):
     from .gallery import build_gallery, docs_address
 
     out = V.output_directory("--out", args.out)
+    if args.workers is not None:
+        V.integer("--workers", args.workers, ge=1)
     if args.only is not None:
         entries = gallery()
         known = {e.number for e in entries if e.number is not None} | {e.key for e in entries}
@@ -837,7 +842,7 @@ def _figures(args):
                          f"({exc.strerror})") from None
     docs = docs_address(args.docs, out)       # a directory without a site: refused here
     failed = build_gallery(out, quick=args.quick, only=args.only, log=sys.stdout,
-                           fmt=args.format, redraw=args.redraw, docs=docs)
+                           fmt=args.format, redraw=args.redraw, docs=docs, workers=args.workers)
     if failed:
         print(f"drillsim: {failed} figure(s) failed; see the gallery for the tracebacks",
               file=sys.stderr)

@@ -173,7 +173,8 @@ def missing_packages(entry: GalleryEntry) -> str | None:
 
 def build_gallery(out: str | os.PathLike, quick: bool = False,
                   only: Sequence[int | str] | None = None, log: TextIO | None = sys.stdout,
-                  docs: str | None = None, fmt: str = "png", redraw: bool = False) -> int:
+                  docs: str | None = None, fmt: str = "png", redraw: bool = False,
+                  workers: int | None = None) -> int:
     """Compute, draw and describe the figures; returns the number that failed.
 
     Parameters
@@ -185,7 +186,7 @@ def build_gallery(out: str | os.PathLike, quick: bool = False,
     only : iterable of int or str, optional
         Figure numbers of the paper, or keys of other entries, to make; all by default.
     log : io.TextIOBase or None
-        Where progress lines go (``None``: nowhere).
+        Where progress lines go (``None``: nowhere), one per entry as it is done.
     docs : str, optional
         Address of the docs site for the links, as the links write it (a URL, or a
         path relative to ``out``: :func:`docs_address` makes one from a directory);
@@ -197,6 +198,15 @@ def build_gallery(out: str | os.PathLike, quick: bool = False,
         Draw from the data a previous build saved in ``out/data`` instead of computing
         it (the verdicts too are taken from that data); an entry without saved data
         fails, saying so.
+    workers : int, optional
+        Processes that compute the entries' data (default: every usable core,
+        :func:`drillsim.sweeps.default_workers`; 1 computes in this process).  With more
+        than one, the kernels are compiled (or loaded) first, one class of systems per
+        process (:func:`_warm_up`), then each entry is computed in a worker whose own
+        sweeps run in that process (``DRILLSIM_WORKERS=1``), and drawn here as it comes
+        back.  The data, the pictures and the page are the same for every ``workers``;
+        each entry's data is saved as soon as it is drawn, so an interrupted build
+        keeps what it finished.
 
     Returns
     -------
@@ -206,8 +216,10 @@ def build_gallery(out: str | os.PathLike, quick: bool = False,
     """
     from . import _validation as V
     from .figures import gallery
+    from .sweeps import default_workers
 
     fmt = V.choice("fmt", fmt, FORMATS)
+    workers = default_workers() if workers is None else V.integer("workers", workers, ge=1)
     out = Path(out)
     (out / "data").mkdir(parents=True, exist_ok=True)
     entries = gallery()
@@ -219,49 +231,144 @@ def build_gallery(out: str | os.PathLike, quick: bool = False,
             raise ValueError(f"no figure {unknown} in the gallery; available: "
                              + ", ".join(str(e.number) if e.number else e.key for e in entries))
         entries = [e for e in entries if e.key in set(wanted)]
-    rows, failed = [], 0
+    rows, failed = {}, 0
     total = time.perf_counter()
     for entry in entries:
-        start = time.perf_counter()
-        verdict = error = None
         skipped = missing_packages(entry)
         if skipped is not None:
-            rows.append(GalleryRow(entry, None, None, 0.0, skipped))
+            rows[entry.key] = GalleryRow(entry, None, None, 0.0, skipped)
             if log is not None:
                 print(f"{_label(entry):>10s}: skipped ({skipped})", file=log, flush=True)
-            continue
-        saved = out / "data" / f"{entry.key}.npz"
-        try:
-            if redraw:
-                if not saved.exists():
-                    raise FileNotFoundError(f"--redraw: no saved data {saved}; build the "
-                                            "gallery once without --redraw")
-                data = load_data(saved)
-            else:
-                data = entry.data(quick=quick)
-                save_data(saved, data)
-            fig = entry.draw(data)
-            if fmt != "svg":            # the page shows a PNG beside a PDF
-                fig.savefig(out / f"{entry.key}.png", dpi=120)
-            if fmt != "png":
-                fig.savefig(out / f"{entry.key}.{fmt}")
-            if entry.verdict is not None:
-                verdict = entry.verdict(data)
-        except Exception:
-            failed += 1
-            error = traceback.format_exc()
-        row = GalleryRow(entry, verdict, error, time.perf_counter() - start)
+    todo = [e for e in entries if e.key not in rows]
+    if redraw:
+        computed = ((e, *_saved_data(out, e)) for e in todo)
+    elif workers == 1 or len(todo) < 2:
+        computed = ((e, *_entry_data(e, quick)) for e in todo)
+    else:
+        computed = _computed_in_workers(todo, quick, min(workers, len(todo)))
+    for entry, data, error, seconds in computed:
+        start = time.perf_counter()
+        verdict = None
+        if error is None:
+            try:
+                if not redraw:
+                    save_data(out / "data" / f"{entry.key}.npz", data)
+                fig = entry.draw(data)
+                if fmt != "svg":            # the page shows a PNG beside a PDF
+                    fig.savefig(out / f"{entry.key}.png", dpi=120)
+                if fmt != "png":
+                    fig.savefig(out / f"{entry.key}.{fmt}")
+                if entry.verdict is not None:
+                    verdict = entry.verdict(data)
+            except Exception:
+                error = traceback.format_exc()
+        failed += error is not None
+        row = GalleryRow(entry, verdict, error, seconds + time.perf_counter() - start)
         if log is not None:
             print(f"{_label(entry):>10s}: {row.status:10s} {row.seconds:6.1f} s", file=log,
                   flush=True)
-        rows.append(row)
+        rows[entry.key] = row
     index = out / "index.html"
-    index.write_text(page(rows, quick, time.perf_counter() - total,
+    index.write_text(page([rows[e.key] for e in entries], quick, time.perf_counter() - total,
                           docs if docs is not None else docs_url(), fmt=fmt),
                      encoding="utf-8")
     if log is not None:
         print(f"wrote {index.resolve()}", file=log)
     return failed
+
+
+def _entry_data(entry: GalleryEntry, quick: bool) -> tuple:
+    """``(data, traceback or None, seconds)`` of ``entry``."""
+    start = time.perf_counter()
+    try:
+        return entry.data(quick=quick), None, time.perf_counter() - start
+    except Exception:
+        return None, traceback.format_exc(), time.perf_counter() - start
+
+
+def _entry_data_in_worker(key: str, quick: bool) -> tuple:
+    """:func:`_entry_data` of the entry ``key`` of :func:`drillsim.figures.gallery`, in a
+    worker process (which has the gallery's entries, not those added at run time)."""
+    from .figures import gallery
+
+    entries = [e for e in gallery() if e.key == key]
+    if not entries:
+        try:
+            raise LookupError(f"no entry {key!r} in a worker's drillsim.figures.gallery(): "
+                              "an entry added at run time is computed with workers=1 only")
+        except LookupError:
+            return None, traceback.format_exc(), 0.0
+    return _entry_data(entries[0], quick)
+
+
+def _saved_data(out: Path, entry: GalleryEntry) -> tuple:
+    """``(data, traceback or None, seconds)`` read from a previous build (``redraw``)."""
+    saved = out / "data" / f"{entry.key}.npz"
+    start = time.perf_counter()
+    try:
+        if not saved.exists():
+            raise FileNotFoundError(f"--redraw: no saved data {saved}; build the gallery "
+                                    "once without --redraw")
+        return load_data(saved), None, time.perf_counter() - start
+    except Exception:
+        return None, traceback.format_exc(), time.perf_counter() - start
+
+
+def _warm_up(kernel: str) -> float:
+    """Compile (or load from numba's cache) one class of kernels by a tiny run; seconds taken.
+
+    ``kernel`` is ``"paper"`` (the paper's four systems) or ``"top_drive"``
+    (:data:`drillsim.kernel.layout.PARAMETER_CLASSES`).
+    """
+    from .control import TopDrive
+    from .model import simulate
+    from .params import Params
+
+    start = time.perf_counter()
+    drive = TopDrive.pi(1.0, 10.0, 10.0) if kernel == "top_drive" else None
+    simulate(Params.preset("fig11"), revolutions=0.01, dt=1e-3, record_every=0,
+             top_drive=drive)
+    return time.perf_counter() - start
+
+
+#: The classes of kernels :func:`_warm_up` compiles before a parallel build, one per worker.
+WARM_UPS = ("paper", "top_drive")
+
+
+def _one_core_each() -> None:
+    """A gallery worker's set-up: its entries' sweeps and tolerance companions run in the
+    worker itself (``DRILLSIM_WORKERS=1``, :mod:`drillsim._cores`), its BLAS on one thread."""
+    from ._blas import one_thread_from_now
+    from ._cores import ENVIRONMENT_VARIABLE
+
+    os.environ[ENVIRONMENT_VARIABLE] = "1"
+    one_thread_from_now()
+
+
+def _computed_in_workers(entries, quick, workers):
+    """Yield ``(entry, data, traceback or None, seconds)`` as ``workers`` processes finish.
+
+    The kernels are warmed first, each class in its own process at the same time (two
+    processes compiling one kernel would both compile it), then every entry is submitted,
+    the longest first (the orbit diagrams), so the last to finish is a short one.
+    """
+    import concurrent.futures as cf
+    import multiprocessing
+
+    by_cost = sorted(entries, key=lambda e: -e.seconds)
+    pool = cf.ProcessPoolExecutor(max_workers=workers, initializer=_one_core_each,
+                                  mp_context=multiprocessing.get_context("spawn"))
+    try:
+        cf.wait([pool.submit(_warm_up, kernel) for kernel in WARM_UPS[:workers]])
+        futures = {pool.submit(_entry_data_in_worker, e.key, quick): e for e in by_cost}
+        for future in cf.as_completed(futures):
+            try:
+                result = future.result()
+            except Exception:       # the worker itself died (a BrokenProcessPool)
+                result = (None, traceback.format_exc(), 0.0)
+            yield (futures[future], *result)
+    finally:
+        pool.shutdown(wait=False, cancel_futures=True)
 
 
 def _label(entry: GalleryEntry) -> str:

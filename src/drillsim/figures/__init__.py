@@ -85,6 +85,10 @@ class GalleryEntry:
     needs : tuple of str
         Optional packages (import names) the entry cannot do without; the gallery skips
         it, saying which extra to install, where one is missing.
+    seconds : float
+        About how long its quick data takes on one core (warm); a parallel build starts
+        the longest first (:func:`drillsim.gallery.build_gallery`), so that no long entry
+        is left alone at the end.
     """
 
     key: str
@@ -98,6 +102,7 @@ class GalleryEntry:
     docs: str
     number: Optional[int] = None
     needs: tuple = ()
+    seconds: float = 1.0
 
     def __post_init__(self):
         if not _KEY.match(self.key):
@@ -119,13 +124,13 @@ class GalleryEntry:
     def beyond(cls, key: str, title: str, *, shows: str, caption: str,
                data: Callable[[bool], dict], draw: Callable[..., Figure], parameters: str,
                docs: str, verdict: Callable[[dict], Verdict] | None = None,
-               needs: Sequence[str] = ()) -> GalleryEntry:
+               needs: Sequence[str] = (), seconds: float = 1.0) -> GalleryEntry:
         """An entry that is not a figure of the paper, under the string ``key``."""
         if re.match(r"^fig\d+$", key):
             raise ValueError(f"GalleryEntry.beyond: the key {key!r} is reserved for the paper's "
                              "figures")
         return cls(key, title, shows, caption, data, draw, verdict, parameters, docs, None,
-                   tuple(needs))
+                   tuple(needs), float(seconds))
 
     @property
     def of_the_paper(self) -> bool:

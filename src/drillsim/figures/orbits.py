@@ -259,7 +259,7 @@ def _entry(base, title):
         parameters=f"drillsim's base case {base!r} ({BASES[base]}); omega0 from "
                    f"{OMEGA_RANGE[0]} to {OMEGA_RANGE[1]} in steps of "
                    f"{RESOLUTION[False]['spacing']} (quick: {RESOLUTION[True]['spacing']}).",
-        docs="orbits#the-bifurcation-diagram-a-figure-beyond-the-paper")
+        docs="orbits#the-bifurcation-diagram-a-figure-beyond-the-paper", seconds=20.0)
 
 
 #: The gallery entries of the diagram (collected by :func:`drillsim.figures.gallery`).

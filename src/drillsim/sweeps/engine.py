@@ -24,6 +24,7 @@ from collections.abc import Callable
 import numpy as np
 
 from .. import _validation as V
+from .._cores import usable_cores
 from .._version import __version__
 from ..accuracy import initial_step
 from ..control.top_drive import TopDrive
@@ -91,11 +92,9 @@ class SerialExecutor(cf.Executor):
 
 
 def default_workers() -> int:
-    """The number of cores this process may use."""
-    try:
-        return len(os.sched_getaffinity(0))
-    except AttributeError:
-        return os.cpu_count() or 1
+    """The number of cores this process may use (at most ``DRILLSIM_WORKERS`` when set,
+    :func:`drillsim._cores.usable_cores`)."""
+    return usable_cores()
 
 
 def pool_context() -> multiprocessing.context.BaseContext:
