@@ -63,6 +63,9 @@ class Model(_Word):
     #: The full model with the top drive as a second inertia above the string spring,
     #: turned by a motor under a speed controller (``docs/control.md``).
     TOP_DRIVE = "top_drive"
+    #: The full model's bit at the bottom of a string resolved along its length: a
+    #: Craig-Bampton reduction of its torsional line, the top stiff (``docs/string.md``).
+    STRING = "string"
 
     @property
     def has_axial(self) -> bool:
@@ -72,7 +75,7 @@ class Model(_Word):
     @property
     def has_torsion(self) -> bool:
         """Whether the bit's speed is a state of the system (not imposed)."""
-        return self in (Model.FULL, Model.REDUCED, Model.TOP_DRIVE)
+        return self in (Model.FULL, Model.REDUCED, Model.TOP_DRIVE, Model.STRING)
 
 
 class Status(_Word):

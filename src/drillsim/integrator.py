@@ -166,6 +166,9 @@ class Integrator:
     top_state : sequence of float
         ``Model.TOP_DRIVE``: the top's angle and speed less ``(omega0 t, omega0)`` and the
         controller's integral at ``t0`` (``docs/control.md``).
+    string : sequence of float, optional
+        ``Model.STRING``: the reduced string's kernel values
+        (:meth:`drillsim.string.StringSystem.kernel_values`); its modes start at rest.
     t0 : float
         Initial time.
     max_events : int
@@ -183,7 +186,8 @@ class Integrator:
                  table: HermiteTable | None = None, cutoff: float = math.inf,
                  top_drive: Sequence[float] | None = None,
                  top_state: Sequence[float] = (0.0, 0.0, 0.0), t0: float = 0.0,
-                 max_events: int = DEFAULT_MAX_EVENTS) -> None:
+                 max_events: int = DEFAULT_MAX_EVENTS,
+                 string: Sequence[float] | None = None) -> None:
         model = Model(model)
         self.params = params
         self.model = model
@@ -193,7 +197,10 @@ class Integrator:
         if (top_drive is not None) != (model == Model.TOP_DRIVE):
             raise ValueError("top_drive: the controller's values are given for, and only for, "
                              "Model.TOP_DRIVE")
-        self.p = L.parameter_vector(params, model, x0, dx, cutoff, top_drive)
+        if (string is not None) != (model == Model.STRING):
+            raise ValueError("string: the reduced string's values are given for, and only for, "
+                             "Model.STRING")
+        self.p = L.parameter_vector(params, model, x0, dx, cutoff, top_drive, string)
         if model == Model.REDUCED:
             self.H, self.hidx = _empty_history()
         else:

@@ -23,6 +23,8 @@ from .kernel.layout import I_RECORD_EVERY as L_RECORD_EVERY, I_STOP_MASK as L_ST
 from .control.top_drive import TopDrive
 from .params import Params
 from .result import SimulationResult
+from .string.reduction import Reduction
+from .string.system import StringSystem
 from .tables import hermite_table
 
 if TYPE_CHECKING:
@@ -211,7 +213,8 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
              max_events: int = DEFAULT_MAX_EVENTS,
              record_events: Threshold | Iterable[Threshold] = (),
              t_eval: ArrayLike | None = None, top_drive: TopDrive | None = None,
-             top_state0: Sequence[float] | None = None) -> SimulationResult:
+             top_state0: Sequence[float] | None = None,
+             string: StringSystem | Reduction | None = None) -> SimulationResult:
     """Simulate the full model (2.10)-(2.12) with its stick phases and bit bouncing.
 
     Parameters
@@ -299,6 +302,13 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
         With a controlled ``top_drive``: the top's angle and speed less
         ``(omega0 tau, omega0)`` and the controller's integral at ``tau = 0``; default
         ``(0, 0, 0)``, the top turning at ``omega0`` with the nominal twist.
+    string : drillsim.string.Reduction or drillsim.string.StringSystem, optional
+        The string above the bit resolved along its length (``docs/string.md``): a
+        Craig-Bampton reduction of its torsional line (top clamped, at most six modes
+        kept; ``params`` the paper's groups of the same ``I`` and ``C``).  The bit keeps
+        the paper's law and axial equation; the result records the surface torque, the
+        modes' coordinates and rates (``modal``, ``modal_rates``) and the string's energy
+        terms.  Not with ``top_drive``, ``rotation`` or ``delay``.
 
     Returns
     -------
@@ -324,6 +334,10 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
                                  time_limit=time_limit, max_events=max_events, default_dt=None)
     if rotation is not None and delay is not None:
         raise ValueError("give at most one of rotation= and delay=")
+    if string is not None and (rotation is not None or delay is not None
+                               or top_drive is not None):
+        raise ValueError("string= cannot be combined with rotation=, delay= or top_drive= "
+                         "(the string's top is the stiff drive)")
     state = initial_state(params, dphi0, state0)
     if t_eval is not None:
         t_eval = dense.t_eval_values(t_eval, args.t_end, args.record_every)
@@ -339,6 +353,9 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
             raise ValueError("revolutions= cannot be used with delay= (the angle is not "
                              "modelled)")
         build = _delay_setup(params, state, history, delay, args.t_end)
+    elif string is not None:
+        system = string if isinstance(string, StringSystem) else StringSystem.of(string)
+        build = _string_setup(params, state, history, system)
     else:
         build = _angle_setup(params, state, history, args.t_end, top_drive, top_state0)
     if not params.drilling:
@@ -348,11 +365,14 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
         result = with_tolerance(params, args, tol, build, default_tol=accuracy.DEFAULT_TOL,
                                 first_step=accuracy.initial_step,
                                 step_limit=(math.inf if top_drive is None
-                                            else top_drive.stability_limit()))
+                                            else top_drive.stability_limit())
+                                if string is None else system.step_limit())
     except KeyboardInterrupt as exc:
         attach_partial_result(exc, params, Model.FULL)
         raise
     result.t_eval = t_eval
+    if string is not None:
+        result.string = system
     return result
 
 
@@ -399,6 +419,14 @@ def _angle_setup(params, state, history, t_end, top_drive, top_state0):
                                 derivative=getattr(top_drive.omega_ref, "derivative", None),
                                 name="omega_ref")
         return Model.TOP_DRIVE, state, anchors, kinks, tab, system
+    return build
+
+
+def _string_setup(params, state, history, system):
+    """``build(dt)`` for the bit at the bottom of the reduced string ``system``."""
+    def build(dt):
+        anchors, kinks = _angle_history(params, state, history, dt, params.omega0)
+        return Model.STRING, state, anchors, kinks, None, {"string": system.kernel_values()}
     return build
 
 

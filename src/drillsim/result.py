@@ -115,9 +115,24 @@ class SimulationResult:
         top = segment.samples.shape[0] == L.NR_TOP_DRIVE
         for row, name in enumerate(TOP_DRIVE_COLUMNS, start=L.R_TOP_SPEED):
             setattr(self, name, segment.samples[row] if top else None)
+        if self.model == Model.STRING and segment.samples.shape[0] == L.NR_STRING:
+            self._string_rows(segment.samples)
         self._integrator = integrator
         self._dphi_range = None if integrator is None else integrator.dphi_range
         self._watched_range = None if integrator is None else integrator.watched_range
+
+    string = None
+
+    def _string_rows(self, samples):
+        """The string's recorded rows (``docs/string.md``): the surface torque, the modes'
+        coordinates and rates (``modal``, ``modal_rates``, one row per mode, the unused
+        ones zero), the contact's work on the string and its dissipation."""
+        modes = L.STRING_MODES
+        self.surface_torque = samples[L.R_SURFACE_TORQUE]
+        self.modal = samples[L.R_MODAL:L.R_MODAL + modes]
+        self.modal_rates = samples[L.R_MODAL + modes:L.R_MODAL + 2 * modes]
+        self.string_work = samples[L.R_STRING_WORK]
+        self.string_dissipation = samples[L.R_STRING_DISSIPATION]
 
     # -- status ---------------------------------------------------------------------------
     @property
@@ -299,6 +314,7 @@ class SimulationResult:
             out["min_dphi"], out["max_dphi"] = self._dphi_range
         if self.model == Model.TOP_DRIVE:
             out["mean_motor_power"] = float(d.motor_work / T)
+        if self.model in (Model.TOP_DRIVE, Model.STRING):
             out["min_surface_torque"], out["max_surface_torque"] = self._watched_range
         return out
 

@@ -36,9 +36,9 @@ from ..events import EventKind, Mode, Model, Status
 
 # -- models: which system the kernel integrates ------------------------------------
 #: the kernel's code of each system (:class:`~drillsim.events.Model`) in ``p[P_MODEL]``
-FULL, ROTATION, DELAY, REDUCED, TOP_DRIVE = range(5)
+FULL, ROTATION, DELAY, REDUCED, TOP_DRIVE, STRING = range(6)
 MODEL_CODES = {Model.FULL: FULL, Model.ROTATION: ROTATION, Model.DELAY: DELAY,
-               Model.REDUCED: REDUCED, Model.TOP_DRIVE: TOP_DRIVE}
+               Model.REDUCED: REDUCED, Model.TOP_DRIVE: TOP_DRIVE, Model.STRING: STRING}
 
 # -- modes ---------------------------------------------------------------------------
 SLIP_DOWN, SLIP_UP, AXIAL_STICK, TORSIONAL_STICK = (int(m) for m in Mode)
@@ -115,6 +115,20 @@ NP = 22
 #: (``kp``, ``ki``) and on the surface torque (``kt``), the motor's torque limit, and 1.0
 #: when the speed set-point follows the table ``tab`` (0.0: it is ``omega0``)
 TOP_DRIVE_SLOTS = (P_J, P_KP, P_KI, P_KT, P_TLIM, P_SCHEDULE)
+#: The most fixed-interface modes the string system keeps (unused ones are zero)
+STRING_MODES = 6
+#: The string's slots (:mod:`drillsim.kernel.systems.string`), after the others in its
+#: class's tuple only: the bit's reduced inertia ``a`` and stiffness ``k_b`` (over ``I``
+#: and ``C``), ``1 / (a - c.c)``, the mud's decay rate and the steel's retardation time
+#: (in the paper's time), the modes' inertial couplings to the bit ``c_j``, their squared
+#: frequencies ``w_j^2``, and the surface torque's coefficients on the bit's angle and on
+#: each mode (``docs/string.md``)
+P_S_MASS, P_S_STIFFNESS, P_S_SCHUR, P_S_MUD, P_S_INTERNAL = range(NP, NP + 5)
+P_S_COUPLING = NP + 5
+P_S_W2 = P_S_COUPLING + STRING_MODES
+P_S_TOP = P_S_W2 + STRING_MODES
+NP_STRING = P_S_TOP + 1 + STRING_MODES
+STRING_SLOTS = tuple(range(NP, NP_STRING))
 
 # -- float scalars fs ----------------------------------------------------------------------
 F_T, F_GRID0, F_DT, F_TEND, F_THETA_STOP, F_TEXIT, F_ND, F_TBOUNCE, F_T_AXIAL_STICK, \
@@ -140,6 +154,10 @@ F_DU, F_PHI, F_DPHI, F_Q2, F_QG, F_QD, F_QP, F_X0 = range(F_U + 1, F_U + 9)
 NSTATE = 8
 #: The length of the top drive's state, with its four own
 NSTATE_TOP_DRIVE = 12
+#: The length of the string's state: the bit's and the integrals, the kept modes'
+#: coordinates and rates (``STRING_MODES`` each, from ``F_X0`` on), the contact's work on
+#: the string and the string's dissipation
+NSTATE_STRING = NSTATE + 2 * STRING_MODES + 2
 # -- the kernels' classes of p ------------------------------------------------------------
 #: The names of the parameter tuple's items, in order (the fields of its classes)
 P_FIELDS = ("n", "psi", "beta", "lam", "W0", "omega0", "v0", "kappa", "dtheta", "d0", "tau_n0",
@@ -147,12 +165,12 @@ P_FIELDS = ("n", "psi", "beta", "lam", "W0", "omega0", "v0", "kappa", "dtheta", 
             "torque_limit", "schedule")
 
 
-def _kernel_parameters(name, systems, nstate):
+def _kernel_parameters(name, systems, nstate, fields=P_FIELDS):
     """The class of the parameter tuple of one compiled kernel: a named tuple whose type
     tells numba the systems compiled into that kernel (``SYSTEMS``, their codes; the one
     of a run is ``p[P_MODEL]``, ``MODEL_SLOT``) and their state's length (``NSTATE``), so
     that the kernel is compiled once per class (``drillsim._jit.per_system``)."""
-    cls = collections.namedtuple(name, P_FIELDS, module=__name__)
+    cls = collections.namedtuple(name, fields, module=__name__)
     cls.SYSTEMS = systems
     cls.MODEL_SLOT = P_MODEL
     cls.NSTATE = nstate
@@ -163,11 +181,17 @@ def _kernel_parameters(name, systems, nstate):
 #: them, at run time, costs little), and one for the top drive with its 12
 PaperParameters = _kernel_parameters("PaperParameters", (FULL, ROTATION, DELAY, REDUCED), NSTATE)
 TopDriveParameters = _kernel_parameters("TopDriveParameters", (TOP_DRIVE,), NSTATE_TOP_DRIVE)
+#: The string's kernel, its tuple longer by the string's slots (:data:`STRING_SLOTS`)
+StringParameters = _kernel_parameters(
+    "StringParameters", (STRING,), NSTATE_STRING,
+    P_FIELDS + ("mass", "stiffness", "schur", "mud", "internal")
+    + tuple(f"{name}{j}" for name in ("coupling", "w2") for j in range(STRING_MODES))
+    + tuple(f"top{j}" for j in range(STRING_MODES + 1)))
 #: The parameter tuple's class of each system (indexed by its code), which sets the
 #: kernel it is compiled into and its state's length.  A new system joins a kernel of its
 #: state's length or has its own class (``docs/architecture.md``)
 PARAMETER_CLASSES = (PaperParameters, PaperParameters, PaperParameters, PaperParameters,
-                     TopDriveParameters)
+                     TopDriveParameters, StringParameters)
 
 # -- integer scalars iss ------------------------------------------------------------------
 I_MODE, I_STATUS, I_K, I_RECORD_EVERY, I_STOP_MASK, I_NREC, I_NEV, I_EV_MAX, I_BUDGET, \
@@ -187,6 +211,13 @@ R_T, R_U, R_DU, R_PHI, R_DPHI, R_TAUN, R_G, R_DELTA, R_WOB, R_TORQUE, R_MODE, \
 NR = 11
 #: The rows a top drive's record has (the bit's and its four)
 NR_TOP_DRIVE = 15
+#: The string's record: the top drive's rows (the surface torque; the others NaN), the
+#: kept modes' coordinates and rates from ``R_MODAL`` on, the contact's work on the
+#: string and the string's dissipation (``R_STRING_WORK``, ``R_STRING_DISSIPATION``)
+R_MODAL = NR_TOP_DRIVE
+R_STRING_WORK = R_MODAL + 2 * STRING_MODES
+R_STRING_DISSIPATION = R_STRING_WORK + 1
+NR_STRING = R_STRING_DISSIPATION + 1
 
 #: more switches than this within one grid step is reported as chattering
 MAX_SWITCHES_PER_STEP = 64
@@ -201,21 +232,28 @@ def state_length(model):
 
 
 def record_rows(model):
-    """The rows a record of ``model`` has (:data:`NR` or :data:`NR_TOP_DRIVE`)."""
-    return NR_TOP_DRIVE if Model(model) is Model.TOP_DRIVE else NR
+    """The rows a record of ``model`` has (:data:`NR`, :data:`NR_TOP_DRIVE` or
+    :data:`NR_STRING`)."""
+    model = Model(model)
+    if model is Model.STRING:
+        return NR_STRING
+    return NR_TOP_DRIVE if model is Model.TOP_DRIVE else NR
 
 
 def parameter_vector(params, model=Model.FULL, table_x0=0.0, table_dx=1.0, cutoff=np.inf,
-                     top_drive=None):
+                     top_drive=None, string=None):
     """The kernel's parameters for a :class:`~drillsim.params.Params`, as a tuple of the
     system's class (:data:`PARAMETER_CLASSES`).
 
     ``top_drive`` is ``(J / I, kp, ki, kt, torque limit, schedule)``
-    (:data:`TOP_DRIVE_SLOTS`), read by the top-drive system only, or None (no top drive).  A tuple of floats is
+    (:data:`TOP_DRIVE_SLOTS`), read by the top-drive system only, or None (no top drive);
+    ``string`` the string's values in the order of :data:`STRING_SLOTS`
+    (:meth:`drillsim.string.StringSystem.kernel_values`), or None.  A tuple of floats is
     passed to compiled functions by value; an array would cost a reference-count update
     at every call of the hot loop.
     """
-    p = np.zeros(NP)
+    cls = PARAMETER_CLASSES[MODEL_CODES[Model(model)]]
+    p = np.zeros(len(cls._fields))
     p[P_N] = params.n
     p[P_PSI] = params.psi
     p[P_BETA] = params.beta
@@ -235,7 +273,9 @@ def parameter_vector(params, model=Model.FULL, table_x0=0.0, table_dx=1.0, cutof
     p[P_TLIM] = np.inf
     for slot, value in zip(TOP_DRIVE_SLOTS, top_drive or ()):
         p[slot] = value
-    return PARAMETER_CLASSES[MODEL_CODES[Model(model)]](*(float(v) for v in p))
+    for slot, value in zip(STRING_SLOTS, string or ()):
+        p[slot] = value
+    return cls(*(float(v) for v in p))
 
 
 @njit_inline

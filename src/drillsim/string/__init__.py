@@ -17,10 +17,12 @@
   observed order) and :func:`auto_elements` (the ``N`` for a stated accuracy);
 - :mod:`~drillsim.string.reduction`: :func:`craig_bampton`, the chain reduced to the
   bit's coordinate and the string's first fixed-interface modes;
-- :mod:`~drillsim.string.settings`: :class:`StringModel`, a rig file's ``[string]`` table.
+- :mod:`~drillsim.string.settings`: :class:`StringModel`, a rig file's ``[string]`` table;
+- :mod:`~drillsim.string.system`: :class:`StringSystem`, a reduction in the paper's units
+  as the kernel's string system integrates it (``drillsim.simulate(..., string=)``).
 
-The package does not depend on the kernel: it is the linear part the nonlinear string
-will stand on.
+The package does not import the kernel: it is the linear part, and gives the kernel's
+string its values as plain numbers.
 """
 
 from .build import POISSON_RATIO, axial_line, rig_top, torsional_line, uniform_line
@@ -32,10 +34,11 @@ from .modes import Modes, chain_modes
 from .convergence import Convergence, auto_elements, convergence
 from .reduction import Reduction, craig_bampton, smallest_reduction
 from .settings import StringModel
+from .system import MAX_MODES, StringSystem
 
 __all__ = ["StringDamping", "Line", "Piece", "Top", "MOTIONS", "torsional_line", "axial_line",
            "uniform_line", "rig_top", "POISSON_RATIO", "Chain", "chain", "MASSES", "Modes",
            "chain_modes",
            "continuum_modes", "continuum_shape", "frequency_function", "Convergence",
            "convergence", "auto_elements", "Reduction", "craig_bampton", "smallest_reduction",
-           "StringModel"]
+           "StringModel", "StringSystem", "MAX_MODES"]

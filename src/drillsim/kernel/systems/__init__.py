@@ -7,7 +7,7 @@ the buffers know none of it: they ask the functions below, which choose on the s
 code ``MODEL`` (:class:`~drillsim.events.Model`).  Each function is
 ``drillsim._jit.per_system``: compiled once per kernel, the class of the parameter
 tuple ``p`` (:data:`~drillsim.kernel.layout.PARAMETER_CLASSES`: one kernel for the paper's
-four systems, one for the top drive), with its comparisons of ``MODEL`` settled where
+four systems, one for the top drive, one for the string), with its comparisons of ``MODEL`` settled where
 they can be, so that a kernel holds its own systems' branches only, and its state has
 its own length (``NSTATE`` of its class).  The systems:
 
@@ -21,6 +21,9 @@ its own length (``NSTATE`` of its class).  The systems:
     the reduced torsional model (5.7);
 :mod:`.top_drive`
     the full model turned by a top drive under a speed controller (``docs/control.md``);
+:mod:`.string`
+    the full model's bit at the bottom of a reduced string, the top stiff
+    (``docs/string.md``);
 
 with what the three drilling systems share in :mod:`.drilling` and the contact law in
 :mod:`drillsim.kernel.contact`.  A new system is a module here, its code and parameter
@@ -33,9 +36,9 @@ import numpy as np
 from ... import history as hb
 from ..._jit import njit, per_system
 from ..layout import (DELAY, FULL, P_OMEGA0, P_T0, P_TLIM, P_V0, P_WC, REDUCED, ROTATION,
-                      SLIP_DOWN, TOP_DRIVE)
+                      SLIP_DOWN, STRING, TOP_DRIVE)
 from ..state import moved
-from . import delay, drilling, full, reduced, rotation, top_drive
+from . import delay, drilling, full, reduced, rotation, string, top_drive
 
 __all__ = ["stage", "state_finite", "delayed_term", "delayed_lookup", "delay_key", "switch_key",
            "history_key",
@@ -59,15 +62,15 @@ def keeps_history(p):
 @per_system
 def turns(p):
     """Whether the bit's speed is a state (so that the bit can stop: ``Theta' = 0``)."""
-    return MODEL == FULL or MODEL == REDUCED or MODEL == TOP_DRIVE
+    return MODEL == FULL or MODEL == REDUCED or MODEL == TOP_DRIVE or MODEL == STRING
 
 
 @per_system
 def exact_stick(p):
     """Whether a torsional stick is solved in closed form (:func:`stick_motion`, with its
     end known at its entry), or integrated with its end located as an event (the top
-    drive, which keeps moving while the bit is stuck)."""
-    return MODEL != TOP_DRIVE
+    drive and the string, which keep moving while the bit is stuck)."""
+    return MODEL != TOP_DRIVE and MODEL != STRING
 
 
 @per_system
@@ -120,6 +123,9 @@ def stage(p, y, c, k):
     kept = moved(y[:4], c, k[:4]) + y[4:8]
     if MODEL == TOP_DRIVE:
         return kept + moved(y[8:11], c, k[8:11]) + y[11:]
+    if MODEL == STRING:
+        # the modes' coordinates and rates (string.ETA to string.WORK), then its integrals
+        return kept + moved(y[8:20], c, k[8:20]) + y[20:]
     return kept
 
 
@@ -130,6 +136,8 @@ def state_finite(p, y):
     bit = y[1] == y[1] and y[3] == y[3] and abs(y[0]) < 1e300 and abs(y[2]) < 1e300
     if MODEL == TOP_DRIVE:
         return bit and y[9] == y[9] and abs(y[8]) < 1e300
+    if MODEL == STRING:
+        return bit and string.finite(y)
     return bit
 
 
@@ -150,6 +158,8 @@ def rhs(mode, p, tab, t, y, nD):
         return full.rhs(axial, p, y[2], y[3], nD)
     if MODEL == TOP_DRIVE:
         return top_drive.rhs(mode, axial, p, tab, t, y, nD)
+    if MODEL == STRING:
+        return string.rhs(mode, axial, p, y, nD)
     if MODEL == ROTATION:
         return rotation.rhs(axial, p, tab, t, nD)
     return delay.rhs(axial, p, nD)
@@ -163,6 +173,8 @@ def sample(p, tab, t, y, mode, nD, s):
     bit = drilling.sample(p, t, y, mode, nD, s)
     if MODEL == TOP_DRIVE:
         return top_drive.sample(p, tab, t, y, bit)
+    if MODEL == STRING:
+        return string.sample(p, t, y, bit)
     return bit
 
 
@@ -178,6 +190,8 @@ def physical_events(mode, p, tab, t, y, nD, side):
     if MODEL == TOP_DRIVE:
         e_rotation, e_limit = top_drive.events(mode, p, tab, t, y, nD, side)
         return e_axial, e_upper, e_rotation, e_bounce, e_limit
+    if MODEL == STRING:
+        return e_axial, e_upper, string.events(mode, p, y, nD), e_bounce, inf
     e_rotation = full.rotation_event(mode, p, y[3]) if MODEL == FULL else inf
     return e_axial, e_upper, e_rotation, e_bounce, inf
 
@@ -185,10 +199,12 @@ def physical_events(mode, p, tab, t, y, nD, side):
 @per_system
 def watched(p, y):
     """The quantity of the system's own whose extremes a run keeps (at the end of every
-    step and at every event): the top drive's surface torque ``T0 + x0 - phi``; 0 for the
-    systems without one."""
+    step and at every event): the top drive's surface torque ``T0 + x0 - phi``, the
+    string's (:func:`.string.surface_torque`); 0 for the systems without one."""
     if MODEL == TOP_DRIVE:
         return p[P_T0] + y[8] - y[2]
+    if MODEL == STRING:
+        return string.surface_torque(p, y)
     return 0.0
 
 
@@ -219,7 +235,7 @@ def stick_motion(p, tab, y, nD, dts):
     only ``dts = 0``, a stick left at its entry, and the state is ``y``."""
     if MODEL == REDUCED:
         return reduced.stick_motion(p, tab, y, dts)
-    if MODEL == TOP_DRIVE:
+    if MODEL == TOP_DRIVE or MODEL == STRING:
         return y
     return drilling.stick_motion(p, y, nD, dts)
 
@@ -240,6 +256,8 @@ def stick_exit_time(p, tab, t, y, nD):
     the net torque already turns the bit, else ``inf`` (its end is an event)."""
     if MODEL == TOP_DRIVE:
         return t if top_drive.stick_margin(p, y, nD) <= 0.0 else np.inf
+    if MODEL == STRING:
+        return t if string.stick_margin(p, y, nD) <= 0.0 else np.inf
     wait = (y[2] - torsional_reaction(p, tab, nD)) / p[P_OMEGA0]
     return t + (wait if wait > 0.0 else 0.0)
 

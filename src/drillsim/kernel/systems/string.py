@@ -1,0 +1,185 @@
+"""The full model's bit at the bottom of a string resolved along its length.
+
+The torsional string is a Craig-Bampton reduction of its chain of elements
+(:func:`drillsim.string.craig_bampton`, ``docs/string.md``): the bit's angle and the
+first ``m <= STRING_MODES`` fixed-interface modes of the pipe (the bit held), the
+static shapes kept whole, the top stiff (turning at ``omega0``).  In the paper's units
+(inertias over ``I``, stiffnesses over ``C``, time ``tau``) and with each mode scaled to
+a unit modal inertia, the reduced string is ``M q'' + D q' + K q = e_bit F`` with
+``q = (phi, eta_1, ..., eta_m)`` about nominal drilling and
+
+    M = [[a, c^T], [c, 1]],   K = diag(k_b, w_1^2, ..., w_m^2),   D = k M + t_v K
+
+(``K`` diagonal: the static shapes and the fixed-interface modes are orthogonal in
+stiffness; ``D`` the string's Rayleigh damping, ``k`` the mud's decay rate and ``t_v``
+the steel's retardation time in the paper's time).  ``F = -n Delta + beta lam g`` is
+the contact's torque about its nominal value (:mod:`.drilling`), acting on the bit's
+coordinate only.  With the forces ``r = e_bit F - K (q + t_v q') - k M q'`` the
+accelerations follow from ``M`` in closed form (its Schur complement ``a - c.c``):
+
+    phi''   = (r_0 - c . r_e) / (a - c.c)
+    eta_j'' = r_j - c_j phi''
+
+With no mode kept and no pipe inertia, ``a = k_b = 1`` and the bit's equation is the
+paper's (2.11), evaluated in the same order (:mod:`.full`).  A torsional stick is
+integrated (the string keeps moving while the bit is held, as for the top drive): the
+bit's row becomes the constraint ``phi'' = 0``, the modes move with ``eta_j'' = r_j``,
+and the torque that holds the bit, ``lambda = c . r_e - r_0`` with the contact frozen
+at its reaction (2.17)-(2.18), is the stick's event value: the stick ends when it
+reaches 0 (the string's torque on the held bit overcomes the frozen reaction).  For
+the paper's string ``lambda = phi - r`` (:func:`drillsim.kernel.contact.stick_reaction`).
+
+The state (:data:`~drillsim.kernel.layout.NSTATE_STRING`) is the bit's and the
+integrals, then from ``y[8]`` on the modes' coordinates and rates (``STRING_MODES``
+each, the unused ones zero) and two integrals: the contact's work on the string
+``W = int phi' F_total`` (``F_total`` the whole contact torque, the holding one in a
+stick) and the dissipation ``int q'^T D q'``, so that the string's energy
+``E = q'^T M q' / 2 + q^T K q / 2`` about nominal drilling obeys
+``E(t) - E(0) = W - dissipation``.  The surface torque is
+``T0 - s . (q + t_v q')``, ``s`` the top element's stiffness on ``q``.
+"""
+
+import numpy as np
+
+from ..._jit import njit, njit_inline
+from ..contact import friction_g
+from ..layout import (AXIAL_STICK, P_BETA, P_LAM, P_OMEGA0, P_S_COUPLING, P_S_INTERNAL,
+                      P_S_MASS, P_S_MUD, P_S_SCHUR, P_S_STIFFNESS, P_S_TOP, P_S_W2, P_T0,
+                      P_V0, STRING_MODES, TORSIONAL_STICK)
+
+__all__ = ["ETA", "RATE", "WORK", "rhs", "sample", "events", "stick_margin", "surface_torque",
+           "finite"]
+
+#: Where the modes' coordinates, their rates and the two integrals start in the state
+ETA = 8
+RATE = ETA + STRING_MODES
+WORK = RATE + STRING_MODES
+# the tuples below (and the stage of ``drillsim.kernel.systems.stage``) are written out
+# for six modes
+assert STRING_MODES == 6 and WORK == 20
+
+
+@njit_inline
+def modal_force(p, y, j):
+    """``r_j = -w_j^2 (eta_j + t_v eta_j') - k (c_j phi' + eta_j')``: mode ``j``'s row of
+    the string's elastic and damping forces."""
+    rate = y[RATE + j]
+    return (-p[P_S_W2 + j] * (y[ETA + j] + p[P_S_INTERNAL] * rate)
+            - p[P_S_MUD] * (p[P_S_COUPLING + j] * y[3] + rate))
+
+
+@njit_inline
+def modal_forces(p, y):
+    """The rows ``r_e`` of every mode (:func:`modal_force`)."""
+    return (modal_force(p, y, 0), modal_force(p, y, 1), modal_force(p, y, 2),
+            modal_force(p, y, 3), modal_force(p, y, 4), modal_force(p, y, 5))
+
+
+@njit_inline
+def coupled(p, values):
+    """``c . values`` over the modes."""
+    total = 0.0
+    for j in range(STRING_MODES):
+        total += p[P_S_COUPLING + j] * values[j]
+    return total
+
+
+@njit_inline
+def bit_force(p, y, nD, g):
+    """``r_0 = -k_b (phi + t_v phi') - n Delta + beta lam g - k (a phi' + c . eta')``: the
+    bit's row of the forces with the contact's ``F``, in the order of (2.11)."""
+    rates = (y[RATE], y[RATE + 1], y[RATE + 2], y[RATE + 3], y[RATE + 4], y[RATE + 5])
+    dphi = y[3]
+    return (-(p[P_S_STIFFNESS] * (y[2] + p[P_S_INTERNAL] * dphi)) - nD + p[P_BETA] * p[P_LAM] * g
+            - p[P_S_MUD] * (p[P_S_MASS] * dphi + coupled(p, rates)))
+
+
+@njit_inline
+def dissipation(p, y):
+    """``q'^T D q' = k q'^T M q' + t_v q'^T K q'``: the string's damping's power."""
+    dphi = y[3]
+    inertial = p[P_S_MASS] * dphi * dphi
+    elastic = p[P_S_STIFFNESS] * dphi * dphi
+    for j in range(STRING_MODES):
+        rate = y[RATE + j]
+        inertial += 2.0 * p[P_S_COUPLING + j] * dphi * rate + rate * rate
+        elastic += p[P_S_W2 + j] * rate * rate
+    return p[P_S_MUD] * inertial + p[P_S_INTERNAL] * elastic
+
+
+@njit
+def rhs(mode, axial, p, y, nD):
+    """The derivatives of the state (:data:`~drillsim.kernel.layout.NSTATE_STRING`) given the
+    axial part ``axial = (u', u'', g, torque)`` (:func:`.drilling.axial`)."""
+    forces = modal_forces(p, y)
+    on_modes = coupled(p, forces)
+    omega0 = p[P_OMEGA0]
+    rates = (y[RATE], y[RATE + 1], y[RATE + 2], y[RATE + 3], y[RATE + 4], y[RATE + 5])
+    power = dissipation(p, y)
+    if mode == TORSIONAL_STICK:
+        # (2.17)-(2.18): X and Theta frozen; the bit's row is the constraint phi'' = 0
+        g = friction_g(AXIAL_STICK, nD, p[P_LAM])
+        holding = on_modes - bit_force(p, y, nD, g)
+        total = -nD + p[P_BETA] * p[P_LAM] * g + holding
+        return ((-p[P_V0], 0.0, -omega0, 0.0, omega0 * omega0, g, nD, 0.0) + rates + forces
+                + (y[3] * total, power))
+    d0, d1, g, torque_b = axial
+    dphi = y[3]
+    ddphi = (bit_force(p, y, nD, g) - on_modes) * p[P_S_SCHUR]
+    accelerations = (forces[0] - p[P_S_COUPLING] * ddphi, forces[1] - p[P_S_COUPLING + 1] * ddphi,
+                     forces[2] - p[P_S_COUPLING + 2] * ddphi,
+                     forces[3] - p[P_S_COUPLING + 3] * ddphi,
+                     forces[4] - p[P_S_COUPLING + 4] * ddphi,
+                     forces[5] - p[P_S_COUPLING + 5] * ddphi)
+    return ((d0, d1, dphi, ddphi, dphi * dphi, g, nD, torque_b * (omega0 + dphi)) + rates
+            + accelerations + (dphi * (-nD + p[P_BETA] * p[P_LAM] * g), power))
+
+
+@njit_inline
+def surface_torque(p, y):
+    """``T0 - s . (q + t_v q')``: the torque the stiff top applies to the string."""
+    t_v = p[P_S_INTERNAL]
+    total = p[P_S_TOP] * (y[2] + t_v * y[3])
+    for j in range(STRING_MODES):
+        total += p[P_S_TOP + 1 + j] * (y[ETA + j] + t_v * y[RATE + j])
+    return p[P_T0] - total
+
+
+@njit
+def sample(p, t, y, bit_rows):
+    """The recorded quantities: the bit's (``bit_rows``, :func:`.drilling.sample`), the top
+    drive's rows (the surface torque; the controller's NaN), the modes' coordinates and
+    rates, the contact's work on the string and its dissipation."""
+    nan = np.nan
+    return ((bit_rows[0], bit_rows[1], bit_rows[2], bit_rows[3], bit_rows[4], bit_rows[5],
+             bit_rows[6], bit_rows[7], bit_rows[8], bit_rows[9], bit_rows[10],
+             nan, nan, surface_torque(p, y), nan)
+            + (y[ETA], y[ETA + 1], y[ETA + 2], y[ETA + 3], y[ETA + 4], y[ETA + 5])
+            + (y[RATE], y[RATE + 1], y[RATE + 2], y[RATE + 3], y[RATE + 4], y[RATE + 5])
+            + (y[WORK], y[WORK + 1]))
+
+
+@njit_inline
+def stick_margin(p, y, nD):
+    """Positive while the bit stays stuck: the torque ``lambda = c . r_e - r_0`` that holds
+    it, with the contact frozen at its reaction (module docstring)."""
+    g = friction_g(AXIAL_STICK, nD, p[P_LAM])
+    return coupled(p, modal_forces(p, y)) - bit_force(p, y, nD, g)
+
+
+@njit
+def events(mode, p, y, nD):
+    """The rotation slot's event value: the bit speed reaching 0 (in a stick: the bit
+    turning again, :func:`stick_margin`)."""
+    if mode == TORSIONAL_STICK:
+        return stick_margin(p, y, nD)
+    return y[3] + p[P_OMEGA0]
+
+
+@njit_inline
+def finite(y):
+    """Whether the modes' coordinates and rates are finite (below ``1e300``)."""
+    for i in range(ETA, WORK):
+        if not abs(y[i]) < 1e300:
+            return False
+    return True
