@@ -355,6 +355,10 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
         build = _delay_setup(params, state, history, delay, args.t_end)
     elif string is not None:
         system = string if isinstance(string, StringSystem) else StringSystem.of(string)
+        if args.dt is not None and args.dt > system.step_limit():
+            raise ValueError(f"dt = {args.dt!r} is beyond the stability limit of the string: "
+                             f"RK4 needs dt <= {system.step_limit():.6g} here (its highest kept "
+                             "mode is the fastest of the model); docs/string.md")
         build = _string_setup(params, state, history, system)
     else:
         build = _angle_setup(params, state, history, args.t_end, top_drive, top_state0)

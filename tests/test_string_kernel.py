@@ -1,0 +1,202 @@
+"""The bit at the bottom of a reduced string, integrated by the kernel (docs/string.md)."""
+
+import math
+
+import numpy as np
+import pytest
+
+import drillsim
+from drillsim import Model, TopDrive, field
+from drillsim import string as S
+from drillsim.events import Mode
+from drillsim.kernel import layout as L
+from drillsim.kernel import systems
+from drillsim.kernel.systems import string as string_system
+
+FIG11 = drillsim.Params.preset("fig11")
+DT = drillsim.default_dt(FIG11)
+#: the paper's lumped string as a line: one massless spring C = 1 on the body I = 1
+PAPER_LINE = S.Line("torsional", (S.Piece(1.0, 1.0, 0.0),), 1.0)
+
+
+def _paper_string():
+    return S.craig_bampton(S.chain(PAPER_LINE, 1), 0)
+
+
+def _damped_line(ratio=1.5, internal=0.01):
+    first = S.continuum_modes(S.uniform_line(ratio), 1).rad_per_s[0]
+    return S.uniform_line(ratio, damping=S.StringDamping.from_ratios(first, internal=internal))
+
+
+def _stick_period(result, after=100.0):
+    t = result.events.times_of("torsional_stick")
+    return float(np.mean(np.diff(t[t > after])))
+
+
+def test_the_kernel_and_the_string_package_agree_on_the_slots():
+    system = S.StringSystem.of(S.craig_bampton(S.chain(_damped_line(), 8), 3))
+    assert S.MAX_MODES == L.STRING_MODES
+    assert len(system.kernel_values()) == len(L.STRING_SLOTS)
+    assert len(L.StringParameters._fields) == L.NP_STRING
+    assert L.state_length(Model.STRING) == L.NSTATE_STRING == 8 + 2 * L.STRING_MODES + 2
+    p = L.parameter_vector(FIG11, Model.STRING, string=system.kernel_values())
+    assert type(p) is L.StringParameters
+    assert p[L.P_S_W2 + 2] == system.squared_frequencies[2] and p[L.P_S_W2 + 3] == 0.0
+
+
+def test_the_paper_string_reproduces_the_full_model_to_the_first_stick_bit_for_bit():
+    # one massless element, no mode: a = k_b = 1, and the bit's equation is (2.11) in the
+    # same order of operations.  The torsional stick is where the two differ: the full
+    # model solves it in closed form (its end known at its entry), the string integrates
+    # it (the modes would move) and locates its end as an event, to dt**5 in time
+    full = drillsim.simulate(FIG11, 300.0, dt=DT)
+    bit = drillsim.simulate(FIG11, 300.0, dt=DT, string=_paper_string())
+    assert bit.model == Model.STRING and bit.status == full.status == "finished"
+    assert bit.stats.counts == full.stats.counts
+    first_stick = full.events.times_of("torsional_stick")[0]
+    before = full.t <= first_stick
+    assert 70.0 < first_stick < 300.0 and before.sum() > 20000
+    for name in ("u", "du", "phi", "dphi", "g", "wob", "torque", "mode"):
+        assert np.array_equal(getattr(bit, name)[before], getattr(full, name)[before]), name
+        assert np.allclose(getattr(bit, name), getattr(full, name), rtol=0.0, atol=1e-9), name
+    for kind in ("torsional_stick", "torsional_slip"):
+        assert np.allclose(bit.events.times_of(kind), full.events.times_of(kind), rtol=0.0,
+                           atol=1e-10)
+    # the surface torque of the stiff top is T0 - phi, and no mode moves
+    assert np.allclose(bit.surface_torque, FIG11.T0 - bit.phi, rtol=0.0, atol=1e-15)
+    assert not bit.modal.any() and not bit.modal_rates.any()
+    assert full.string is None and bit.string is not None
+
+
+def _linear_part(system):
+    """The kernel's vector field of the string on ``(phi, eta, phi', eta')`` with the
+    contact at its nominal value (``n Delta = 0``, downward slip), as a matrix."""
+    p = L.parameter_vector(FIG11, Model.STRING, string=system.kernel_values())
+    tab = np.zeros((2, 2))
+    m = system.modes
+    rows = [2] + [8 + j for j in range(m)] + [3] + [8 + L.STRING_MODES + j for j in range(m)]
+    zero = (0.0,) * L.NSTATE_STRING
+    base = np.array(systems.rhs(int(Mode.SLIP_DOWN), p, tab, 0.0, zero, 0.0))
+    A = np.zeros((2 * (m + 1), 2 * (m + 1)))
+    for k, row in enumerate(rows):
+        y = list(zero)
+        y[row] = 1.0
+        A[:, k] = (np.array(systems.rhs(int(Mode.SLIP_DOWN), p, tab, 0.0, tuple(y), 0.0))
+                   - base)[rows]
+    return A
+
+
+def test_the_kernels_linear_string_has_the_chains_modes():
+    # Well B's torsional line with the steel's and the mud's damping: seven elements, so
+    # that the six kept modes are the whole interior and the reduction is the chain itself
+    rig = field.load_rig("well-b-pdc-8.5in")
+    model = S.StringModel(elements=7, internal_damping=0.01, mud_damping=0.02)
+    line = S.torsional_line(rig, damping=model.damping(rig))
+    chain = S.chain(line, 7)
+    system = S.StringSystem.of(S.craig_bampton(chain, 6))
+    roots = np.linalg.eigvals(_linear_part(system))
+    roots = roots[roots.imag > 0]
+    roots = roots[np.argsort(np.abs(roots))]
+    modes = S.chain_modes(chain)
+    assert len(roots) == len(modes.omega) == 7
+    assert np.allclose(np.abs(roots), modes.omega, rtol=1e-10, atol=0.0)
+    assert np.allclose(-roots.real / np.abs(roots), modes.damping_ratio, rtol=1e-8, atol=0.0)
+    # with fewer modes kept: the reduction's own frequencies (a Rayleigh-Ritz bound above
+    # the chain's), in the paper's time
+    for kept in (0, 2, 4):
+        reduced = S.craig_bampton(S.chain(line.replace(damping=S.StringDamping()), 7), kept)
+        roots = np.linalg.eigvals(_linear_part(S.StringSystem.of(reduced)))
+        omega = np.sort(roots.imag[roots.imag > 0])
+        assert np.allclose(omega, reduced.frequencies() * line.time_scale, rtol=1e-10)
+        assert np.all(omega >= modes.omega[:kept + 1] * (1.0 - 1e-12))
+
+
+def test_the_string_s_energy_balance_holds_over_a_stick_slip_run():
+    system = S.StringSystem.of(S.craig_bampton(S.chain(_damped_line(), 16), 6))
+    errors = []
+    for dt in (2.0 * DT, DT):
+        r = drillsim.simulate(FIG11, 300.0, dt=dt, string=system)
+        assert r.stats.counts["torsional_stick"] >= 10
+        energy = system.energy(np.vstack([r.phi, r.modal]), np.vstack([r.dphi, r.modal_rates]))
+        balance = energy - energy[0] - (r.string_work - r.string_dissipation)
+        errors.append(np.abs(balance).max() / energy.max())
+    # the dissipation is a good part of the work: the balance is no tautology of W alone
+    assert r.string_dissipation[-1] > 0.5 * energy.max()
+    assert errors[1] < 1e-6
+    assert 8.0 < errors[0] / errors[1] < 32.0         # the scheme's order 4
+
+
+def test_a_stick_is_integrated_with_the_string_moving_and_ends_on_the_holding_torque():
+    system = S.StringSystem.of(S.craig_bampton(S.chain(_damped_line(), 16), 4))
+    r = drillsim.simulate(FIG11, 200.0, dt=DT, string=system)
+    stuck = r.mode == int(Mode.TORSIONAL_STICK)
+    assert stuck.sum() > 100
+    assert np.all(r.dphi[stuck] == -FIG11.omega0)
+    assert np.abs(np.diff(r.modal_rates[0][stuck])).max() > 1e-3   # the string keeps moving
+    # stopped where the first stick ends: the torque that holds the bit is zero there
+    # (to the event's location), and positive through the stick
+    first = r.events.times_of("torsional_stick")[0]
+    end = drillsim.simulate(FIG11, 200.0, dt=DT, string=system, stop_on="torsional_slip")
+    assert end.status == "stopped" and end.t_final > first
+    integrator = end._integrator
+    y = tuple(integrator.fs[L.F_U:L.F_U + L.NSTATE_STRING])
+    margin = string_system.stick_margin(integrator.p, y, integrator.fs[L.F_ND])
+    assert abs(margin) < 1e-10
+    inside = end.mode == int(Mode.TORSIONAL_STICK)
+    ys = [tuple(v) for v in np.vstack([end.u, end.du, end.phi, end.dphi, np.zeros((4, len(end.t))),
+                                       end.modal, end.modal_rates,
+                                       np.zeros((2, len(end.t))) ]).T[inside]]
+    margins = [string_system.stick_margin(integrator.p, y, integrator.fs[L.F_ND]) for y in ys]
+    assert len(margins) > 10 and min(margins) > 0.0
+
+
+def test_pipe_inertia_lengthens_the_stick_slip_cycle_as_its_first_mode():
+    lumped = _stick_period(drillsim.simulate(FIG11, 600.0, dt=DT, record_every=0))
+    chain = S.chain(_damped_line(), 16)
+    system = S.StringSystem.of(S.craig_bampton(chain, 4))
+    string = _stick_period(drillsim.simulate(FIG11, 600.0, dt=DT, string=system,
+                                             record_every=0))
+    first = S.chain_modes(chain).omega[0]
+    assert 1.20 < string / lumped < 1.25
+    # each cycle is its first mode's period and a little more (the stick), as the lumped
+    # one is 1/1 (the mode's ratio 1.240)
+    assert abs((string / lumped) / (1.0 / first) - 1.0) < 0.02
+
+
+@pytest.mark.slow
+def test_the_stick_slip_period_converges_in_the_modes_and_the_elements():
+    periods = {}
+    line = _damped_line()
+    for n in (8, 16, 32):
+        chain = S.chain(line, n)
+        for m in (1, 2, 4, 6):
+            system = S.StringSystem.of(S.craig_bampton(chain, m))
+            periods[n, m] = _stick_period(drillsim.simulate(FIG11, 1200.0, dt=DT, string=system,
+                                                            record_every=0))
+    values = np.array(list(periods.values()))
+    assert values.max() / values.min() - 1.0 < 0.01
+
+
+def test_the_string_runs_at_a_tolerance_within_its_step_limit():
+    system = S.StringSystem.of(S.craig_bampton(S.chain(_damped_line(), 16), 6))
+    assert system.step_limit() < 0.2        # the sixth mode's frequency, about 15
+    r = drillsim.simulate(FIG11, 100.0, string=system, tol=1e-4)
+    assert r.error_estimate is not None and r.error_estimate.value < 1e-4
+    assert 4.0 * r.dt < system.step_limit()
+    with pytest.raises(ValueError, match="stability limit"):
+        drillsim.simulate(FIG11, 10.0, dt=1.01 * system.step_limit(), string=system)
+
+
+def test_bad_strings_are_refused_before_any_work():
+    line = _damped_line()
+    with pytest.raises(ValueError, match="torsional"):
+        S.StringSystem.of(S.craig_bampton(S.chain(line.replace(motion="axial"), 8), 2))
+    with pytest.raises(ValueError, match="clamped"):
+        S.StringSystem.of(S.craig_bampton(S.chain(line.replace(top=S.Top.drive(1.0, 1.0, 1.0)),
+                                                  8), 2))
+    with pytest.raises(ValueError, match="0 <= modes <= 6"):
+        S.StringSystem.of(S.craig_bampton(S.chain(line, 16), 7))
+    with pytest.raises(ValueError, match="string"):
+        drillsim.simulate(FIG11, 10.0, string=S.chain(line, 4))
+    with pytest.raises(ValueError, match="top_drive"):
+        drillsim.simulate(FIG11, 10.0, string=_paper_string(), top_drive=TopDrive.soft_torque(5.0))
