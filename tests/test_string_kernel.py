@@ -200,3 +200,16 @@ def test_bad_strings_are_refused_before_any_work():
         drillsim.simulate(FIG11, 10.0, string=S.chain(line, 4))
     with pytest.raises(ValueError, match="top_drive"):
         drillsim.simulate(FIG11, 10.0, string=_paper_string(), top_drive=TopDrive.soft_torque(5.0))
+
+
+def test_a_continued_string_run_is_the_run_in_one_go():
+    system = S.StringSystem.of(S.craig_bampton(S.chain(_damped_line(), 8), 3))
+    whole = drillsim.simulate(FIG11, 150.0, dt=DT, string=system)
+    first = drillsim.simulate(FIG11, 80.0, dt=DT, string=system)
+    rest = first.continue_to(150.0)
+    assert rest.string is system
+    # the grid restarts at the continuation (as for the full model): equal to rounding
+    assert np.allclose(rest.modal[:, -1], whole.modal[:, -1], rtol=0.0, atol=1e-10)
+    assert abs(rest.string_work[-1] - whole.string_work[-1]) < 1e-10
+    assert np.allclose(rest.final_state, whole.final_state, rtol=0.0, atol=1e-10)
+    assert rest.modal[0, 0] == first.modal[0, -1] != 0.0

@@ -516,7 +516,9 @@ def continue_run(result, t_end=None, record_every=None, revolutions=None, stop_o
                                      else 0, stop_mask=mask, thresholds=thresholds,
                                      progress=progress if record
                                      else None, should_stop=should_stop)
-        return SimulationResult(source.params, segment, integrator, model)
+        out = SimulationResult(source.params, segment, integrator, model)
+        out.string = source.string
+        return out
 
     companions = getattr(result, "_companions", None)
     try:
