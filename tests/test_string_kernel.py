@@ -213,3 +213,20 @@ def test_a_continued_string_run_is_the_run_in_one_go():
     assert abs(rest.string_work[-1] - whole.string_work[-1]) < 1e-10
     assert np.allclose(rest.final_state, whole.final_state, rtol=0.0, atol=1e-10)
     assert rest.modal[0, 0] == first.modal[0, -1] != 0.0
+
+
+def test_a_rigs_string_table_resolves_the_system():
+    text = field.bundled_rig_path("well-b-pdc-8.5in").read_text()
+    rig = field.loads_rig(text + "\n[string]\nelements = 16\ninternal_damping = 0.01\n",
+                          origin="well.toml")
+    system = S.StringSystem.of_rig(rig)
+    assert system.modes == 6 and system.reduction.chain.elements == 16
+    line = S.torsional_line(rig)
+    continuum = S.continuum_modes(line, 3).omega
+    assert np.allclose(system.frequencies()[:3], continuum, rtol=0.01)
+    assert system.internal > 0.0 and system.mud == 0.0
+    assert S.StringSystem.of_rig(rig, modes=2).modes == 2
+    with pytest.raises(ValueError, match=r"\[string\]"):
+        S.StringSystem.of_rig(field.load_rig("well-b-pdc-8.5in"))
+    with pytest.raises(ValueError, match="0 <= modes <= 6"):
+        S.StringSystem.of_rig(rig, modes=7)

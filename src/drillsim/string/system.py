@@ -20,12 +20,18 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 import scipy.linalg
 
 from .. import _validation as V
-from .reduction import Reduction
+from .build import torsional_line
+from .chain import chain
+from .reduction import Reduction, craig_bampton
+
+if TYPE_CHECKING:
+    from ..field.rig import Rig
 
 __all__ = ["StringSystem", "MAX_MODES", "RK4_RADIUS"]
 
@@ -119,6 +125,25 @@ class StringSystem:
         return cls(reduction, float(mass[0, 0]), float(rigidity[0, 0]), mass[0, 1:].copy(),
                    np.diag(rigidity)[1:].copy(), damping.mud * time, damping.internal / time,
                    top, scale)
+
+    @classmethod
+    def of_rig(cls, rig: Rig, modes: int | None = None) -> "StringSystem":
+        """The system of ``rig``'s torsional string as its ``[string]`` table resolves it
+        (:class:`~drillsim.string.settings.StringModel`: the chain's ``N``, its mass and
+        damping), the top clamped, reduced to ``modes`` fixed-interface modes (default: as
+        many as the chain's interior has, at most :data:`MAX_MODES`)."""
+        model = getattr(rig, "string_model", None)
+        if model is None:
+            raise ValueError("rig: it has no [string] table (the paper's lumped string); add "
+                             "one to resolve the string (docs/string.md)")
+        line = torsional_line(rig, damping=model.damping(rig))
+        full = chain(line, model.element_count(rig), model.mass)
+        interior = len(full.mass) - 1
+        if modes is None:
+            modes = min(MAX_MODES, interior)
+        modes = V.integer("modes", modes, ge=0, le=min(MAX_MODES, interior),
+                          valid=f"integer 0 <= modes <= {min(MAX_MODES, interior)}")
+        return cls.of(craig_bampton(full, modes))
 
     @property
     def modes(self) -> int:
