@@ -158,9 +158,10 @@ def test_pipe_inertia_lengthens_the_stick_slip_cycle_as_its_first_mode():
                                              record_every=0))
     first = S.chain_modes(chain).omega[0]
     assert 1.20 < string / lumped < 1.25
-    # each cycle is its first mode's period and a little more (the stick), as the lumped
-    # one is 1/1 (the mode's ratio 1.240)
-    assert abs((string / lumped) / (1.0 / first) - 1.0) < 0.02
+    # each cycle is its first mode's period and a little more (the stick): 1.2 % more for
+    # the lumped model (2 pi), 0.2 % for the string
+    assert 1.0 < lumped / (2.0 * math.pi) < 1.015
+    assert 1.0 < string / (2.0 * math.pi / first) < 1.015
 
 
 @pytest.mark.slow
@@ -174,7 +175,7 @@ def test_the_stick_slip_period_converges_in_the_modes_and_the_elements():
             periods[n, m] = _stick_period(drillsim.simulate(FIG11, 1200.0, dt=DT, string=system,
                                                             record_every=0))
     values = np.array(list(periods.values()))
-    assert values.max() / values.min() - 1.0 < 0.01
+    assert values.max() / values.min() - 1.0 < 0.003
 
 
 def test_the_string_runs_at_a_tolerance_within_its_step_limit():
