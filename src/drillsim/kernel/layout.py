@@ -117,17 +117,20 @@ NP = 22
 TOP_DRIVE_SLOTS = (P_J, P_KP, P_KI, P_KT, P_TLIM, P_SCHEDULE)
 #: The most fixed-interface modes the string system keeps (unused ones are zero)
 STRING_MODES = 6
-#: The string's slots (:mod:`drillsim.kernel.systems.string`), after the others in its
-#: class's tuple only: the bit's reduced inertia ``a`` and stiffness ``k_b`` (over ``I``
-#: and ``C``), ``1 / (a - c.c)``, the mud's decay rate and the steel's retardation time
-#: (in the paper's time), the modes' inertial couplings to the bit ``c_j``, their squared
-#: frequencies ``w_j^2``, and the surface torque's coefficients on the bit's angle and on
-#: each mode (``docs/string.md``)
+# the string's slots, after the others (in its class's tuple only); the couplings, the
+# squared frequencies and the surface torque's coefficients on the modes from P_S_COUPLING,
+# P_S_W2 and P_S_TOP + 1 on, one per mode
 P_S_MASS, P_S_STIFFNESS, P_S_SCHUR, P_S_MUD, P_S_INTERNAL = range(NP, NP + 5)
 P_S_COUPLING = NP + 5
 P_S_W2 = P_S_COUPLING + STRING_MODES
 P_S_TOP = P_S_W2 + STRING_MODES
+#: The length of the string's parameter tuple
 NP_STRING = P_S_TOP + 1 + STRING_MODES
+#: The string's slots (:mod:`drillsim.kernel.systems.string`): the bit's reduced inertia
+#: ``a`` and stiffness ``k_b`` (over ``I`` and ``C``), ``1 / (a - c.c)``, the mud's decay
+#: rate and the steel's retardation time (in the paper's time), the modes' inertial
+#: couplings to the bit ``c_j``, their squared frequencies ``w_j^2``, and the surface
+#: torque's coefficients on the bit's angle and on each mode (``docs/string.md``)
 STRING_SLOTS = tuple(range(NP, NP_STRING))
 
 # -- float scalars fs ----------------------------------------------------------------------
@@ -211,12 +214,13 @@ R_T, R_U, R_DU, R_PHI, R_DPHI, R_TAUN, R_G, R_DELTA, R_WOB, R_TORQUE, R_MODE, \
 NR = 11
 #: The rows a top drive's record has (the bit's and its four)
 NR_TOP_DRIVE = 15
-#: The string's record: the top drive's rows (the surface torque; the others NaN), the
-#: kept modes' coordinates and rates from ``R_MODAL`` on, the contact's work on the
-#: string and the string's dissipation (``R_STRING_WORK``, ``R_STRING_DISSIPATION``)
+# the string's own rows: the modes' coordinates and rates, its two integrals
 R_MODAL = NR_TOP_DRIVE
 R_STRING_WORK = R_MODAL + 2 * STRING_MODES
 R_STRING_DISSIPATION = R_STRING_WORK + 1
+#: The rows a string's record has: the top drive's (the surface torque; the controller's
+#: NaN), the modes' coordinates and rates from ``R_MODAL`` on (``STRING_MODES`` each), the
+#: contact's work on the string and the string's dissipation
 NR_STRING = R_STRING_DISSIPATION + 1
 
 #: more switches than this within one grid step is reported as chattering

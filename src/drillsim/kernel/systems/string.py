@@ -1,7 +1,7 @@
 """The full model's bit at the bottom of a string resolved along its length.
 
 The torsional string is a Craig-Bampton reduction of its chain of elements
-(:func:`drillsim.string.craig_bampton`, ``docs/string.md``): the bit's angle and the
+(:func:`drillsim.string.reduction.craig_bampton`, ``docs/string.md``): the bit's angle and the
 first ``m <= STRING_MODES`` fixed-interface modes of the pipe (the bit held), the
 static shapes kept whole, the top stiff (turning at ``omega0``).  In the paper's units
 (inertias over ``I``, stiffnesses over ``C``, time ``tau``) and with each mode scaled to
