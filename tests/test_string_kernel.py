@@ -231,3 +231,14 @@ def test_a_rigs_string_table_resolves_the_system():
         S.StringSystem.of_rig(field.load_rig("well-b-pdc-8.5in"))
     with pytest.raises(ValueError, match="0 <= modes <= 6"):
         S.StringSystem.of_rig(rig, modes=7)
+
+
+def test_a_string_result_exports_its_surface_torque():
+    system = S.StringSystem.of(S.craig_bampton(S.chain(_damped_line(), 8), 2))
+    r = drillsim.simulate(FIG11, 20.0, dt=DT, string=system)
+    data = r.to_xarray()
+    assert np.array_equal(data["surface_torque"].values, r.surface_torque)
+    assert "string" in data["mode"].attrs["comment"]
+    summary = r.summary()
+    assert summary["min_surface_torque"] <= r.surface_torque.min() + 1e-12
+    assert summary["max_surface_torque"] >= r.surface_torque.max() - 1e-12

@@ -199,6 +199,7 @@ _MODEL_TITLES = {
     "delay": "the axial dynamics under an imposed delay (section 6.1)",
     "reduced": "the reduced torsional model (5.7)",
     "top_drive": "the full model under a top drive and its controller (docs/control.md)",
+    "string": "the full model's bit on a reduced string, the top stiff (docs/string.md)",
     "fast": "the fast axial subsystem (4.3)-(4.5)",
 }
 
@@ -290,6 +291,10 @@ def time_series(obj: SimulationResult | FastResult) -> tuple:
     if r.model == Model.TOP_DRIVE:
         variables += [Variable(name, np.asarray(getattr(r, name), dtype=float), "1", long_name,
                                comment) for name, long_name, comment in _TOP_DRIVE]
+    if r.model == Model.STRING:
+        variables.append(Variable("surface_torque", np.asarray(r.surface_torque, dtype=float),
+                                  "1", "surface torque T_s", "the stiff top's torque on the "
+                                  "string (docs/string.md)"))
     variables.append(Variable("mode", np.asarray(r.mode, dtype=np.int8), "", "mode",
                               f"Filippov mode of the bit ({_MODEL_TITLES[r.model]})",
                               _mode_flags(r.model)))

@@ -72,7 +72,11 @@ class SimulationResult:
         With a controlled top drive (``model == "top_drive"``, ``docs/control.md``): the
         top's speed ``omega0 + chi'``, the motor torque ``T_m``, the surface torque
         ``T_s = T0 + chi - phi`` (what the rig floor reads) and the controller's
-        integral ``z``; ``None`` for the other models.
+        integral ``z``; ``None`` for the other models.  With a string
+        (``model == "string"``, ``docs/string.md``) ``surface_torque`` is the stiff top's
+        torque on the string, and ``modal``, ``modal_rates`` (shape ``(6, m)``, the unused
+        modes zero), ``string_work`` and ``string_dissipation`` its modes and energy
+        terms, ``string`` its :class:`~drillsim.string.system.StringSystem`.
     events : list of drillsim.events.Event
         Mode switches and bouncing, ``(t, kind)`` with ``kind`` an
         :class:`~drillsim.events.EventKind` (equal to its string, e.g. ``"axial_stick"``).
