@@ -71,7 +71,7 @@ class StringSystem:
         ``t_v / sqrt(I/C)`` in the paper's time.
     top : numpy.ndarray
         ``s``: the top element's torque on ``q`` over ``C`` (the surface torque is
-        ``T0 - s . (q + t_v q')``).
+        ``T0 - s.(q + t_v q')``).
     scale : numpy.ndarray
         The reduction's coordinates from ``q``: ``(u_b, eta) = scale * q``.
     """

@@ -36,7 +36,7 @@ each, the unused ones zero) and two integrals: the contact's work on the string
 stick) and the dissipation ``int q'^T D q'``, so that the string's energy
 ``E = q'^T M q' / 2 + q^T K q / 2`` about nominal drilling obeys
 ``E(t) - E(0) = W - dissipation``.  The surface torque is
-``T0 - s . (q + t_v q')``, ``s`` the top element's stiffness on ``q``.
+``T0 - s.(q + t_v q')``, ``s`` the top element's stiffness on ``q``.
 """
 
 import numpy as np
@@ -137,7 +137,7 @@ def rhs(mode, axial, p, y, nD):
 
 @njit_inline
 def surface_torque(p, y):
-    """``T0 - s . (q + t_v q')``: the torque the stiff top applies to the string."""
+    """``T0 - s.(q + t_v q')``: the torque the stiff top applies to the string."""
     t_v = p[P_S_INTERNAL]
     total = p[P_S_TOP] * (y[2] + t_v * y[3])
     for j in range(STRING_MODES):
