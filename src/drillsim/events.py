@@ -63,8 +63,8 @@ class Model(_Word):
     #: The full model with the top drive as a second inertia above the string spring,
     #: turned by a motor under a speed controller (``docs/control.md``).
     TOP_DRIVE = "top_drive"
-    #: The full model's bit at the bottom of a string resolved along its length: a
-    #: Craig-Bampton reduction of its torsional line, the top stiff (``docs/string.md``).
+    #: The full model's bit at the bottom of a string resolved along its length, a
+    #: Craig-Bampton reduction of its torsional line with the top stiff (``docs/string.md``).
     STRING = "string"
 
     @property

@@ -126,8 +126,8 @@ P_S_W2 = P_S_COUPLING + STRING_MODES
 P_S_TOP = P_S_W2 + STRING_MODES
 #: The length of the string's parameter tuple
 NP_STRING = P_S_TOP + 1 + STRING_MODES
-#: The string's slots (:mod:`drillsim.kernel.systems.string`): the bit's reduced inertia
-#: ``a`` and stiffness ``k_b`` (over ``I`` and ``C``), ``1 / (a - c.c)``, the mud's decay
+#: The string's slots (:mod:`drillsim.kernel.systems.string`), in order the bit's reduced
+#: inertia ``a`` and stiffness ``k_b`` (over ``I`` and ``C``), ``1 / (a - c.c)``, the mud's decay
 #: rate and the steel's retardation time (in the paper's time), the modes' inertial
 #: couplings to the bit ``c_j``, their squared frequencies ``w_j^2``, and the surface
 #: torque's coefficients on the bit's angle and on each mode (``docs/string.md``)
@@ -157,9 +157,9 @@ F_DU, F_PHI, F_DPHI, F_Q2, F_QG, F_QD, F_QP, F_X0 = range(F_U + 1, F_U + 9)
 NSTATE = 8
 #: The length of the top drive's state, with its four own
 NSTATE_TOP_DRIVE = 12
-#: The length of the string's state: the bit's and the integrals, the kept modes'
-#: coordinates and rates (``STRING_MODES`` each, from ``F_X0`` on), the contact's work on
-#: the string and the string's dissipation
+#: The length of the string's state (the bit's and the integrals, the kept modes'
+#: coordinates and rates, ``STRING_MODES`` each from ``F_X0`` on, the contact's work on
+#: the string and the string's dissipation)
 NSTATE_STRING = NSTATE + 2 * STRING_MODES + 2
 # -- the kernels' classes of p ------------------------------------------------------------
 #: The names of the parameter tuple's items, in order (the fields of its classes)
@@ -218,9 +218,9 @@ NR_TOP_DRIVE = 15
 R_MODAL = NR_TOP_DRIVE
 R_STRING_WORK = R_MODAL + 2 * STRING_MODES
 R_STRING_DISSIPATION = R_STRING_WORK + 1
-#: The rows a string's record has: the top drive's (the surface torque; the controller's
-#: NaN), the modes' coordinates and rates from ``R_MODAL`` on (``STRING_MODES`` each), the
-#: contact's work on the string and the string's dissipation
+#: The rows a string's record has (the top drive's, with the surface torque and the
+#: controller's NaN; the modes' coordinates and rates from ``R_MODAL`` on, ``STRING_MODES``
+#: each; the contact's work on the string and the string's dissipation)
 NR_STRING = R_STRING_DISSIPATION + 1
 
 #: more switches than this within one grid step is reported as chattering

@@ -24,7 +24,7 @@ With no mode kept and no pipe inertia, ``a = k_b = 1`` and the bit's equation is
 paper's (2.11), evaluated in the same order (:mod:`.full`).  A torsional stick is
 integrated (the string keeps moving while the bit is held, as for the top drive): the
 bit's row becomes the constraint ``phi'' = 0``, the modes move with ``eta_j'' = r_j``,
-and the torque that holds the bit, ``lambda = c . r_e - r_0`` with the contact frozen
+and the torque that holds the bit, ``lambda = c.r_e - r_0`` with the contact frozen
 at its reaction (2.17)-(2.18), is the stick's event value: the stick ends when it
 reaches 0 (the string's torque on the held bit overcomes the frozen reaction).  For
 the paper's string ``lambda = phi - r`` (:func:`drillsim.kernel.contact.stick_reaction`).
@@ -161,7 +161,7 @@ def sample(p, t, y, bit_rows):
 
 @njit_inline
 def stick_margin(p, y, nD):
-    """Positive while the bit stays stuck: the torque ``lambda = c . r_e - r_0`` that holds
+    """Positive while the bit stays stuck: the torque ``lambda = c.r_e - r_0`` that holds
     it, with the contact frozen at its reaction (module docstring)."""
     g = friction_g(AXIAL_STICK, nD, p[P_LAM])
     return coupled(p, modal_forces(p, y)) - bit_force(p, y, nD, g)
