@@ -242,3 +242,13 @@ def test_a_string_result_exports_its_surface_torque():
     summary = r.summary()
     assert summary["min_surface_torque"] <= r.surface_torque.min() + 1e-12
     assert summary["max_surface_torque"] >= r.surface_torque.max() - 1e-12
+
+
+def test_a_users_threshold_observes_a_string_run_without_changing_it():
+    system = S.StringSystem.of(S.craig_bampton(S.chain(_damped_line(), 8), 3))
+    plain = drillsim.simulate(FIG11, 300.0, dt=DT, string=system)
+    watched = drillsim.simulate(FIG11, 300.0, dt=DT, string=system, record_events=[
+        drillsim.Threshold("bit_speed", 0.5, "falling", name="nearly stopped")])
+    assert len(watched.events_of("nearly stopped")) >= 3
+    assert np.array_equal(watched.phi, plain.phi)
+    assert np.array_equal(watched.modal, plain.modal)
