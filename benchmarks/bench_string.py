@@ -33,8 +33,8 @@ COMMAND = "python benchmarks/bench_string.py"
 FIG11 = drillsim.Params.preset("fig11")
 T_END = 600.0
 REPEATS = 3
-CASES = (("lumped (the paper's full model)", None, None), ("the paper's string (N = 1, m = 0)", 1, 0),
-         ("N = 16, m = 1", 16, 1), ("N = 16, m = 6", 16, 6), ("N = 50, m = 1", 50, 1),
+CASES = (("lumped (the paper's full model)", None, None),
+         ("the paper's string (N = 1, m = 0)", 1, 0), ("N = 16, m = 1", 16, 1), ("N = 16, m = 6", 16, 6), ("N = 50, m = 1", 50, 1),
          ("N = 50, m = 6", 50, 6))
 
 
