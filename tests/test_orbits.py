@@ -205,9 +205,9 @@ def test_section_map_is_smooth_in_the_unknowns(orbit4):
     # Along a random direction, the return read on fixed nodes is a smooth function of the
     # unknowns to round-off (measured: within 3e-13 of a quadratic fit): the kinks are
     # followed, so the Jacobian -- and the multipliers -- exist.
-    from drillsim.orbits.shooting import _FixedNodes
+    from drillsim.orbits.shooting import FixedNodes
 
-    mapping = _FixedNodes(FullSection(FIG11), orbit4.profile)
+    mapping = FixedNodes(FullSection(FIG11), orbit4.profile)
     z = orbit4.profile.unknowns()
     v = np.random.default_rng(3).standard_normal(z.size)
     v /= np.linalg.norm(v)

@@ -34,7 +34,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["out_of_range", "real", "integer", "choice", "member", "names", "real_vector",
+__all__ = ["out_of_range", "real", "checked", "check_range", "integer", "positive_int", "check_count", "choice", "member", "names", "real_vector",
            "real_array", "instance", "callable_", "path_value", "output_file",
            "output_directory", "input_file"]
 
@@ -94,6 +94,24 @@ def real(name: str, value: Any, *, gt: float | None = None, ge: float | None = N
     return v
 
 
+def checked(name: str, value: Any, ok: Callable[[float], bool], valid: str) -> float:
+    """A real number with ``ok(value)`` true, as a ``float`` (``valid`` states the range).
+
+    For a range that bounds cannot say (``step != 0``, ``0 < dt < tau_n0/4``); a range
+    of bounds is :func:`real`'s.
+    """
+    v = real(name, value)
+    if not ok(v):
+        raise out_of_range(name, value, valid)
+    return v
+
+
+def check_range(name: str, value: Any, low: float, high: float, unit: str = "") -> float:
+    """``value`` as a float if ``low <= value <= high``; else a ValueError naming ``name``."""
+    unit = f" ({unit})" if unit else ""
+    return checked(name, value, lambda v: low <= v <= high, f"{low:g} <= {name} <= {high:g}{unit}")
+
+
 def integer(name: str, value: Any, *, ge: int | None = None, le: int | None = None,
             valid: str | None = None, whole_floats: bool = False) -> int:
     """An integer within bounds, as an ``int``.
@@ -113,6 +131,19 @@ def integer(name: str, value: Any, *, ge: int | None = None, le: int | None = No
     if not _in_bounds(v, None, ge, None, le):
         raise out_of_range(name, value, valid or _bounds_text(name, None, ge, None, le))
     return v
+
+
+def positive_int(name: str, value: Any) -> int:
+    """An integer ``>= 1``, as an ``int`` (an integer-valued float such as ``6.0`` too)."""
+    return integer(name, value, ge=1, valid="integer >= 1", whole_floats=True)
+
+
+def check_count(name: str, value: Any, high: int) -> int:
+    """``value`` as an int if it is an integer in ``[1, high]``; else a ValueError naming it."""
+    count = positive_int(name, value)
+    if count > high:
+        raise ValueError(f"{name} = {value!r} is out of range; valid range: 1 <= {name} <= {high}")
+    return count
 
 
 def choice(name: str, value: Any, options: Iterable[Any]) -> Any:

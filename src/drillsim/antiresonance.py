@@ -42,7 +42,8 @@ from .axial import NoLimitCycle, limit_cycle
 from .cycles import event_times, spacing
 from .events import Status
 from .model import simulate_fixed as simulate
-from .params import Params, _check
+from . import _validation as V
+from .params import Params
 from .regimes import Regime
 from .result import SimulationResult
 
@@ -108,12 +109,12 @@ def harmonic_rotation(omega0: float, amplitude: float | None = None, frequency: 
     >>> float(f(0.0)), float(f(math.pi / 2)), float(f.derivative(0.0))
     (1.0, 1.5, 0.5)
     """
-    omega0 = _check("omega0", omega0, lambda v: v > 0, "omega0 > 0")
+    omega0 = V.checked("omega0", omega0, lambda v: v > 0, "omega0 > 0")
     amplitude = 0.5 * omega0 if amplitude is None else amplitude
-    amplitude = _check("amplitude", amplitude, lambda v: 0 <= v <= omega0,
-                       f"0 <= amplitude <= omega0 = {omega0:g} (the bit speed stays >= 0)")
-    frequency = _check("frequency", frequency, lambda v: v > 0, "frequency > 0")
-    phase = _check("phase", phase, lambda v: True, "finite")
+    amplitude = V.checked("amplitude", amplitude, lambda v: 0 <= v <= omega0,
+                          f"0 <= amplitude <= omega0 = {omega0:g} (the bit speed stays >= 0)")
+    frequency = V.checked("frequency", frequency, lambda v: v > 0, "frequency > 0")
+    phase = V.checked("phase", phase, lambda v: True, "finite")
 
     def rotation(tau):
         return omega0 + amplitude * np.sin(frequency * np.asarray(tau, dtype=float) + phase)
@@ -139,9 +140,9 @@ def delay_ramp(h0: float, slope: float, start: float) -> Callable[[ArrayLike], n
     callable
         ``h(tau)``, vectorised, with ``h.derivative``.
     """
-    h0 = _check("h0", h0, lambda v: v > 0, "h0 > 0")
-    slope = _check("slope", slope, lambda v: v < 1, "slope < 1 (tau - h(tau) must increase)")
-    start = _check("start", start, lambda v: v >= 0, "start >= 0")
+    h0 = V.checked("h0", h0, lambda v: v > 0, "h0 > 0")
+    slope = V.checked("slope", slope, lambda v: v < 1, "slope < 1 (tau - h(tau) must increase)")
+    start = V.checked("start", start, lambda v: v >= 0, "start >= 0")
 
     def delay(tau):
         return h0 + slope * np.maximum(np.asarray(tau, dtype=float) - start, 0.0)
@@ -790,7 +791,7 @@ def ramp_run(params: Params, slope: float, *, h0: float | None = None, start: fl
     -------
     RampRun
     """
-    slope = _check("slope", slope, lambda v: v < 1, "slope < 1")
+    slope = V.checked("slope", slope, lambda v: v < 1, "slope < 1")
     if h0 is None:
         h0 = params.tau_n0 * (1.0 if slope >= 0 else 2.4)
     h_min = 0.25 * params.tau_n0 if h_min is None else h_min

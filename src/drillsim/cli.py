@@ -348,7 +348,7 @@ def _simulate(args):
     else:
         print(f"drillsim: {params}")
         if rig is not None:
-            from .field.units import to_display
+            from .units import to_display
 
             wob, unit = to_display("force", point[1], args.units, "kN")
             print(f"  rig {rig.name!r} at {point[0]:g} rpm and {wob:.6g} {unit}")
@@ -879,7 +879,7 @@ def _advise(args):
     from .field import load_rig
 
     out = V.output_directory("--out", args.out)
-    from .field.units import to_display
+    from .units import to_display
 
     limit = None if args.severity is None else V.real("--severity", args.severity, gt=0)
     rig = load_rig(_rig_source("rig", args.rig))

@@ -607,10 +607,10 @@ class PhysicalRun(Display):
     }
 
     def converted(self, units: str = "si") -> dict:
-        """The arrays in a unit system of :data:`drillsim.field.units.SYSTEMS`:
+        """The arrays in a unit system of :data:`drillsim.units.SYSTEMS`:
         ``{field: (array, unit)}`` (``"imperial"``: klbf, ft lbf, ft/h, in; the summary's
         own is :meth:`drillsim.field.FieldResults.converted`)."""
-        from .field.units import to_display
+        from .units import to_display
 
         kinds = {"time_s": ("time", "s"), "bit_speed_rpm": ("rotary_speed", "rpm"),
                  "rop_m_per_h": ("axial_speed", "m/h"), "wob_kn": ("force", "kN"),

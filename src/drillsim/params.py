@@ -13,41 +13,16 @@ from __future__ import annotations
 import collections.abc
 import dataclasses
 import math
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 from . import _validation as V, contact
+from .groups import physical_groups
+from .scales import PhysicalScales
 
-if TYPE_CHECKING:       # at run time it is imported where used: drillsim.field imports params
-    from .field.scales import PhysicalScales
 
 __all__ = ["Params", "PhysicalScales", "PRESETS"]
 
 TWO_PI = 2.0 * math.pi
-
-
-def _check(name, value, ok, valid):
-    """A finite real ``value`` with ``ok(value)`` true (``valid`` states the range).
-
-    The form used by :meth:`Params.from_physical` and by modules not yet moved to
-    :mod:`drillsim._validation`; new code calls :func:`drillsim._validation.real`.
-    """
-    value = V.real(name, value)
-    if not ok(value):
-        raise V.out_of_range(name, value, valid)
-    return value
-
-
-def _positive_int(name, value):
-    """An integer ``>= 1`` (an integer-valued float such as ``6.0`` is accepted)."""
-    return V.integer(name, value, ge=1, valid="integer >= 1", whole_floats=True)
-
-
-def __getattr__(name):
-    """``drillsim.params.PhysicalScales``: the class lives in :mod:`drillsim.field` now."""
-    if name == "PhysicalScales":
-        from .field.scales import PhysicalScales
-        return PhysicalScales
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 #: The six dimensionless groups, in the order of :class:`Params`.
@@ -56,8 +31,6 @@ GROUPS = ("n", "psi", "beta", "lam", "W0", "omega0")
 
 def _scales(value: Any) -> "PhysicalScales | None":
     """``scales`` as given to :class:`Params`: None, a PhysicalScales or a mapping of its fields."""
-    from .field.scales import PhysicalScales   # here: drillsim.field imports this module
-
     if value is None or isinstance(value, PhysicalScales):
         return value
     if isinstance(value, collections.abc.Mapping):
@@ -118,7 +91,7 @@ class Params:
 
     def __post_init__(self):
         set_ = object.__setattr__
-        set_(self, "n", _positive_int("n", self.n))
+        set_(self, "n", V.positive_int("n", self.n))
         set_(self, "psi", V.real("psi", self.psi, gt=0))
         set_(self, "beta", V.real("beta", self.beta, ge=0))
         set_(self, "lam", V.real("lam", self.lam, ge=0))
@@ -258,15 +231,14 @@ class Params:
     def from_physical(cls, **quantities) -> "Params":
         """Dimensionless groups from field quantities (SI units), with physical scales.
 
-        Delegates to :func:`drillsim.field.from_physical`, which documents the
+        As :func:`drillsim.field.from_physical` (:func:`drillsim.groups.physical_groups`), which documents the
         keywords (``n``, ``inertia``, ``stiffness``, ``mass``, ``radius``,
         ``specific_energy``, ``zeta``, ``contact_stress``, ``wearflat_length``,
         ``friction_coefficient``, ``gamma``, ``weight_on_bit`` and one of ``rpm``,
         ``rotary_speed``), their valid ranges and the formulas.
         """
-        from .field.groups import from_physical   # the field layer is built on Params
-
-        return from_physical(**quantities)
+        groups, scales = physical_groups(**quantities)
+        return cls(**groups, scales=scales)
 
 
 def _preset(params, source, **extra):

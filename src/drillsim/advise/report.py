@@ -26,7 +26,7 @@ from .._display import Display, Quantity
 from ..field.boundaries import boundaries
 from ..field.rig import Rig
 from ..field.sensitivity import DEFAULT_CHANGES
-from ..field.units import check_system, to_display
+from ..units import check_system, to_display
 from ..sweeps import START_DIM
 from .html import markdown_to_html
 from .operating_map import DEFAULT_RESOLUTION, DEFAULT_STARTS, MAP_REVOLUTIONS, operating_map

@@ -20,7 +20,7 @@ from .. import _validation as V
 from ..field.boundaries import FieldBoundaries, boundaries
 from ..field.rig import Rig
 from ..field.sensitivity import DEFAULT_CHANGES, DesignChange, designs
-from ..field.units import check_system, display_unit, to_display
+from ..units import check_system, display_unit, to_display
 from .operating_map import operating_map
 from .recommend import default_severity, recommend
 

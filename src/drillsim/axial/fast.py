@@ -221,11 +221,11 @@ def simulate_fast(tb_n: float, vb0: float, tb_n0: float, lam_n: float, s_end: fl
     anchors = np.column_stack([s, u, w2, np.zeros(m), np.zeros(m)])
     run = simulate(p, s_end, dt=ds, tol=tol, state0=(0.0, float(w2_0), 0.0, 0.0),
                    history=anchors, record_every=record_every, stop_on=stop_on,
-                   delay=_constant(tb_n))
+                   delay=constant_delay(tb_n))
     return FastResult(run, vb0, tb_n0)
 
 
-def _constant(value):
+def constant_delay(value):
     def delay(tau):
         return np.full(np.shape(tau), value)
 

@@ -33,7 +33,7 @@ from ..events import Status
 from ..model import simulate
 from .. import _validation as V
 from .._display import Display, Quantity
-from .fast import _constant, equilibrium_speed, fast_params, simulate_fast
+from .fast import constant_delay, equilibrium_speed, fast_params, simulate_fast
 from .stability import CRITICAL_DELAY, TB_N_MAX, spectral_abscissa
 
 if TYPE_CHECKING:
@@ -148,7 +148,7 @@ class _ReturnMap:
         self.tb_n, self.vb0, self.nodes, self.ds = tb_n, vb0, nodes, ds
         self.params = fast_params(vb0, tb_n0, lam_n)
         self.t_end = 4.0 * (tb_n + math.pi + 10.0)
-        self.delay = _constant(tb_n)
+        self.delay = constant_delay(tb_n)
         self.fraction = np.linspace(0.0, 1.0, nodes + 1)
 
     # x = (S, w2_1 .. w2_{M-1}, u_1 .. u_M);  w2_0 = w2_M = -vb0, u_0 = 0

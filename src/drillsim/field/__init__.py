@@ -4,13 +4,13 @@
   in series and the bottom-hole assembly (the lumping choice is stated there);
 - :mod:`~drillsim.field.bit`: the bit and the rock (the drag-bit interface laws);
 - :mod:`~drillsim.field.rig`: a rig (string, bit, rock, operating ranges) and its
-  TOML file format, with units written out (:mod:`~drillsim.field.units`);
+  TOML file format, with units written out (:mod:`~drillsim.units`);
 - :mod:`~drillsim.field.limits`: what the top drive, the bit and the hole allow;
 - :mod:`~drillsim.field.top_drive`: :class:`RigTopDrive`, the rig's top drive and its
   speed controller in field units, to the model's groups and back;
 - :mod:`~drillsim.field.groups`: :func:`from_physical`, the dimensionless groups
   from the lumped quantities, every input checked against its range;
-- :mod:`~drillsim.field.scales`: :class:`PhysicalScales`, dimensionless values to
+- :mod:`~drillsim.scales`: :class:`PhysicalScales`, dimensionless values to
   field units and back;
 - :mod:`~drillsim.field.results`: a run's results in field units (rate of
   penetration, weight and torque on bit, depth of cut, mechanical specific energy);
@@ -36,7 +36,7 @@ from .results import (FieldResults, field_results, mechanical_specific_energy,
 from .rig import (OperatingRange, Rig, RigFileError, bundled_rig_path, bundled_rigs,
                   is_bundled_name, load_rig, loads_rig)
 from .run import parse_duration, simulate
-from .scales import PhysicalScales
+from ..scales import PhysicalScales
 from .sensitivity import (DEFAULT_CHANGES, DesignChange, SensitivityRow, sensitivity,
                           sensitivity_table)
 from .string import STEEL_DENSITY, STEEL_SHEAR_MODULUS, DrillString, Segment, polar_moment

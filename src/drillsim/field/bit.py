@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import dataclasses
 
-from ._checks import check_count, check_range
+from .._validation import check_count, check_range
 from .groups import MAX_BLADES, RANGES
 
 __all__ = ["Bit", "Rock"]

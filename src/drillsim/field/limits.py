@@ -33,8 +33,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ._checks import check_range
-from .units import to_display
+from .._validation import check_range
+from ..units import to_display
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
@@ -113,7 +113,7 @@ class Limits:
 
     def describe(self, name: str, units: str = "si") -> str:
         """A limit in words with its value in a unit system of
-        :data:`~drillsim.field.units.SYSTEMS`, e.g. ``"top-drive torque 35 kN m"``."""
+        :data:`~drillsim.units.SYSTEMS`, e.g. ``"top-drive torque 35 kN m"``."""
         key = next(k for k, spec in LIMIT_KEYS.items() if spec[0] == name)
         _, kind, unit, words = LIMIT_KEYS[key]
         value = getattr(self, name)

@@ -6,7 +6,7 @@ axial motion hundreds of times; drawn sample by sample they fill their panels so
 value in each of a few hundred equal stretches of time) with the mean of each stretch
 over the whole run, and beside it the samples themselves over the last few torsional
 periods (``2 pi sqrt(I/C)`` seconds each), where the cycles can be read.  Units are those
-of a unit system of :data:`drillsim.field.units.SYSTEMS` (``"imperial"``: klbf, ft lbf,
+of a unit system of :data:`drillsim.units.SYSTEMS` (``"imperial"``: klbf, ft lbf,
 ft/h); stops of the bit are shaded grey.
 """
 
@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .units import check_system, to_display
+from ..units import check_system, to_display
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -61,7 +61,7 @@ def plot_field_run(result: SimulationResult, units: str = "si", *, bins: int = 4
     result : SimulationResult
         A run of the full model whose parameters carry physical scales (a rig's).
     units : str
-        ``"si"`` or ``"imperial"`` (:data:`drillsim.field.units.SYSTEMS`).
+        ``"si"`` or ``"imperial"`` (:data:`drillsim.units.SYSTEMS`).
     bins : int
         Stretches of the envelope; a run of fewer samples than ``4 bins`` is drawn
         sample by sample.

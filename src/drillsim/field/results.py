@@ -37,7 +37,7 @@ averages from a :class:`~drillsim.SimulationResult`.  What each output means:
 - ``duration_s``: the time simulated (the averaging window).
 
 :meth:`FieldResults.converted` gives the same figures in a unit system of
-:data:`drillsim.field.units.SYSTEMS` (``"si"`` or ``"imperial"``: klbf, ft lbf,
+:data:`drillsim.units.SYSTEMS` (``"si"`` or ``"imperial"``: klbf, ft lbf,
 ft/h, in, psi), and :func:`results_table` tabulates them in it.
 """
 
@@ -52,7 +52,7 @@ import numpy as np
 from ..events import Status
 from .._display import Display, Quantity
 from ..params import Params
-from . import units as U
+from .. import units as U
 from .growth import Growth, run_growth
 
 if TYPE_CHECKING:
@@ -114,7 +114,7 @@ class FieldResults(Display):
         ----------
         units : str
             ``"si"`` (RPM, kN, kN m, m/h, mm, MPa, s) or ``"imperial"`` (RPM, klbf,
-            ft lbf, ft/h, in, psi, s): :data:`drillsim.field.units.SYSTEMS`.
+            ft lbf, ft/h, in, psi, s): :data:`drillsim.units.SYSTEMS`.
 
         Examples
         --------

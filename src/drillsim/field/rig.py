@@ -1,7 +1,7 @@
 """A rig: drill string, bit, rock and operating ranges, read from a TOML file.
 
 The file gives every dimensional value as a string with its unit (the unit table
-of :mod:`drillsim.field.units`), and every dimensionless one as a number::
+of :mod:`drillsim.units`), and every dimensionless one as a number::
 
     [rig]
     name = "8 1/2 in PDC on 5 in drill pipe"
@@ -85,8 +85,8 @@ from typing import TYPE_CHECKING
 from .._untrusted import MAX_TEXT_BYTES, loads_toml, path_of, read_bytes
 from ..control.top_drive import CONTROLLER_GROUPS
 from ..string.settings import StringModel
-from . import units
-from ._checks import check_range
+from .. import units
+from .._validation import check_range
 from .bit import Bit, Rock
 from .groups import RANGES, from_physical
 from .limits import LIMIT_KEYS, Limits

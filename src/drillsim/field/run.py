@@ -15,7 +15,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from ..params import Params
-from . import units as U
+from .. import units as U
 from .rig import Rig
 
 if TYPE_CHECKING:
@@ -37,7 +37,7 @@ def parse_duration(params: Params | None, text: str, name: str = "duration") -> 
         revolutions).
     text : str
         ``"<number> <unit>"``: a time (``s``, ``min``, ``h`` and their spellings of
-        :mod:`drillsim.field.units`, e.g. ``"60 s"``, ``"60s"``, ``"1.5 min"``) or bit
+        :mod:`drillsim.units`, e.g. ``"60 s"``, ``"60s"``, ``"1.5 min"``) or bit
         revolutions (:data:`REVOLUTION_UNITS`, e.g. ``"300 rev"``).
     name : str
         The argument's name in error messages (``--duration`` on the command line).

@@ -22,7 +22,7 @@ from __future__ import annotations
 import dataclasses
 from typing import TYPE_CHECKING
 
-from ._checks import check_range
+from .._validation import check_range
 from .boundaries import FieldBoundaries, boundaries
 
 if TYPE_CHECKING:

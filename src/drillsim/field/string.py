@@ -44,7 +44,7 @@ from __future__ import annotations
 import dataclasses
 import math
 
-from ._checks import check_range
+from .._validation import check_range
 
 __all__ = ["Segment", "DrillString", "KINDS", "STEEL_SHEAR_MODULUS", "STEEL_DENSITY",
            "STANDARD_GRAVITY", "polar_moment"]

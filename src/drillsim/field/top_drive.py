@@ -42,7 +42,7 @@ from typing import TYPE_CHECKING
 from .._display import Display, Quantity
 from ..control.top_drive import TopDrive
 from ..control.tuning import TORQUE_FEEDBACK_MIN_STIFFNESS
-from ._checks import check_range
+from .._validation import check_range
 
 if TYPE_CHECKING:
     from .rig import Rig

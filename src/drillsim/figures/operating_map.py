@@ -21,7 +21,7 @@ from ..advise import DEFAULT_STARTS, FIELD_REGIMES, map_dataset, operating_sweep
 from ..advise.agreement import boundary_agreement
 from ..advise.recommend import DEFAULT_SEVERITY_LIMIT, fastest, safe_points
 from ..claims import Claim, Verdict
-from ..field.units import to_display
+from ..units import to_display
 from . import GalleryEntry
 from .style import LEGEND_SIZE, TITLE_SIZE, cell_edges, new_figure
 

@@ -44,7 +44,6 @@ import numpy as np
 
 from .. import _validation as V
 from .._display import Display, Quantity
-from ..params import _check
 from .section import NoReturn
 from .shooting import (PeriodicOrbit, ShootingError, correct, finish, make_section,
                        multipliers_value, switching_pattern)
@@ -386,16 +385,16 @@ def continue_orbit(orbit: PeriodicOrbit, parameter: str, *, step: float = 0.05,
         raise ValueError(f"parameter = {parameter!r} is not valid; valid values: "
                          f"{', '.join(PARAMETERS + TOP_DRIVE_PARAMETERS)} (the last "
                          f"{len(TOP_DRIVE_PARAMETERS)} for an orbit under a top drive)")
-    step = _check("step", step, lambda v: v != 0.0, "step != 0")
+    step = V.checked("step", step, lambda v: v != 0.0, "step != 0")
     max_points = V.integer("max_points", max_points, ge=2)
-    tol = _check("tol", tol, lambda v: v > 0, "tol > 0")
+    tol = V.checked("tol", tol, lambda v: v > 0, "tol > 0")
     multipliers = multipliers_value(multipliers)
     locate = V.instance("locate", locate, bool, "True or False")
     if bounds is not None:
         lo, hi = V.real_vector("bounds", bounds, 2, labels=("lo", "hi"))
-    min_step = abs(step) / 64.0 if min_step is None else _check(
+    min_step = abs(step) / 64.0 if min_step is None else V.checked(
         "min_step", min_step, lambda v: 0 < v <= abs(step), f"0 < min_step <= |step| = {abs(step):g}")
-    max_step = 8.0 * abs(step) if max_step is None else _check(
+    max_step = 8.0 * abs(step) if max_step is None else V.checked(
         "max_step", max_step, lambda v: v >= abs(step), f"max_step >= |step| = {abs(step):g}")
     problem = _Problem(orbit, parameter)
     start = problem.value(orbit)

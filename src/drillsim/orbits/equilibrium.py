@@ -64,7 +64,8 @@ import numpy as np
 import scipy.optimize
 
 from .._display import Display, Quantity
-from ..params import Params, _positive_int
+from .. import _validation as V
+from ..params import Params
 from ..spectral import generator_eigenvalues
 
 if TYPE_CHECKING:
@@ -202,7 +203,7 @@ def characteristic_roots(params: Params, count: int = 8) -> np.ndarray:
         If more than 1024 collocation nodes would be needed.
     """
     _check_params(params)
-    count = _positive_int("count", count)
+    count = V.positive_int("count", count)
     nodes = int(math.ceil(_radius(params, 0.0) * params.tau_n0)) + _NODE_MARGIN
     while nodes <= _MAX_NODES:
         roots = _found_roots(params, nodes)

@@ -26,10 +26,11 @@ import numpy as np
 from ..events import Model, Status
 from .._display import Display, Quantity
 from ..model import simulate_fixed
-from ..params import Params, _check
+from .. import _validation as V
+from ..params import Params
 from .continuation import PARAMETERS
 from .measure import Attractor, attractor
-from .profile import _monotone_angle
+from .profile import monotone_angle
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -66,7 +67,7 @@ def carry(result: SimulationResult, params: Params) -> tuple:
     rows[:, 2] += dv
     rows[:, 3] += dw * tau + (params.T0 - old.T0)
     rows[:, 4] = np.maximum(rows[:, 4] + dw, -params.omega0)
-    rows[:, 3] = _monotone_angle(tau, rows[:, 3], params.omega0)
+    rows[:, 3] = monotone_angle(tau, rows[:, 3], params.omega0)
     return tuple(float(v) for v in rows[-1, 1:5]), rows
 
 
@@ -156,8 +157,8 @@ def check_sweep(params, parameter, values, settle, measure):
     values = np.asarray(values, dtype=float)
     if values.ndim != 1 or values.size < 2 or not np.all(np.isfinite(values)):
         raise ValueError("values must be a 1-d sequence of at least 2 finite numbers")
-    settle = _check("settle", settle, lambda v: v > 0, "settle > 0")
-    measure = _check("measure", measure, lambda v: v > 0, "measure > 0")
+    settle = V.checked("settle", settle, lambda v: v > 0, "settle > 0")
+    measure = V.checked("measure", measure, lambda v: v > 0, "measure > 0")
     return values, settle, measure
 
 

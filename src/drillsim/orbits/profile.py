@@ -412,7 +412,7 @@ def section_history(params: Params, depth_of_cut: float, tau: np.ndarray, theta:
     du = np.concatenate([dx - v0, [-v0, -v0]])
     phi = np.concatenate([phi0 + theta - omega0 * tau[:-2], [phi0 - omega0 * entry, phi0]])
     dphi = np.concatenate([np.maximum(dtheta - omega0, -omega0), [-omega0, -omega0]])
-    phi = _monotone_angle(tau, phi, omega0)
+    phi = monotone_angle(tau, phi, omega0)
     marks = np.concatenate([np.asarray(kinks, dtype=float), [0.0, 0.0]])
     history = np.column_stack([tau, x - v0 * tau, du, phi, dphi, marks])
     history[-1, 1] = 0.0
@@ -420,7 +420,7 @@ def section_history(params: Params, depth_of_cut: float, tau: np.ndarray, theta:
     return (0.0, -v0, float(history[-1, 3]), -omega0), history
 
 
-def _monotone_angle(tau, phi, omega0):
+def monotone_angle(tau, phi, omega0):
     """``phi`` nudged by ulps so that ``omega0 tau + phi`` never decreases.
 
     Workaround: :func:`drillsim.simulate` checks that the angle of the history anchors

@@ -39,7 +39,7 @@ from .._display import Display, Quantity
 from ..control.top_drive import TopDrive
 from ..events import Model, Status
 from ..model import simulate
-from ..params import Params, _check
+from ..params import Params
 from ..torsional.law import CUTOFFS
 from ..torsional.reduced import LAWS
 from ..result import SimulationResult
@@ -239,8 +239,8 @@ def make_section(params: Params, model: str = "full", dt: float | None = None,
             raise ValueError("top_drive needs model = 'full' (the reduced model (5.7) has no "
                              "string to drive)")
     if dt is not None:
-        dt = _check("dt", dt, lambda v: 0 < v < params.tau_n0 / 4,
-                    f"0 < dt < tau_n0/4 = {params.tau_n0 / 4:.6g}")
+        dt = V.checked("dt", dt, lambda v: 0 < v < params.tau_n0 / 4,
+                       f"0 < dt < tau_n0/4 = {params.tau_n0 / 4:.6g}")
     if model == Model.FULL:
         section = FullSection(params, dt, top_drive)
         if cycles > 1:
@@ -252,7 +252,7 @@ def make_section(params: Params, model: str = "full", dt: float | None = None,
     return section
 
 
-class _FixedNodes:
+class FixedNodes:
     """``z -> P(z)`` on the structure of ``nodes`` (its pieces' count and fractions)."""
 
     def __init__(self, section, nodes):
@@ -490,8 +490,8 @@ def periodic_orbit(params: Params, guess: SimulationResult | Trace | PeriodicOrb
         For invalid arguments.
     """
     section = make_section(params, model, dt, law, cutoff, cycles, top_drive)
-    tol = _check("tol", tol, lambda v: v > 0, "tol > 0")
-    transient = _check("transient", transient, lambda v: v > 0, "transient > 0")
+    tol = V.checked("tol", tol, lambda v: v > 0, "tol > 0")
+    transient = V.checked("transient", transient, lambda v: v > 0, "transient > 0")
     max_iter = V.integer("max_iter", max_iter, ge=1)
     multipliers = multipliers_value(multipliers)
     if model == Model.REDUCED:
@@ -519,7 +519,7 @@ def finish(found: dict, multipliers: int) -> PeriodicOrbit:
     section, profile, crossing = found["section"], found["profile"], found["crossing"]
     runs = found["runs"]
     if multipliers and profile is not None:
-        mapping = _FixedNodes(section, profile)
+        mapping = FixedNodes(section, profile)
         values, errors = floquet_multipliers(mapping, profile.unknowns(), multipliers)
         runs += mapping.runs
     else:

@@ -25,11 +25,11 @@ import math
 
 import numpy as np
 
-from ..params import _check
+from .. import _validation as V
 from .continuation import Branch, SpecialPoint, continue_orbit, section_along
 from .krylov import difference_quotient, eigenvector_near
 from .section import MAX_CYCLES
-from .shooting import (FD_SCALE, PeriodicOrbit, ShootingError, _FixedNodes, correct, finish,
+from .shooting import (FD_SCALE, FixedNodes, PeriodicOrbit, ShootingError, correct, finish,
                        make_section)
 
 __all__ = ["double_period", "doubled_branch", "CRITICAL_SLACK"]
@@ -84,7 +84,7 @@ def double_period(branch: Branch, point: SpecialPoint | None = None, *,
         The critical multiplier is not near -1, or Newton's method did not converge.
     """
     point = _doubling(branch, point)
-    amplitude = _check("amplitude", amplitude, lambda v: 0 < v < 0.1, "0 < amplitude < 0.1")
+    amplitude = V.checked("amplitude", amplitude, lambda v: 0 < v < 0.1, "0 < amplitude < 0.1")
     orbit = point.orbit
     k = orbit.cycles
     if 2 * k > MAX_CYCLES:
@@ -95,7 +95,7 @@ def double_period(branch: Branch, point: SpecialPoint | None = None, *,
     section_at = section_along(orbit, parameter, cycles=2 * k)
 
     # the critical eigenvector of the period-k map at the located point
-    mapping = _FixedNodes(section, orbit.profile)
+    mapping = FixedNodes(section, orbit.profile)
     z = orbit.profile.unknowns()
     image = mapping(z)
     mu, vector = eigenvector_near(
@@ -136,7 +136,7 @@ def doubled_branch(branch: Branch, point: SpecialPoint | None = None, *, step: f
     :func:`~drillsim.orbits.continue_orbit`.
     """
     point = _doubling(branch, point)
-    step = _check("step", step, lambda v: v != 0.0, "step != 0")
+    step = V.checked("step", step, lambda v: v != 0.0, "step != 0")
     first, second = (double_period(branch, point, amplitude=a, tol=tol,
                                    multipliers=multipliers) for a in (amplitude, 2 * amplitude))
     if bounds is not None:

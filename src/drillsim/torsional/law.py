@@ -45,7 +45,7 @@ __all__ = ["G_a", "dG_a", "cutoff_speed", "CUTOFFS"]
 CUTOFFS = ("omega_s", "formula")
 
 
-def _check_params(params):
+def check_params(params):
     V.instance("params", params, Params, "a drillsim.Params")
 
 
@@ -93,7 +93,7 @@ def cutoff_speed(params: Params, cutoff: str = "omega_s") -> float:
         The cutoff speed.  For ``psi = 63.1``, ``n = 6``: 9.172 (``"omega_s"``) and
         9.514 (``"formula"``).
     """
-    _check_params(params)
+    check_params(params)
     _check_cutoff(cutoff)
     if cutoff == "omega_s":
         return params.omega_s
@@ -161,7 +161,7 @@ def G_a(omega: ArrayLike, params: Params, *, cutoff: str = "omega_s") -> float |
     ``W0/lam >= 2`` the axial limit cycle does not exist (bit bouncing, (4.20)):
     the formula is still evaluated, but it is outside its validity.
     """
-    _check_params(params)
+    check_params(params)
     speed = cutoff_speed(params, cutoff)
     values, scalar = _speeds(omega)
     ratio = _depth_ratio(params)
@@ -210,7 +210,7 @@ def dG_a(omega: ArrayLike, params: Params, *, cutoff: str = "omega_s") -> float 
     The paper's (5.9) lacks the factor ``n`` in the numerator: as printed it is this
     derivative divided by ``n`` (6 times too small for the paper's six-bladed bit).
     """
-    _check_params(params)
+    check_params(params)
     speed = cutoff_speed(params, cutoff)
     values, scalar = _speeds(omega)
     ratio = _depth_ratio(params)

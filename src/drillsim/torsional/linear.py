@@ -32,7 +32,7 @@ import numpy as np
 
 from .._display import Display, Quantity
 from ..params import Params
-from .law import G_a, _check_params, cutoff_speed, dG_a
+from .law import G_a, check_params, cutoff_speed, dG_a
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
@@ -107,7 +107,7 @@ def equilibrium(params: Params, *, cutoff: str = "omega_s") -> tuple[float, floa
         ``phi = -(1 - beta) lam G_a(omega0)`` and ``dphi = 0``.  ``phi = 0`` when the
         bit does not drill (``W0 <= lam``) or when ``omega0`` is at or above the cutoff.
     """
-    _check_params(params)
+    check_params(params)
     phi = -(1.0 - params.beta) * params.lam * G_a(params.omega0, params, cutoff=cutoff)
     return float(phi) + 0.0, 0.0  # + 0.0: report 0.0, not -0.0, when G_a = 0
 
@@ -135,7 +135,7 @@ def linear_damping(params: Params, *, cutoff: str = "omega_s") -> float:
     opposite sign.  ``G_a'`` is the true derivative of (5.6), ``n`` times (5.9) as
     printed.
     """
-    _check_params(params)
+    check_params(params)
     c = (1.0 - params.beta) * params.lam * dG_a(params.omega0, params, cutoff=cutoff)
     return float(c) + 0.0  # + 0.0: report 0.0, not -0.0, when beta > 1 and G_a' = 0
 
@@ -196,7 +196,7 @@ def stability(params: Params, *, cutoff: str = "omega_s") -> TorsionalStability:
     For ``W0/lam >= 2`` below ``omega_s`` section 4.3 predicts bit bouncing and
     (5.6) is outside its validity; the verdict is still given, and the reason says so.
     """
-    _check_params(params)
+    check_params(params)
     if not params.drilling:
         return TorsionalStability(
             "not_drilling", 0.0, 0.0,
