@@ -508,6 +508,4 @@ def continue_estimated(advance: Callable[..., SimulationResult], result: Simulat
     est = estimate(fine, middle, coarse, fine.params, result.error_estimate.tol)
     if not est.met:
         _warn(est)
-    fine.error_estimate = est
-    fine._companions = (middle, coarse)
-    return fine
+    return fine.with_estimate(est, (middle, coarse))

@@ -14,15 +14,12 @@ import numpy as np
 
 from . import _validation as V
 from . import accuracy, dense
-from .driver import (RunArguments, initial_state, not_drilling, record_every_value, stop_mask,
-                     thresholds_of, with_tolerance)
-from .events import Model, Status, Threshold
+from .driver import RunArguments, initial_state, not_drilling, with_tolerance
+from .events import Model, Threshold
 from .integrator import DEFAULT_MAX_EVENTS, DEFAULT_TIME_LIMIT
-from .kernel.layout import I_RECORD_EVERY as L_RECORD_EVERY, I_STOP_MASK as L_STOP_MASK, \
-    P_TDX, P_TX0
 from .control.top_drive import TopDrive
 from .params import Params
-from .result import SimulationResult
+from .result import SimulationResult, attach_partial_result
 from .tables import hermite_table
 
 if TYPE_CHECKING:
@@ -436,63 +433,3 @@ def _delay_setup(params, state, history, delay, t_end):
         anchors, kinks = _time_history(params, start, history, dt, 1.5 * h[0])
         return Model.DELAY, start, anchors, kinks, tab, {}
     return build
-
-
-def attach_partial_result(exc, params, model):
-    """Give a ``KeyboardInterrupt`` from a driver the run so far, as ``exc.result``."""
-    segment = getattr(exc, "segment", None)
-    integrator = getattr(exc, "integrator", None)
-    exc.result = (SimulationResult(params, segment, integrator, integrator.model)
-                  if segment is not None and integrator is not None else None)
-
-
-def continue_run(result, t_end=None, record_every=None, revolutions=None, stop_on=None,
-                 progress=None, record_events=None):
-    """Continue ``result`` (see :meth:`SimulationResult.continue_to`).
-
-    A result with an error estimate continues its companion runs too, and the
-    continuation gets the estimate of its own stretch (its step cannot change).
-    """
-    if result.status not in (Status.FINISHED, Status.STOPPED, Status.INTERRUPTED):
-        raise ValueError(f"cannot continue a run whose status is {result.status!r}")
-    if t_end is None and revolutions is None:
-        raise ValueError("give t_end or revolutions to continue a run")
-    old = result._integrator
-    if result.model in (Model.ROTATION, Model.DELAY):
-        # the imposed function was tabulated over the first run's [0, t_end + dt]
-        table_end = old.p[P_TX0] + old.p[P_TDX] * (old.tab.shape[0] - 1)
-        if t_end is None or t_end > table_end:
-            raise ValueError(f"t_end must be given and <= {table_end:g} to continue a run with "
-                             "an imposed rotation or delay (its table ends there)")
-    t_end = math.inf if t_end is None else V.real(
-        "t_end", t_end, gt=result.t_final, valid=f"t_end > t_final = {result.t_final:g}")
-    if revolutions is not None:
-        revolutions = V.real("revolutions", revolutions, gt=0)
-    record_every = (int(old.iss[L_RECORD_EVERY]) if record_every is None
-                    else record_every_value(record_every))
-    mask = int(old.iss[L_STOP_MASK]) if stop_on is None else stop_mask(stop_on)
-    stopping = tuple(t for t in old.thresholds if t.terminal) if stop_on is None else stop_on
-    recording = (tuple(t for t in old.thresholds if not t.terminal) if record_events is None
-                 else record_events)
-    thresholds = (thresholds_of(stopping, recording) if stop_on is not None
-                  or record_events is not None else old.thresholds)
-    model = result.model
-
-    def advance(source, record, should_stop):
-        integrator = source._integrator.copy()
-        segment = integrator.advance(t_end, revolutions, record_every=record_every if record
-                                     else 0, stop_mask=mask, thresholds=thresholds,
-                                     progress=progress if record
-                                     else None, should_stop=should_stop)
-        return SimulationResult(source.params, segment, integrator, model)
-
-    companions = getattr(result, "_companions", None)
-    try:
-        if companions is None:
-            return advance(result, True, None)
-        from .accuracy import continue_estimated
-
-        return continue_estimated(advance, result, companions)
-    except KeyboardInterrupt as exc:
-        attach_partial_result(exc, result.params, model)
-        raise

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 import functools
 import math
 from collections.abc import Sequence
@@ -9,7 +10,10 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from . import _validation as V
 from . import contact
+from .accuracy import continue_estimated
+from .arguments import record_every_value, stop_mask, thresholds_of
 from .dense import DenseOutput
 from .events import EventKind, Model, Status, Threshold
 from .integrator import Integrator, Segment
@@ -21,6 +25,7 @@ if TYPE_CHECKING:
     import pandas
     import xarray
     from matplotlib.figure import Figure
+    from .accuracy import ErrorEstimate
     from .export import PhysicalRun
     from .integrator import Progress
 
@@ -330,10 +335,21 @@ class SimulationResult:
         record_events : iterable of Threshold, optional
             The thresholds recorded without stopping (default: as this run).
         """
-        from .model import continue_run
+        return _continued(self, t_end, record_every=record_every, revolutions=revolutions,
+                          stop_on=stop_on, progress=progress, record_events=record_events)
 
-        return continue_run(self, t_end, record_every=record_every, revolutions=revolutions,
-                            stop_on=stop_on, progress=progress, record_events=record_events)
+    def with_estimate(self, estimate: ErrorEstimate,
+                      companions: tuple[SimulationResult, SimulationResult]) -> SimulationResult:
+        """This run with the error estimate of its step: a new result, this one unchanged.
+
+        ``companions`` are the runs at ``2 dt`` and ``4 dt`` the estimate compared this
+        one with (:func:`drillsim.accuracy.estimate`); :meth:`continue_to` continues
+        them too, and the continuation carries the estimate of its own stretch.
+        """
+        out = copy.copy(self)
+        out.error_estimate = estimate
+        out._companions = tuple(companions)
+        return out
 
     # -- results as data (drillsim.export) ------------------------------------------------
     def to_xarray(self) -> xarray.Dataset:
@@ -431,6 +447,62 @@ class SimulationResult:
                 f"samples={self.t.size}, events={self.stats.events})")
 
 
+
+def attach_partial_result(exc, params, model):
+    """Give a ``KeyboardInterrupt`` from a driver the run so far, as ``exc.result``."""
+    segment = getattr(exc, "segment", None)
+    integrator = getattr(exc, "integrator", None)
+    exc.result = (SimulationResult(params, segment, integrator, integrator.model)
+                  if segment is not None and integrator is not None else None)
+
+
+def _continued(result, t_end=None, record_every=None, revolutions=None, stop_on=None,
+               progress=None, record_events=None):
+    """Continue ``result`` (see :meth:`SimulationResult.continue_to`).
+
+    A result with an error estimate continues its companion runs too, and the
+    continuation gets the estimate of its own stretch (its step cannot change).
+    """
+    if result.status not in (Status.FINISHED, Status.STOPPED, Status.INTERRUPTED):
+        raise ValueError(f"cannot continue a run whose status is {result.status!r}")
+    if t_end is None and revolutions is None:
+        raise ValueError("give t_end or revolutions to continue a run")
+    old = result._integrator
+    if result.model in (Model.ROTATION, Model.DELAY):
+        # the imposed function was tabulated over the first run's [0, t_end + dt]
+        table_end = old.p[L.P_TX0] + old.p[L.P_TDX] * (old.tab.shape[0] - 1)
+        if t_end is None or t_end > table_end:
+            raise ValueError(f"t_end must be given and <= {table_end:g} to continue a run with "
+                             "an imposed rotation or delay (its table ends there)")
+    t_end = math.inf if t_end is None else V.real(
+        "t_end", t_end, gt=result.t_final, valid=f"t_end > t_final = {result.t_final:g}")
+    if revolutions is not None:
+        revolutions = V.real("revolutions", revolutions, gt=0)
+    record_every = (int(old.iss[L.I_RECORD_EVERY]) if record_every is None
+                    else record_every_value(record_every))
+    mask = int(old.iss[L.I_STOP_MASK]) if stop_on is None else stop_mask(stop_on)
+    stopping = tuple(t for t in old.thresholds if t.terminal) if stop_on is None else stop_on
+    recording = (tuple(t for t in old.thresholds if not t.terminal) if record_events is None
+                 else record_events)
+    thresholds = (thresholds_of(stopping, recording) if stop_on is not None
+                  or record_events is not None else old.thresholds)
+    model = result.model
+
+    def advance(source, record, should_stop):
+        integrator = source._integrator.copy()
+        segment = integrator.advance(t_end, revolutions, record_every=record_every if record
+                                     else 0, stop_mask=mask, thresholds=thresholds,
+                                     progress=progress if record
+                                     else None, should_stop=should_stop)
+        return SimulationResult(source.params, segment, integrator, model)
+
+    try:
+        if result._companions is None:
+            return advance(result, True, None)
+        return continue_estimated(advance, result, result._companions)
+    except KeyboardInterrupt as exc:
+        attach_partial_result(exc, result.params, model)
+        raise
 
 def _estimate_entries(estimate) -> dict:
     """``error_estimate`` and ``error_estimate_note`` of a summary: finite numbers or None.

@@ -193,7 +193,7 @@ def _cell_dts(grid, params, drives, dt, tol, revolutions, transient):
     """The step of every parameter cell, validated as :func:`~drillsim.simulate` validates
     it, before any work.
 
-    Each step passes :func:`~drillsim.driver.step_value` (``0 < dt < tau_n0 / 4`` and
+    Each step passes :func:`~drillsim.arguments.step_value` (``0 < dt < tau_n0 / 4`` and
     within the stability limit) and, with a controlled top drive, is within the drive's
     stability limit (the map default: ``MAP_TOP_DRIVE_SHARE`` of it at most), and the
     longest run of a drilling cell (its transient or half its window,
