@@ -32,7 +32,7 @@ SECTIONS = [
      ["drillsim.params", "drillsim.model", "drillsim.result", "drillsim.dense",
       "drillsim.events", "drillsim.contact"]),
     ("Results as data", "A run as an xarray Dataset, a DataFrame, CSV or field units.",
-     ["drillsim.export"]),
+     ["drillsim.export", "drillsim.protocol"]),
     ("Field units", "A rig (drill string, bit, rock) to the groups, and results back.",
      ["drillsim.field", "drillsim.units", "drillsim.scales", "drillsim.groups",
       "drillsim.field.units", "drillsim.field.scales",

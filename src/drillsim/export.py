@@ -79,6 +79,7 @@ from . import _validation as V
 from ._display import Display, Quantity
 from ._version import __version__
 from .events import Event, EventKind, Mode, Model, Status
+from .protocol import FAST, Run
 
 if TYPE_CHECKING:
     import pandas
@@ -89,7 +90,7 @@ if TYPE_CHECKING:
 
 __all__ = ["Variable", "PhysicalRun", "time_series", "attributes", "to_xarray", "to_dataframe",
            "write_csv", "to_physical", "to_html", "params_from_dataset", "events_from_dataset",
-           "REFERENCE"]
+           "REFERENCE", "run_series", "fast_series", "require_scales"]
 
 #: The paper, as the datasets' ``references`` attribute.
 REFERENCE = ("B. Germay, N. van de Wouw, H. Nijmeijer, R. Sepulchre, Nonlinear drillstring "
@@ -217,15 +218,11 @@ _EVENT_FLAGS = tuple((i, kind.value) for i, kind in enumerate(EventKind))
 
 
 def _is_fast(obj):
-    from .axial.fast import FastResult
-
-    return isinstance(obj, FastResult)
+    return obj.kind == FAST
 
 
 def _check_result(obj, what):
-    from .result import SimulationResult
-
-    if not isinstance(obj, SimulationResult) and not _is_fast(obj):
+    if not isinstance(obj, Run):
         raise ValueError(f"{what} takes a drillsim.SimulationResult or a drillsim.axial.FastResult,"
                          f" got {type(obj).__name__}")
 
@@ -235,7 +232,7 @@ def _physical_arrays(result) -> dict:
 
     ``rop_m_per_h`` is None for the reduced model (it has no axial motion).
     """
-    s = _require_scales(result)
+    s = require_scales(result)
     p = result.params
     values = {"rotary_speed": p.omega0 + result.dphi, "force": result.wob,
               "torque": result.torque, "length": result.delta,
@@ -247,8 +244,9 @@ def _physical_arrays(result) -> dict:
     return out
 
 
-def _require_scales(result):
-    scales = result.params.scales
+def require_scales(result: Run):
+    """The physical scales of ``result``'s parameters; a ValueError saying how to get them."""
+    scales = result.run.params.scales
     if scales is None:
         raise ValueError("the parameters have no physical scales (params.scales is None): give "
                          "the run parameters built from a rig, e.g. drillsim.field.load_rig("
@@ -274,9 +272,12 @@ def time_series(obj: SimulationResult | FastResult) -> tuple:
         The quantities listed in the module docstring, in that order.
     """
     _check_result(obj, "time_series")
-    if _is_fast(obj):
-        return _fast_series(obj)
-    r = obj
+    return obj.time_series()
+
+
+def run_series(r: SimulationResult) -> tuple:
+    """The columns of a run of the integrator (:meth:`SimulationResult.time_series
+    <drillsim.result.SimulationResult.time_series>`), as :func:`time_series` returns them."""
     coord = Variable("t", np.asarray(r.t, dtype=float), "1", "dimensionless time tau",
                      "time in units of sqrt(I/C) (section 2)")
     variables = []
@@ -303,7 +304,9 @@ def time_series(obj: SimulationResult | FastResult) -> tuple:
     return coord, coordinates, variables
 
 
-def _fast_series(fast):
+def fast_series(fast: FastResult) -> tuple:
+    """The columns of a run of the fast subsystem (:meth:`FastResult.time_series
+    <drillsim.axial.FastResult.time_series>`), as :func:`time_series` returns them."""
     coord = Variable("s", np.asarray(fast.s, dtype=float), "1", "stretched time s",
                      "s = tau sqrt(n psi) (section 4)")
     variables = [
@@ -340,19 +343,11 @@ def _attr(value):
     return str(value)
 
 
-def _fast_numbers(fast):
-    """``(tb_n, vb0, tb_n0, lam_n, ds)`` of a fast-subsystem run (from its core run)."""
-    run = fast.run
-    p = run.params
-    return {"tb_n": float(run.tau_n[0]), "vb0": p.v0, "tb_n0": p.tau_n0, "lam_n": p.lam,
-            "ds": run.dt}
-
-
 def attributes(obj: SimulationResult | FastResult) -> dict:
     """The dataset attributes of a run (see the module docstring), netCDF-ready."""
     _check_result(obj, "attributes")
-    run = obj.run if _is_fast(obj) else obj
-    model = "fast" if _is_fast(obj) else run.model
+    run = obj.run
+    model = obj.kind
     out = {
         "Conventions": "CF-1.8",
         "title": f"drillsim: a run of {_MODEL_TITLES[model]}",
@@ -367,7 +362,7 @@ def attributes(obj: SimulationResult | FastResult) -> dict:
         "t_final": run.t_final,
     }
     if _is_fast(obj):
-        out.update(_fast_numbers(obj))
+        out.update(obj.numbers())
         out["mean_friction"] = obj.mean_friction()
     else:
         p = run.params
@@ -395,7 +390,7 @@ def _field_summary(result):
 
 
 def _events(obj):
-    events = obj.run.events if _is_fast(obj) else obj.events
+    events = obj.run.events
     codes = {kind: i for i, kind in _EVENT_FLAGS}
     times = np.array([t for t, _ in events], dtype=float)
     kinds = np.array([codes[EventKind(k).value] for _, k in events], dtype=np.int8)
@@ -645,12 +640,11 @@ def to_physical(result: SimulationResult, start: float | None = None) -> Physica
     """
     from .field.growth import run_growth
     from .field.results import field_results, result_in_field_units
-    from .result import SimulationResult
 
-    if not isinstance(result, SimulationResult):
+    if not isinstance(result, Run) or _is_fast(result):
         raise ValueError(f"to_physical takes a drillsim.SimulationResult, got "
                          f"{type(result).__name__}")
-    _require_scales(result)
+    require_scales(result)
     arrays = _physical_arrays(result)
     summary = None
     if result.model == Model.FULL:
@@ -727,8 +721,8 @@ def to_html(obj: SimulationResult | FastResult) -> str:
     """
     _check_result(obj, "to_html")
     fast = _is_fast(obj)
-    run = obj.run if fast else obj
-    model = "fast" if fast else run.model
+    run = obj.run
+    model = obj.kind
     esc = html.escape
     rows = [("model", esc(f"{model}: {_MODEL_TITLES[model]}")),
             ("status", esc(run.status)),
@@ -739,7 +733,7 @@ def to_html(obj: SimulationResult | FastResult) -> str:
     counts = run.stats.counts
     rows.append(("events", esc(", ".join(f"{k} {counts[k]}" for k in counts) or "none")))
     if fast:
-        rows += [(k, f"{v:.6g}") for k, v in _fast_numbers(obj).items() if k != "ds"]
+        rows += [(k, f"{v:.6g}") for k, v in obj.numbers().items() if k != "ds"]
         rows.append(("mean friction", _number(obj.mean_friction())))
     else:
         rows.append(("params", esc(", ".join(f"{k} = {v:g}" for k, v in

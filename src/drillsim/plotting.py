@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from .events import Model
+from .protocol import FAST
 
 if TYPE_CHECKING:
     from collections.abc import Sequence
@@ -95,17 +96,17 @@ def plot_time_series(result: SimulationResult | FastResult, fig: Figure | None =
     >>> [ax.get_ylabel() for ax in fig.axes]
     ['$\\\\dot\\\\varphi$']
     """
-    from .export import _fast_numbers, _require_scales, time_series
+    from .export import require_scales, time_series
     from .figures.notation import label
     from .figures.style import TITLE_SIZE, finish_axes, new_figure
 
     coord, coordinates, variables = time_series(result)
-    fast = coord.name == "s"
-    model = "fast" if fast else result.model
+    fast = result.kind == FAST
+    model = result.kind
     if field:
         if fast:
             raise ValueError("field=True: the fast subsystem's run has no field units")
-        _require_scales(result)           # the message says how to get them
+        require_scales(result)            # the message says how to get them
         x, xlabel = coordinates[0].values, "time (s)"
         available = {v.name: v for v in variables if v.units not in ("1", "")}
         default = DEFAULT_QUANTITIES["field_reduced" if model == Model.REDUCED else "field"]
@@ -139,7 +140,7 @@ def plot_time_series(result: SimulationResult | FastResult, fig: Figure | None =
         ax.set_ylabel((label(symbol) if symbol else _WORDS.get(name, name))
                       + ("\n(range, mean)" if enveloped else ""))
         finish_axes(ax)
-    run = result.run if fast else result
+    run = result.run
     to_x = (lambda t: run.params.scales.to_field("time", t, "s")) if field else (lambda t: t)
     for t_ev, kind in run.events:
         if kind == "torsional_stick":
@@ -147,7 +148,7 @@ def plot_time_series(result: SimulationResult | FastResult, fig: Figure | None =
                 ax.axvline(to_x(t_ev), color="0.6", lw=0.4, ls=":")
     axes[-1].set_xlabel(xlabel)
     if fast:
-        v = _fast_numbers(result)
+        v = result.numbers()
         title = (rf"$\bar\tau_n$ = {v['tb_n']:g}, $\bar v_o$ = {v['vb0']:g}, "
                  rf"$\bar\tau_{{no}}$ = {v['tb_n0']:g}, $\lambda_n$ = {v['lam_n']:g} "
                  f"({run.status})")

@@ -124,6 +124,23 @@ class SimulationResult:
         self._dphi_range = None if integrator is None else integrator.dphi_range
         self._watched_range = None if integrator is None else integrator.watched_range
 
+    # -- what it is (drillsim.protocol.Run, read by export and plotting) -----------------
+    @property
+    def kind(self) -> Model:
+        """What this result is: its system, :attr:`model` (:class:`drillsim.protocol.Run`)."""
+        return self.model
+
+    @property
+    def run(self) -> SimulationResult:
+        """The integrator's run this result is: itself (:class:`drillsim.protocol.Run`)."""
+        return self
+
+    def time_series(self) -> tuple:
+        """Its columns: :func:`drillsim.export.time_series` (:class:`drillsim.protocol.Run`)."""
+        from .export import run_series
+
+        return run_series(self)
+
     # -- status ---------------------------------------------------------------------------
     @property
     def success(self) -> bool:

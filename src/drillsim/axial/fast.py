@@ -30,6 +30,7 @@ from ..model import simulate, STRETCHED_STEP
 from .. import _validation as V
 from .. import accuracy
 from ..params import Params
+from ..protocol import FAST
 from ..integrator import DEFAULT_TIME_LIMIT, check_duration
 
 if TYPE_CHECKING:
@@ -83,7 +84,12 @@ class FastResult:
         ``finished``, ``bounced``, ``stopped`` or ``failed``.
     run : SimulationResult
         The underlying run of the core.
+    kind : str
+        ``"fast"`` (:data:`drillsim.protocol.FAST`): what it is, for the exports and
+        plots (:class:`drillsim.protocol.Run`).
     """
+
+    kind = FAST
 
     def __init__(self, run: SimulationResult, vb0: float, tb_n0: float) -> None:
         self.run = run
@@ -98,6 +104,19 @@ class FastResult:
     @property
     def bounced(self) -> bool:
         return self.run.bounced
+
+    def time_series(self) -> tuple:
+        """Its columns: :func:`drillsim.export.time_series` (:class:`drillsim.protocol.Run`)."""
+        from ..export import fast_series
+
+        return fast_series(self)
+
+    def numbers(self) -> dict:
+        """``tb_n, vb0, tb_n0, lam_n, ds`` of the run (4.3)-(4.5), from its core run."""
+        run = self.run
+        p = run.params
+        return {"tb_n": float(run.tau_n[0]), "vb0": p.v0, "tb_n0": p.tau_n0, "lam_n": p.lam,
+                "ds": run.dt}
 
     def mean_friction(self) -> float:
         """Time mean of ``lam_n gb`` over the run, integrated by the core."""
