@@ -23,6 +23,8 @@ from typing import ClassVar
 
 import numpy as np
 
+from ._version import REFERENCE, __version__
+
 __all__ = ["Quantity", "Display", "brief", "html_table", "wrap"]
 
 #: The longest ``repr``, in lines of :data:`WIDTH` characters.
@@ -193,8 +195,6 @@ class Display:
             import xarray as xr
         except ImportError:
             raise ImportError("to_xarray needs xarray: pip install 'drillsim[xarray]'") from None
-        from . import __version__
-        from .export import REFERENCE
 
         coords, data = {}, {}
         attrs = {"Conventions": "CF-1.8", "title": f"drillsim: a {type(self).__name__}",

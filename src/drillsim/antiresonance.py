@@ -240,7 +240,7 @@ class StickRun(Display):
     def plot(self, *, fig: Figure | None = None) -> Figure:
         """The friction with its plateaus, and the delay
         (:func:`drillsim.figures.results.plot_sticks`); returns the Figure."""
-        from .figures.results import plot_sticks
+        from .drawing.results import plot_sticks
 
         return plot_sticks(self, fig)
 
@@ -402,7 +402,7 @@ class HarmonicRun(Display):
     def plot(self, *, fig: Figure | None = None) -> Figure:
         """The run's friction plateaus and delay (:meth:`StickRun.plot`); returns the
         Figure."""
-        from .figures.results import plot_sticks
+        from .drawing.results import plot_sticks
 
         return plot_sticks(self.sticks, fig, title=f"harmonic rotation, damping of the "
                            f"friction torque {self.damping_friction:.3g}")
@@ -747,7 +747,7 @@ class RampRun(Display):
     def plot(self, *, fig: Figure | None = None) -> Figure:
         """The run's friction plateaus and delay (:meth:`StickRun.plot`); returns the
         Figure."""
-        from .figures.results import plot_sticks
+        from .drawing.results import plot_sticks
 
         return plot_sticks(self.sticks, fig, title=f"delay ramp of slope {self.slope:g}")
 

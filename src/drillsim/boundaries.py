@@ -3,7 +3,7 @@ r"""The maps' boundaries as curves: a transition between two labels followed in 
 A brute-force map (:func:`drillsim.sweep`, :mod:`drillsim.maps`) labels each cell by
 one run from the paper's start (:func:`drillsim.sweeps.cell.run_cell`: ``revolutions``
 bit revolutions, the first ``transient`` discarded, then
-:mod:`drillsim.sweeps.classify`).  Where a label changes along one parameter ``y`` (say
+:mod:`drillsim.classify`).  Where a label changes along one parameter ``y`` (say
 ``W0``) at a value ``y*`` that moves with another parameter ``x`` (say ``omega0``), the
 map sees the curve ``y*(x)`` only to within a cell.  This module finds ``y*(x)`` to a
 tolerance, with the *same* run and the *same* rules as the map's cells, so that the
@@ -71,7 +71,7 @@ from . import _validation as V
 from .maps import FIG06_BASE
 from .params import Params
 from .sweeps.cell import map_dt, run_cell
-from .sweeps.classify import AXIAL_REGIMES, TORSIONAL_REGIMES
+from .classify import AXIAL_REGIMES, TORSIONAL_REGIMES
 
 if typing.TYPE_CHECKING:
     from collections.abc import Callable, Sequence
@@ -112,8 +112,8 @@ def side(boundary: str, axial: str, torsional: str) -> bool:
     boundary : str
         One of :data:`BOUNDARIES`.
     axial, torsional : str
-        The cell's regimes (:data:`~drillsim.sweeps.classify.AXIAL_REGIMES`,
-        :data:`~drillsim.sweeps.classify.TORSIONAL_REGIMES`).
+        The cell's regimes (:data:`~drillsim.classify.AXIAL_REGIMES`,
+        :data:`~drillsim.classify.TORSIONAL_REGIMES`).
 
     Examples
     --------

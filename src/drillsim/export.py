@@ -77,7 +77,7 @@ import numpy as np
 
 from . import _validation as V
 from ._display import Display, Quantity
-from ._version import __version__
+from ._version import REFERENCE, __version__
 from .events import Event, EventKind, Mode, Model, Status
 from .protocol import FAST, Run
 
@@ -91,10 +91,6 @@ if TYPE_CHECKING:
 __all__ = ["Variable", "PhysicalRun", "time_series", "attributes", "to_xarray", "to_dataframe",
            "write_csv", "to_physical", "to_html", "params_from_dataset", "events_from_dataset",
            "REFERENCE", "run_series", "fast_series", "require_scales"]
-
-#: The paper, as the datasets' ``references`` attribute.
-REFERENCE = ("B. Germay, N. van de Wouw, H. Nijmeijer, R. Sepulchre, Nonlinear drillstring "
-             "dynamics analysis, SIAM J. Applied Dynamical Systems 8(2), 2009")
 
 _XARRAY_HINT = "pip install 'drillsim[xarray]'"
 
@@ -566,7 +562,7 @@ class PhysicalRun(Display):
     summary : drillsim.field.FieldResults or None
         The operating point's figures (rate of penetration, bit speed, weight and
         torque on bit, depth of cut per revolution, MSE, stick fraction, severity),
-        from :mod:`drillsim.field.results`; None for a model other than the full one
+        from :mod:`drillsim.field_results`; None for a model other than the full one
         (the reduced model has no axial motion, hence no rate of penetration or MSE).
     time_s : ndarray
         Sample times [s].
@@ -638,8 +634,8 @@ def to_physical(result: SimulationResult, start: float | None = None) -> Physica
         When ``result.params.scales`` is None (the message says how to get scales),
         or there is nothing to average.
     """
-    from .field.growth import run_growth
-    from .field.results import field_results, result_in_field_units
+    from .field_results import field_results, result_in_field_units
+    from .growth import run_growth
 
     if not isinstance(result, Run) or _is_fast(result):
         raise ValueError(f"to_physical takes a drillsim.SimulationResult, got "

@@ -307,7 +307,7 @@ pre{white-space:pre-wrap;font-size:12px;background:#fff5f5;padding:.5rem}
 
 
 def _math(text):
-    from .figures.notation import tex_to_html
+    from .drawing.notation import tex_to_html
 
     return tex_to_html(text)
 
@@ -351,7 +351,7 @@ def _claims_table(verdict):
 
 def _card(r, docs, fmt="png"):
     e = r.entry
-    from .figures.notation import strip_math
+    from .drawing.notation import strip_math
 
     parts = [f"<section class='card' id='{e.key}'>",
              f"<h2>{html.escape(e.title)}{_badge(r.status)}</h2>",

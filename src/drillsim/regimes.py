@@ -1,7 +1,7 @@
 """One vocabulary for the regime of a run: :class:`Regime`.
 
 Four analyses name what a run settled on: the stability maps
-(:mod:`drillsim.sweeps.classify`: an axial and a torsional label per cell), the
+(:mod:`drillsim.classify`: an axial and a torsional label per cell), the
 antiresonance study (:func:`drillsim.antiresonance.late_torsion`), the periodic orbits
 (:func:`drillsim.orbits.attractor`) and the operating maps of the advisor
 (:func:`drillsim.advise.field_regime`).  Each asks its own question, so each uses its
@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import enum
 
-__all__ = ["Regime", "LEGACY_LABELS"]
+__all__ = ["Regime", "LEGACY_LABELS", "FIELD_REGIMES"]
 
 
 class Regime(str, enum.Enum):
@@ -84,6 +84,12 @@ class Regime(str, enum.Enum):
             raise ValueError(f"unknown regime {label!r}; valid: "
                              f"{', '.join(r.value for r in cls)}") from None
 
+
+#: The regimes of an operating map (:func:`drillsim.advise.field_regime`), in the order
+#: of its rules: their index is the code a map stores and draws.
+FIELD_REGIMES = (Regime.NOT_DRILLING, Regime.BOUNCING, Regime.STICK_SLIP,
+                 Regime.TORSIONAL_VIBRATION, Regime.AXIAL_VIBRATION_ONLY, Regime.SMOOTH,
+                 Regime.FAILED)
 
 #: Labels of earlier versions of :func:`drillsim.antiresonance.late_torsion` (kept in
 #: saved gallery data), and the value each one now has.

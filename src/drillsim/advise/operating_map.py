@@ -7,7 +7,7 @@ factors that depend on neither (section 2, below (2.13); :mod:`drillsim.field.gr
 An (RPM, WOB) grid is therefore exactly an ``(omega0, W0)`` grid of
 :func:`drillsim.sweep`: :func:`operating_map` converts the axes, runs the sweep (any
 executor, a resumable store, progress), and converts every cell back with
-:mod:`drillsim.field.results`.  Every point is run from several starts (by default
+:mod:`drillsim.field_results`.  Every point is run from several starts (by default
 near the nominal equilibrium and with the bit nearly stopped: drillers meet a point
 both ways), and the map marks where their outcomes differ.  With ``top_drive=`` every
 point runs with that drive (``docs/control.md``: the rig's own, its soft-torque tuning, a
@@ -30,7 +30,7 @@ import numpy as np
 from .. import _validation as V
 from ..field.boundaries import boundaries
 from ..field.limits import Limits
-from ..field.results import field_results, not_drilling_results
+from ..field_results import field_results, not_drilling_results
 from ..control.top_drive import TopDrive
 from ..field.rig import Rig
 from ..field.top_drive import RigTopDrive
@@ -67,7 +67,7 @@ MAP_VARIABLES = {
                      "measured window"),
     "severity_projected": ("1", "the severity counted: the severity, or for a growing "
                                "oscillation what it grows to (inf: on until it sticks; "
-                               "drillsim.field.growth.projected_severity)"),
+                               "drillsim.growth.projected_severity)"),
     "rms_ratio": ("1", "rms of phi' over the window's second half / over its first (the "
                       "sweep's growth test)"),
     "torsional_stick_fraction": ("1", "share of the measured window with the bit stopped"),
@@ -86,8 +86,8 @@ MAP_VARIABLES = {
     "depth_of_cut_mm": ("mm", "depth drilled per bit revolution"),
     "time_simulated_s": ("s", "time simulated, transient included (up to the bounce for a "
                               "bouncing point)"),
-    "axial_regime": ("", "the sweep's axial regime (drillsim.sweeps.classify)"),
-    "torsional_regime": ("", "the sweep's torsional regime (drillsim.sweeps.classify)"),
+    "axial_regime": ("", "the sweep's axial regime (drillsim.classify)"),
+    "torsional_regime": ("", "the sweep's torsional regime (drillsim.classify)"),
     "status": ("", "status of the point's run: " + ", ".join(STATUSES)),
     "error": ("", "why the point failed; empty otherwise"),
 }

@@ -5,7 +5,7 @@ start** when, run from that start, the bit drilled through the whole run (regime
 ``stick_slip``, ``torsional_vibration``, ``axial_vibration_only`` or ``smooth``: no
 bouncing, no failure, weight above the wearflat weight) and its stick-slip severity is
 at most the limit the user sets -- for an oscillation still growing at the end of the
-run, the severity it is growing to (:func:`~drillsim.field.growth.projected_severity`:
+run, the severity it is growing to (:func:`~drillsim.growth.projected_severity`:
 unbounded below ``omega_s``, where the paper predicts an unstable torsional equilibrium;
 above it, what it would reach at its measured rate for as long again as the window).
 It is **safe** when it is safe from every start.  With a rig's ``[limits]``

@@ -1,7 +1,7 @@
 """The regimes of an operating map, in a driller's words, from a sweep cell's record.
 
 A cell of :func:`drillsim.sweep` has an axial regime and a torsional regime
-(:mod:`drillsim.sweeps.classify`); a driller asks fewer, plainer questions: does the
+(:mod:`drillsim.classify`); a driller asks fewer, plainer questions: does the
 bit drill, does it leave the rock, does it stop turning, does its speed swing, does it
 vibrate axially?  :func:`field_regime` answers them with the first rule that applies:
 
@@ -12,7 +12,7 @@ vibrate axially?  :func:`field_regime` answers them with the first rule that app
 4. ``stick_slip``: torsional ``stick_slip`` (the bit stopped turning in the window).
 5. ``torsional_vibration``: the bit never stopped but its speed swings: the stick-slip
    severity ``(max - min) / (2 mean)`` of the bit speed over the window exceeds
-   :data:`STEADY_SEVERITY`, or will (:func:`~drillsim.field.growth.projected_severity`,
+   :data:`STEADY_SEVERITY`, or will (:func:`~drillsim.growth.projected_severity`,
    the projection of every summary in field units too: an oscillation still
    growing below the axial-stability speed ``omega_s`` with ``beta < 1`` counts as
    unbounded, one growing above it by the severity it would reach at its measured rate
@@ -39,9 +39,9 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..field.growth import projected_severity
-from ..regimes import Regime
-from ..sweeps.classify import AXIAL_REGIMES, TORSIONAL_REGIMES
+from ..growth import projected_severity
+from ..regimes import FIELD_REGIMES, Regime
+from ..classify import AXIAL_REGIMES, TORSIONAL_REGIMES
 
 if TYPE_CHECKING:
     from numpy.typing import ArrayLike
@@ -49,10 +49,6 @@ if TYPE_CHECKING:
 __all__ = ["FIELD_REGIMES", "DRILLING_REGIMES", "STEADY_SEVERITY", "field_regime",
            "projected_severity"]
 
-#: The regimes of an operating map, in the order of the rules (their index is the stored code).
-FIELD_REGIMES = (Regime.NOT_DRILLING, Regime.BOUNCING, Regime.STICK_SLIP,
-                 Regime.TORSIONAL_VIBRATION, Regime.AXIAL_VIBRATION_ONLY, Regime.SMOOTH,
-                 Regime.FAILED)
 #: The regimes in which the bit drills on through the whole run.
 DRILLING_REGIMES = (Regime.STICK_SLIP, Regime.TORSIONAL_VIBRATION, Regime.AXIAL_VIBRATION_ONLY,
                     Regime.SMOOTH)
@@ -66,8 +62,8 @@ def field_regime(axial: ArrayLike, torsional: ArrayLike, severity: ArrayLike) ->
     Parameters
     ----------
     axial, torsional : array_like of str
-        The sweep's labels (:data:`~drillsim.sweeps.classify.AXIAL_REGIMES`,
-        :data:`~drillsim.sweeps.classify.TORSIONAL_REGIMES`), any shape.
+        The sweep's labels (:data:`~drillsim.classify.AXIAL_REGIMES`,
+        :data:`~drillsim.classify.TORSIONAL_REGIMES`), any shape.
     severity : array_like of float
         The severity each cell counts with (:func:`projected_severity`), same shape; read
         only where the bit drilled through the run (NaN elsewhere is fine).

@@ -30,6 +30,7 @@ from ..units import check_system, to_display
 from ..sweeps import START_DIM
 from .html import markdown_to_html
 from .operating_map import DEFAULT_RESOLUTION, DEFAULT_STARTS, MAP_REVOLUTIONS, operating_map
+from .plot import plot_operating_map
 from .recommend import default_severity, recommend
 from .regimes import FIELD_REGIMES, STEADY_SEVERITY
 from .sensitivity import COLUMN_NOTES, design_notes, design_sensitivity, design_table
@@ -111,9 +112,7 @@ class Advice(Display):
 
     def plot(self, *, fig: Figure | None = None) -> Figure:
         """The operating map with the safe window
-        (:func:`drillsim.figures.operating_map.plot_operating_map`); returns the Figure."""
-        from ..figures.operating_map import plot_operating_map
-
+        (:func:`drillsim.advise.plot.plot_operating_map`); returns the Figure."""
         return plot_operating_map(self.map, self.settings["severity_limit"], fig=fig)
 
 
@@ -602,8 +601,6 @@ def write_report(advice: Advice, out: str | os.PathLike, units: str = "si") -> P
     pathlib.Path
         The report's path.
     """
-    from ..figures.operating_map import plot_operating_map
-
     V.instance("advice", advice, Advice, "a drillsim.advise.Advice")
     units = check_system(units)
     out = V.output_directory("out", out)

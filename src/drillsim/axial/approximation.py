@@ -151,7 +151,7 @@ class ApproxLimitCycle(Display):
     def plot(self, *, fig: Figure | None = None) -> Figure:
         """The approximate cycle over one period, as a :class:`~drillsim.axial.LimitCycle`'s
         (:func:`drillsim.figures.results.plot_limit_cycle`); returns the Figure."""
-        from ..figures.results import plot_limit_cycle
+        from ..drawing.results import plot_limit_cycle
 
         return plot_limit_cycle(self, np.linspace(0.0, self.period, 600, endpoint=False),
                                 fig=fig)

@@ -136,7 +136,7 @@ class LimitCycle(Display):
     def plot(self, *, fig: Figure | None = None) -> Figure:
         """The phase portrait ``(w1, w2)`` and ``w1``, ``w2``, the friction over one period
         (:func:`drillsim.figures.results.plot_limit_cycle`); returns the Figure."""
-        from ..figures.results import plot_limit_cycle
+        from ..drawing.results import plot_limit_cycle
 
         return plot_limit_cycle(self, fig=fig)
 

@@ -99,7 +99,7 @@ class CriticalDelay(Display):
     def plot(self, *, fig: Figure | None = None) -> Figure:
         """The crossing roots ``+/- i w`` on the imaginary axis; returns the
         :class:`matplotlib.figure.Figure`."""
-        from ..figures.results import plot_roots
+        from ..drawing.results import plot_roots
 
         return plot_roots([1j * self.frequency, -1j * self.frequency],
                           f"roots of (4.7) at the delay {self.delay:.6g}", fig)

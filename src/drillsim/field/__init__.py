@@ -12,12 +12,12 @@
   from the lumped quantities, every input checked against its range;
 - :mod:`~drillsim.scales`: :class:`PhysicalScales`, dimensionless values to
   field units and back;
-- :mod:`~drillsim.field.results`: a run's results in field units (rate of
+- :mod:`~drillsim.field_results`: a run's results in field units (rate of
   penetration, weight and torque on bit, depth of cut, mechanical specific energy);
 - :mod:`~drillsim.field.boundaries`: the paper's analytical boundaries as a weight
   on bit or a rotary speed;
 - :mod:`~drillsim.field.sensitivity`: design steps and the groups they give;
-- :mod:`~drillsim.field.growth`: whether a run's oscillation still grows, and to what;
+- :mod:`~drillsim.growth`: whether a run's oscillation still grows, and to what;
 - :mod:`~drillsim.field.run`: :func:`simulate`, a run of a rig's operating point for a
   duration with its unit (``"60 s"``, ``"300 rev"``);
 - :mod:`~drillsim.field.plot`: :func:`~drillsim.field.plot.plot_field_run`, a run in field
@@ -26,6 +26,7 @@
 See ``docs/units.md`` and ``docs/drillers.md``.
 """
 
+from . import units  # noqa: F401  (drillsim.field.units, the earlier name of drillsim.units)
 from .bit import Bit, Rock
 from .boundaries import FieldBoundaries, boundaries
 from .groups import RANGES, from_physical
@@ -36,7 +37,7 @@ from .results import (FieldResults, field_results, mechanical_specific_energy,
 from .rig import (OperatingRange, Rig, RigFileError, bundled_rig_path, bundled_rigs,
                   is_bundled_name, load_rig, loads_rig)
 from .run import parse_duration, simulate
-from ..scales import PhysicalScales
+from .scales import PhysicalScales
 from .sensitivity import (DEFAULT_CHANGES, DesignChange, SensitivityRow, sensitivity,
                           sensitivity_table)
 from .string import STEEL_DENSITY, STEEL_SHEAR_MODULUS, DrillString, Segment, polar_moment

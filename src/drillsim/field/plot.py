@@ -73,7 +73,7 @@ def plot_field_run(result: SimulationResult, units: str = "si", *, bins: int = 4
     -------
     matplotlib.figure.Figure
     """
-    from ..figures.style import LEGEND_SIZE, STICK_GREY, TITLE_SIZE, finish_axes, new_figure, shade
+    from ..drawing.style import LEGEND_SIZE, STICK_GREY, TITLE_SIZE, finish_axes, new_figure, shade
 
     system = check_system(units)
     if result.t.size < 2:

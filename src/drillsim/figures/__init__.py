@@ -196,7 +196,7 @@ def run_example(which: int | str, filename: str, doc: str,
 
 def verdict_text(figure: GalleryEntry, verdict: Verdict) -> str:
     """The verdict as plain text lines: the status, then one line per claim."""
-    from .notation import strip_math
+    from ..drawing.notation import strip_math
 
     lines = [f"{figure.title}: {verdict.status}."]
     for c in verdict.claims:

@@ -33,8 +33,8 @@ from .. import torsional
 from ..claims import Claim, Verdict
 from ..model import default_dt
 from . import GalleryEntry
-from .notation import label
-from .style import LEGEND_SIZE, TITLE_SIZE, finish_axes, log_ticks, new_figure
+from ..drawing.notation import label
+from ..drawing.style import LEGEND_SIZE, TITLE_SIZE, finish_axes, log_ticks, new_figure
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure

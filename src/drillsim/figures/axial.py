@@ -18,8 +18,8 @@ from ..axial.agreement import (CASE, LAM_N, QUANTITIES, SWEEPS, agreement, appro
                                cycle_arrays, period_offset, shoot, sweep_cycles)
 from ..claims import Claim, Verdict
 from . import GalleryEntry
-from .notation import label
-from .style import LEGEND_SIZE, TITLE_SIZE, finish_axes, new_figure
+from ..drawing.notation import label
+from ..drawing.style import LEGEND_SIZE, TITLE_SIZE, finish_axes, new_figure
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure

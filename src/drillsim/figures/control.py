@@ -28,7 +28,7 @@ from ..control import TopDrive, linear_string_damping, soft_torque_damping
 from ..model import default_dt, simulate
 from ..params import Params
 from . import GalleryEntry
-from .style import finish_axes, new_figure, shade
+from ..drawing.style import finish_axes, new_figure, shade
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure

@@ -21,8 +21,8 @@ from ..sweeps import SweepResult
 from ..sweeps.result import AXIAL_COLORS
 from ..torsional.diagnostics import fast_subsystem_friction, mean_friction_over_cycles
 from . import GalleryEntry
-from .notation import label
-from .style import LEGEND_SIZE, TITLE_SIZE, finish_axes, new_figure
+from ..drawing.notation import label
+from ..drawing.style import LEGEND_SIZE, TITLE_SIZE, finish_axes, new_figure
 
 if TYPE_CHECKING:
     from collections.abc import Sequence

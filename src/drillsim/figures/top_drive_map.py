@@ -20,7 +20,7 @@ from ..claims import Claim, Verdict
 from ..field import load_rig
 from . import GalleryEntry
 from .operating_map import REGIME_COLORS, REGIME_TEXT, WORKED_RIG
-from .style import LEGEND_SIZE, TITLE_SIZE, cell_edges, new_figure
+from ..drawing.style import LEGEND_SIZE, TITLE_SIZE, cell_edges, new_figure
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure

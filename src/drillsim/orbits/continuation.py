@@ -216,7 +216,7 @@ class Branch(Display):
         """The speed extremes and the period against the parameter, stable solid and
         unstable dashed (:func:`drillsim.figures.results.plot_branch`); returns the
         Figure."""
-        from ..figures.results import plot_branch
+        from ..drawing.results import plot_branch
 
         return plot_branch(self, fig)
 

@@ -103,11 +103,11 @@ class Diagram(Display):
     }
 
     def plot(self, *, fig: Figure | None = None) -> Figure:
-        """The diagram (:func:`drillsim.figures.orbits.diagram_figure`); returns the
+        """The diagram (:func:`drillsim.drawing.diagram.draw_diagram`); returns the
         Figure."""
-        from ..figures.orbits import diagram_figure
+        from ..drawing.diagram import draw_diagram
 
-        return diagram_figure(self.as_dict(), fig=fig)
+        return draw_diagram(self.as_dict(), fig=fig)
 
     def as_dict(self) -> dict:
         """The numbers as a flat dict of arrays, numbers and strings (for storing)."""

@@ -276,7 +276,7 @@ class EquilibriumStability(Display):
     def plot(self, *, fig: Figure | None = None) -> Figure:
         """The rightmost roots in the complex plane, the imaginary axis drawn; returns the
         :class:`matplotlib.figure.Figure`."""
-        from ..figures.results import plot_roots
+        from ..drawing.results import plot_roots
 
         return plot_roots(self.roots, f"{self.verdict}: abscissa {self.abscissa:.4g}", fig)
 

@@ -131,7 +131,7 @@ class Hysteresis(Display):
     def plot(self, *, fig: Figure | None = None) -> Figure:
         """The extremes of the bit speed each sweep settled on against the parameter
         (:func:`drillsim.figures.results.plot_hysteresis`); returns the Figure."""
-        from ..figures.results import plot_hysteresis
+        from ..drawing.results import plot_hysteresis
 
         return plot_hysteresis(self, fig)
 

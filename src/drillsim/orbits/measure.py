@@ -126,7 +126,7 @@ class CycleStatistics(Display):
         """The period and the speed extremes of each cycle, against the cycle's start
         (:func:`drillsim.figures.results.plot_cycles`); returns the
         :class:`matplotlib.figure.Figure`."""
-        from ..figures.results import plot_cycles
+        from ..drawing.results import plot_cycles
 
         return plot_cycles(self, fig)
 

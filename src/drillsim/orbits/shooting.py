@@ -199,7 +199,7 @@ class PeriodicOrbit(Display):
     def plot(self, *, fig: Figure | None = None) -> Figure:
         """The bit speed over one period and the orbit in the plane ``(phi, Theta')``
         (:func:`drillsim.figures.results.plot_periodic_orbit`); returns the Figure."""
-        from ..figures.results import plot_periodic_orbit
+        from ..drawing.results import plot_periodic_orbit
 
         return plot_periodic_orbit(self, fig)
 

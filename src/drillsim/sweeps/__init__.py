@@ -3,7 +3,7 @@
 ``drillsim.sweep(base_params, W0=[...], lam=[...])`` runs the full model on every
 cell of a grid (on any :class:`concurrent.futures.Executor`, local process pool by
 default), classifies each cell into axial and torsional regimes
-(:mod:`drillsim.sweeps.classify`), and can keep finished chunks on disk so that an
+(:mod:`drillsim.classify`), and can keep finished chunks on disk so that an
 interrupted sweep resumes (:mod:`drillsim.sweeps.store`).  ``starts={...}`` runs
 every point from several named initial conditions.  See ``docs/maps.md``.
 

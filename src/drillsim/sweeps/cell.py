@@ -6,7 +6,7 @@
 the trajectory is one and the same), with ``record_every=0`` throughout: only
 the integrator's running integrals and the events are used.  It returns one
 record (a dict of scalars, the fields of :data:`FIELDS`) which
-:mod:`drillsim.sweeps.classify` has labelled.
+:mod:`drillsim.classify` has labelled.
 """
 
 from __future__ import annotations
@@ -19,8 +19,8 @@ from ..control.top_drive import TopDrive
 from ..events import Status
 from ..model import simulate
 from ..params import Params
-from .classify import (AXIAL_EVENT_KINDS, AXIAL_REGIMES, TORSIONAL_REGIMES, classify_axial,
-                       classify_torsional, rms_ratio)
+from ..classify import (AXIAL_EVENT_KINDS, AXIAL_REGIMES, TORSIONAL_REGIMES, classify_axial,
+                        classify_torsional, rms_ratio)
 
 __all__ = ["FIELDS", "TEXT_FIELDS", "STATUSES", "MAP_STRETCHED_STEP", "run_cell",
            "empty_columns", "finish_columns", "failed_record", "map_dt"]

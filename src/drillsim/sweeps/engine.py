@@ -32,7 +32,7 @@ from ..integrator import DEFAULT_TIME_LIMIT, check_duration, run_span
 from ..params import Params
 from .cell import (FIELDS, MAP_STRETCHED_STEP, empty_columns, failed_record, finish_columns,
                    map_dt, run_cell)
-from .classify import RMS_TOLERANCE
+from ..classify import RMS_TOLERANCE
 from .grid import (START_DIM, default_chunk_size, describe_top_drive, estimated_cost,
                    make_chunks, make_grid, top_drive_from)
 from .result import SweepResult

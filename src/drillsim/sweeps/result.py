@@ -78,8 +78,8 @@ class SweepResult:
         The named initial kicks ``dphi0 / omega0`` of the start dimension, in order;
         None for a sweep without starts.
     axial_regime, torsional_regime, status : ndarray of str, shape ``shape``
-        Labels of :data:`~drillsim.sweeps.classify.AXIAL_REGIMES`,
-        :data:`~drillsim.sweeps.classify.TORSIONAL_REGIMES` and the run status.
+        Labels of :data:`~drillsim.classify.AXIAL_REGIMES`,
+        :data:`~drillsim.classify.TORSIONAL_REGIMES` and the run status.
     data : dict of str -> ndarray, shape ``shape``
         Every field of :data:`~drillsim.sweeps.cell.FIELDS` (codes, figures and the
         ``error`` text of failed cells); each is also an attribute
@@ -556,7 +556,7 @@ class SweepResult:
             raise ValueError(f"plot: unknown quantity {quantity!r}; valid: axial_regime, "
                              f"torsional_regime, {', '.join(res.data)}")
         if ax is None:
-            from ..figures.style import new_figure
+            from ..drawing.style import new_figure
 
             ax = new_figure((6, 4.5)).subplots()
         order = [res.dims.index(x)] + ([res.dims.index(y)] if y else [])

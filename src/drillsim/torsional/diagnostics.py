@@ -268,7 +268,7 @@ class DelayComparison(Display):
     def plot(self, *, fig: Figure | None = None) -> Figure:
         """The true delay and the approximation (5.5) over the cycles
         (:func:`drillsim.figures.results.plot_delay_comparison`); returns the Figure."""
-        from ..figures.results import plot_delay_comparison
+        from ..drawing.results import plot_delay_comparison
 
         return plot_delay_comparison(self, fig)
 
@@ -394,7 +394,7 @@ class MeanTorque(Display):
     def plot(self, *, fig: Figure | None = None) -> Figure:
         """The mean torque against the rotary speed
         (:func:`drillsim.figures.results.plot_mean_torque`); returns the Figure."""
-        from ..figures.results import plot_mean_torque
+        from ..drawing.results import plot_mean_torque
 
         return plot_mean_torque(self, fig)
 

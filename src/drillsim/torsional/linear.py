@@ -85,7 +85,7 @@ class TorsionalStability(Display):
     def plot(self, *, fig: Figure | None = None) -> Figure:
         """The two roots in the complex plane, the imaginary axis drawn; returns the
         Figure."""
-        from ..figures.results import plot_roots
+        from ..drawing.results import plot_roots
 
         return plot_roots(self.roots, f"{self.verdict}: growth rate {self.growth_rate:.4g}",
                           fig)

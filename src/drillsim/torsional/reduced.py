@@ -101,7 +101,7 @@ class NumericalLaw(Display):
     def plot(self, *, fig: Figure | None = None) -> Figure:
         """The law between and at its computed speeds, the cutoff marked
         (:func:`drillsim.figures.results.plot_law`); returns the Figure."""
-        from ..figures.results import plot_law
+        from ..drawing.results import plot_law
 
         return plot_law(self, fig)
 

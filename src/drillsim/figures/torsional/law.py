@@ -11,8 +11,8 @@ from ...torsional import G_a, cutoff_speed, dG_a, numerical_law
 from ...torsional import diagnostics as D
 from ...torsional.comparison import FIG9, FIG10, full_model_law
 from .. import GalleryEntry
-from ..notation import label
-from ..style import LEGEND_SIZE, TITLE_SIZE, finish_axes, new_figure
+from ...drawing.notation import label
+from ...drawing.style import LEGEND_SIZE, TITLE_SIZE, finish_axes, new_figure
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure

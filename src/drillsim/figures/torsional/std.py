@@ -17,8 +17,8 @@ from ...claims import Claim, Verdict
 from ...torsional.comparison import (ANTIRESONANCE, PANELS, regime_agreement, std_agreement,
                                      std_sweeps)
 from .. import GalleryEntry
-from ..notation import label
-from ..style import LEGEND_SIZE, TITLE_SIZE, finish_axes, log_ticks, new_figure
+from ...drawing.notation import label
+from ...drawing.style import LEGEND_SIZE, TITLE_SIZE, finish_axes, log_ticks, new_figure
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
