@@ -3,8 +3,8 @@
 ``python .ci/floors.py`` prints, among drillsim's top-level modules (``drillsim.<name>``
 with everything under it), each strongly connected component of more than one module
 with the edges inside it, then every ``from X import _name`` whose ``X`` is another
-module (a package's ``__init__`` counts as another module than the one importing from
-it, except for the package's own submodules re-exported by ``__init__`` itself).  It
+module than the importer (a package's ``__init__`` re-exporting a private name of one of
+its submodules counts; importing a private module, ``from . import _jit``, does not).  It
 exits 1 when either list is not empty.  Imports under ``TYPE_CHECKING`` are left out,
 as in pyproject.toml's import-linter contracts (an annotation is no dependency at run
 time); ``--type-checking`` counts them too.
@@ -76,19 +76,20 @@ def components(edges: dict[str, set[str]]) -> list[list[str]]:
     return out
 
 
-def _module_name(path: Path) -> tuple[str, bool]:
-    parts = list(path.relative_to(SRC).with_suffix("").parts)
+def _module_name(path: Path, src: Path) -> tuple[str, bool]:
+    parts = list(path.relative_to(src).with_suffix("").parts)
     package = parts[-1] == "__init__"
     if package:
         parts.pop()
     return ".".join(parts), package
 
 
-def private_imports() -> list[str]:
-    """``from X import _name`` across modules: ``importer: X._name`` for each."""
+def private_imports(src: Path = SRC, package_name: str = "drillsim") -> list[str]:
+    """``from X import _name`` across modules: ``importer: X._name`` for each (the modules
+    of the package ``package_name`` under the directory ``src``)."""
     found = []
-    for path in sorted((SRC / "drillsim").rglob("*.py")):
-        importer, package = _module_name(path)
+    for path in sorted((src / package_name).rglob("*.py")):
+        importer, package = _module_name(path, src)
         base = importer.split(".") if package else importer.split(".")[:-1]
         for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
             if not isinstance(node, ast.ImportFrom):
@@ -103,11 +104,8 @@ def private_imports() -> list[str]:
                 name = alias.name
                 if not name.startswith("_") or name.startswith("__"):
                     continue
-                if package and node.level and (source + "." + name).startswith(importer + "."):
-                    # a package importing its own private submodule
-                    continue
-                if (SRC / Path(*source.split("."), name)).is_dir() or \
-                        (SRC / Path(*source.split("."), name + ".py")).is_file():
+                if (src / Path(*source.split("."), name)).is_dir() or \
+                        (src / Path(*source.split("."), name + ".py")).is_file():
                     continue          # a private submodule, not a private name
                 found.append(f"{importer}: {source}.{name}")
     return found
