@@ -4,8 +4,8 @@
 :mod:`drillsim.plotting` (its time series) take any result that implements
 :class:`Run`: a :class:`~drillsim.result.SimulationResult` (of any system) or a
 :class:`~drillsim.axial.FastResult` (the fast axial subsystem in its own variables).
-They import neither class: a result says what it is (:attr:`Run.kind`), which run of
-the integrator it was made from (:attr:`Run.run`: the parameters and their scales,
+They import neither class: a result says what it is (``Run.kind``), which run of
+the integrator it was made from (``Run.run``: the parameters and their scales,
 the status, the events) and gives its columns (:meth:`Run.time_series`).  So the
 result types sit above their outputs (``to_xarray()``, ``plot()`` are methods that
 reach down), and a new result type is one class with these three members.
@@ -17,7 +17,7 @@ from typing import Any, Protocol, runtime_checkable
 
 __all__ = ["Run", "FAST"]
 
-#: The :attr:`Run.kind` of a run of the fast axial subsystem (4.3)-(4.5).
+#: The ``kind`` of a run of the fast axial subsystem (4.3)-(4.5).
 FAST = "fast"
 
 

@@ -127,7 +127,7 @@ class SimulationResult:
     # -- what it is (drillsim.protocol.Run, read by export and plotting) -----------------
     @property
     def kind(self) -> Model:
-        """What this result is: its system, :attr:`model` (:class:`drillsim.protocol.Run`)."""
+        """What this result is: its system, ``model`` (:class:`drillsim.protocol.Run`)."""
         return self.model
 
     @property
