@@ -127,12 +127,12 @@ class SimulationResult:
     # -- what it is (drillsim.protocol.Run, read by export and plotting) -----------------
     @property
     def kind(self) -> Model:
-        """What this result is: its system, ``model`` (:class:`drillsim.protocol.Run`)."""
+        """What this result is, its system ``model`` (:class:`drillsim.protocol.Run`)."""
         return self.model
 
     @property
     def run(self) -> SimulationResult:
-        """The integrator's run this result is: itself (:class:`drillsim.protocol.Run`)."""
+        """The integrator's run this result is, itself (:class:`drillsim.protocol.Run`)."""
         return self
 
     def time_series(self) -> tuple:

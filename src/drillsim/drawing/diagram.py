@@ -1,7 +1,7 @@
 """The bifurcation diagram of the stick-slip cycle against omega0, drawn from its numbers.
 
 The numbers are :func:`drillsim.orbits.bifurcation_diagram`'s
-(:meth:`~drillsim.orbits.BifurcationDiagram.as_dict`); the gallery's entries and their
+(:meth:`~drillsim.orbits.Diagram.as_dict`); the gallery's entries and their
 computation are :mod:`drillsim.figures.orbits`.  Every attractor reached from a family of
 starts (points, by kind), the branches of stick-slip periodic orbits of every period
 found (max and min of ``Theta'``; solid where stable, dashed where not), the equilibrium
@@ -23,8 +23,8 @@ if TYPE_CHECKING:
 
 __all__ = ["draw_diagram", "branches", "LINTHRESH"]
 
-#: Smallest real part drawn apart from 0 on the roots' axis (symmetric log scale): the
-#: labelled decades are ``+-LINTHRESH ... +-1``, two apart.
+#: Smallest real part drawn apart from 0 on the roots' axis, a symmetric log scale whose
+#: labelled decades run from ``LINTHRESH`` to 1 (and their negatives), two apart.
 LINTHRESH = 1e-4
 
 
@@ -89,7 +89,7 @@ def _root_ticks(ax, real_parts):
 
 
 def draw_diagram(data: dict, fig: Figure | None = None) -> Figure:
-    """Draw a diagram's numbers (:meth:`drillsim.orbits.BifurcationDiagram.as_dict`);
+    """Draw a diagram's numbers (:meth:`drillsim.orbits.Diagram.as_dict`);
     returns the ``Figure``."""
     from matplotlib.figure import Figure
 

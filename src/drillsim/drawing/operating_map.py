@@ -107,8 +107,9 @@ def draw_operating_map(ds: xarray.Dataset, safe: np.ndarray, fastest: Sequence,
     ----------
     ds : xarray.Dataset
         An operating map (:func:`drillsim.advise.operating_map`).
-    safe : ndarray of bool, shape (rpm, wob_kn, start)
-        Where each start is safe (and within the rig's limits).
+    safe : ndarray of bool
+        Where each start is safe (and within the rig's limits), over
+        ``(rpm, wob_kn, start)``.
     fastest : sequence of (float, float) or None
         The fastest ``(rpm, wob_kn)`` of each start's safe window (None where it is empty).
     fastest_everywhere : (float, float) or None
