@@ -87,6 +87,7 @@ if TYPE_CHECKING:
     from .axial.fast import FastResult
     from .params import Params
     from .result import SimulationResult
+    from .scales import PhysicalScales
 
 __all__ = ["Variable", "PhysicalRun", "time_series", "attributes", "to_xarray", "to_dataframe",
            "write_csv", "to_physical", "to_html", "params_from_dataset", "events_from_dataset",
@@ -240,7 +241,7 @@ def _physical_arrays(result) -> dict:
     return out
 
 
-def require_scales(result: Run):
+def require_scales(result: Run) -> PhysicalScales:
     """The physical scales of ``result``'s parameters; a ValueError saying how to get them."""
     scales = result.run.params.scales
     if scales is None:

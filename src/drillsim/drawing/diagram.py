@@ -19,6 +19,7 @@ from .notation import label
 from .style import legend_in_empty_space
 
 if TYPE_CHECKING:
+    from collections.abc import Iterator
     from matplotlib.figure import Figure
 
 __all__ = ["draw_diagram", "branches", "LINTHRESH"]
@@ -51,7 +52,7 @@ def _attractor_groups(kinds):
     return groups
 
 
-def branches(data: dict):
+def branches(data: dict) -> Iterator[tuple]:
     """The branches of a diagram's numbers: ``(values, max, min, stable, special)`` each."""
     for i in range(int(data["branches"])):
         yield (np.asarray(data[f"branch{i}_values"]), np.asarray(data[f"branch{i}_max"]),
