@@ -95,7 +95,8 @@ def private_imports(src: Path = SRC, package_name: str = "drillsim") -> list[str
             if not isinstance(node, ast.ImportFrom):
                 continue
             if node.level:
-                source = ".".join(base[:len(base) - node.level + 1] + ([node.module] if node.module else []))
+                parent = base[:len(base) - node.level + 1]
+                source = ".".join(parent + ([node.module] if node.module else []))
             else:
                 source = node.module or ""
             if source == importer:

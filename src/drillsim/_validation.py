@@ -34,9 +34,9 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["out_of_range", "real", "checked", "check_range", "integer", "positive_int", "check_count", "choice", "member", "names", "real_vector",
-           "real_array", "instance", "callable_", "path_value", "output_file",
-           "output_directory", "input_file"]
+__all__ = ["out_of_range", "real", "checked", "check_range", "integer", "positive_int",
+           "check_count", "choice", "member", "names", "real_vector", "real_array", "instance",
+           "callable_", "path_value", "output_file", "output_directory", "input_file"]
 
 
 def out_of_range(name: str, value: Any, valid: str) -> ValueError:

@@ -18,8 +18,8 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from . import _validation as V
-from .arguments import (STOPPABLE, RunArguments, initial_state, record_every_value,
-                        stability_limit, step_value, stop_mask, thresholds_of)
+from .arguments import (RK4_IMAGINARY_LIMIT, STOPPABLE, RunArguments, initial_state,  # noqa: F401
+                        record_every_value, stability_limit, step_value, stop_mask, thresholds_of)
 from .events import EventList, Model, RunStats, Status
 from .integrator import Integrals, Integrator, Segment, check_duration, estimated_seconds, run_span
 from .kernel import layout as L

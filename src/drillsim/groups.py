@@ -18,9 +18,9 @@ group       definition                                         meaning
 with the scales of :class:`~drillsim.scales.PhysicalScales`: time :math:`\sqrt{I/C}`,
 length :math:`L_* = 2C/(\varepsilon a^2)`, force :math:`2\zeta C/a`, torque :math:`C`.
 
-Every input of :func:`drillsim.field.from_physical` has a valid range (:data:`RANGES`): generous bounds, from a
-laboratory rig to the largest field rigs with decades of margin, chosen so that
-every group and every scale computed from values inside them is a finite
+Every input of :func:`drillsim.field.from_physical` has a valid range (:data:`RANGES`):
+generous bounds, from a laboratory rig to the largest field rigs with decades of margin,
+chosen so that every group and every scale computed from values inside them is a finite
 positive number (zero where the input may be zero).  A value outside is refused
 with its own name and range, before anything is computed.
 """
@@ -37,7 +37,8 @@ __all__ = ["physical_groups", "RANGES", "MAX_BLADES"]
 #: Most blades a bit may have in :func:`drillsim.field.from_physical`.
 MAX_BLADES = 1000
 
-#: Valid range ``(low, high, unit)`` of each input of :func:`drillsim.field.from_physical`, both ends included.
+#: Valid range ``(low, high, unit)`` of each input of :func:`drillsim.field.from_physical`,
+#: both ends included.
 RANGES = {
     "inertia": (1e-6, 1e8, "kg m^2"),
     "stiffness": (1e-3, 1e10, "N m/rad"),

@@ -231,8 +231,8 @@ class Params:
     def from_physical(cls, **quantities) -> "Params":
         """Dimensionless groups from field quantities (SI units), with physical scales.
 
-        As :func:`drillsim.field.from_physical` (:func:`drillsim.groups.physical_groups`), which documents the
-        keywords (``n``, ``inertia``, ``stiffness``, ``mass``, ``radius``,
+        As :func:`drillsim.field.from_physical` (:func:`drillsim.groups.physical_groups`),
+        which documents the keywords (``n``, ``inertia``, ``stiffness``, ``mass``, ``radius``,
         ``specific_energy``, ``zeta``, ``contact_stress``, ``wearflat_length``,
         ``friction_coefficient``, ``gamma``, ``weight_on_bit`` and one of ``rpm``,
         ``rotary_speed``), their valid ranges and the formulas.

@@ -1,8 +1,9 @@
 """The ``plot()`` of the result types other than a run: one small figure each.
 
 Every function takes a result and an optional :class:`matplotlib.figure.Figure` to draw
-in, and returns the figure (never the global pyplot state, :mod:`drillsim.drawing.style`).  The labels
-are the paper's symbols (:mod:`drillsim.drawing.notation`).
+in, and returns the figure (never the global pyplot state,
+:mod:`drillsim.drawing.style`).  The labels are the paper's symbols
+(:mod:`drillsim.drawing.notation`).
 """
 
 from __future__ import annotations

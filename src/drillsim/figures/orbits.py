@@ -20,7 +20,8 @@ import numpy as np
 from ..orbits import bifurcation_diagram
 from ..params import Params
 from . import GalleryEntry
-from ..drawing.diagram import branches, draw_diagram
+# LINTHRESH: importable from its earlier home too
+from ..drawing.diagram import LINTHRESH, branches, draw_diagram  # noqa: F401
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure

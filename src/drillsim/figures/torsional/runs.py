@@ -20,8 +20,8 @@ from ...torsional import simulate as simulate_reduced
 from ...torsional.comparison import FIG8, FIG14, FIG15, growth_comparison
 from .. import GalleryEntry
 from ...drawing.notation import label
-from ...drawing.style import (LEGEND_SIZE, TITLE_SIZE, finish_axes, legend_in_empty_space, log_ticks,
-                     new_figure, shade)
+from ...drawing.style import (LEGEND_SIZE, TITLE_SIZE, finish_axes, legend_in_empty_space,
+                              log_ticks, new_figure, shade)
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
