@@ -4,20 +4,20 @@
   in series and the bottom-hole assembly (the lumping choice is stated there);
 - :mod:`~drillsim.field.bit`: the bit and the rock (the drag-bit interface laws);
 - :mod:`~drillsim.field.rig`: a rig (string, bit, rock, operating ranges) and its
-  TOML file format, with units written out (:mod:`~drillsim.field.units`);
+  TOML file format, with units written out (:mod:`~drillsim.units`);
 - :mod:`~drillsim.field.limits`: what the top drive, the bit and the hole allow;
 - :mod:`~drillsim.field.top_drive`: :class:`RigTopDrive`, the rig's top drive and its
   speed controller in field units, to the model's groups and back;
 - :mod:`~drillsim.field.groups`: :func:`from_physical`, the dimensionless groups
   from the lumped quantities, every input checked against its range;
-- :mod:`~drillsim.field.scales`: :class:`PhysicalScales`, dimensionless values to
+- :mod:`~drillsim.scales`: :class:`PhysicalScales`, dimensionless values to
   field units and back;
-- :mod:`~drillsim.field.results`: a run's results in field units (rate of
+- :mod:`~drillsim.field_results`: a run's results in field units (rate of
   penetration, weight and torque on bit, depth of cut, mechanical specific energy);
 - :mod:`~drillsim.field.boundaries`: the paper's analytical boundaries as a weight
   on bit or a rotary speed;
 - :mod:`~drillsim.field.sensitivity`: design steps and the groups they give;
-- :mod:`~drillsim.field.growth`: whether a run's oscillation still grows, and to what;
+- :mod:`~drillsim.growth`: whether a run's oscillation still grows, and to what;
 - :mod:`~drillsim.field.run`: :func:`simulate`, a run of a rig's operating point for a
   duration with its unit (``"60 s"``, ``"300 rev"``);
 - :mod:`~drillsim.field.plot`: :func:`~drillsim.field.plot.plot_field_run`, a run in field
@@ -26,6 +26,7 @@
 See ``docs/units.md`` and ``docs/drillers.md``.
 """
 
+from . import units  # noqa: F401  (drillsim.field.units, the earlier name of drillsim.units)
 from .bit import Bit, Rock
 from .boundaries import FieldBoundaries, boundaries
 from .groups import RANGES, from_physical

@@ -33,7 +33,7 @@ from ..integrator import DEFAULT_TIME_LIMIT, check_duration, run_span
 from ..params import Params
 from .cell import (FIELDS, MAP_STRETCHED_STEP, empty_columns, failed_record, finish_columns,
                    map_dt, run_cell)
-from .classify import RMS_TOLERANCE
+from ..classify import RMS_TOLERANCE
 from .grid import (START_DIM, default_chunk_size, describe_top_drive, estimated_cost,
                    make_chunks, make_grid, top_drive_from)
 from .result import SweepResult
@@ -192,7 +192,7 @@ def _cell_dts(grid, params, drives, dt, tol, revolutions, transient):
     """The step of every parameter cell, validated as :func:`~drillsim.simulate` validates
     it, before any work.
 
-    Each step passes :func:`~drillsim.driver.step_value` (``0 < dt < tau_n0 / 4`` and
+    Each step passes :func:`~drillsim.arguments.step_value` (``0 < dt < tau_n0 / 4`` and
     within the stability limit) and, with a controlled top drive, is within the drive's
     stability limit (the map default: ``MAP_TOP_DRIVE_SHARE`` of it at most), and the
     longest run of a drilling cell (its transient or half its window,
