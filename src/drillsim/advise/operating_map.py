@@ -12,7 +12,9 @@ near the nominal equilibrium and with the bit nearly stopped: drillers meet a po
 both ways), and the map marks where their outcomes differ.  With ``top_drive=`` every
 point runs with that drive (``docs/control.md``: the rig's own, its soft-torque tuning, a
 user's gains), and the map gains the surface-torque swing a driller reads on the rig
-floor.
+floor.  A rig with a ``[string]`` table is mapped on its resolved string
+(:func:`drillsim.string.maps.map_string`, ``docs/string.md``), whose top's torque swing is
+then the map's surface-torque swing; without the table, on the paper's lumped string.
 
 The map's step is the sweep's (:func:`drillsim.sweeps.map_dt`) and its length
 :data:`MAP_REVOLUTIONS` bit revolutions; ``docs/drillers.md`` shows on a sample that
@@ -36,6 +38,7 @@ from ..field.rig import Rig
 from ..field.top_drive import RigTopDrive
 from ..sweeps import START_DIM, SweepResult, sweep
 from ..sweeps.cell import STATUSES
+from ..string.maps import LUMPED, map_string
 from .regimes import (DRILLING_REGIMES, FIELD_REGIMES, STEADY_SEVERITY, field_regime,
                       projected_severity)
 
@@ -168,7 +171,8 @@ def operating_sweep(rig: Rig, rpm: ArrayLike | None = None, wob: ArrayLike | Non
                     store: str | os.PathLike | None = None,
                     progress: bool | Callable[[SweepProgress], object] = True,
                     workers: int | None = None,
-                    top_drive: TopDrive | RigTopDrive | None = None) -> SweepResult:
+                    top_drive: TopDrive | RigTopDrive | None = None,
+                    string=None) -> SweepResult:
     """The dimensionless sweep behind :func:`operating_map` (same arguments).
 
     Returns
@@ -181,9 +185,12 @@ def operating_sweep(rig: Rig, rpm: ArrayLike | None = None, wob: ArrayLike | Non
     if starts is None or not hasattr(starts, "items"):
         raise ValueError("starts must be a mapping of names to initial kicks dphi0/omega0, e.g. "
                          f"{DEFAULT_STARTS}; got {starts!r}")
+    drive = map_top_drive(rig, top_drive)
+    controlled = drive is not None and not drive.is_stiff
+    system = map_string(rig, False if controlled and string is None else string)
     return sweep(base, omega0=omega0, W0=W0, starts=starts, revolutions=revolutions,
                  transient=transient, dt=dt, executor=executor, store=store, progress=progress,
-                 workers=workers, top_drive=map_top_drive(rig, top_drive))
+                 workers=workers, top_drive=drive, string=system)
 
 
 def map_top_drive(rig: Rig, top_drive: TopDrive | RigTopDrive | None) -> TopDrive | None:
@@ -205,7 +212,8 @@ def operating_map(rig: Rig, rpm: ArrayLike | None = None, wob: ArrayLike | None 
                   store: str | os.PathLike | None = None,
                   progress: bool | Callable[[SweepProgress], object] = True,
                   workers: int | None = None,
-                  top_drive: TopDrive | RigTopDrive | None = None) -> xarray.Dataset:
+                  top_drive: TopDrive | RigTopDrive | None = None,
+                  string=None) -> xarray.Dataset:
     """The operating map of a rig over surface RPM and weight on bit (needs xarray).
 
     Parameters
@@ -232,6 +240,11 @@ def operating_map(rig: Rig, rpm: ArrayLike | None = None, wob: ArrayLike | None 
         The drive of every point: in groups, or in field units (``rig.top_drive``, its
         :meth:`~drillsim.field.RigTopDrive.tuned` soft-torque tuning); default the
         paper's stiff drive (the rig's ``[top_drive]`` is used only when given here).
+    string : drillsim.string.StringSystem, bool or None
+        The string above the bit (:func:`drillsim.string.maps.map_string`): default the
+        rig's ``[string]`` table resolved, or the paper's lumped string without one (and
+        with a ``top_drive``: a top drive on the string is not composed); ``False``: the
+        lumped string; ``True``: the rig's table, required.
 
     Returns
     -------
@@ -247,7 +260,8 @@ def operating_map(rig: Rig, rpm: ArrayLike | None = None, wob: ArrayLike | None 
     rpm, wob = _default_axes(rig, rpm, wob, resolution)
     result = operating_sweep(rig, rpm, wob, starts=starts, revolutions=revolutions,
                              transient=transient, dt=dt, executor=executor, store=store,
-                             progress=progress, workers=workers, top_drive=top_drive)
+                             progress=progress, workers=workers, top_drive=top_drive,
+                             string=string)
     return map_dataset(rig, result, rpm=rpm, wob=wob)
 
 
@@ -310,7 +324,7 @@ def map_dataset(rig: Rig, result: SweepResult, *, rpm: ArrayLike | None = None,
         (:func:`drillsim.field.boundaries`), the sweep's settings (``sweep_top_drive``:
         the drive in groups, for a map with one) and ``top_drive``: the drive in words
         and field units (:meth:`~drillsim.field.RigTopDrive.text`; "stiff" for the
-        paper's).
+        paper's); ``string``: the string in words (``sweep_string`` in numbers).
 
     Notes
     -----
@@ -389,6 +403,7 @@ def map_dataset(rig: Rig, result: SweepResult, *, rpm: ArrayLike | None = None,
     drive = result.top_drive
     attrs = {"rig_name": rig.name, "rig_source": rig.source,
              "top_drive": _drive_text(rig, drive),
+             "string": _string_text(result.attrs.get("string")),
              **{f"group_{k}": getattr(groups, k) for k in ("n", "psi", "beta", "lam")},
              **{f"scales_{k}": v for k, v in groups.as_dict()["scales"].items()},
              **{f"boundary_{k}": (int(v) if isinstance(v, bool) else float(v))
@@ -407,6 +422,15 @@ def map_dataset(rig: Rig, result: SweepResult, *, rpm: ArrayLike | None = None,
                "omega0": ("rpm", result.coords["omega0"], _cf("1", "the group omega0")),
                "W0": ("wob_kn", result.coords["W0"], _cf("1", "the group W0"))}
     return xr.Dataset(variables, coords=xcoords, attrs=attrs)
+
+
+def _string_text(described):
+    """A map's string in words, from the sweep's description of it."""
+    if described is None:
+        return LUMPED
+    return (f"resolved: {described['elements']} {described['mass']} elements, "
+            f"{described['modes']} modes kept, pipe inertia {described['inertia_ratio']:.4g} "
+            f"x the BHA's (docs/string.md)")
 
 
 def _drive_text(rig, drive):

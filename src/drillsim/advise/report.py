@@ -164,12 +164,23 @@ def advise(rig: Rig, *, severity_limit: float | None = None, quick: bool = False
     Returns
     -------
     Advice
+
+    Notes
+    -----
+    A rig with a ``[string]`` table is mapped on its resolved string (the main map and the
+    design maps, :func:`~drillsim.advise.operating_map`); the tuning map and the start-up
+    runs, which need a controlled top drive on the string (not composed yet,
+    ``docs/string.md``), are then skipped, and ``settings["string"]`` says so.
     """
     V.instance("rig", rig, Rig, "a drillsim.field.Rig")
     severity_limit = V.real("severity_limit", default_severity(rig, severity_limit), gt=0)
     settings = dict(QUICK if quick else FULL, severity_limit=severity_limit, quick=bool(quick),
                     starts=dict(starts))
     rpm, wob = _axes(rig, settings["resolution"])
+    if rig.string_model is not None:
+        settings["string"] = ("resolved ([string]); no tuning map or start-up runs (a top "
+                              "drive on the string is not composed)")
+        tuning = startup = False
     run = dict(starts=starts, revolutions=settings["revolutions"], executor=executor,
                workers=workers, progress=progress)
     ds = operating_map(rig, rpm=rpm, wob=wob, store=store, **run)

@@ -19,6 +19,7 @@ from ..control.top_drive import TopDrive
 from ..events import Status
 from ..model import simulate
 from ..params import Params
+from ..string.system import StringSystem
 from .classify import (AXIAL_EVENT_KINDS, AXIAL_REGIMES, TORSIONAL_REGIMES, classify_axial,
                        classify_torsional, rms_ratio)
 
@@ -62,7 +63,8 @@ FIELDS = {
     "max_dphi": ("f8", NAN, "largest phi' over the window"),
     "min_surface_torque": ("f8", NAN, "with a controlled top drive: the least surface torque "
                                       "C (Theta_top - Theta_bit) over the window, in units of C "
-                                      "(docs/control.md); NaN with the paper's drive"),
+                                      "(docs/control.md); on a string, its top's torque "
+                                      "(docs/string.md); NaN with the paper's drive"),
     "max_surface_torque": ("f8", NAN, "with a controlled top drive: the largest surface torque "
                                       "over the window; NaN with the paper's drive"),
     "error_estimate": ("f8", NAN, "with a tolerance: the largest relative error estimate of the "
@@ -142,7 +144,8 @@ def _combine(summaries, angles):
 
 def run_cell(params: Params, dt: float | None, revolutions: float, transient: float,
              dphi0: float | None = None, tol: float | None = None,
-             top_drive: TopDrive | None = None, start: dict | None = None) -> dict:
+             top_drive: TopDrive | None = None, start: dict | None = None,
+             string: StringSystem | None = None) -> dict:
     """Simulate and classify one cell.
 
     Parameters
@@ -168,6 +171,9 @@ def run_cell(params: Params, dt: float | None, revolutions: float, transient: fl
     start : dict, optional
         A start other than a kick: :func:`drillsim.simulate`'s ``state0``, ``history``
         and ``top_state0`` for the first segment (``dphi0`` is then ignored).
+    string : drillsim.string.StringSystem, optional
+        The string above the bit (:func:`drillsim.simulate`'s ``string=``, the stiff top);
+        the record then holds its surface torque's extremes over the window.
 
     Returns
     -------
@@ -200,7 +206,7 @@ def run_cell(params: Params, dt: float | None, revolutions: float, transient: fl
     estimates = []
     for revs in segments:
         run = (simulate(params, dt=dt, tol=tol, revolutions=revs, record_every=0, dphi0=dphi0,
-                        top_drive=top_drive, **(start or {}))
+                        top_drive=top_drive, string=string, **(start or {}))
                if run is None
                else run.continue_to(revolutions=revs, record_every=0))
         dt = run.dt

@@ -31,6 +31,7 @@ from ..control.top_drive import TopDrive
 from ..driver import check_first_attempt, step_value, tolerance_steps
 from ..integrator import DEFAULT_TIME_LIMIT, check_duration, run_span
 from ..params import Params
+from ..string.maps import describe_string, sweep_string
 from .cell import (FIELDS, MAP_STRETCHED_STEP, empty_columns, failed_record, finish_columns,
                    map_dt, run_cell)
 from .classify import RMS_TOLERANCE
@@ -153,18 +154,21 @@ def _exit_with_driver(alive):
     threading.Thread(target=watch, name="drillsim-sweep-driver-watch", daemon=True).start()
 
 
-def _run_chunk(cells, revolutions, transient, tol=None):
+def _run_chunk(cells, revolutions, transient, tol=None, string=None):
     """Worker entry point: simulate the cells ``[(params dict, dt, dphi0, top drive), ...]``
     of one chunk.
 
     With ``tol`` the cells' ``dt`` are None and each cell chooses its step.  A cell's top
-    drive is the dict of :func:`~drillsim.sweeps.grid.describe_top_drive`, or None.
+    drive is the dict of :func:`~drillsim.sweeps.grid.describe_top_drive`, or None;
+    ``string`` the :class:`~drillsim.string.system.StringSystem` of every cell, or None.
 
     A cell that raises is recorded as ``failed`` with the exception's text, and the
     chunk goes on with the next cell (on every executor: this runs in the worker).
     """
     columns = empty_columns(len(cells))
     accuracy = {} if tol is None else {"tol": tol}
+    if string is not None:
+        accuracy["string"] = string
     for i, (values, dt, dphi0, drive) in enumerate(cells):
         try:
             drive = {} if drive is None else {"top_drive": top_drive_from(drive)}
@@ -188,7 +192,7 @@ def _failed_chunk(cells, exc):
     return finish_columns(columns)
 
 
-def _cell_dts(grid, params, drives, dt, tol, revolutions, transient):
+def _cell_dts(grid, params, drives, dt, tol, revolutions, transient, string=None):
     """The step of every parameter cell, validated as :func:`~drillsim.simulate` validates
     it, before any work.
 
@@ -198,13 +202,15 @@ def _cell_dts(grid, params, drives, dt, tol, revolutions, transient):
     longest run of a drilling cell (its transient or half its window,
     :func:`~drillsim.sweeps.cell.run_cell`) passes simulate's duration guard at its
     default ``time_limit``.  With ``tol``, the step is the first one the
-    tolerance search would try.  A callable ``dt`` is called once per cell; what it
+    tolerance search would try.  On a ``string`` its RK4 stability limit
+    (:meth:`~drillsim.string.system.StringSystem.step_limit`) stands for the drive's.  A callable ``dt`` is called once per cell; what it
     raises propagates unchanged.
     """
     longest = max(transient, 0.5 * (revolutions - transient))
     out = np.empty(len(params))
     for flat, (p, drive) in enumerate(zip(params, drives)):
-        limit = math.inf if drive is None else drive.stability_limit()
+        limit = (math.inf if drive is None else drive.stability_limit()) if string is None \
+            else string.step_limit()
         if tol is not None:
             value = tolerance_steps(p, tol, initial_step, limit)[0]
         elif dt is None:
@@ -217,9 +223,10 @@ def _cell_dts(grid, params, drives, dt, tol, revolutions, transient):
         try:
             value = step_value(p, value)
             if value > limit:
-                raise ValueError(f"dt = {value!r} is beyond the stability limit of the top "
-                                 f"drive's controller: RK4 needs dt <= {limit:.6g} here "
-                                 "(docs/control.md)")
+                what = ("the top drive's controller (docs/control.md)" if string is None
+                        else "the string (its highest kept mode; docs/string.md)")
+                raise ValueError(f"dt = {value!r} is beyond the stability limit of {what}: "
+                                 f"RK4 needs dt <= {limit:.6g} here")
         except ValueError as exc:
             raise ValueError(f"{exc} ({cell})") from None
         try:
@@ -337,7 +344,7 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
           progress: bool | Callable[[SweepProgress], object] = True,
           store: str | os.PathLike | None = None, starts: dict | None = None,
           tol: float | None = None, max_cells: int = DEFAULT_MAX_CELLS,
-          top_drive: TopDrive | None = None, **axes) -> SweepResult:
+          top_drive: TopDrive | None = None, string=None, **axes) -> SweepResult:
     """Run the full model on every cell of a parameter grid and classify each cell.
 
     Parameters
@@ -410,6 +417,14 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
         is at most ``MAP_TOP_DRIVE_SHARE`` (0.5) of the drive's stability limit; a given
         ``dt`` beyond the limit is refused.  A set-point schedule ``omega_ref`` is refused
         (the cells run on revolutions).
+    string : drillsim.string.StringSystem or drillsim.string.Reduction, optional
+        The string above the bit of every cell (:func:`drillsim.simulate`'s ``string=``,
+        ``docs/string.md``; dimensionless, so the swept groups leave it unchanged).  Not
+        with a controlled ``top_drive``.  The records then hold its surface torque's
+        extremes, the result's ``attrs["string"]`` the string
+        (:func:`~drillsim.string.maps.describe_string`); the map's default step is at
+        most ``MAP_TOP_DRIVE_SHARE`` of the string's RK4 limit, a given ``dt`` beyond the
+        limit is refused.
     max_cells : int
         The largest grid accepted (default one million cells, a 1000 x 1000 map); a
         larger one is refused before its set-up (which alone needs about 1 kB of
@@ -437,6 +452,7 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
     _check_not_bootstrapping()
     max_cells = V.integer("max_cells", max_cells, ge=1)
     grid = make_grid(base_params, axes, starts, top_drive)
+    string = sweep_string(string, grid.top_drive)
     if grid.size > max_cells:
         raise ValueError(f"the grid has {grid.size:.4g} cells ({' x '.join(map(str, grid.shape))})"
                          f", more than max_cells = {max_cells:g}; its set-up alone would need "
@@ -450,11 +466,11 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
                               or not isinstance(store, (str, os.PathLike))):
         raise ValueError(f"store must be a directory path, got {store!r}")
 
-    cells, costs, param_dts = _cells(grid, run, dt)      # every cell's step validated
+    cells, costs, param_dts = _cells(grid, run, dt, string)      # every cell's step validated
     if executor is None:
         _start_pool_server()
     chunks = make_chunks(grid.size, run.chunk_size)
-    arguments = _store_arguments(grid, run, dt, param_dts)
+    arguments = _store_arguments(grid, run, dt, param_dts, string)
 
     columns = empty_columns(grid.size)
     info = {"scales": base_params.as_dict().get("scales")}
@@ -467,7 +483,7 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
         t0 = time.perf_counter()
         try:
             lost = _compute(todo, cells, run.revolutions, run.transient, run.tol, executor,
-                            workers, st, columns, reporter, chunk_cost)
+                            workers, st, columns, reporter, chunk_cost, string)
         finally:
             reporter.close()
     finally:
@@ -524,7 +540,7 @@ def _checked_executor(executor, workers):
     return executor
 
 
-def _cells(grid, run, dt):
+def _cells(grid, run, dt, string=None):
     """Every cell's work ``(params dict, dt, dphi0, top drive)``, its estimated cost, and
     the steps.
 
@@ -534,7 +550,8 @@ def _cells(grid, run, dt):
     per_point = max(1, len(grid.starts))
     params = [grid.cell_params(flat * per_point) for flat in range(n_params)]
     drives = [grid.cell_top_drive(flat * per_point) for flat in range(n_params)]
-    param_dts = _cell_dts(grid, params, drives, dt, run.tol, run.revolutions, run.transient)
+    param_dts = _cell_dts(grid, params, drives, dt, run.tol, run.revolutions, run.transient,
+                          string)
     cells, costs = [], np.empty(grid.size)
     for flat in range(grid.size):
         p, d = params[flat // per_point], float(param_dts[flat // per_point])
@@ -548,7 +565,7 @@ def _cells(grid, run, dt):
     return cells, costs, param_dts
 
 
-def _store_arguments(grid, run, dt, param_dts):
+def _store_arguments(grid, run, dt, param_dts, string=None):
     """What a store is keyed by: everything that decides the cells' records."""
     arguments = {
         "drillsim_version": __version__,
@@ -566,6 +583,8 @@ def _store_arguments(grid, run, dt, param_dts):
         arguments["starts"] = [[name, kick] for name, kick in grid.starts]
     if grid.top_drive is not None:
         arguments["top_drive"] = describe_top_drive(grid.top_drive)
+    if string is not None:
+        arguments["string"] = describe_string(string)
     return arguments
 
 
@@ -597,13 +616,15 @@ def _assemble(grid, run, columns, arguments, stats):
              "drillsim_version": __version__, "dt": arguments["dt"]["rule"]}
     if grid.top_drive is not None:
         attrs["top_drive"] = arguments["top_drive"]
+    if "string" in arguments:
+        attrs["string"] = arguments["string"]
     return SweepResult(grid.base, dims, coords,
                        {name: values.reshape(grid.shape) for name, values in columns.items()},
                        attrs=attrs, stats=stats, starts=dict(grid.starts) if grid.starts else None)
 
 
 def _compute(todo, cells, revolutions, transient, tol, executor, workers, st, columns,
-             reporter, chunk_cost):
+             reporter, chunk_cost, string=None):
     """Run the chunks ``todo`` on the executor, filling ``columns`` and the store.
 
     Returns the number of chunks whose work failed as a whole (a lost worker, an
@@ -622,7 +643,7 @@ def _compute(todo, cells, revolutions, transient, tol, executor, workers, st, co
     try:
         for c in todo:
             futures[executor.submit(_run_chunk, cells[c.start:c.stop], revolutions,
-                                    transient, tol)] = c
+                                    transient, tol, string)] = c
         for future in cf.as_completed(futures):
             c = futures.pop(future)
             try:

@@ -1,0 +1,91 @@
+"""The string of a sweep or an operating map: checked once, described in its result.
+
+A sweep on a string (``drillsim.sweep(..., string=)``) runs every cell with one
+:class:`~drillsim.string.system.StringSystem`: the string is dimensionless (inertias
+over the body's ``I``, stiffnesses over ``C``, time over ``sqrt(I/C)``,
+``docs/string.md``), so the groups the sweep varies (``n, psi, beta, lam, W0,
+omega0``) leave it unchanged, as they leave the paper's lumped spring unchanged.  An
+operating map resolves its rig's ``[string]`` table once
+(:func:`map_string`).  This module checks a sweep's ``string=``
+(:func:`sweep_string`) and describes it in plain numbers for the result's attributes
+and the store's key (:func:`describe_string`).
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from .reduction import Reduction
+from .system import StringSystem
+
+if TYPE_CHECKING:
+    from ..field.rig import Rig
+
+__all__ = ["sweep_string", "describe_string", "map_string", "LUMPED"]
+
+#: How a map or a sweep without a string names its string (the paper's lumped spring).
+LUMPED = "lumped (the paper's: one spring on the bit, no pipe inertia)"
+
+
+def sweep_string(string: StringSystem | Reduction | None,
+                 top_drive: object | None = None) -> StringSystem | None:
+    """``string=`` of a sweep as a :class:`StringSystem` (a reduction is made one), or None.
+
+    Raises
+    ------
+    ValueError
+        For anything else, and for a string with a ``top_drive`` other than the paper's
+        stiff drive (a top drive on the string is not composed, ``docs/string.md``).
+    """
+    if string is None:
+        return None
+    if not isinstance(string, (StringSystem, Reduction)):
+        raise ValueError(f"string must be a drillsim.string.StringSystem, a "
+                         f"drillsim.string.Reduction or None, got {type(string).__name__}")
+    system = string if isinstance(string, StringSystem) else StringSystem.of(string)
+    if top_drive is not None and not getattr(top_drive, "is_stiff", False):
+        raise ValueError("string= cannot be combined with a controlled top_drive= (the "
+                         "string's top is the stiff drive; a top drive on the string is not "
+                         "composed yet, docs/string.md)")
+    return system
+
+
+def describe_string(system: StringSystem) -> dict:
+    """The string of a sweep in plain numbers (JSON): its chain's elements, mass and
+    inertia ratio, the modes kept, the damping in the paper's time, the RK4 step limit and
+    the kernel's values (:meth:`StringSystem.kernel_values`, which decide the runs)."""
+    chain = system.reduction.chain
+    return {"elements": int(chain.elements), "mass": chain.mass_kind,
+            "inertia_ratio": float(chain.line.inertia_ratio), "modes": int(system.modes),
+            "mud": float(system.mud), "internal": float(system.internal),
+            "first_frequency": float(system.frequencies()[0]),
+            "step_limit": float(system.step_limit()),
+            "kernel_values": list(system.kernel_values())}
+
+
+def map_string(rig: Rig, string: StringSystem | Reduction | bool | None = None
+               ) -> StringSystem | None:
+    """The string an operating map of ``rig`` runs on.
+
+    Parameters
+    ----------
+    rig : drillsim.field.Rig
+    string : StringSystem, Reduction, bool or None
+        ``None`` (default): the rig's ``[string]`` table resolved
+        (:meth:`StringSystem.of_rig`: its ``N`` or ``"auto"``, mass and damping, up to
+        six modes), or the paper's lumped string when the rig has no such table;
+        ``False``: the lumped string whatever the rig says; ``True``: the rig's table,
+        which must then exist; a system or a reduction: that string.
+
+    Returns
+    -------
+    StringSystem or None
+        None for the lumped string.
+    """
+    if string is None:
+        return None if getattr(rig, "string_model", None) is None else StringSystem.of_rig(rig)
+    if string is True:
+        return StringSystem.of_rig(rig)
+    if string is False:
+        return None
+    return sweep_string(string)

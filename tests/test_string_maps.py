@@ -1,0 +1,140 @@
+"""Sweeps and operating maps on the string above the bit (issue 20, item 4).
+
+A map of a few cells on a string has, cell by cell, the regime and the window's figures
+of a direct ``simulate(string=)`` run; a rig's ``[string]`` table decides the string of
+its operating map, and without it the map is the lumped one as before.
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+import drillsim
+from drillsim import field, string
+from drillsim.advise import operating_map
+from drillsim.advise.operating_map import operating_sweep
+from drillsim.string.maps import LUMPED, describe_string, map_string
+from drillsim.sweeps import TORSIONAL_REGIMES, map_dt
+
+BASE = drillsim.Params.preset("fig11")
+REVOLUTIONS, TRANSIENT = 90.0, 30.0
+
+
+def damped_string(elements=8, modes=2):
+    first = string.continuum_modes(string.uniform_line(1.5), 1).rad_per_s[0]
+    line = string.uniform_line(1.5, damping=string.StringDamping.from_ratios(first,
+                                                                             internal=0.01))
+    return string.StringSystem.of(string.craig_bampton(string.chain(line, elements), modes))
+
+
+@pytest.fixture(scope="module")
+def system():
+    return damped_string()
+
+
+@pytest.fixture(scope="module")
+def string_map(system):
+    return drillsim.sweep(BASE, omega0=[2.0, 3.0, 6.0], revolutions=REVOLUTIONS,
+                          transient=TRANSIENT, workers=1, progress=False, string=system)
+
+
+def direct_window(params, system):
+    """The measured window of one direct run, in one piece (no halves: the cell's second
+    half restarts the step grid at the first's end, which moves its figures by the
+    scheme's error, about 1e-8 here)."""
+    dt = map_dt(params)
+    first = drillsim.simulate(params, dt=dt, revolutions=TRANSIENT, record_every=0,
+                              string=system)
+    return first.continue_to(revolutions=REVOLUTIONS - TRANSIENT, record_every=0)
+
+
+def test_a_map_on_a_string_has_the_regimes_of_direct_runs(string_map, system):
+    regimes = set()
+    for i, omega0 in enumerate(string_map.coords["omega0"]):
+        params = BASE.replace(omega0=float(omega0))
+        window = direct_window(params, system)
+        s = window.summary()
+        rec = {k: v[i] for k, v in string_map.data.items()}
+        assert rec["torsional_stick_fraction"] == pytest.approx(s["torsional_stick_fraction"],
+                                                                rel=1e-6, abs=1e-12)
+        assert rec["std_dphi"] == pytest.approx(s["std_dphi"], rel=1e-6)
+        assert rec["min_surface_torque"] == pytest.approx(s["min_surface_torque"], rel=1e-6)
+        assert rec["max_surface_torque"] == pytest.approx(s["max_surface_torque"], rel=1e-6)
+        sticks = sum(1 for _, kind in window.events if kind == "torsional_stick")
+        assert rec["torsional_sticks"] == sticks
+        regime = TORSIONAL_REGIMES[rec["torsional"]]
+        assert (regime == "stick_slip") == (sticks > 0)
+        regimes.add(str(regime))
+    assert regimes == {"stable", "stick_slip", "growing"}      # the cells differ
+
+
+def test_the_string_changes_the_map_and_is_in_its_attributes(string_map, system):
+    lumped = drillsim.sweep(BASE, omega0=[2.0, 3.0, 6.0], revolutions=REVOLUTIONS,
+                            transient=TRANSIENT, workers=1, progress=False)
+    assert np.all(np.isnan(lumped.data["min_surface_torque"]))
+    assert np.all(np.isfinite(string_map.data["min_surface_torque"]))
+    assert not np.allclose(lumped.data["std_dphi"], string_map.data["std_dphi"])
+    assert string_map.attrs["string"] == describe_string(system)
+    assert "string" not in lumped.attrs
+    assert string_map.attrs["key"] != lumped.attrs["key"]
+
+
+def test_a_sweep_on_a_string_takes_a_reduction_and_keeps_its_store_apart(tmp_path):
+    reduction = string.craig_bampton(string.chain(string.uniform_line(1.5), 4), 1)
+    kwargs = dict(omega0=[5.0], revolutions=12, transient=4, workers=1, progress=False)
+    a = drillsim.sweep(BASE, store=tmp_path / "s", string=reduction, **kwargs)
+    b = drillsim.sweep(BASE, store=tmp_path / "s", string=reduction, **kwargs)   # resumed
+    assert b.stats["cells_loaded"] == 1 and a.equals(b)
+    with pytest.raises(ValueError, match="arguments"):
+        drillsim.sweep(BASE, store=tmp_path / "s", **kwargs)      # the lumped sweep: refused
+
+
+def test_a_sweep_on_a_string_refuses_bad_input_before_any_work(system):
+    with pytest.raises(ValueError, match="string must be"):
+        drillsim.sweep(BASE, omega0=[5.0], string="16", progress=False)
+    drive = drillsim.TopDrive.pi(inertia=1.0, kp=1.0, ki=0.1)
+    with pytest.raises(ValueError, match="top_drive"):
+        drillsim.sweep(BASE, omega0=[5.0], string=system, top_drive=drive, progress=False)
+    light = string.StringSystem.of(string.craig_bampton(string.chain(string.uniform_line(0.01),
+                                                                     16), 6))
+    assert light.step_limit() < 0.04 < BASE.replace(omega0=5.0).tau_n0 / 4   # the bit allows it
+    with pytest.raises(ValueError, match="stability limit of the string"):
+        drillsim.sweep(BASE, omega0=[5.0], dt=0.04, string=light, progress=False)
+
+
+@pytest.fixture(scope="module")
+def well_b():
+    return field.load_rig("well-b-pdc-8.5in")
+
+
+def test_a_rig_map_reads_its_string_table(well_b):
+    resolved = well_b.replace(string_model=string.StringModel(elements=6,
+                                                              internal_damping=0.01))
+    assert map_string(well_b) is None and map_string(resolved, False) is None
+    system = map_string(resolved)
+    assert system.reduction.chain.elements == 6 and system.modes == 5
+    with pytest.raises(ValueError, match=r"\[string\]"):
+        map_string(well_b, True)
+    run = dict(rpm=[60.0, 120.0], wob=[60.0], starts={"near": 1e-3}, revolutions=8,
+               transient=2, workers=1, progress=False)
+    on_string = operating_sweep(resolved, **run)
+    as_before = operating_sweep(well_b, **run)
+    forced = operating_sweep(resolved, string=False, **run)
+    assert on_string.attrs["string"] == describe_string(system)
+    assert "string" not in as_before.attrs and as_before.equals(forced)
+    assert not np.allclose(on_string.data["std_dphi"], as_before.data["std_dphi"])
+    # a controlled drive maps the lumped string (a drive on the string is not composed)
+    with_drive = operating_sweep(resolved, top_drive=well_b.top_drive, **run)
+    assert "string" not in with_drive.attrs
+
+
+def test_the_operating_map_names_its_string(well_b):
+    pytest.importorskip("xarray")
+    resolved = well_b.replace(string_model=string.StringModel(elements=6))
+    run = dict(rpm=[80.0], wob=[60.0], starts={"near": 1e-3}, revolutions=6, transient=2,
+               workers=1, progress=False)
+    ds = operating_map(resolved, **run)
+    assert ds.attrs["string"].startswith("resolved: 6 lumped elements, 5 modes kept")
+    assert math.isfinite(float(ds["surface_torque_swing_kn_m"].values.ravel()[0]))
+    assert operating_map(well_b, **run).attrs["string"] == LUMPED
