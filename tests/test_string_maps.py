@@ -75,8 +75,8 @@ def test_the_string_changes_the_map_and_is_in_its_attributes(string_map, system)
     assert np.all(np.isnan(lumped.data["min_surface_torque"]))
     assert np.all(np.isfinite(string_map.data["min_surface_torque"]))
     assert not np.allclose(lumped.data["std_dphi"], string_map.data["std_dphi"])
-    assert string_map.attrs["string"] == describe_string(system)
-    assert "string" not in lumped.attrs
+    assert string_map.attrs["string_system"] == describe_string(system)
+    assert "string_system" not in lumped.attrs
     assert string_map.attrs["key"] != lumped.attrs["key"]
 
 
@@ -121,20 +121,25 @@ def test_a_rig_map_reads_its_string_table(well_b):
     on_string = operating_sweep(resolved, **run)
     as_before = operating_sweep(well_b, **run)
     forced = operating_sweep(resolved, string=False, **run)
-    assert on_string.attrs["string"] == describe_string(system)
-    assert "string" not in as_before.attrs and as_before.equals(forced)
+    assert on_string.attrs["string_system"] == describe_string(system)
+    assert "string_system" not in as_before.attrs and as_before.equals(forced)
     assert not np.allclose(on_string.data["std_dphi"], as_before.data["std_dphi"])
     # a controlled drive maps the lumped string (a drive on the string is not composed)
     with_drive = operating_sweep(resolved, top_drive=well_b.top_drive, **run)
-    assert "string" not in with_drive.attrs
+    assert "string_system" not in with_drive.attrs
 
 
-def test_the_operating_map_names_its_string(well_b):
+def test_the_operating_map_names_its_string(well_b, tmp_path):
     pytest.importorskip("xarray")
     resolved = well_b.replace(string_model=string.StringModel(elements=6))
     run = dict(rpm=[80.0], wob=[60.0], starts={"near": 1e-3}, revolutions=6, transient=2,
                workers=1, progress=False)
     ds = operating_map(resolved, **run)
-    assert ds.attrs["string"].startswith("resolved: 6 lumped elements, 5 modes kept")
+    assert ds.attrs["drill_string"].startswith("resolved: 6 lumped elements, 5 modes kept")
     assert math.isfinite(float(ds["surface_torque_swing_kn_m"].values.ravel()[0]))
-    assert operating_map(well_b, **run).attrs["string"] == LUMPED
+    import xarray as xr
+
+    ds.to_netcdf(tmp_path / "map.nc")                   # the attributes netCDF can store
+    with xr.open_dataset(tmp_path / "map.nc") as back:
+        assert back.attrs["drill_string"] == ds.attrs["drill_string"]
+    assert operating_map(well_b, **run).attrs["drill_string"] == LUMPED

@@ -324,7 +324,7 @@ def map_dataset(rig: Rig, result: SweepResult, *, rpm: ArrayLike | None = None,
         (:func:`drillsim.field.boundaries`), the sweep's settings (``sweep_top_drive``:
         the drive in groups, for a map with one) and ``top_drive``: the drive in words
         and field units (:meth:`~drillsim.field.RigTopDrive.text`; "stiff" for the
-        paper's); ``string``: the string in words (``sweep_string`` in numbers).
+        paper's); ``drill_string``: the string in words (``sweep_string_system`` in numbers).
 
     Notes
     -----
@@ -403,7 +403,7 @@ def map_dataset(rig: Rig, result: SweepResult, *, rpm: ArrayLike | None = None,
     drive = result.top_drive
     attrs = {"rig_name": rig.name, "rig_source": rig.source,
              "top_drive": _drive_text(rig, drive),
-             "string": _string_text(result.attrs.get("string")),
+             "drill_string": _string_text(result.attrs.get("string_system")),
              **{f"group_{k}": getattr(groups, k) for k in ("n", "psi", "beta", "lam")},
              **{f"scales_{k}": v for k, v in groups.as_dict()["scales"].items()},
              **{f"boundary_{k}": (int(v) if isinstance(v, bool) else float(v))

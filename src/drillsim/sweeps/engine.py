@@ -421,7 +421,7 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
         The string above the bit of every cell (:func:`drillsim.simulate`'s ``string=``,
         ``docs/string.md``; dimensionless, so the swept groups leave it unchanged).  Not
         with a controlled ``top_drive``.  The records then hold its surface torque's
-        extremes, the result's ``attrs["string"]`` the string
+        extremes, the result's ``attrs["string_system"]`` the string
         (:func:`~drillsim.string.maps.describe_string`); the map's default step is at
         most ``MAP_TOP_DRIVE_SHARE`` of the string's RK4 limit, a given ``dt`` beyond the
         limit is refused.
@@ -617,7 +617,7 @@ def _assemble(grid, run, columns, arguments, stats):
     if grid.top_drive is not None:
         attrs["top_drive"] = arguments["top_drive"]
     if "string" in arguments:
-        attrs["string"] = arguments["string"]
+        attrs["string_system"] = arguments["string"]
     return SweepResult(grid.base, dims, coords,
                        {name: values.reshape(grid.shape) for name, values in columns.items()},
                        attrs=attrs, stats=stats, starts=dict(grid.starts) if grid.starts else None)
