@@ -143,3 +143,28 @@ def test_the_operating_map_names_its_string(well_b, tmp_path):
     with xr.open_dataset(tmp_path / "map.nc") as back:
         assert back.attrs["drill_string"] == ds.attrs["drill_string"]
     assert operating_map(well_b, **run).attrs["drill_string"] == LUMPED
+
+
+def test_the_profile_along_the_string_ends_on_the_run_s_columns(system):
+    from drillsim.string.plot import plot_string
+    from drillsim.string.profile import element_stiffnesses, string_profile
+
+    run = drillsim.simulate(BASE.replace(omega0=3.0), 300.0, dt=map_dt(BASE), string=system,
+                            record_every=10)
+    times = [100.0, 250.0, 299.0]
+    p = string_profile(run, times)
+    index = [int(np.abs(run.t - tau).argmin()) for tau in times]
+    assert p.speed.shape == (3, 9) and p.torque.shape == (3, 8)
+    np.testing.assert_allclose(p.torque[:, 0], run.surface_torque[index], rtol=1e-12)
+    np.testing.assert_allclose(p.speed[:, -1], BASE.replace(omega0=3.0).omega0
+                               + run.dphi[index], rtol=1e-12)
+    assert np.all(p.speed[:, 0] == 3.0) and p.depth[0] == 0.0
+    assert np.ptp(p.torque[-1]) > 0.01          # the string is not uniformly wound
+    np.testing.assert_allclose(element_stiffnesses(system.reduction.chain.stiffness),
+                               8.0, rtol=1e-12)   # 8 equal elements of a unit line
+    fig = plot_string(run)
+    assert len(fig.axes) == 3
+    with pytest.raises(ValueError, match="times"):
+        string_profile(run, [400.0])
+    with pytest.raises(ValueError, match="on a string"):
+        string_profile(drillsim.simulate(BASE, 1.0, dt=map_dt(BASE)), [0.5])

@@ -19,7 +19,11 @@
   bit's coordinate and the string's first fixed-interface modes;
 - :mod:`~drillsim.string.settings`: :class:`StringModel`, a rig file's ``[string]`` table;
 - :mod:`~drillsim.string.system`: :class:`StringSystem`, a reduction in the paper's units
-  as the kernel's string system integrates it (``drillsim.simulate(..., string=)``).
+  as the kernel's string system integrates it (``drillsim.simulate(..., string=)``);
+- :mod:`~drillsim.string.maps`: the string of a sweep or an operating map
+  (``drillsim.sweep(..., string=)``, a rig's ``[string]`` table);
+- :mod:`~drillsim.string.profile` and :mod:`~drillsim.string.plot`: the speed and the
+  torque along the string of a run, and their drawing with the surface torque.
 
 The package does not import the kernel: it is the linear part, and gives the kernel's
 string its values as plain numbers.
