@@ -10,7 +10,10 @@ same case: the Figure 11 base to ``t_end = 600`` (about 90 stick-slip cycles of 
 lumped model) with a uniform pipe of inertia 1.5 ``I`` and the steel's damping (a ratio
 of 0.01 on the first mode), at the fixed step ``default_dt`` with ``record_every=0`` and
 at the default tolerance, best of three, interleaved, the kernels compiled beforehand.
-The reduction's size is set by the modes kept, not by the chain's ``N``.
+The reduction's size is set by the modes kept, not by the chain's ``N``; ``"auto"`` is
+the smallest ``N`` whose first frequency is within 1 % of the continuum's
+(:func:`drillsim.string.auto_elements`), with as many modes as its interior has (at most
+six), as :meth:`~drillsim.string.StringSystem.of_rig` resolves it.
 """
 
 from __future__ import annotations
@@ -35,7 +38,7 @@ T_END = 600.0
 REPEATS = 3
 CASES = (("lumped (the paper's full model)", None, None),
          ("the paper's string (N = 1, m = 0)", 1, 0), ("N = 16, m = 1", 16, 1), ("N = 16, m = 6", 16, 6), ("N = 50, m = 1", 50, 1),
-         ("N = 50, m = 6", 50, 6))
+         ("N = 50, m = 6", 50, 6), ("\"auto\" for 1 % (N, m below)", "auto", None))
 
 
 def _systems():
@@ -44,6 +47,10 @@ def _systems():
     paper = S.Line("torsional", (S.Piece(1.0, 1.0, 0.0),), 1.0)
     out = []
     for label, n, m in CASES:
+        if n == "auto":                         # the N of 1 % on the first mode, as of_rig
+            n = S.auto_elements(line, 0.01)
+            m = min(S.MAX_MODES, n - 1)
+            label = label.replace("N, m below", f"N = {n}, m = {m}")
         if n is None:
             out.append((label, None))
         else:
