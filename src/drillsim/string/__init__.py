@@ -23,7 +23,9 @@
 - :mod:`~drillsim.string.maps`: the string of a sweep or an operating map
   (``drillsim.sweep(..., string=)``, a rig's ``[string]`` table);
 - :mod:`~drillsim.string.profile` and :mod:`~drillsim.string.plot`: the speed and the
-  torque along the string of a run, and their drawing with the surface torque.
+  torque along the string of a run, and their drawing with the surface torque;
+- :mod:`~drillsim.string.linear`: the bit on the string linearised about nominal
+  drilling with its delay, the characteristic roots.
 
 The package does not import the kernel: it is the linear part, and gives the kernel's
 string its values as plain numbers.
