@@ -55,7 +55,8 @@ def periods(rig, model) -> list:
     auto_system = string.StringSystem.of_rig(rig.replace(string_model=auto))
     auto_period = 2 * np.pi / auto_system.frequencies()[0] * seconds
     return [
-        f"- lumped (the paper's): 2 pi sqrt(I/C) = {field.boundaries(rig).torsional_period_s:.4f} s",
+        f"- lumped (the paper's): 2 pi sqrt(I/C) = "
+        f"{field.boundaries(rig).torsional_period_s:.4f} s",
         f"- the continuum (pipe and the collars' twist on the BHA, top clamped): "
         + ", ".join(f"{p:.4f}" for p in continuum) + " s",
         f"- the chain of {n} {model.mass} elements: " + ", ".join(f"{p:.4f}" for p in chain)

@@ -29,7 +29,8 @@ LUMPED = "lumped (the paper's: one spring on the bit, no pipe inertia)"
 
 def sweep_string(string: StringSystem | Reduction | None,
                  top_drive: object | None = None) -> StringSystem | None:
-    """``string=`` of a sweep as a :class:`StringSystem` (a reduction is made one), or None.
+    """``string=`` of a sweep as a :class:`~drillsim.string.system.StringSystem` (a
+    reduction is made one), or None.
 
     Raises
     ------
@@ -53,7 +54,8 @@ def sweep_string(string: StringSystem | Reduction | None,
 def describe_string(system: StringSystem) -> dict:
     """The string of a sweep in plain numbers (JSON): its chain's elements, mass and
     inertia ratio, the modes kept, the damping in the paper's time, the RK4 step limit and
-    the kernel's values (:meth:`StringSystem.kernel_values`, which decide the runs)."""
+    the kernel's values (:meth:`~drillsim.string.system.StringSystem.kernel_values`,
+    which decide the runs)."""
     chain = system.reduction.chain
     return {"elements": int(chain.elements), "mass": chain.mass_kind,
             "inertia_ratio": float(chain.line.inertia_ratio), "modes": int(system.modes),
@@ -70,12 +72,13 @@ def map_string(rig: Rig, string: StringSystem | Reduction | bool | None = None
     Parameters
     ----------
     rig : drillsim.field.Rig
-    string : StringSystem, Reduction, bool or None
+    string : drillsim.string.StringSystem, drillsim.string.Reduction, bool or None
         ``None`` (default): the rig's ``[string]`` table resolved
-        (:meth:`StringSystem.of_rig`: its ``N`` or ``"auto"``, mass and damping, up to
-        six modes), or the paper's lumped string when the rig has no such table;
-        ``False``: the lumped string whatever the rig says; ``True``: the rig's table,
-        which must then exist; a system or a reduction: that string.
+        (:meth:`~drillsim.string.system.StringSystem.of_rig`: its ``N`` or ``"auto"``,
+        mass and damping, up to six modes), or the paper's lumped string when the rig
+        has no such table; ``False``: the lumped string whatever the rig says;
+        ``True``: the rig's table, which must then exist; a system or a reduction: that
+        string.
 
     Returns
     -------

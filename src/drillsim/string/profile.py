@@ -2,10 +2,11 @@
 
 From a run of ``drillsim.simulate(..., string=)`` (recorded, ``record_every >= 1``) the
 reduced coordinates ``q = (phi, eta)`` and their rates at a sample give the chain's nodal
-angles and speeds about nominal drilling (:meth:`StringSystem.along`, ``u = T q``); the
-top node, clamped, turns at ``omega0``.  Each element's torque is the paper's nominal
-torque ``T0`` less its stiffness's response to its twist, with the steel's retardation
-(``docs/string.md``, "The bit on the string"):
+angles and speeds about nominal drilling
+(:meth:`~drillsim.string.system.StringSystem.along`, ``u = T q``); the top node, clamped,
+turns at ``omega0``.  Each element's torque is the paper's nominal torque ``T0`` less
+its stiffness's response to its twist, with the steel's retardation (``docs/string.md``,
+"The bit on the string"):
 
     T_e = T0 - (k_e / C) [(u_below - u_above) + t_v (u_below' - u_above')]
 

@@ -203,8 +203,8 @@ def _cell_dts(grid, params, drives, dt, tol, revolutions, transient, string=None
     :func:`~drillsim.sweeps.cell.run_cell`) passes simulate's duration guard at its
     default ``time_limit``.  With ``tol``, the step is the first one the
     tolerance search would try.  On a ``string`` its RK4 stability limit
-    (:meth:`~drillsim.string.system.StringSystem.step_limit`) stands for the drive's.  A callable ``dt`` is called once per cell; what it
-    raises propagates unchanged.
+    (:meth:`~drillsim.string.system.StringSystem.step_limit`) stands for the drive's.
+    A callable ``dt`` is called once per cell; what it raises propagates unchanged.
     """
     longest = max(transient, 0.5 * (revolutions - transient))
     out = np.empty(len(params))
