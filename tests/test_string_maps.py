@@ -168,3 +168,36 @@ def test_the_profile_along_the_string_ends_on_the_run_s_columns(system):
         string_profile(run, [400.0])
     with pytest.raises(ValueError, match="on a string"):
         string_profile(drillsim.simulate(BASE, 1.0, dt=map_dt(BASE)), [0.5])
+
+
+def test_drillsim_simulate_runs_a_rig_on_its_string_table(tmp_path, capsys):
+    import json
+
+    from drillsim.cli import main
+
+    text = field.bundled_rig_path("well-b-pdc-8.5in").read_text()
+    rig_file = tmp_path / "well-b-string.toml"
+    rig_file.write_text(text + "\n[string]\nelements = 6\ninternal_damping = 0.005\n")
+    args = ["simulate", "--rig", str(rig_file), "--rpm", "60", "--wob", "50", "--t-end", "5",
+            "--dt", "0.005", "--json"]
+    assert main(args) == 0
+    on_string = json.loads(capsys.readouterr().out)
+    assert on_string["string"]["elements"] == 6 and on_string["string"]["modes"] == 5
+    assert main(args[:2] + [str(field.bundled_rig_path("well-b-pdc-8.5in"))] + args[3:]) == 0
+    lumped = json.loads(capsys.readouterr().out)
+    assert "string" not in lumped
+    assert on_string["summary"]["min_surface_torque"] is not None
+    assert on_string["summary"]["std_dphi"] != lumped["summary"]["std_dphi"]
+
+
+def test_advise_maps_a_rig_on_its_string_and_says_what_it_skips(well_b):
+    pytest.importorskip("xarray")
+    from drillsim.advise import advise, report_markdown
+
+    resolved = well_b.replace(string_model=string.StringModel(elements=6,
+                                                              internal_damping=0.005))
+    advice = advise(resolved, quick=True, designs=False, workers=1, progress=False)
+    assert advice.map.attrs["drill_string"].startswith("resolved: 6 lumped elements")
+    assert "not composed" in advice.settings["string"]
+    assert advice.tuning is None and advice.startup is None     # need a drive on the string
+    assert "operating map" in report_markdown(advice, image=None).lower()

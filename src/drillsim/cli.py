@@ -323,9 +323,14 @@ def _simulate(args):
         t_end, revolutions = length.get("t_end"), length.get("revolutions")
     if t_end is None and revolutions is None:
         t_end = 100.0
+    string = None
+    if rig is not None and rig.string_model is not None:       # the rig's [string] table
+        from .string.system import StringSystem
+
+        string = StringSystem.of_rig(rig)
     result = simulate(params, t_end, dt=args.dt, tol=args.tol, dphi0=args.dphi0,
                       state0=args.state0, record_every=args.record_every,
-                      revolutions=revolutions, time_limit=args.time_limit)
+                      revolutions=revolutions, time_limit=args.time_limit, string=string)
     for option, path in (("--plot", plot), ("--out", out)):
         if path is not None and result.t.size < 2:
             raise ValueError(f"{option}: nothing to {'plot' if option == '--plot' else 'write'}, "
@@ -341,6 +346,10 @@ def _simulate(args):
             document["rig"] = {"file": str(Path(args.rig).resolve()), "name": rig.name,
                                "rpm": point[0], "wob_kn": point[1]}
             document["field"] = None if field is None else field.as_dict()
+            if string is not None:
+                from .string.maps import describe_string
+
+                document["string"] = describe_string(string)
             if field is not None and args.units != "si":
                 document["field_" + args.units] = {
                     k: {"value": v, "unit": u} for k, (v, u) in field.converted(args.units).items()}
@@ -352,6 +361,9 @@ def _simulate(args):
 
             wob, unit = to_display("force", point[1], args.units, "kN")
             print(f"  rig {rig.name!r} at {point[0]:g} rpm and {wob:.6g} {unit}")
+            if string is not None:
+                print(f"  on its [string]: {string.reduction.chain.elements} elements, "
+                      f"{string.modes} modes (docs/string.md)")
         print(f"  dt = {result.dt:.6g}, {summary['steps']} steps, {summary['events']} mode "
               f"switches; {result.message}")
         est = result.error_estimate
