@@ -200,4 +200,4 @@ def test_advise_maps_a_rig_on_its_string_and_says_what_it_skips(well_b):
     assert advice.map.attrs["drill_string"].startswith("resolved: 6 lumped elements")
     assert "not composed" in advice.settings["string"]
     assert advice.tuning is None and advice.startup is None     # need a drive on the string
-    assert "operating map" in report_markdown(advice, image=None).lower()
+    assert "the maps run the string resolved: 6 lumped" in report_markdown(advice, image=None)

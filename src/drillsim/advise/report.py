@@ -478,7 +478,9 @@ def report_markdown(advice: Advice, image: str | None = IMAGE_NAME, units: str =
                                       "below 1, no torsional damping is guaranteed (section 5.3"
                                       f"; beta > 1 would need a wearflat friction coefficient "
                                       f"above {b.friction_for_beta_one:.2f})."),
-        f"- Torsional period 2 pi sqrt(I/C) = {b.torsional_period_s:.2f} s.", "",
+        f"- Torsional period 2 pi sqrt(I/C) = {b.torsional_period_s:.2f} s"
+        + (f"; the maps run the string {ds.attrs.get('drill_string')}, {s['string']}."
+           if "string" in s else "."), "",
         "## The operating map", "",
         f"![operating map]({image})", "",
         f"{ds.sizes['rpm']} x {ds.sizes['wob_kn']} points, {ds['rpm'].values[0]:.0f} to "
