@@ -201,3 +201,12 @@ def test_advise_maps_a_rig_on_its_string_and_says_what_it_skips(well_b):
     assert "not composed" in advice.settings["string"]
     assert advice.tuning is None and advice.startup is None     # need a drive on the string
     assert "the maps run the string resolved: 6 lumped" in report_markdown(advice, image=None)
+
+
+def test_a_sweep_on_a_string_is_the_same_on_a_process_pool(system):
+    kwargs = dict(omega0=[3.0, 6.0], revolutions=20, transient=5, progress=False,
+                  string=system)
+    serial = drillsim.sweep(BASE, workers=1, **kwargs)
+    pooled = drillsim.sweep(BASE, workers=2, chunk_size=1, **kwargs)
+    assert pooled.equals(serial)
+    assert "string's stability limit" in serial.attrs["dt"]

@@ -241,7 +241,7 @@ def _cell_dts(grid, params, drives, dt, tol, revolutions, transient, string=None
     return out
 
 
-def _dt_description(dt, dts, top_drive=None):
+def _dt_description(dt, dts, top_drive=None, string=None):
     import hashlib
 
     digest = hashlib.sha256(np.ascontiguousarray(dts).tobytes()).hexdigest()
@@ -249,6 +249,8 @@ def _dt_description(dt, dts, top_drive=None):
         rule = f"map default: min({MAP_STRETCHED_STEP} / sqrt(n psi), tau_n0 / 20"
         if top_drive is not None and not top_drive.is_stiff:
             rule += f", {MAP_TOP_DRIVE_SHARE:g} x the top drive's stability limit"
+        if string is not None:
+            rule += f", {MAP_TOP_DRIVE_SHARE:g} x the string's stability limit"
         rule += ")"
     elif callable(dt):
         rule = f"callable {getattr(dt, '__qualname__', repr(dt))}"
@@ -574,7 +576,7 @@ def _store_arguments(grid, run, dt, param_dts, string=None):
         "revolutions": run.revolutions,
         "transient": run.transient,
         "dt": ({"rule": f"tol = {run.tol!r}"} if run.tol is not None
-               else _dt_description(dt, param_dts, grid.top_drive)),
+               else _dt_description(dt, param_dts, grid.top_drive, string)),
         "chunk_size": run.chunk_size,
         "classification": {"rules_version": RULES_VERSION, "rms_tolerance": RMS_TOLERANCE},
         "fields": list(FIELDS),
