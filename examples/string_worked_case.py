@@ -17,7 +17,7 @@ prints, side by side with the paper's lumped string:
 
 Run::
 
-    python examples/string_worked_case.py                   # 30 x 30 maps, a few minutes
+    python examples/string_worked_case.py                   # 30 x 30 maps, about a minute
     python examples/string_worked_case.py --resolution 12   # a coarse look
 """
 
