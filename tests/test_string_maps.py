@@ -210,3 +210,12 @@ def test_a_sweep_on_a_string_is_the_same_on_a_process_pool(system):
     pooled = drillsim.sweep(BASE, workers=2, chunk_size=1, **kwargs)
     assert pooled.equals(serial)
     assert "string's stability limit" in serial.attrs["dt"]
+
+
+def test_the_paper_s_maps_pass_a_string_through(system):
+    from drillsim import maps
+
+    res = maps.fig06_data(2, revolutions=10, W0_range=(3.0, 5.0), lam_range=(2.0, 3.0),
+                          workers=1, progress=False, string=system)
+    assert res.attrs["string_system"] == describe_string(system) and res.shape == (2, 2)
+    assert np.isfinite(res.data["min_surface_torque"]).any()

@@ -82,7 +82,7 @@ def map_string(rig: Rig, string: StringSystem | Reduction | bool | None = None
 
     Returns
     -------
-    StringSystem or None
+    drillsim.string.StringSystem or None
         None for the lumped string.
     """
     if string is None:
