@@ -13,7 +13,7 @@ root of the linearisation crosses the imaginary axis:
   transients (:func:`~drillsim.string.linear.peak_growth_rate`), brought to zero in ``W0``
   by the secant method.
 
-The case (:data:`BASE`): ``n = 6``, ``psi = 20`` (so that the boundary lies at a moderate
+The case (``BASE``): ``n = 6``, ``psi = 20`` (so that the boundary lies at a moderate
 ``W0``), ``beta = 0.276``, ``lam = 2.3``, a uniform pipe of inertia 1.5 on 8 elements
 with two modes kept and the steel's damping at a ratio of 0.001 on the first mode; the
 three points are ``omega0`` = 8, 10, 12, above the axial-stability speed ``omega_s =

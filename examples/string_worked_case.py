@@ -1,13 +1,13 @@
 """The worked case revisited (docs/string.md): Well B on its resolved string and lumped.
 
 Reads the bundled rig ``well-b-pdc-8.5in`` and gives it a ``[string]`` table
-(:data:`STRING`: 16 lumped elements, the steel's damping at a ratio of 0.005 on the first
+(``STRING``: 16 lumped elements, the steel's damping at a ratio of 0.005 on the first
 torsional mode, no mud damping; ``--internal`` and ``--mud`` change the ratios), then
 prints, side by side with the paper's lumped string:
 
 - the torsional periods: the lumped ``2 pi sqrt(I/C)``, the continuum's first mode, the
   chain's and its reduction's (the one the runs integrate), and ``"auto"``'s ``N``;
-- the stick-slip at :data:`POINT` (60 RPM, 50 kN): the mean spacing of the bit's stick
+- the stick-slip at ``POINT`` (60 RPM, 50 kN): the mean spacing of the bit's stick
   entries over the run's second half, in seconds, for the lumped string and for the
   resolved one at a few damping ratios (the damping decides whether it sticks at all);
 - the operating maps (``--resolution`` points a side over the rig's ``[operating]``
@@ -34,7 +34,7 @@ from drillsim.sweeps import map_dt
 STRING = string.StringModel(elements=16, internal_damping=0.005, mud_damping=0.0)
 #: The stick-slip point of docs/drillers.md: 60 RPM, 50 kN.
 POINT = (60.0, 50.0)
-#: The damping ratios (steel, mud) of the stick-slip comparison, beside :data:`STRING`'s.
+#: The damping ratios (steel, mud) of the stick-slip comparison, beside ``STRING``'s.
 DAMPINGS = ((0.0, 0.0), (0.002, 0.0), (0.005, 0.0), (0.01, 0.0), (0.0, 0.034))
 #: Run length of the stick-slip comparison (dimensionless time, about 2000 s here).
 TAU = 3000.0
@@ -85,7 +85,7 @@ def stick_slip(params, system, tau=TAU):
 
 
 def stick_slip_table(rig, model) -> list:
-    """The stick-slip at :data:`POINT`, lumped and on the resolved string (Markdown rows)."""
+    """The stick-slip at ``POINT``, lumped and on the resolved string (Markdown rows)."""
     params = rig.params(rpm=POINT[0], wob_kn=POINT[1])
     rows = [f"At {POINT[0]:g} RPM and {POINT[1]:g} kN, {params.scales.seconds(TAU):.0f} s "
             "from the default start, the period over the second half:", "",

@@ -58,7 +58,8 @@ def linearisation(params: Params, system: StringSystem) -> tuple:
 
     Returns
     -------
-    A0, A1 : ndarray, shape (2 m + 4, 2 m + 4)
+    A0, A1 : ndarray
+        Square, of ``2 m + 4`` rows for ``m`` kept modes.
     tau : float
         The delay ``tau_n0``.
     """
