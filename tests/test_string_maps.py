@@ -219,3 +219,14 @@ def test_the_paper_s_maps_pass_a_string_through(system):
                           workers=1, progress=False, string=system)
     assert res.attrs["string_system"] == describe_string(system) and res.shape == (2, 2)
     assert np.isfinite(res.data["min_surface_torque"]).any()
+
+
+def test_the_worked_case_reproduces_the_first_mode_s_period(well_b):
+    from _examples import load_example
+
+    case = load_example("string_worked_case")
+    lines = case.periods(well_b, case.STRING)
+    assert "= 4.2069 s" in lines[0]
+    assert lines[1].endswith("5.1925, 1.4603, 0.7963 s")
+    assert "5.1938" in lines[3] and "(first +0.025 %)" in lines[3]
+    assert "N = 3, 2 modes" in lines[4]
