@@ -163,12 +163,23 @@ def advise(rig: Rig, *, severity_limit: float | None = None, quick: bool = False
     Returns
     -------
     Advice
+
+    Notes
+    -----
+    A rig with a ``[string]`` table is mapped on its resolved string (the main map and the
+    design maps, :func:`~drillsim.advise.operating_map`); the tuning map and the start-up
+    runs, which need a controlled top drive on the string (not composed yet,
+    ``docs/string.md``), are then skipped, and ``settings["string"]`` says so.
     """
     V.instance("rig", rig, Rig, "a drillsim.field.Rig")
     severity_limit = V.real("severity_limit", default_severity(rig, severity_limit), gt=0)
     settings = dict(QUICK if quick else FULL, severity_limit=severity_limit, quick=bool(quick),
                     starts=dict(starts))
     rpm, wob = _axes(rig, settings["resolution"])
+    if rig.string_model is not None:
+        settings["string"] = ("resolved ([string]); no tuning map or start-up runs (a top "
+                              "drive on the string is not composed)")
+        tuning = startup = False
     run = dict(starts=starts, revolutions=settings["revolutions"], executor=executor,
                workers=workers, progress=progress)
     ds = operating_map(rig, rpm=rpm, wob=wob, store=store, **run)
@@ -466,7 +477,9 @@ def report_markdown(advice: Advice, image: str | None = IMAGE_NAME, units: str =
                                       "below 1, no torsional damping is guaranteed (section 5.3"
                                       f"; beta > 1 would need a wearflat friction coefficient "
                                       f"above {b.friction_for_beta_one:.2f})."),
-        f"- Torsional period 2 pi sqrt(I/C) = {b.torsional_period_s:.2f} s.", "",
+        f"- Torsional period 2 pi sqrt(I/C) = {b.torsional_period_s:.2f} s"
+        + (f"; the maps run the string {ds.attrs.get('drill_string')}, {s['string']}."
+           if "string" in s else "."), "",
         "## The operating map", "",
         f"![operating map]({image})", "",
         f"{ds.sizes['rpm']} x {ds.sizes['wob_kn']} points, {ds['rpm'].values[0]:.0f} to "
