@@ -202,7 +202,7 @@ def build_gallery(out: str | os.PathLike, quick: bool = False,
         Processes that compute the entries' data (default: every usable core,
         :func:`drillsim.sweeps.default_workers`; 1 computes in this process).  With more
         than one, the kernels are compiled (or loaded) first, one class of systems per
-        process (:func:`_warm_up`), then each entry is computed in a worker whose own
+        process (a tiny run each), then each entry is computed in a worker whose own
         sweeps run in that process (``DRILLSIM_WORKERS=1``), and drawn here as it comes
         back.  The data, the pictures and the page are the same for every ``workers``;
         each entry's data is saved as soon as it is drawn, so an interrupted build
@@ -331,7 +331,7 @@ def _warm_up(kernel: str) -> float:
     return time.perf_counter() - start
 
 
-#: The classes of kernels :func:`_warm_up` compiles before a parallel build, one per worker.
+#: The classes of kernels ``_warm_up`` compiles before a parallel build, one per worker.
 WARM_UPS = ("paper", "top_drive")
 
 

@@ -93,8 +93,8 @@ class SerialExecutor(cf.Executor):
 
 
 def default_workers() -> int:
-    """The number of cores this process may use (at most ``DRILLSIM_WORKERS`` when set,
-    :func:`drillsim._cores.usable_cores`)."""
+    """The number of cores this process may use: its CPU affinity, at most the environment
+    variable ``DRILLSIM_WORKERS`` (a positive integer) where it is set."""
     return usable_cores()
 
 
