@@ -48,6 +48,7 @@ if TYPE_CHECKING:
     from collections.abc import Callable
     import xarray
     from numpy.typing import ArrayLike
+    from ..string.system import StringSystem
     from ..sweeps.engine import SweepProgress
 
 __all__ = ["DEFAULT_STARTS", "MAP_REVOLUTIONS", "DEFAULT_RESOLUTION", "MAP_VARIABLES",
@@ -172,7 +173,7 @@ def operating_sweep(rig: Rig, rpm: ArrayLike | None = None, wob: ArrayLike | Non
                     progress: bool | Callable[[SweepProgress], object] = True,
                     workers: int | None = None,
                     top_drive: TopDrive | RigTopDrive | None = None,
-                    string=None) -> SweepResult:
+                    string: StringSystem | bool | None = None) -> SweepResult:
     """The dimensionless sweep behind :func:`operating_map` (same arguments).
 
     Returns
@@ -213,7 +214,7 @@ def operating_map(rig: Rig, rpm: ArrayLike | None = None, wob: ArrayLike | None 
                   progress: bool | Callable[[SweepProgress], object] = True,
                   workers: int | None = None,
                   top_drive: TopDrive | RigTopDrive | None = None,
-                  string=None) -> xarray.Dataset:
+                  string: StringSystem | bool | None = None) -> xarray.Dataset:
     """The operating map of a rig over surface RPM and weight on bit (needs xarray).
 
     Parameters

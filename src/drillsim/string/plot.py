@@ -15,11 +15,14 @@ from .profile import string_profile
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
+    from numpy.typing import ArrayLike
+    from ..result import SimulationResult
 
 __all__ = ["plot_string"]
 
 
-def plot_string(result, times=None, *, fig: Figure | None = None) -> Figure:
+def plot_string(result: SimulationResult, times: ArrayLike | None = None, *,
+                fig: Figure | None = None) -> Figure:
     """Draw the speed and the torque along the string and the surface torque of a run.
 
     Parameters

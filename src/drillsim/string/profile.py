@@ -17,10 +17,15 @@ so that the top element's torque is the run's ``surface_torque``, in the paper's
 from __future__ import annotations
 
 import dataclasses
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from .. import _validation as V
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
+    from ..result import SimulationResult
 
 __all__ = ["StringProfile", "string_profile", "element_stiffnesses"]
 
@@ -62,7 +67,7 @@ def element_stiffnesses(stiffness: np.ndarray) -> np.ndarray:
     return np.concatenate([[top], below])
 
 
-def string_profile(result, times) -> StringProfile:
+def string_profile(result: SimulationResult, times: ArrayLike) -> StringProfile:
     """The string's speed and torque at the recorded samples nearest to ``times``.
 
     Parameters

@@ -32,6 +32,8 @@ from ..driver import check_first_attempt, step_value, tolerance_steps
 from ..integrator import DEFAULT_TIME_LIMIT, check_duration, run_span
 from ..params import Params
 from ..string.maps import describe_string, sweep_string
+from ..string.reduction import Reduction
+from ..string.system import StringSystem
 from .cell import (FIELDS, MAP_STRETCHED_STEP, empty_columns, failed_record, finish_columns,
                    map_dt, run_cell)
 from ..classify import RMS_TOLERANCE
@@ -346,7 +348,8 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
           progress: bool | Callable[[SweepProgress], object] = True,
           store: str | os.PathLike | None = None, starts: dict | None = None,
           tol: float | None = None, max_cells: int = DEFAULT_MAX_CELLS,
-          top_drive: TopDrive | None = None, string=None, **axes) -> SweepResult:
+          top_drive: TopDrive | None = None,
+          string: StringSystem | Reduction | None = None, **axes) -> SweepResult:
     """Run the full model on every cell of a parameter grid and classify each cell.
 
     Parameters
