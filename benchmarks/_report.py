@@ -31,7 +31,7 @@ import sys
 import time
 
 __all__ = ["REPO", "DOC", "machine_info", "machine_markdown", "stamp", "replace_section",
-           "best_of", "run_python", "c_compiler", "section_main"]
+           "best_of", "run_python", "c_compiler", "section_main", "page_section_main"]
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 DOC = os.path.join(REPO, "docs", "performance.md")
@@ -204,6 +204,23 @@ def section_main(doc: str, name: str, body, argv=None, options=()) -> int:
         print(text)
     else:
         print(f"wrote {replace_section(name, text, info)}")
+    return 0
+
+
+def page_section_main(doc: str, name: str, body, path: str, argv=None) -> int:
+    """The command line of a script that writes the section ``name`` of the docs page
+    ``path`` (not performance.md: no machine block): ``body()`` makes its text;
+    ``--no-write`` prints it only.  Returns the exit status."""
+    import argparse
+
+    parser = argparse.ArgumentParser(description=doc.strip().splitlines()[0])
+    parser.add_argument("--no-write", action="store_true")
+    args = parser.parse_args(argv)
+    text = body()
+    if args.no_write:
+        print(text)
+    else:
+        print(f"wrote {replace_section(name, text, path=path)}")
     return 0
 
 

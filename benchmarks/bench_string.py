@@ -18,7 +18,6 @@ six), as :meth:`~drillsim.string.StringSystem.of_rig` resolves it.
 
 from __future__ import annotations
 
-import argparse
 import os
 import sys
 import time
@@ -103,17 +102,5 @@ def body() -> str:
         "\n".join(rows)])
 
 
-def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.strip().splitlines()[0])
-    parser.add_argument("--no-write", action="store_true")
-    args = parser.parse_args(argv)
-    text = body()
-    if args.no_write:
-        print(text)
-    else:
-        print(f"wrote {R.replace_section(SECTION, text, path=DOC)}")
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(R.page_section_main(__doc__, SECTION, body, DOC))

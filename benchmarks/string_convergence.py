@@ -15,7 +15,6 @@ accuracy.  Accuracy only, no timing: the numbers do not depend on the machine.
 
 from __future__ import annotations
 
-import argparse
 import math
 import os
 import sys
@@ -90,17 +89,5 @@ def body() -> str:
     return "\n".join(out)
 
 
-def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.strip().splitlines()[0])
-    parser.add_argument("--no-write", action="store_true")
-    args = parser.parse_args(argv)
-    text = body()
-    if args.no_write:
-        print(text)
-    else:
-        print(f"wrote {R.replace_section(SECTION, text, path=DOC)}")
-    return 0
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(R.page_section_main(__doc__, SECTION, body, DOC))

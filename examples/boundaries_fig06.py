@@ -104,10 +104,7 @@ def draw_fig21(result, curve):
 
 def report(curve, result):
     """Print the curve's cost, its agreement with the map and its points."""
-    a = curve.agreement(result)
-    print(f"{curve.boundary} along {curve.x_name}: {curve.runs.sum()} runs in "
-          f"{curve.seconds:.1f} s; {100 * a['agree']:.1f} % of {a['cells']} cells on the map's "
-          f"side ({len(a['disagree'])} not: {a['disagree']})")
+    print(f"{curve.boundary} along {curve.x_name}: {curve.agreement_text(result)}")
     for row in zip(curve.x, curve.lower, curve.upper, curve.above, curve.status, curve.runs):
         print(f"  {curve.x_name} = {row[0]:.4g}: {curve.y_name} in ({row[1]:.6f}, "
               f"{row[2]:.6f}] {row[3]} {row[4]} {row[5]}")

@@ -49,11 +49,8 @@ def draw(result, curves):
 
 def report(psi, curve, panel):
     """Print the curve's cost, its agreement with the panel, and its points."""
-    a = curve.agreement(panel)
     omega_s = panel.base.omega_s
-    print(f"psi = {psi:g} (omega_s = {omega_s:.3f}): {curve.runs.sum()} runs in "
-          f"{curve.seconds:.1f} s; {100 * a['agree']:.1f} % of {a['cells']} cells on the map's "
-          f"side ({len(a['disagree'])} not: {a['disagree']})")
+    print(f"psi = {psi:g} (omega_s = {omega_s:.3f}): {curve.agreement_text(panel)}")
     for x, lo, hi, status, runs in zip(curve.x, curve.lower, curve.upper, curve.status,
                                        curve.runs):
         ratio = "" if status != "found" else f"  W0/lam = {0.5 * (lo + hi) / panel.base.lam:.4f}"

@@ -146,6 +146,8 @@ def test_agreement_counts_cells_on_the_same_side():
     assert a["cells"] == 11 and a["failed"] == 1 and a["outside"] == 0
     assert a["disagree"] == [(2.0, 4.4, True)]
     assert a["agree"] == pytest.approx(10 / 11)
+    assert curve.agreement_text(result).endswith(
+        "90.9 % of 11 cells on the map's side (1 not: [(2.0, 4.4, True)])")
     narrow = dataclasses.replace(curve, y_range=(4.1, 8.0))
     assert narrow.agreement(result)["outside"] == 3
     falling = dataclasses.replace(curve, yes_above=False)

@@ -226,6 +226,14 @@ class BoundaryCurve:
         return {"cells": cells, "agree": share, "disagree": disagree, "failed": failed,
                 "outside": outside}
 
+    def agreement_text(self, result: SweepResult) -> str:
+        """One line: the curve's runs and wall time, and its :meth:`agreement` with
+        ``result`` (the share of cells on the map's side, and the cells that are not)."""
+        a = self.agreement(result)
+        return (f"{int(self.runs.sum())} runs in {self.seconds:.1f} s; {100 * a['agree']:.1f} % "
+                f"of {a['cells']} cells on the map's side ({len(a['disagree'])} not: "
+                f"{a['disagree']})")
+
     def _index(self, x):
         hits = np.flatnonzero(np.isclose(self.x, x, rtol=0.0, atol=1e-9 * max(1.0, abs(x))))
         if hits.size == 0:
