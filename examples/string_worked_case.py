@@ -10,6 +10,9 @@ prints, side by side with the paper's lumped string:
 - the stick-slip at ``POINT`` (60 RPM, 50 kN): the mean spacing of the bit's stick
   entries over the run's second half, in seconds, for the lumped string and for the
   resolved one at a few damping ratios (the damping decides whether it sticks at all);
+- the convergence in ``N`` of that stick-slip's summary values (period, speed swing,
+  torsional stick fraction) with ``STRING``'s damping, and the least ``N`` within 1 % of
+  the finest string's on all three (``--no-convergence`` skips it);
 - the operating maps (``--resolution`` points a side over the rig's ``[operating]``
   ranges, from the two default starts, on ``--workers`` processes): the regimes per start,
   the safe share and the recommendation (:func:`drillsim.advise.recommend`, what
@@ -38,6 +41,8 @@ POINT = (60.0, 50.0)
 DAMPINGS = ((0.0, 0.0), (0.002, 0.0), (0.005, 0.0), (0.01, 0.0), (0.0, 0.034))
 #: Run length of the stick-slip comparison (dimensionless time, about 2000 s here).
 TAU = 3000.0
+#: The numbers of elements of the convergence study (the last is the reference).
+ELEMENTS = (2, 3, 4, 6, 8, 12, 16, 24, 32, 48)
 
 
 def periods(rig, model) -> list:
@@ -70,8 +75,9 @@ def periods(rig, model) -> list:
 
 
 def stick_slip(params, system, tau=TAU):
-    """``(sticks, first stick in s, mean period in s, its spread in s, speed swing)`` of one run
-    from the default start, the period over the run's second half."""
+    """``(sticks, first stick in s, mean period in s, its spread in s, speed swing, torsional
+    stick fraction)`` of one run from the default start, the period over the run's second
+    half."""
     run = drillsim.simulate(params, tau, dt=map_dt(params), record_every=0, string=system)
     s = params.scales.seconds(1.0)
     sticks = np.array([t for t, kind in run.events if kind == "torsional_stick"])
@@ -81,7 +87,8 @@ def stick_slip(params, system, tau=TAU):
     swing = (summary["max_dphi"] - summary["min_dphi"]) / (2.0 * params.omega0)
     return (len(sticks), sticks[0] * s if len(sticks) else float("nan"),
             spacing.mean() * s if len(spacing) > 1 else float("nan"),
-            spacing.std() * s if len(spacing) > 1 else float("nan"), swing)
+            spacing.std() * s if len(spacing) > 1 else float("nan"), swing,
+            summary["torsional_stick_fraction"])
 
 
 def stick_slip_table(rig, model) -> list:
@@ -99,10 +106,49 @@ def stick_slip_table(rig, model) -> list:
         cases.append((f"N = {model.element_count(rig)}", string.StringSystem.of_rig(
             rig.replace(string_model=m)), f"{internal:g}", f"{mud:g}"))
     for name, system, internal, mud in cases:
-        count, first, period, spread, swing = stick_slip(params, system)
+        count, first, period, spread, swing, _ = stick_slip(params, system)
         rows.append(f"| {name} | {internal} | {mud} | {count} | {first:.1f} | {period:.4f} | "
                     f"{spread:.4f} | {swing:.2f} |")
     return rows
+
+
+def convergence_table(rig, model) -> list:
+    """The stick-slip's summary values at ``POINT`` against ``N`` (Markdown rows), each
+    relative to the finest string's, and the least ``N`` within 1 % on all three."""
+    params = rig.params(rpm=POINT[0], wob_kn=POINT[1])
+    rows = []
+    for n in ELEMENTS:
+        m = string.StringModel(elements=n, mass=model.mass,
+                               internal_damping=model.internal_damping,
+                               mud_damping=model.mud_damping)
+        system = string.StringSystem.of_rig(rig.replace(string_model=m))
+        _, _, period, _, swing, fraction = stick_slip(params, system)
+        rows.append((n, system.modes, period, swing, fraction))
+    ref = np.array(rows[-1][2:])
+    out = [f"Convergence in N at {POINT[0]:g} RPM and {POINT[1]:g} kN (steel's ratio "
+           f"{model.internal_damping:g}, mud's {model.mud_damping:g}), each value against "
+           f"N = {ELEMENTS[-1]}'s:", "",
+           "| N | modes | period (s) | speed swing | torsional stick fraction | largest "
+           "difference |", "| --- | --- | --- | --- | --- | --- |"]
+    for n, modes, *values in rows:
+        worst = float(np.max(np.abs(np.array(values) / ref - 1.0)))
+        out.append(f"| {n} | {modes} | {values[0]:.4f} | {values[1]:.4f} | {values[2]:.4f} | "
+                   f"{100 * worst:.2f} % |")
+    out.append("")
+    for k, name in enumerate(("period", "speed swing", "torsional stick fraction")):
+        off = [abs(row[2 + k] / ref[k] - 1.0) > 0.01 for row in rows]
+        least = next((n for i, (n, *_) in enumerate(rows) if not any(off[i:])), None)
+        out.append(f"- {name}: within 1 % from N = {least} on")
+    other = stick_slip(params, string.StringSystem.of_rig(rig.replace(
+        string_model=string.StringModel(elements=ELEMENTS[-1], mass=model.mass,
+                                        internal_damping=model.internal_damping,
+                                        mud_damping=model.mud_damping))), tau=1.5 * TAU)
+    out.append(f"- the reference run 1.5 times as long: period {other[2]:.4f} s, swing "
+               f"{other[4]:.4f}, stick fraction {other[5]:.4f} ("
+               + ", ".join(f"{100 * (a / b - 1):+.2f} %" for a, b in
+                           zip((other[2], other[4], other[5]), ref)) + "): how far the "
+               "window's own statistics move")
+    return out
 
 
 def map_lines(name, rig, ds, seconds) -> list:
@@ -158,12 +204,16 @@ def main(argv=None):
     parser.add_argument("--mud", type=float, default=STRING.mud_damping,
                         help="the mud's damping ratio on the first mode")
     parser.add_argument("--no-maps", action="store_true", help="skip the operating maps")
+    parser.add_argument("--no-convergence", action="store_true",
+                        help="skip the convergence in N")
     args = parser.parse_args(argv)
     rig = field.load_rig("well-b-pdc-8.5in")
     model = string.StringModel(elements=STRING.elements, mass=STRING.mass,
                                internal_damping=args.internal, mud_damping=args.mud)
     print("\n".join(periods(rig, model)), end="\n\n")
     print("\n".join(stick_slip_table(rig, model)), end="\n\n")
+    if not args.no_convergence:
+        print("\n".join(convergence_table(rig, model)), end="\n\n")
     if not args.no_maps:
         print("\n".join(maps(rig, model, args.resolution, args.workers)))
     return 0
