@@ -11,9 +11,9 @@ lumped model) with a uniform pipe of inertia 1.5 ``I`` and the steel's damping (
 of 0.01 on the first mode), at the fixed step ``default_dt`` with ``record_every=0`` and
 at the default tolerance, best of three, interleaved, the kernels compiled beforehand.
 The reduction's size is set by the modes kept, not by the chain's ``N``; ``"auto"`` is
-the smallest ``N`` whose first frequency is within 1 % of the continuum's
-(:func:`drillsim.string.auto_elements`), with as many modes as its interior has (at most
-six), as :meth:`~drillsim.string.StringSystem.of_rig` resolves it.
+the smallest ``N`` whose first ``StringModel.modes`` frequencies (three) are within 1 % of
+the continuum's (:func:`drillsim.string.auto_elements`), with as many modes as its
+interior has (at most six), as :meth:`~drillsim.string.StringSystem.of_rig` resolves it.
 """
 
 from __future__ import annotations
@@ -46,8 +46,8 @@ def _systems():
     paper = S.Line("torsional", (S.Piece(1.0, 1.0, 0.0),), 1.0)
     out = []
     for label, n, m in CASES:
-        if n == "auto":                         # the N of 1 % on the first mode, as of_rig
-            n = S.auto_elements(line, 0.01)
+        if n == "auto":                         # the N of 1 % on "auto"'s modes, as of_rig
+            n = S.auto_elements(line, 0.01, S.StringModel().modes)
             m = min(S.MAX_MODES, n - 1)
             label = label.replace("N, m below", f"N = {n}, m = {m}")
         if n is None:

@@ -69,7 +69,8 @@ def periods(rig, model) -> list:
         f"- its reduction ({system.modes} fixed-interface modes, as the runs integrate it): "
         + ", ".join(f"{p:.4f}" for p in reduced)
         + f" s (first {100 * (reduced[0] / continuum[0] - 1):+.3f} %)",
-        f"- \"auto\" for 1 % on the first mode: N = {n_auto}, {auto_system.modes} modes, first "
+        f"- \"auto\" for 1 % on the first {auto.modes} modes: N = {n_auto}, "
+        f"{auto_system.modes} modes kept, first "
         f"period {auto_period:.4f} s ({100 * (auto_period / continuum[0] - 1):+.3f} %)",
     ]
 

@@ -229,4 +229,4 @@ def test_the_worked_case_reproduces_the_first_mode_s_period(well_b):
     assert "= 4.2069 s" in lines[0]
     assert lines[1].endswith("5.1925, 1.4603, 0.7963 s")
     assert "5.1938" in lines[3] and "(first +0.025 %)" in lines[3]
-    assert "N = 3, 2 modes" in lines[4]
+    assert "N = 15, 6 modes kept" in lines[4]

@@ -19,21 +19,22 @@ def test_no_table_is_todays_lumped_string():
 def test_the_table_is_read():
     rig = _rig('elements = 16\ninternal_damping = 0.005\nmud_damping = 0.03\n'
                'mass = "consistent"')
-    assert rig.string_model == S.StringModel(16, 0.01, 1, 0.005, 0.03, "consistent")
+    assert rig.string_model == S.StringModel(16, 0.01, 3, 0.005, 0.03, "consistent")
     assert rig.string_model.element_count(rig) == 16
 
 
 def test_auto_chooses_the_smallest_n_for_its_accuracy():
-    rig = _rig('elements = "auto"\naccuracy = 0.001')
+    rig = _rig('elements = "auto"\naccuracy = 0.001\nmodes = 1')
     assert rig.string_model.element_count(rig) == 9
-    assert _rig("").string_model.element_count(rig) == 3             # the default: 1 %
+    assert _rig("").string_model.element_count(rig) == 15    # the default: 1 % on 3 modes
+    assert _rig('modes = 1').string_model.element_count(rig) == 3
 
 
 def test_auto_for_several_modes_and_for_the_axial_motion():
     rig = _rig('elements = "auto"\nmodes = 3')
     assert rig.string_model.element_count(rig) == 15
     assert rig.string_model.element_count(rig, "axial") == 18
-    assert _rig('elements = "auto"').string_model.element_count(rig, "axial") == 6
+    assert _rig('elements = "auto"\nmodes = 1').string_model.element_count(rig, "axial") == 6
 
 
 def test_the_rigs_top_drive_is_the_top_of_its_line():

@@ -5,7 +5,7 @@
     [string]                                    # optional
     elements = 16                               # or "auto" (the smallest N for `accuracy`)
     accuracy = 0.01                             # "auto" only: the relative error of
-    modes = 1                                   # the first `modes` frequencies
+    modes = 3                                   # the first `modes` frequencies
     internal_damping = 0.005                    # damping ratio of the first torsional mode
     mud_damping = 0.03                          # from the steel, and from the mud
     mass = "lumped"                             # or "consistent"
@@ -51,7 +51,10 @@ class StringModel:
         For ``"auto"``: the relative error of the first ``modes`` frequencies of the
         continuum, ``1e-4`` to ``0.1``.
     modes : int
-        For ``"auto"``: how many modes must meet ``accuracy``, 1 to 10.
+        For ``"auto"``: how many modes must meet ``accuracy``, 1 to 10 (default 3: a
+        string whose first mode alone is right can stick in the wrong cycles; on Well B
+        the ``N = 3`` of the first mode at 1 % misses two sticks in three, docs/string.md,
+        "The ``N`` for 1 % on the rig").
     internal_damping, mud_damping : float
         Damping ratios of the first torsional mode, ``0`` to ``0.5``.
     mass : str
@@ -60,7 +63,7 @@ class StringModel:
 
     elements: int | str = "auto"
     accuracy: float = 0.01
-    modes: int = 1
+    modes: int = 3
     internal_damping: float = 0.0
     mud_damping: float = 0.0
     mass: str = "lumped"
