@@ -90,3 +90,13 @@ def test_an_entry_added_at_run_time_fails_clearly_in_a_worker(tmp_path, monkeypa
     assert "computed with workers=1 only" in (tmp_path / "two" / "index.html").read_text()
     assert build_gallery(tmp_path / "one", only=["test-one", "test-two"], log=None, docs="",
                          workers=1) == 0
+
+
+def test_a_bad_drillsim_workers_stops_a_sweep_before_its_store(tmp_path, monkeypatch):
+    import drillsim
+
+    monkeypatch.setenv(ENVIRONMENT_VARIABLE, "0")
+    with pytest.raises(ValueError, match=ENVIRONMENT_VARIABLE):
+        drillsim.sweep(drillsim.Params.preset("fig11"), omega0=[3.0, 4.0], revolutions=5,
+                       progress=False, store=tmp_path / "store")
+    assert not (tmp_path / "store").exists()

@@ -230,3 +230,32 @@ def test_the_worked_case_reproduces_the_first_mode_s_period(well_b):
     assert lines[1].endswith("5.1925, 1.4603, 0.7963 s")
     assert "5.1938" in lines[3] and "(first +0.025 %)" in lines[3]
     assert "N = 15, 6 modes kept" in lines[4]
+
+
+def test_a_rig_s_run_in_python_is_on_its_string_and_in_field_units(well_b):
+    """field.simulate of a rig with [string] runs on the string, as the command line does,
+    and its summary is in field units (ROP, severity) like the lumped run's."""
+    resolved = well_b.replace(string_model=string.StringModel(6, internal_damping=0.005))
+    run = field.simulate(resolved, "30 s", rpm=60, wob=50, dt=0.005)
+    lumped = field.simulate(resolved, "30 s", rpm=60, wob=50, dt=0.005, string=None)
+    assert run.model == drillsim.Model.STRING and lumped.model == drillsim.Model.FULL
+    on_string, on_lumped = run.to_physical().summary, lumped.to_physical().summary
+    assert on_string is not None and on_lumped is not None
+    assert on_string.rop_m_per_h > 0 and on_string.duration_s == pytest.approx(30.0)
+    assert on_string.severity != on_lumped.severity
+    assert run.summary()["std_dphi"] == pytest.approx(
+        drillsim.simulate(run.params, run.t_final, dt=0.005,
+                          string=string.StringSystem.of_rig(resolved)).summary()["std_dphi"],
+        rel=1e-12)
+
+
+def test_a_string_takes_the_paper_s_stiff_drive(system):
+    stiff = drillsim.simulate(BASE, 20.0, dt=0.002, string=system,
+                              top_drive=drillsim.TopDrive.stiff())
+    plain = drillsim.simulate(BASE, 20.0, dt=0.002, string=system)
+    assert stiff.summary()["std_dphi"] == plain.summary()["std_dphi"]
+    result = drillsim.sweep(BASE, omega0=[3.0], revolutions=20, transient=5, workers=1,
+                            progress=False, string=system, top_drive=drillsim.TopDrive.stiff())
+    assert result.failures() == []
+    with pytest.raises(ValueError, match="controlled top_drive"):
+        drillsim.simulate(BASE, 20.0, string=system, top_drive=drillsim.TopDrive.pi(1, 10, 10))

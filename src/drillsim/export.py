@@ -649,7 +649,7 @@ def to_physical(result: SimulationResult, start: float | None = None) -> Physica
     require_scales(result)
     arrays = _physical_arrays(result)
     summary = None
-    if result.model == Model.FULL:
+    if result.model in (Model.FULL, Model.STRING):      # the bit's law, on either string
         if start is not None or result.status == Status.NOT_DRILLING:
             summary = result_in_field_units(result, 0.0 if start is None else start)
         else:

@@ -332,9 +332,9 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
     if rotation is not None and delay is not None:
         raise ValueError("give at most one of rotation= and delay=")
     if string is not None and (rotation is not None or delay is not None
-                               or top_drive is not None):
-        raise ValueError("string= cannot be combined with rotation=, delay= or top_drive= "
-                         "(the string's top is the stiff drive)")
+                               or (top_drive is not None and not top_drive.is_stiff)):
+        raise ValueError("string= cannot be combined with rotation=, delay= or a controlled "
+                         "top_drive= (the string's top is the paper's stiff drive)")
     state = initial_state(params, dphi0, state0)
     if t_eval is not None:
         t_eval = dense.t_eval_values(t_eval, args.t_end, args.record_every)

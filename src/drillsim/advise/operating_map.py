@@ -81,10 +81,11 @@ MAP_VARIABLES = {
     "mse_mpa": ("MPa", "mechanical specific energy W/A + <T Omega>/(A v) (Teale 1965)"),
     "bit_speed_rpm": ("rpm", "the bit's mean rotary speed over the window"),
     "max_bit_speed_rpm": ("rpm", "the bit's peak rotary speed over the window"),
-    "surface_torque_swing_kn_m": ("kN m", "with a controlled top drive: the swing max - min of "
-                                          "the surface torque over the window, what the rig "
-                                          "floor reads (NaN with the paper's stiff drive, whose "
-                                          "top is not modelled)"),
+    "surface_torque_swing_kn_m": ("kN m", "with a controlled top drive or on a resolved "
+                                          "string: the swing max - min of the surface torque "
+                                          "over the window, what the rig floor reads (NaN on "
+                                          "the paper's lumped string under its stiff drive, "
+                                          "whose top is not modelled)"),
     "limit_exceeded": ("", "the first of the rig's [limits] the point exceeds (a field of "
                            "drillsim.field.Limits; empty: within every limit, or none given)"),
     "depth_of_cut_mm": ("mm", "depth drilled per bit revolution"),

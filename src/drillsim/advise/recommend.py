@@ -67,7 +67,8 @@ class OperatingPoint(Display):
         "mse_mpa": Quantity("MPa", "mechanical specific energy"),
         "mean_torque_kn_m": Quantity("kN m", "mean torque on bit"),
         "surface_torque_swing_kn_m": Quantity("kN m", "swing of the surface torque with a "
-                                                      "controlled top drive (NaN: stiff)"),
+                                                      "controlled top drive or on a resolved "
+                                                      "string (NaN: the paper's lumped, stiff)"),
     }
 
     def as_dict(self) -> dict:

@@ -16,6 +16,7 @@ from typing import TYPE_CHECKING
 
 from ..params import Params
 from .. import units as U
+from ..string.system import StringSystem
 from .rig import Rig
 
 if TYPE_CHECKING:
@@ -103,7 +104,11 @@ def simulate(point: Rig | Params, duration: str, *, rpm: float | str | None = No
         ``"120 rev/min"``) and the weight on bit (a number in kN, or ``"20 klbf"``).
     **kwargs
         Passed to :func:`drillsim.simulate` (``dt``, ``tol``, ``dphi0``, ...), but not
-        ``t_end`` or ``revolutions``, which the duration sets.
+        ``t_end`` or ``revolutions``, which the duration sets.  A rig with a ``[string]``
+        table runs on its resolved string (``string=`` its
+        :meth:`StringSystem.of_rig <drillsim.string.StringSystem.of_rig>`, as ``drillsim
+        simulate --rig`` does) unless ``string`` is given (``string=None``: the paper's
+        lumped string).
 
     Returns
     -------
@@ -133,6 +138,8 @@ def simulate(point: Rig | Params, duration: str, *, rpm: float | str | None = No
                              "wob=\"20 klbf\")")
         params = point.params(rpm=operating_value("rpm", rpm, "rotary_speed", "rpm"),
                               wob_kn=operating_value("wob", wob, "force", "kN"))
+        if point.string_model is not None and "string" not in kwargs:
+            kwargs["string"] = StringSystem.of_rig(point)
     elif isinstance(point, Params):
         if rpm is not None or wob is not None:
             raise ValueError("rpm and wob are for a rig; these groups have their operating "

@@ -542,6 +542,8 @@ def _checked_executor(executor, workers):
             raise ValueError("give at most one of executor= and workers=")
         if workers == 1:
             executor = SerialExecutor()
+    elif executor is None:
+        usable_cores()          # a bad DRILLSIM_WORKERS is said before any work
     return executor
 
 
