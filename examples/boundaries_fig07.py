@@ -53,9 +53,10 @@ def report(psi, curve, panel):
     print(f"psi = {psi:g} (omega_s = {omega_s:.3f}): {curve.agreement_text(panel)}")
     for x, lo, hi, status, runs in zip(curve.x, curve.lower, curve.upper, curve.status,
                                        curve.runs):
-        ratio = "" if status != "found" else f"  W0/lam = {0.5 * (lo + hi) / panel.base.lam:.4f}"
-        print(f"  omega0 = {x:7.4f} ({x / omega_s:5.3f} omega_s): W0 in ({lo:.6f}, {hi:.6f}] "
-              f"{status} {runs}{ratio}")
+        where = (f"W0 in ({lo:.6f}, {hi:.6f}], W0/lam = {0.5 * (lo + hi) / panel.base.lam:.4f}"
+                 if status == "found" else f"no bouncing up to W0 = {W0_RANGE[1]:g}"
+                 if status == "none" else f"bouncing from W0 = {W0_RANGE[0]:g} on")
+        print(f"  omega0 = {x:7.4f} ({x / omega_s:5.3f} omega_s): {where} ({runs} runs)")
 
 
 def main(argv=None):

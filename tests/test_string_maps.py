@@ -243,6 +243,12 @@ def test_a_rig_s_run_in_python_is_on_its_string_and_in_field_units(well_b):
     assert on_string is not None and on_lumped is not None
     assert on_string.rop_m_per_h > 0 and on_string.duration_s == pytest.approx(30.0)
     assert on_string.severity != on_lumped.severity
+    from drillsim.field.plot import plot_field_run
+
+    titles = [[ax.get_title() for ax in plot_field_run(r).axes] for r in (run, lumped)]
+    # the zoom spans three of each string's own periods: 5.19 s resolved, 4.21 s lumped
+    assert "the last 3 torsional periods (16 s)" in titles[0]
+    assert "the last 3 torsional periods (13 s)" in titles[1]
     assert run.summary()["std_dphi"] == pytest.approx(
         drillsim.simulate(run.params, run.t_final, dt=0.005,
                           string=string.StringSystem.of_rig(resolved)).summary()["std_dphi"],

@@ -93,6 +93,8 @@ def plot_field_run(result: SimulationResult, units: str = "si", *, bins: int = 4
     axes = fig.subplots(len(panels), 2, sharex="col", squeeze=False,
                         gridspec_kw={"width_ratios": (3, 1)})
     period = 2.0 * math.pi * p.scales.time
+    if result.string is not None:       # on a resolved string: its own first mode's period
+        period = 2.0 * math.pi / float(result.string.frequencies()[0]) * p.scales.time
     zoom = t >= t[-1] - zoom_periods * period
     zoom[max(0, np.flatnonzero(zoom)[0] - 1)] = True
     stuck = result.mode == result.MODE_NAMES.index("torsional_stick")
