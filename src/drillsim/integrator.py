@@ -37,6 +37,7 @@ if typing.TYPE_CHECKING:
     from collections.abc import Callable, Sequence
     from numpy.typing import ArrayLike
     from .params import Params
+    from .string.system import StringSystem
     from .tables import HermiteTable
 
 __all__ = ["Integrator", "Segment", "Integrals", "Progress", "threshold_table",
@@ -166,9 +167,10 @@ class Integrator:
     top_state : sequence of float
         ``Model.TOP_DRIVE``: the top's angle and speed less ``(omega0 t, omega0)`` and the
         controller's integral at ``t0`` (``docs/control.md``).
-    string : sequence of float, optional
-        ``Model.STRING``: the reduced string's kernel values
-        (:meth:`drillsim.string.StringSystem.kernel_values`); its modes start at rest.
+    string : drillsim.string.StringSystem, optional
+        ``Model.STRING``: the reduced string (its kernel values,
+        :meth:`~drillsim.string.StringSystem.kernel_values`, go to the kernel; it is kept
+        as :attr:`string`); its modes start at rest.
     t0 : float
         Initial time.
     max_events : int
@@ -187,7 +189,7 @@ class Integrator:
                  top_drive: Sequence[float] | None = None,
                  top_state: Sequence[float] = (0.0, 0.0, 0.0), t0: float = 0.0,
                  max_events: int = DEFAULT_MAX_EVENTS,
-                 string: Sequence[float] | None = None) -> None:
+                 string: StringSystem | None = None) -> None:
         model = Model(model)
         self.params = params
         self.model = model
@@ -200,7 +202,9 @@ class Integrator:
         if (string is not None) != (model == Model.STRING):
             raise ValueError("string: the reduced string's values are given for, and only for, "
                              "Model.STRING")
-        self.p = L.parameter_vector(params, model, x0, dx, cutoff, top_drive, string)
+        self.string = string
+        self.p = L.parameter_vector(params, model, x0, dx, cutoff, top_drive,
+                                    None if string is None else string.kernel_values())
         if model == Model.REDUCED:
             self.H, self.hidx = _empty_history()
         else:

@@ -372,8 +372,6 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
         attach_partial_result(exc, params, Model.FULL)
         raise
     result.t_eval = t_eval
-    if string is not None:
-        result.string = system
     return result
 
 
@@ -427,7 +425,7 @@ def _string_setup(params, state, history, system):
     """``build(dt)`` for the bit at the bottom of the reduced string ``system``."""
     def build(dt):
         anchors, kinks = _angle_history(params, state, history, dt, params.omega0)
-        return Model.STRING, state, anchors, kinks, None, {"string": system.kernel_values()}
+        return Model.STRING, state, anchors, kinks, None, {"string": system}
     return build
 
 

@@ -28,6 +28,7 @@ if TYPE_CHECKING:
     from .accuracy import ErrorEstimate
     from .export import PhysicalRun
     from .integrator import Progress
+    from .string.system import StringSystem
 
 __all__ = ["SimulationResult"]
 
@@ -130,7 +131,11 @@ class SimulationResult:
         self._dphi_range = None if integrator is None else integrator.dphi_range
         self._watched_range = None if integrator is None else integrator.watched_range
 
-    string = None
+    @property
+    def string(self) -> StringSystem | None:
+        """The reduced string of a run on one (``model == "string"``), else None: its
+        integrator's, carried by every continuation."""
+        return None if self._integrator is None else self._integrator.string
 
     def _string_rows(self, samples):
         """The string's recorded rows (``docs/string.md``): the surface torque, the modes'
@@ -531,9 +536,7 @@ def _continued(result, t_end=None, record_every=None, revolutions=None, stop_on=
                                      else 0, stop_mask=mask, thresholds=thresholds,
                                      progress=progress if record
                                      else None, should_stop=should_stop)
-        out = SimulationResult(source.params, segment, integrator, model)
-        out.string = source.string
-        return out
+        return SimulationResult(source.params, segment, integrator, model)
 
     try:
         if result._companions is None:
