@@ -293,11 +293,8 @@ def _entry_data_in_worker(key: str, quick: bool) -> tuple:
 
     entries = [e for e in gallery() if e.key == key]
     if not entries:
-        try:
-            raise LookupError(f"no entry {key!r} in a worker's drillsim.figures.gallery(): "
-                              "an entry added at run time is computed with workers=1 only")
-        except LookupError:
-            return None, traceback.format_exc(), 0.0
+        return (None, f"LookupError: no entry {key!r} in a worker's drillsim.figures.gallery(): "
+                "an entry added at run time is computed with workers=1 only", 0.0)
     return _entry_data(entries[0], quick)
 
 
