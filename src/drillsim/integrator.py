@@ -170,7 +170,7 @@ class Integrator:
     string : drillsim.string.StringSystem, optional
         ``Model.STRING``: the reduced string (its kernel values,
         :meth:`~drillsim.string.StringSystem.kernel_values`, go to the kernel; it is kept
-        as :attr:`string`); its modes start at rest.
+        as its ``string``); its modes start at rest.
     t0 : float
         Initial time.
     max_events : int
