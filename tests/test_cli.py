@@ -320,3 +320,16 @@ def test_simulate_takes_the_time_limit_of_its_duration_guard(capsys):
     assert main(["simulate", "--t-end", "5", "--time-limit", "0"]) == 2
     assert "time_limit" in capsys.readouterr().err
     assert main(["simulate", "--t-end", "5", "--time-limit", "inf"]) == 0
+
+
+@pytest.mark.parametrize("args, owner", [
+    (("figures", "--quick", "--bogus"), "drillsim figures"),
+    (("simulate", "--preset", "fig11", "--bogus", "3"), "drillsim simulate"),
+    (("advise", "rig.toml", "--bogus"), "drillsim advise"),
+    (("--bogus", "figures"), "drillsim"),
+])
+def test_an_unknown_option_is_named_against_its_own_command(args, owner, capsys):
+    code, out, err = _run(capsys, *args)
+    assert code == 2 and err.count("\n") == 1
+    assert err.startswith(f"{owner}: error: unrecognized arguments: --bogus")
+    assert f"(see {owner} --help)" in err

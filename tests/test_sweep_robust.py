@@ -126,11 +126,24 @@ def test_the_integrator_message_is_kept_for_a_failed_run(monkeypatch):
 
 
 @pytest.mark.parametrize("revolutions", [10, 300])
-def test_a_transient_within_rounding_of_revolutions_does_not_raise(revolutions):
+def test_a_transient_within_rounding_of_revolutions_fails_in_its_cells(revolutions):
+    # the argument check lets it through; every cell's window is empty, so the map raises
     transient = revolutions * (1 - 1e-16)
-    res = sweep(Params.preset("fig11"), W0=[3.44], revolutions=revolutions,
-                transient=transient, **QUIET)
-    assert res.status[0] == "failed" and "measured window is empty" in res.error[0]
+    with pytest.raises(RuntimeError, match=r"no cell gave a result \(1 of 1 failed\), e\.g\. at "
+                                           r"W0 = 3\.44: the measured window is empty"):
+        sweep(Params.preset("fig11"), W0=[3.44], revolutions=revolutions, transient=transient,
+              **QUIET)
+
+
+def test_a_map_whose_every_cell_failed_raises_with_the_first_failure(monkeypatch, tmp_path):
+    def boom(params, *args, **kwargs):
+        raise ZeroDivisionError(f"boom at W0 = {params.W0:g}")
+
+    monkeypatch.setattr(engine, "run_cell", boom)
+    with pytest.raises(RuntimeError, match=r"no cell gave a result \(2 of 2 failed\), e\.g\. "
+                                           r"at W0 = 3\.6: ZeroDivisionError: boom at W0 = "
+                                           r"3\.6; the store keeps"):
+        sweep(FIG6, W0=[3.6, 3.7], revolutions=5, store=tmp_path / "s", **QUIET)
 
 
 def test_the_failed_cells_are_announced(raising_cell):

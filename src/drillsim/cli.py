@@ -940,6 +940,7 @@ def _build_parser():
     _add_sweep(sub)
     _add_figures(sub)
     _add_advise(sub)
+    parser.commands = sub.choices
     return parser
 
 
@@ -951,7 +952,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     """
     parser = _build_parser()
     argv = list(sys.argv[1:] if argv is None else argv)
-    args = parser.parse_args(argv)
+    args, unknown = parser.parse_known_args(argv)
+    if unknown:     # named against the options of the level they were given at
+        before = argv.index(unknown[0]) < argv.index(args.command)
+        owner = parser if before else parser.commands[args.command]
+        owner.error(f"unrecognized arguments: {' '.join(unknown)}")
     args.argv = argv
     commands = {"simulate": _simulate, "sweep": _sweep, "figures": _figures,
                 "advise": _advise}

@@ -449,6 +449,9 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
         For an invalid argument (named), before any work is done: what
         :func:`drillsim.simulate` refuses for a cell (a step beyond the stability
         limit, a run longer than its duration guard allows) is refused for the sweep.
+    RuntimeError
+        When every cell failed (the map would hold nothing), with the first failed
+        cell's parameters and error; a store keeps the records.
 
     Notes
     -----
@@ -499,10 +502,21 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
              "chunks": len(chunks), "chunks_lost": lost}
     result = _assemble(grid, run, columns, arguments, stats)
     failed = int(np.count_nonzero(result.data["error"] != ""))
+    if failed == grid.size:
+        raise RuntimeError(f"sweep: no cell gave a result ({failed} of {grid.size} failed), e.g. "
+                           f"{_first_failure(result)}"
+                           + ("; the store keeps their records" if store is not None else ""))
     if failed and progress is not False:
         warnings.warn(f"sweep: {failed} of {grid.size} cells failed; result.failures() lists "
                       "them with their parameters and errors", RuntimeWarning, stacklevel=2)
     return result
+
+
+def _first_failure(result):
+    """The first failed cell of ``result``: its parameters and its error, in one line."""
+    first = result.failures()[0]
+    where = ", ".join(f"{k} = {v:.6g}" for k, v in first["params"].items())
+    return f"at {where}: {first['error']}" if where else first["error"]
 
 
 class _RunSettings(typing.NamedTuple):
