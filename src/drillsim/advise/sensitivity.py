@@ -151,7 +151,7 @@ def design_notes(rows: list) -> list:
     A change whose analytical lines are those of the design as it is (they depend on the
     bit, the rock and the BHA only: the wearflat weight, the bouncing weight and the
     axial-stability speed contain neither the string's stiffness ``C`` nor the inertia
-    ``I``) and whose map has the same safe points and fastest points is explained so; a
+    ``I``, nor, on a resolved string, the pipe's inertia) and whose map has the same safe points and fastest points is explained so; a
     change that moves the lines but not the outcome on the grid is said to, with the grid.
 
     Returns
@@ -171,8 +171,9 @@ def design_notes(rows: list) -> list:
         grid = f"{base.recommendation.rpm.size} x {base.recommendation.wob_kn.size}"
         if same_lines:
             notes.append(f"**{r.label}** moves nothing: it leaves the lines where they are (they "
-                         "depend on the bit, the rock and the BHA only, not on the string's "
-                         "stiffness or the time scale it changes), and on this "
+                         "depend on the bit, the rock and the BHA only, not on the string "
+                         "above them: its stiffness, the time scale it sets and, on a "
+                         "resolved string, the pipe's inertia), and on this "
                          f"{grid} grid its safe points and fastest points are the design's own.")
         else:
             notes.append(f"**{r.label}** moves the lines, but by less than a step of this "
