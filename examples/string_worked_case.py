@@ -41,8 +41,11 @@ POINT = (60.0, 50.0)
 DAMPINGS = ((0.0, 0.0), (0.002, 0.0), (0.005, 0.0), (0.01, 0.0), (0.0, 0.034))
 #: Run length of the stick-slip comparison (dimensionless time, about 2000 s here).
 TAU = 3000.0
+#: The windows of ``TAU / 2`` each over which the convergence study measures (a window's
+#: stick fraction scatters by about 0.5 % from one window to the next).
+WINDOWS = 4
 #: The numbers of elements of the convergence study (the last is the reference).
-ELEMENTS = (2, 3, 4, 6, 8, 12, 16, 24, 32, 48)
+ELEMENTS = (2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64, 96, 128)
 
 
 def periods(rig, model) -> list:
@@ -75,21 +78,30 @@ def periods(rig, model) -> list:
     ]
 
 
-def stick_slip(params, system, tau=TAU):
+def stick_slip(params, system, windows=1):
     """``(sticks, first stick in s, mean period in s, its spread in s, speed swing, torsional
-    stick fraction)`` of one run from the default start, the period over the run's second
-    half."""
-    run = drillsim.simulate(params, tau, dt=map_dt(params), record_every=0, string=system)
+    stick fraction, its standard error)`` of one run from the default start: a transient of
+    ``TAU / 2`` (the string's first mode decays over about 250 time units, 165 s, at the
+    steel's ratio 0.005), then ``windows`` windows of ``TAU / 2`` each, over which the period, the
+    swing and the stick fraction are measured (the fraction's standard error from the
+    windows' spread, NaN for one window)."""
+    half = TAU / 2
+    run = drillsim.simulate(params, half, dt=map_dt(params), record_every=0, string=system)
+    events, fractions, low, high = list(run.events), [], np.inf, -np.inf
+    for _ in range(windows):
+        run = run.continue_to(run.t_final + half)
+        summary = run.summary()
+        events += run.events
+        fractions.append(summary["torsional_stick_fraction"])
+        low, high = min(low, summary["min_dphi"]), max(high, summary["max_dphi"])
     s = params.scales.seconds(1.0)
-    sticks = np.array([t for t, kind in run.events if kind == "torsional_stick"])
-    late = sticks[sticks > tau / 2]
-    spacing = np.diff(late)
-    summary = run.summary()
-    swing = (summary["max_dphi"] - summary["min_dphi"]) / (2.0 * params.omega0)
+    sticks = np.array([t for t, kind in events if kind == "torsional_stick"])
+    spacing = np.diff(sticks[sticks > half])
+    error = np.std(fractions, ddof=1) / np.sqrt(windows) if windows > 1 else float("nan")
     return (len(sticks), sticks[0] * s if len(sticks) else float("nan"),
             spacing.mean() * s if len(spacing) > 1 else float("nan"),
-            spacing.std() * s if len(spacing) > 1 else float("nan"), swing,
-            summary["torsional_stick_fraction"])
+            spacing.std() * s if len(spacing) > 1 else float("nan"),
+            (high - low) / (2.0 * params.omega0), float(np.mean(fractions)), error)
 
 
 def stick_slip_table(rig, model) -> list:
@@ -107,7 +119,7 @@ def stick_slip_table(rig, model) -> list:
         cases.append((f"N = {model.element_count(rig)}", string.StringSystem.of_rig(
             rig.replace(string_model=m)), f"{internal:g}", f"{mud:g}"))
     for name, system, internal, mud in cases:
-        count, first, period, spread, swing, _ = stick_slip(params, system)
+        count, first, period, spread, swing, *_ = stick_slip(params, system)
         rows.append(f"| {name} | {internal} | {mud} | {count} | {first:.1f} | {period:.4f} | "
                     f"{spread:.4f} | {swing:.2f} |")
     return rows
@@ -115,40 +127,40 @@ def stick_slip_table(rig, model) -> list:
 
 def convergence_table(rig, model) -> list:
     """The stick-slip's summary values at ``POINT`` against ``N`` (Markdown rows), each
-    relative to the finest string's, and the least ``N`` within 1 % on all three."""
+    relative to the finest string's and measured over ``WINDOWS`` windows, and the least
+    ``N`` within 1 % on all three."""
     params = rig.params(rpm=POINT[0], wob_kn=POINT[1])
-    rows = []
-    for n in ELEMENTS:
+
+    def measured(n, modes=None):
         m = string.StringModel(elements=n, mass=model.mass,
                                internal_damping=model.internal_damping,
                                mud_damping=model.mud_damping)
-        system = string.StringSystem.of_rig(rig.replace(string_model=m))
-        _, _, period, _, swing, fraction = stick_slip(params, system)
-        rows.append((n, system.modes, period, swing, fraction))
-    ref = np.array(rows[-1][2:])
+        system = string.StringSystem.of_rig(rig.replace(string_model=m), modes=modes)
+        _, _, period, _, swing, fraction, error = stick_slip(params, system, WINDOWS)
+        return system.modes, period, swing, fraction, error
+
+    rows = [(n, *measured(n)) for n in ELEMENTS]
+    ref = np.array(rows[-1][2:5])
+    seconds = params.scales.seconds(WINDOWS * TAU / 2)
     out = [f"Convergence in N at {POINT[0]:g} RPM and {POINT[1]:g} kN (steel's ratio "
-           f"{model.internal_damping:g}, mud's {model.mud_damping:g}), each value against "
+           f"{model.internal_damping:g}, mud's {model.mud_damping:g}), measured over "
+           f"{WINDOWS} windows ({seconds:.0f} s) after the transient, each value against "
            f"N = {ELEMENTS[-1]}'s:", "",
-           "| N | modes | period (s) | speed swing | torsional stick fraction | largest "
-           "difference |", "| --- | --- | --- | --- | --- | --- |"]
-    for n, modes, *values in rows:
+           "| N | modes | period (s) | speed swing | torsional stick fraction "
+           "(standard error) | largest difference |", "| --- | --- | --- | --- | --- | --- |"]
+    for n, modes, *values, error in rows:
         worst = float(np.max(np.abs(np.array(values) / ref - 1.0)))
-        out.append(f"| {n} | {modes} | {values[0]:.4f} | {values[1]:.4f} | {values[2]:.4f} | "
-                   f"{100 * worst:.2f} % |")
+        out.append(f"| {n} | {modes} | {values[0]:.4f} | {values[1]:.4f} | {values[2]:.5f} "
+                   f"({100 * error / values[2]:.2f} %) | {100 * worst:.2f} % |")
     out.append("")
     for k, name in enumerate(("period", "speed swing", "torsional stick fraction")):
         off = [abs(row[2 + k] / ref[k] - 1.0) > 0.01 for row in rows]
         least = next((n for i, (n, *_) in enumerate(rows) if not any(off[i:])), None)
         out.append(f"- {name}: within 1 % from N = {least} on")
-    other = stick_slip(params, string.StringSystem.of_rig(rig.replace(
-        string_model=string.StringModel(elements=ELEMENTS[-1], mass=model.mass,
-                                        internal_damping=model.internal_damping,
-                                        mud_damping=model.mud_damping))), tau=1.5 * TAU)
-    out.append(f"- the reference run 1.5 times as long: period {other[2]:.4f} s, swing "
-               f"{other[4]:.4f}, stick fraction {other[5]:.4f} ("
-               + ", ".join(f"{100 * (a / b - 1):+.2f} %" for a, b in
-                           zip((other[2], other[4], other[5]), ref)) + "): how far the "
-               "window's own statistics move")
+    fewer = [(m, measured(ELEMENTS[-1], m)[3]) for m in range(2, string.MAX_MODES)]
+    out.append(f"- N = {ELEMENTS[-1]} with fewer fixed-interface modes, stick fraction: "
+               + ", ".join(f"{m} modes {f:.5f} ({100 * (f / ref[2] - 1):+.2f} %)"
+                           for m, f in fewer) + ": what the modes beyond those kept move")
     return out
 
 
