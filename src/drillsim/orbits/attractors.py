@@ -207,6 +207,7 @@ def attractors(params: Params, parameter: str, values: ArrayLike, *, seeds: int 
     parameter : str
         One of :data:`~drillsim.orbits.continuation.PARAMETERS`.
     values : sequence of float
+        At least two with ``sweeps``, else one or more.
     seeds, seed : int
         Number of seeded starts and the seed of their draws (:func:`starts`).
     sweeps : bool
@@ -220,7 +221,8 @@ def attractors(params: Params, parameter: str, values: ArrayLike, *, seeds: int 
     -------
     Atlas
     """
-    values, settle, measure = check_sweep(params, parameter, values, settle, measure)
+    values, settle, measure = check_sweep(params, parameter, values, settle, measure,
+                                          least=2 if sweeps else 1)
     family = starts(seeds, seed)
     values = np.sort(values)
     found = [[] for _ in values]

@@ -146,17 +146,21 @@ class Hysteresis(Display):
         return self.values[np.array([x != y for x, y in zip(a, b)])]
 
 
-def check_sweep(params, parameter, values, settle, measure):
+def check_sweep(params, parameter, values, settle, measure, least=2):
     """The arguments shared by the sweeps of :func:`hysteresis` and
-    :func:`~drillsim.orbits.attractors.attractors`, checked: ``(values, settle, measure)``."""
+    :func:`~drillsim.orbits.attractors.attractors`, checked: ``(values, settle, measure)``,
+    at least ``least`` values (a sweep carries its state over two or more)."""
     if not isinstance(params, Params):
         raise ValueError(f"params must be a drillsim.Params, got {type(params).__name__}")
     if parameter not in PARAMETERS:
         raise ValueError(f"parameter = {parameter!r} is not valid; valid values: "
                          f"{', '.join(PARAMETERS)}")
     values = np.asarray(values, dtype=float)
-    if values.ndim != 1 or values.size < 2 or not np.all(np.isfinite(values)):
-        raise ValueError("values must be a 1-d sequence of at least 2 finite numbers")
+    if values.ndim != 1 or values.size < least or not np.all(np.isfinite(values)):
+        raise ValueError(f"values must be a 1-d sequence of at least {least} finite "
+                         f"number{'s' if least > 1 else ''}"
+                         + (" (the sweeps carry the state from one value to the next)"
+                            if least > 1 else ""))
     settle = V.checked("settle", settle, lambda v: v > 0, "settle > 0")
     measure = V.checked("measure", measure, lambda v: v > 0, "measure > 0")
     return values, settle, measure

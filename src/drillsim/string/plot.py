@@ -58,18 +58,19 @@ def plot_string(result: SimulationResult, times: ArrayLike | None = None, *,
     series = fig.add_subplot(grid[1, :])
     for j, tau in enumerate(profile.t):
         colour = f"C{j % 10}"
-        speed.plot(profile.speed[j], profile.depth, color=colour, label=f"tau = {tau:.4g}")
+        speed.plot(profile.speed[j], profile.depth, color=colour,
+                   label=rf"$\tau$ = {tau:.4g}")
         torque.plot(profile.torque[j], profile.midpoint, color=colour, drawstyle="steps-mid")
         series.axvline(tau, color=colour, lw=0.8, ls=":")
-    for ax, label in ((speed, "angular speed omega0 + u' (paper's time)"),
-                      (torque, "torque in the string (paper's units)")):
-        ax.set_xlabel(label)
-        ax.set_ylabel("depth below the top")
+    for ax, text in ((speed, r"angular speed $\omega_o + \dot u$ (paper's time)"),
+                     (torque, "torque in the string (paper's units)")):
+        ax.set_xlabel(text)
+        ax.set_ylabel("depth below the top (m on a rig)")
         ax.invert_yaxis()
     speed.legend(fontsize="small")
     series.plot(t, result.surface_torque, color="k", lw=1.0, label="surface torque")
     series.plot(t, result.torque, color="0.55", lw=0.8, label="torque on bit")
-    series.set_xlabel("tau")
+    series.set_xlabel(r"$\tau$")
     series.set_ylabel("torque (paper's units)")
     series.legend(fontsize="small", loc="upper right")
     return fig
