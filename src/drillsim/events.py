@@ -66,6 +66,10 @@ class Model(_Word):
     #: The full model's bit at the bottom of a string resolved along its length, a
     #: Craig-Bampton reduction of its torsional line with the top stiff (``docs/string.md``).
     STRING = "string"
+    #: The string resolved along its length with a controlled top drive at its top: the
+    #: top's inertia and speed controller of :attr:`TOP_DRIVE` above the string of
+    #: :attr:`STRING` (``docs/string.md``, "A top drive on the string").
+    DRIVEN_STRING = "driven_string"
 
     @property
     def has_axial(self) -> bool:
@@ -75,7 +79,8 @@ class Model(_Word):
     @property
     def has_torsion(self) -> bool:
         """Whether the bit's speed is a state of the system (not imposed)."""
-        return self in (Model.FULL, Model.REDUCED, Model.TOP_DRIVE, Model.STRING)
+        return self in (Model.FULL, Model.REDUCED, Model.TOP_DRIVE, Model.STRING,
+                        Model.DRIVEN_STRING)
 
 
 class Status(_Word):

@@ -37,6 +37,7 @@ if typing.TYPE_CHECKING:
     from collections.abc import Callable, Sequence
     from numpy.typing import ArrayLike
     from .params import Params
+    from .string.driven import DrivenString
     from .string.system import StringSystem
     from .tables import HermiteTable
 
@@ -161,16 +162,16 @@ class Integrator:
     cutoff : float
         Reduced model: the speed from which the law is zero.
     top_drive : sequence of float, optional
-        ``Model.TOP_DRIVE``: the controller's kernel values ``(J / I, kp, ki, kt, torque
+        ``Model.TOP_DRIVE`` and ``Model.DRIVEN_STRING``: the controller's kernel values ``(J / I, kp, ki, kt, torque
         limit, schedule)`` (:data:`drillsim.kernel.layout.TOP_DRIVE_SLOTS`; ``table`` is
         then the speed set-point's schedule when ``schedule`` is 1.0).
     top_state : sequence of float
-        ``Model.TOP_DRIVE``: the top's angle and speed less ``(omega0 t, omega0)`` and the
-        controller's integral at ``t0`` (``docs/control.md``).
-    string : drillsim.string.StringSystem, optional
-        ``Model.STRING``: the reduced string (its kernel values,
-        :meth:`~drillsim.string.StringSystem.kernel_values`, go to the kernel; it is kept
-        as its ``string``); its modes start at rest.
+        ``Model.TOP_DRIVE`` and ``Model.DRIVEN_STRING``: the top's angle and speed less
+        ``(omega0 t, omega0)`` and the controller's integral at ``t0`` (``docs/control.md``).
+    string : drillsim.string.StringSystem or drillsim.string.DrivenString, optional
+        ``Model.STRING`` (``Model.DRIVEN_STRING``: with its top drive): the reduced string
+        (its kernel values, :meth:`~drillsim.string.StringSystem.kernel_values`, go to the
+        kernel; it is kept as its ``string``); its modes start at rest.
     t0 : float
         Initial time.
     max_events : int
@@ -189,19 +190,19 @@ class Integrator:
                  top_drive: Sequence[float] | None = None,
                  top_state: Sequence[float] = (0.0, 0.0, 0.0), t0: float = 0.0,
                  max_events: int = DEFAULT_MAX_EVENTS,
-                 string: StringSystem | None = None) -> None:
+                 string: StringSystem | DrivenString | None = None) -> None:
         model = Model(model)
         self.params = params
         self.model = model
         self.dt = float(dt)
         x0, dx, self.tab = ((table.x0, table.dx, table.data) if table is not None
                             else (0.0, 1.0, np.zeros((2, 2))))
-        if (top_drive is not None) != (model == Model.TOP_DRIVE):
+        if (top_drive is not None) != (model in (Model.TOP_DRIVE, Model.DRIVEN_STRING)):
             raise ValueError("top_drive: the controller's values are given for, and only for, "
-                             "Model.TOP_DRIVE")
-        if (string is not None) != (model == Model.STRING):
+                             "Model.TOP_DRIVE and Model.DRIVEN_STRING")
+        if (string is not None) != (model in (Model.STRING, Model.DRIVEN_STRING)):
             raise ValueError("string: the reduced string's values are given for, and only for, "
-                             "Model.STRING")
+                             "Model.STRING and Model.DRIVEN_STRING")
         self.string = string
         self.p = L.parameter_vector(params, model, x0, dx, cutoff, top_drive,
                                     None if string is None else string.kernel_values())
@@ -214,8 +215,9 @@ class Integrator:
             self.hidx[hb.CURSOR] = self.hidx[hb.COUNT] - 2
         fs = np.zeros(L.F_U + L.state_length(model))    # the state last, of its own length
         fs[L.F_U:L.F_U + 4] = state
-        if model == Model.TOP_DRIVE:
-            fs[L.F_X0:L.F_X0 + 3] = top_state
+        top = L.top_states(model)
+        if top is not None:
+            fs[top:top + 3] = top_state
         fs[L.F_T] = fs[L.F_GRID0] = t0
         fs[L.F_DT] = self.dt
         fs[L.F_TEND] = t0
@@ -281,9 +283,10 @@ class Integrator:
 
     def _own_states(self) -> tuple:
         """The top drive's four states ``(chi, chi', z, motor work)`` (zeros without one)."""
-        if self.model != Model.TOP_DRIVE:
+        top = L.top_states(self.model)
+        if top is None:
             return (0.0,) * 4
-        return tuple(float(v) for v in self.fs[L.F_X0:L.F_X0 + 4])
+        return tuple(float(v) for v in self.fs[top:top + 4])
 
     thresholds: tuple = ()
 

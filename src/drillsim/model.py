@@ -20,6 +20,7 @@ from .integrator import DEFAULT_MAX_EVENTS, DEFAULT_TIME_LIMIT
 from .control.top_drive import TopDrive
 from .params import Params
 from .result import SimulationResult, attach_partial_result
+from .string.driven import DrivenString
 from .string.reduction import Reduction
 from .string.system import StringSystem
 from .tables import hermite_table
@@ -305,7 +306,10 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
         kept; ``params`` the paper's groups of the same ``I`` and ``C``).  The bit keeps
         the paper's law and axial equation; the result records the surface torque, the
         modes' coordinates and rates (``modal``, ``modal_rates``) and the string's energy
-        terms.  Not with ``top_drive``, ``rotation`` or ``delay``.
+        terms.  With a controlled ``top_drive`` the top of the string is that drive
+        (:class:`~drillsim.string.DrivenString`, ``model == "driven_string"``), and the
+        result records its speed, motor torque and controller's integral too.  Not with
+        ``rotation`` or ``delay``.
 
     Returns
     -------
@@ -331,10 +335,9 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
                                  time_limit=time_limit, max_events=max_events, default_dt=None)
     if rotation is not None and delay is not None:
         raise ValueError("give at most one of rotation= and delay=")
-    if string is not None and (rotation is not None or delay is not None
-                               or (top_drive is not None and not top_drive.is_stiff)):
-        raise ValueError("string= cannot be combined with rotation=, delay= or a controlled "
-                         "top_drive= (the string's top is the paper's stiff drive)")
+    if string is not None and (rotation is not None or delay is not None):
+        raise ValueError("string= cannot be combined with rotation= or delay= (the string "
+                         "turns the bit: its speed is not imposed)")
     state = initial_state(params, dphi0, state0)
     if t_eval is not None:
         t_eval = dense.t_eval_values(t_eval, args.t_end, args.record_every)
@@ -351,12 +354,14 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
                              "modelled)")
         build = _delay_setup(params, state, history, delay, args.t_end)
     elif string is not None:
-        system = string if isinstance(string, StringSystem) else StringSystem.of(string)
+        system = _string_system(string, top_drive)
         if args.dt is not None and args.dt > system.step_limit():
             raise ValueError(f"dt = {args.dt!r} is beyond the stability limit of the string: "
                              f"RK4 needs dt <= {system.step_limit():.6g} here (its highest kept "
-                             "mode is the fastest of the model); docs/string.md")
-        build = _string_setup(params, state, history, system)
+                             "mode, or its top drive's controller, is the fastest of the "
+                             "model); docs/string.md")
+        build = _string_setup(params, state, history, system, args.t_end, top_drive,
+                              top_state0)
     else:
         build = _angle_setup(params, state, history, args.t_end, top_drive, top_state0)
     if not params.drilling:
@@ -392,40 +397,81 @@ def _angle_setup(params, state, history, t_end, top_drive, top_state0):
     if top_drive is not None:
         V.instance("top_drive", top_drive, TopDrive, "a drillsim.TopDrive or None")
     if top_drive is None or top_drive.is_stiff:
-        if top_state0 is not None:
-            raise ValueError("top_state0 needs a controlled top_drive (the stiff drive has no "
-                             "state of its own)")
+        _no_top_state(top_state0)
 
         def build(dt):
             anchors, kinks = _angle_history(params, state, history, dt, params.omega0)
             return Model.FULL, state, anchors, kinks, None, {}
         return build
+    system = _top_drive_system(params, t_end, top_drive, top_state0)
+
+    def build(dt):
+        anchors, kinks = _angle_history(params, state, history, dt, params.omega0)
+        return (Model.TOP_DRIVE, state, anchors, kinks, _schedule(top_drive, t_end, dt),
+                system)
+    return build
+
+
+def _no_top_state(top_state0):
+    """Refuse a ``top_state0`` without a controlled top drive."""
+    if top_state0 is not None:
+        raise ValueError("top_state0 needs a controlled top_drive (the stiff drive has no "
+                         "state of its own)")
+
+
+def _top_drive_system(params, t_end, top_drive, top_state0):
+    """The integrator's keyword arguments of a controlled ``top_drive`` (its values and
+    its state at ``tau = 0``), checked."""
     top_state = ((0.0, 0.0, 0.0) if top_state0 is None
                  else V.real_vector("top_state0", top_state0, 3, labels=("chi", "dchi", "z")))
     if params.omega0 + top_state[1] < 0.0:
         raise ValueError(f"top_state0: dchi = {top_state[1]!r} < -omega0 turns the top drive "
                          f"backwards; valid range: dchi >= {-params.omega0:g}")
-    system = {"top_drive": top_drive.kernel_values(), "top_state": top_state}
     if top_drive.omega_ref is not None and not math.isfinite(t_end):
         raise ValueError("t_end must be finite with a top drive's omega_ref (the set-point is "
                          "tabulated over [0, t_end])")
+    return {"top_drive": top_drive.kernel_values(), "top_state": top_state}
+
+
+def _schedule(top_drive, t_end, dt):
+    """The table of a top drive's speed set-point at spacing ``dt / 2``, or None."""
+    if top_drive.omega_ref is None:
+        return None
+    return hermite_table(top_drive.omega_ref, 0.0, t_end + dt, 0.5 * dt,
+                         derivative=getattr(top_drive.omega_ref, "derivative", None),
+                         name="omega_ref")
+
+
+def _string_system(string, top_drive):
+    """The kernel's string of ``string=``: its :class:`StringSystem`, with a controlled
+    ``top_drive`` the :class:`DrivenString` of both."""
+    if isinstance(string, DrivenString):
+        raise ValueError("string: give the StringSystem (or its Reduction) and the top drive "
+                         "as top_drive=, not a DrivenString")
+    system = string if isinstance(string, StringSystem) else StringSystem.of(string)
+    if top_drive is not None:
+        V.instance("top_drive", top_drive, TopDrive, "a drillsim.TopDrive or None")
+    if top_drive is None or top_drive.is_stiff:
+        return system
+    return DrivenString.of(system, top_drive)
+
+
+def _string_setup(params, state, history, system, t_end, top_drive, top_state0):
+    """``build(dt)`` for the bit at the bottom of the reduced string ``system`` (a
+    :class:`DrivenString`: turned by its controlled top drive)."""
+    if not isinstance(system, DrivenString):
+        _no_top_state(top_state0)
+
+        def build(dt):
+            anchors, kinks = _angle_history(params, state, history, dt, params.omega0)
+            return Model.STRING, state, anchors, kinks, None, {"string": system}
+        return build
+    own = _top_drive_system(params, t_end, top_drive, top_state0)
 
     def build(dt):
         anchors, kinks = _angle_history(params, state, history, dt, params.omega0)
-        tab = None
-        if top_drive.omega_ref is not None:
-            tab = hermite_table(top_drive.omega_ref, 0.0, t_end + dt, 0.5 * dt,
-                                derivative=getattr(top_drive.omega_ref, "derivative", None),
-                                name="omega_ref")
-        return Model.TOP_DRIVE, state, anchors, kinks, tab, system
-    return build
-
-
-def _string_setup(params, state, history, system):
-    """``build(dt)`` for the bit at the bottom of the reduced string ``system``."""
-    def build(dt):
-        anchors, kinks = _angle_history(params, state, history, dt, params.omega0)
-        return Model.STRING, state, anchors, kinks, None, {"string": system}
+        return (Model.DRIVEN_STRING, state, anchors, kinks, _schedule(top_drive, t_end, dt),
+                dict(own, string=system))
     return build
 
 

@@ -82,7 +82,10 @@ class SimulationResult:
         (``model == "string"``, ``docs/string.md``) ``surface_torque`` is the stiff top's
         torque on the string, and ``modal``, ``modal_rates`` (shape ``(6, m)``, the unused
         modes zero), ``string_work`` and ``string_dissipation`` its modes and energy
-        terms, ``string`` its :class:`~drillsim.string.system.StringSystem`.
+        terms, ``string`` its :class:`~drillsim.string.system.StringSystem`.  With a
+        string and a controlled top drive (``model == "driven_string"``) it has both: the
+        top drive's rows and the string's, ``surface_torque`` the top element's torque and
+        ``string`` the :class:`~drillsim.string.driven.DrivenString`.
     events : list of drillsim.events.Event
         Mode switches and bouncing, ``(t, kind)`` with ``kind`` an
         :class:`~drillsim.events.EventKind` (equal to its string, e.g. ``"axial_stick"``).
@@ -125,7 +128,8 @@ class SimulationResult:
         top = segment.samples.shape[0] == L.NR_TOP_DRIVE
         for row, name in enumerate(TOP_DRIVE_COLUMNS, start=L.R_TOP_SPEED):
             setattr(self, name, segment.samples[row] if top else None)
-        if self.model == Model.STRING and segment.samples.shape[0] == L.NR_STRING:
+        if (self.model in (Model.STRING, Model.DRIVEN_STRING)
+                and segment.samples.shape[0] == L.NR_STRING):
             self._string_rows(segment.samples)
         self._integrator = integrator
         self._dphi_range = None if integrator is None else integrator.dphi_range
@@ -142,6 +146,9 @@ class SimulationResult:
         coordinates and rates (``modal``, ``modal_rates``, one row per mode, the unused
         ones zero), the contact's work on the string and its dissipation."""
         modes = L.STRING_MODES
+        if self.model == Model.DRIVEN_STRING:     # its top drive's rows, as the lumped one's
+            for row, name in enumerate(TOP_DRIVE_COLUMNS, start=L.R_TOP_SPEED):
+                setattr(self, name, samples[row])
         self.surface_torque = samples[L.R_SURFACE_TORQUE]
         self.modal = samples[L.R_MODAL:L.R_MODAL + modes]
         self.modal_rates = samples[L.R_MODAL + modes:L.R_MODAL + 2 * modes]
@@ -195,7 +202,7 @@ class SimulationResult:
     def final_top_state(self) -> tuple | None:
         """With a top drive, its ``(chi, chi', z)`` at :attr:`t_final` (``top_state0`` of a
         run that continues this one); ``None`` for the other models."""
-        if self.model != Model.TOP_DRIVE or self._integrator is None:
+        if self.model not in (Model.TOP_DRIVE, Model.DRIVEN_STRING) or self._integrator is None:
             return None
         return self._integrator.top_state
 
@@ -343,9 +350,9 @@ class SimulationResult:
         )
         if self._dphi_range is not None:
             out["min_dphi"], out["max_dphi"] = self._dphi_range
-        if self.model == Model.TOP_DRIVE:
+        if self.model in (Model.TOP_DRIVE, Model.DRIVEN_STRING):
             out["mean_motor_power"] = float(d.motor_work / T)
-        if self.model in (Model.TOP_DRIVE, Model.STRING):
+        if self.model in (Model.TOP_DRIVE, Model.STRING, Model.DRIVEN_STRING):
             out["min_surface_torque"], out["max_surface_torque"] = self._watched_range
         return out
 

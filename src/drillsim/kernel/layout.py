@@ -36,9 +36,10 @@ from ..events import EventKind, Mode, Model, Status
 
 # -- models: which system the kernel integrates ------------------------------------
 #: the kernel's code of each system (:class:`~drillsim.events.Model`) in ``p[P_MODEL]``
-FULL, ROTATION, DELAY, REDUCED, TOP_DRIVE, STRING = range(6)
+FULL, ROTATION, DELAY, REDUCED, TOP_DRIVE, STRING, DRIVEN_STRING = range(7)
 MODEL_CODES = {Model.FULL: FULL, Model.ROTATION: ROTATION, Model.DELAY: DELAY,
-               Model.REDUCED: REDUCED, Model.TOP_DRIVE: TOP_DRIVE, Model.STRING: STRING}
+               Model.REDUCED: REDUCED, Model.TOP_DRIVE: TOP_DRIVE, Model.STRING: STRING,
+               Model.DRIVEN_STRING: DRIVEN_STRING}
 
 # -- modes ---------------------------------------------------------------------------
 SLIP_DOWN, SLIP_UP, AXIAL_STICK, TORSIONAL_STICK = (int(m) for m in Mode)
@@ -132,6 +133,22 @@ NP_STRING = P_S_TOP + 1 + STRING_MODES
 #: couplings to the bit ``c_j``, their squared frequencies ``w_j^2``, and the surface
 #: torque's coefficients on the bit's angle and on each mode (``docs/string.md``)
 STRING_SLOTS = tuple(range(NP, NP_STRING))
+# the driven string's slots, after the string's (in its class's tuple only); the top's
+# couplings to the modes from P_D_COUPLING on, one per mode
+P_D_MASS, P_D_BIT = NP_STRING, NP_STRING + 1
+P_D_COUPLING = NP_STRING + 2
+P_D_INV_TOP, P_D_INV_CROSS, P_D_INV_BIT, P_D_HELD_CROSS, P_D_HELD_INV = range(
+    P_D_COUPLING + STRING_MODES, P_D_COUPLING + STRING_MODES + 5)
+#: The length of the driven string's parameter tuple
+NP_DRIVEN_STRING = P_D_HELD_INV + 1
+#: The driven string's own slots (:mod:`drillsim.kernel.systems.driven_string`), in order
+#: the string's inertia carried by the top's static shape (over ``I``), its inertial
+#: coupling to the bit's coordinate and to each mode, the inverse of the boundary's Schur
+#: complement (its top-top, top-bit and bit-bit entries), and, for a held bit, the
+#: top-bit entry of that complement and the inverse of its top-top entry
+#: (``docs/string.md``, "A top drive on the string"); the top drive's own values are in
+#: :data:`TOP_DRIVE_SLOTS`, the string's in :data:`STRING_SLOTS`
+DRIVEN_STRING_SLOTS = tuple(range(NP_STRING, NP_DRIVEN_STRING))
 
 # -- float scalars fs ----------------------------------------------------------------------
 F_T, F_GRID0, F_DT, F_TEND, F_THETA_STOP, F_TEXIT, F_ND, F_TBOUNCE, F_T_AXIAL_STICK, \
@@ -161,6 +178,12 @@ NSTATE_TOP_DRIVE = 12
 #: coordinates and rates, ``STRING_MODES`` each from ``F_X0`` on, the contact's work on
 #: the string and the string's dissipation)
 NSTATE_STRING = NSTATE + 2 * STRING_MODES + 2
+#: The length of the driven string's state: the string's, then the top drive's four (its
+#: angle and speed, the controller's integral and the motor's work, as
+#: :data:`NSTATE_TOP_DRIVE`'s) from :data:`F_TOP_DRIVEN` on
+NSTATE_DRIVEN_STRING = NSTATE_STRING + 4
+#: Where the driven string's top-drive states start in ``fs``
+F_TOP_DRIVEN = F_U + NSTATE_STRING
 # -- the kernels' classes of p ------------------------------------------------------------
 #: The names of the parameter tuple's items, in order (the fields of its classes)
 P_FIELDS = ("n", "psi", "beta", "lam", "W0", "omega0", "v0", "kappa", "dtheta", "d0", "tau_n0",
@@ -190,11 +213,18 @@ StringParameters = _kernel_parameters(
     P_FIELDS + ("mass", "stiffness", "schur", "mud", "internal")
     + tuple(f"{name}{j}" for name in ("coupling", "w2") for j in range(STRING_MODES))
     + tuple(f"top{j}" for j in range(STRING_MODES + 1)))
+#: The driven string's kernel: the string's tuple and its own slots
+#: (:data:`DRIVEN_STRING_SLOTS`), with the top drive's state
+DrivenStringParameters = _kernel_parameters(
+    "DrivenStringParameters", (DRIVEN_STRING,), NSTATE_DRIVEN_STRING,
+    StringParameters._fields + ("top_mass", "top_bit")
+    + tuple(f"top_coupling{j}" for j in range(STRING_MODES))
+    + ("inv_top", "inv_cross", "inv_bit", "held_cross", "held_inv"))
 #: The parameter tuple's class of each system (indexed by its code), which sets the
 #: kernel it is compiled into and its state's length.  A new system joins a kernel of its
 #: state's length or has its own class (``docs/architecture.md``)
 PARAMETER_CLASSES = (PaperParameters, PaperParameters, PaperParameters, PaperParameters,
-                     TopDriveParameters, StringParameters)
+                     TopDriveParameters, StringParameters, DrivenStringParameters)
 
 # -- integer scalars iss ------------------------------------------------------------------
 I_MODE, I_STATUS, I_K, I_RECORD_EVERY, I_STOP_MASK, I_NREC, I_NEV, I_EV_MAX, I_BUDGET, \
@@ -220,7 +250,8 @@ R_STRING_WORK = R_MODAL + 2 * STRING_MODES
 R_STRING_DISSIPATION = R_STRING_WORK + 1
 #: The rows a string's record has (the top drive's, with the surface torque and the
 #: controller's NaN; the modes' coordinates and rates from ``R_MODAL`` on, ``STRING_MODES``
-#: each; the contact's work on the string and the string's dissipation)
+#: each; the contact's work on the string and the string's dissipation).  A driven
+#: string's record has the same rows, its top drive's filled in
 NR_STRING = R_STRING_DISSIPATION + 1
 
 #: more switches than this within one grid step is reported as chattering
@@ -239,9 +270,19 @@ def record_rows(model):
     """The rows a record of ``model`` has (:data:`NR`, :data:`NR_TOP_DRIVE` or
     :data:`NR_STRING`)."""
     model = Model(model)
-    if model is Model.STRING:
+    if model in (Model.STRING, Model.DRIVEN_STRING):
         return NR_STRING
     return NR_TOP_DRIVE if model is Model.TOP_DRIVE else NR
+
+
+def top_states(model):
+    """Where the top drive's four states start in ``fs`` for ``model`` (:data:`F_X0` for
+    the lumped top drive, :data:`F_TOP_DRIVEN` for the driven string), or None without a
+    controlled top drive."""
+    model = Model(model)
+    if model is Model.TOP_DRIVE:
+        return F_X0
+    return F_TOP_DRIVEN if model is Model.DRIVEN_STRING else None
 
 
 def parameter_vector(params, model=Model.FULL, table_x0=0.0, table_dx=1.0, cutoff=np.inf,
@@ -252,7 +293,9 @@ def parameter_vector(params, model=Model.FULL, table_x0=0.0, table_dx=1.0, cutof
     ``top_drive`` is ``(J / I, kp, ki, kt, torque limit, schedule)``
     (:data:`TOP_DRIVE_SLOTS`), read by the top-drive system only, or None (no top drive);
     ``string`` the string's values in the order of :data:`STRING_SLOTS`
-    (:meth:`drillsim.string.StringSystem.kernel_values`), or None.  A tuple of floats is
+    (:meth:`drillsim.string.StringSystem.kernel_values`), followed for the driven string
+    by its own in the order of :data:`DRIVEN_STRING_SLOTS`
+    (:meth:`drillsim.string.DrivenString.kernel_values`), or None.  A tuple of floats is
     passed to compiled functions by value; an array would cost a reference-count update
     at every call of the hot loop.
     """
@@ -277,7 +320,7 @@ def parameter_vector(params, model=Model.FULL, table_x0=0.0, table_dx=1.0, cutof
     p[P_TLIM] = np.inf
     for slot, value in zip(TOP_DRIVE_SLOTS, top_drive or ()):
         p[slot] = value
-    for slot, value in zip(STRING_SLOTS, string or ()):
+    for slot, value in zip(STRING_SLOTS + DRIVEN_STRING_SLOTS, string or ()):
         p[slot] = value
     return cls(*(float(v) for v in p))
 

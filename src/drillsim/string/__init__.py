@@ -20,6 +20,8 @@
 - :mod:`~drillsim.string.settings`: :class:`StringModel`, a rig file's ``[string]`` table;
 - :mod:`~drillsim.string.system`: :class:`StringSystem`, a reduction in the paper's units
   as the kernel's string system integrates it (``drillsim.simulate(..., string=)``);
+- :mod:`~drillsim.string.driven`: :class:`DrivenString`, that string with a controlled
+  top drive at its top (``drillsim.simulate(..., string=, top_drive=)``);
 - :mod:`~drillsim.string.maps`: the string of a sweep or an operating map
   (``drillsim.sweep(..., string=)``, a rig's ``[string]`` table);
 - :mod:`~drillsim.string.profile` and :mod:`~drillsim.string.plot`: the speed and the
@@ -41,10 +43,11 @@ from .convergence import Convergence, auto_elements, convergence
 from .reduction import Reduction, craig_bampton, smallest_reduction
 from .settings import StringModel
 from .system import MAX_MODES, StringSystem
+from .driven import DrivenString
 
 __all__ = ["StringDamping", "Line", "Piece", "Top", "MOTIONS", "torsional_line", "axial_line",
            "uniform_line", "rig_top", "POISSON_RATIO", "Chain", "chain", "MASSES", "Modes",
            "chain_modes",
            "continuum_modes", "continuum_shape", "frequency_function", "Convergence",
            "convergence", "auto_elements", "Reduction", "craig_bampton", "smallest_reduction",
-           "StringModel", "StringSystem", "MAX_MODES"]
+           "StringModel", "StringSystem", "MAX_MODES", "DrivenString"]

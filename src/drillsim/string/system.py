@@ -98,8 +98,9 @@ class StringSystem:
                              "string is the torsional one (the axial motion is the paper's "
                              "lumped equation)")
         if not line.top.is_clamped:
-            raise ValueError("string: its top must be clamped (Top.clamped(), the paper's stiff "
-                             "drive); a top drive on the string is not composed yet")
+            raise ValueError("string: its top must be clamped (Top.clamped(): the reduction's "
+                             "modes are the string's with its top held); a controlled top drive "
+                             "goes on it as simulate(..., string=, top_drive=) (DrivenString)")
         if reduction.modes > MAX_MODES:
             raise ValueError(f"string: {reduction.modes} modes kept; valid range: 0 <= modes <= "
                              f"{MAX_MODES} (the kernel's string state)")

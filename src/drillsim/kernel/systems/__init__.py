@@ -7,9 +7,9 @@ the buffers know none of it: they ask the functions below, which choose on the s
 code ``MODEL`` (:class:`~drillsim.events.Model`).  Each function is
 ``drillsim._jit.per_system``: compiled once per kernel, the class of the parameter
 tuple ``p`` (:data:`~drillsim.kernel.layout.PARAMETER_CLASSES`: one kernel for the paper's
-four systems, one for the top drive, one for the string), with its comparisons of ``MODEL`` settled where
-they can be, so that a kernel holds its own systems' branches only, and its state has
-its own length (``NSTATE`` of its class).  The systems:
+four systems, one for the top drive, one for the string, one for the driven string), with
+its comparisons of ``MODEL`` settled where they can be, so that a kernel holds its own
+systems' branches only, and its state has its own length (``NSTATE`` of its class).  The systems:
 
 :mod:`.full`
     the full model (2.10)-(2.12);
@@ -24,6 +24,9 @@ its own length (``NSTATE`` of its class).  The systems:
 :mod:`.string`
     the full model's bit at the bottom of a reduced string, the top stiff
     (``docs/string.md``);
+:mod:`.driven_string`
+    the bit at the bottom of the string turned by the top drive of :mod:`.top_drive`
+    (``docs/string.md``, "A top drive on the string");
 
 with what the three drilling systems share in :mod:`.drilling` and the contact law in
 :mod:`drillsim.kernel.contact`.  A new system is a module here, its code and parameter
@@ -35,10 +38,10 @@ import numpy as np
 
 from ... import history as hb
 from ..._jit import njit, per_system
-from ..layout import (DELAY, FULL, P_OMEGA0, P_T0, P_TLIM, P_V0, P_WC, REDUCED, ROTATION,
-                      SLIP_DOWN, STRING, TOP_DRIVE)
+from ..layout import (DELAY, DRIVEN_STRING, FULL, P_OMEGA0, P_T0, P_TLIM, P_V0, P_WC, REDUCED,
+                      ROTATION, SLIP_DOWN, STRING, TOP_DRIVE)
 from ..state import moved
-from . import delay, drilling, full, reduced, rotation, string, top_drive
+from . import delay, drilling, driven_string, full, reduced, rotation, string, top_drive
 
 __all__ = ["stage", "state_finite", "delayed_term", "delayed_lookup", "delay_key", "switch_key",
            "history_key",
@@ -62,15 +65,16 @@ def keeps_history(p):
 @per_system
 def turns(p):
     """Whether the bit's speed is a state (so that the bit can stop: ``Theta' = 0``)."""
-    return MODEL == FULL or MODEL == REDUCED or MODEL == TOP_DRIVE or MODEL == STRING
+    return (MODEL == FULL or MODEL == REDUCED or MODEL == TOP_DRIVE or MODEL == STRING
+            or MODEL == DRIVEN_STRING)
 
 
 @per_system
 def exact_stick(p):
     """Whether a torsional stick is solved in closed form (:func:`stick_motion`, with its
     end known at its entry), or integrated with its end located as an event (the top
-    drive and the string, which keep moving while the bit is stuck)."""
-    return MODEL != TOP_DRIVE and MODEL != STRING
+    drive and the strings, which keep moving while the bit is stuck)."""
+    return MODEL != TOP_DRIVE and MODEL != STRING and MODEL != DRIVEN_STRING
 
 
 @per_system
@@ -126,6 +130,10 @@ def stage(p, y, c, k):
     if MODEL == STRING:
         # the modes' coordinates and rates (string.ETA to string.WORK), then its integrals
         return kept + moved(y[8:20], c, k[8:20]) + y[20:]
+    if MODEL == DRIVEN_STRING:
+        # the string's, then the top's angle, speed and integral, then the motor's work
+        return (kept + moved(y[8:20], c, k[8:20]) + y[20:22] + moved(y[22:25], c, k[22:25])
+                + y[25:])
     return kept
 
 
@@ -138,6 +146,8 @@ def state_finite(p, y):
         return bit and y[9] == y[9] and abs(y[8]) < 1e300
     if MODEL == STRING:
         return bit and string.finite(y)
+    if MODEL == DRIVEN_STRING:
+        return bit and driven_string.finite(y)
     return bit
 
 
@@ -160,6 +170,8 @@ def rhs(mode, p, tab, t, y, nD):
         return top_drive.rhs(mode, axial, p, tab, t, y, nD)
     if MODEL == STRING:
         return string.rhs(mode, axial, p, y, nD)
+    if MODEL == DRIVEN_STRING:
+        return driven_string.rhs(mode, axial, p, tab, t, y, nD)
     if MODEL == ROTATION:
         return rotation.rhs(axial, p, tab, t, nD)
     return delay.rhs(axial, p, nD)
@@ -175,6 +187,8 @@ def sample(p, tab, t, y, mode, nD, s):
         return top_drive.sample(p, tab, t, y, bit)
     if MODEL == STRING:
         return string.sample(p, t, y, bit)
+    if MODEL == DRIVEN_STRING:
+        return driven_string.sample(p, tab, t, y, bit)
     return bit
 
 
@@ -192,6 +206,9 @@ def physical_events(mode, p, tab, t, y, nD, side):
         return e_axial, e_upper, e_rotation, e_bounce, e_limit
     if MODEL == STRING:
         return e_axial, e_upper, string.events(mode, p, y, nD), e_bounce, inf
+    if MODEL == DRIVEN_STRING:
+        e_rotation, e_limit = driven_string.events(mode, p, tab, t, y, nD, side)
+        return e_axial, e_upper, e_rotation, e_bounce, e_limit
     e_rotation = full.rotation_event(mode, p, y[3]) if MODEL == FULL else inf
     return e_axial, e_upper, e_rotation, e_bounce, inf
 
@@ -200,11 +217,14 @@ def physical_events(mode, p, tab, t, y, nD, side):
 def watched(p, y):
     """The quantity of the system's own whose extremes a run keeps (at the end of every
     step and at every event): the top drive's surface torque ``T0 + x0 - phi``, the
-    string's (:func:`.string.surface_torque`); 0 for the systems without one."""
+    string's (:func:`.string.surface_torque`, :func:`.driven_string.surface_torque`); 0 for
+    the systems without one."""
     if MODEL == TOP_DRIVE:
         return p[P_T0] + y[8] - y[2]
     if MODEL == STRING:
         return string.surface_torque(p, y)
+    if MODEL == DRIVEN_STRING:
+        return driven_string.surface_torque(p, y)
     return 0.0
 
 
@@ -217,6 +237,8 @@ def initial_side(p, tab, t, y):
         return 1.0 if p[P_OMEGA0] + y[3] < p[P_WC] else -1.0
     if MODEL == TOP_DRIVE:
         return 1.0 if abs(top_drive.motor(p, tab, t, y)[1]) <= p[P_TLIM] else -1.0
+    if MODEL == DRIVEN_STRING:
+        return 1.0 if abs(driven_string.motor(p, tab, t, y)[1]) <= p[P_TLIM] else -1.0
     return 1.0
 
 
@@ -235,7 +257,7 @@ def stick_motion(p, tab, y, nD, dts):
     only ``dts = 0``, a stick left at its entry, and the state is ``y``."""
     if MODEL == REDUCED:
         return reduced.stick_motion(p, tab, y, dts)
-    if MODEL == TOP_DRIVE or MODEL == STRING:
+    if MODEL == TOP_DRIVE or MODEL == STRING or MODEL == DRIVEN_STRING:
         return y
     return drilling.stick_motion(p, y, nD, dts)
 
@@ -258,6 +280,8 @@ def stick_exit_time(p, tab, t, y, nD):
         return t if top_drive.stick_margin(p, y, nD) <= 0.0 else np.inf
     if MODEL == STRING:
         return t if string.stick_margin(p, y, nD) <= 0.0 else np.inf
+    if MODEL == DRIVEN_STRING:
+        return t if driven_string.stick_margin(p, tab, t, y, nD) <= 0.0 else np.inf
     wait = (y[2] - torsional_reaction(p, tab, nD)) / p[P_OMEGA0]
     return t + (wait if wait > 0.0 else 0.0)
 

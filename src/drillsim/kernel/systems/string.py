@@ -47,8 +47,9 @@ from ..layout import (AXIAL_STICK, P_BETA, P_LAM, P_OMEGA0, P_S_COUPLING, P_S_IN
                       P_S_MASS, P_S_MUD, P_S_SCHUR, P_S_STIFFNESS, P_S_TOP, P_S_W2, P_T0,
                       P_V0, STRING_MODES, TORSIONAL_STICK)
 
-__all__ = ["ETA", "RATE", "WORK", "rhs", "sample", "events", "stick_margin", "surface_torque",
-           "finite"]
+__all__ = ["ETA", "RATE", "WORK", "modal_force", "modal_forces", "coupled", "bit_row",
+           "bit_force", "twisted_dissipation", "dissipation", "rhs", "top_twist",
+           "surface_torque", "record", "sample", "events", "stick_margin", "finite"]
 
 #: Where the modes' coordinates, their rates and the two integrals start in the state
 ETA = 8
@@ -85,26 +86,44 @@ def coupled(p, values):
 
 
 @njit_inline
-def bit_force(p, y, nD, g):
-    """``r_0 = -k_b (phi + t_v phi') - n Delta + beta lam g - k (a phi' + c . eta')``: the
-    bit's row of the forces with the contact's ``F``, in the order of (2.11)."""
+def bit_row(p, y, twist, twist_rate, nD, g):
+    """``r_0 = -k_b (w + t_v w') - n Delta + beta lam g - k (a phi' + c . eta')``: the bit's
+    row of the forces with the contact's ``F``, in the order of (2.11), for the bit's
+    twist ``w`` from the top (``phi`` under the stiff top) and its rate; the mud's term
+    on the string's absolute speeds."""
     rates = (y[RATE], y[RATE + 1], y[RATE + 2], y[RATE + 3], y[RATE + 4], y[RATE + 5])
     dphi = y[3]
-    return (-(p[P_S_STIFFNESS] * (y[2] + p[P_S_INTERNAL] * dphi)) - nD + p[P_BETA] * p[P_LAM] * g
-            - p[P_S_MUD] * (p[P_S_MASS] * dphi + coupled(p, rates)))
+    return (-(p[P_S_STIFFNESS] * (twist + p[P_S_INTERNAL] * twist_rate)) - nD
+            + p[P_BETA] * p[P_LAM] * g - p[P_S_MUD] * (p[P_S_MASS] * dphi + coupled(p, rates)))
 
 
 @njit_inline
-def dissipation(p, y):
-    """``q'^T D q' = k q'^T M q' + t_v q'^T K q'``: the string's damping's power."""
+def bit_force(p, y, nD, g):
+    """The bit's row of the forces under the stiff top (:func:`bit_row`, the twist
+    ``phi``)."""
+    return bit_row(p, y, y[2], y[3], nD, g)
+
+
+@njit_inline
+def twisted_dissipation(p, y, twist_rate):
+    """``k v^T M v + t_v w'^T K w'``: the string's damping's power, the mud's on the
+    absolute rates ``v = (phi', eta')``, the steel's on the rates ``w'`` of the twist
+    (``phi'`` less the top's speed, and ``eta'``)."""
     dphi = y[3]
     inertial = p[P_S_MASS] * dphi * dphi
-    elastic = p[P_S_STIFFNESS] * dphi * dphi
+    elastic = p[P_S_STIFFNESS] * twist_rate * twist_rate
     for j in range(STRING_MODES):
         rate = y[RATE + j]
         inertial += 2.0 * p[P_S_COUPLING + j] * dphi * rate + rate * rate
         elastic += p[P_S_W2 + j] * rate * rate
     return p[P_S_MUD] * inertial + p[P_S_INTERNAL] * elastic
+
+
+@njit_inline
+def dissipation(p, y):
+    """``q'^T D q' = k q'^T M q' + t_v q'^T K q'``: the string's damping's power under the
+    stiff top (:func:`twisted_dissipation`)."""
+    return twisted_dissipation(p, y, y[3])
 
 
 @njit
@@ -136,27 +155,42 @@ def rhs(mode, axial, p, y, nD):
 
 
 @njit_inline
-def surface_torque(p, y):
-    """``T0 - s.(q + t_v q')``: the torque the stiff top applies to the string."""
+def top_twist(p, y, twist, twist_rate):
+    """``s.(w + t_v w')``: the top element's twist torque on ``w = (twist, eta)``, the bit's
+    twist from the top and the modes (``T_s - T0 = -top_twist``)."""
     t_v = p[P_S_INTERNAL]
-    total = p[P_S_TOP] * (y[2] + t_v * y[3])
+    total = p[P_S_TOP] * (twist + t_v * twist_rate)
     for j in range(STRING_MODES):
         total += p[P_S_TOP + 1 + j] * (y[ETA + j] + t_v * y[RATE + j])
-    return p[P_T0] - total
+    return total
+
+
+@njit_inline
+def surface_torque(p, y):
+    """``T0 - s.(q + t_v q')``: the torque the stiff top applies to the string."""
+    return p[P_T0] - top_twist(p, y, y[2], y[3])
+
+
+@njit_inline
+def record(y, bit_rows, top_rows):
+    """The recorded quantities of a string: the bit's (``bit_rows``,
+    :func:`.drilling.sample`), the top drive's four (``top_rows``: its speed, the motor
+    torque, the surface torque, the controller's integral), the modes' coordinates and
+    rates, the contact's work on the string and its dissipation."""
+    return ((bit_rows[0], bit_rows[1], bit_rows[2], bit_rows[3], bit_rows[4], bit_rows[5],
+             bit_rows[6], bit_rows[7], bit_rows[8], bit_rows[9], bit_rows[10])
+            + top_rows
+            + (y[ETA], y[ETA + 1], y[ETA + 2], y[ETA + 3], y[ETA + 4], y[ETA + 5])
+            + (y[RATE], y[RATE + 1], y[RATE + 2], y[RATE + 3], y[RATE + 4], y[RATE + 5])
+            + (y[WORK], y[WORK + 1]))
 
 
 @njit
 def sample(p, t, y, bit_rows):
-    """The recorded quantities: the bit's (``bit_rows``, :func:`.drilling.sample`), the top
-    drive's rows (the surface torque; the controller's NaN), the modes' coordinates and
-    rates, the contact's work on the string and its dissipation."""
+    """The recorded quantities (:func:`record`), the stiff top's rows the surface torque
+    and NaN."""
     nan = np.nan
-    return ((bit_rows[0], bit_rows[1], bit_rows[2], bit_rows[3], bit_rows[4], bit_rows[5],
-             bit_rows[6], bit_rows[7], bit_rows[8], bit_rows[9], bit_rows[10],
-             nan, nan, surface_torque(p, y), nan)
-            + (y[ETA], y[ETA + 1], y[ETA + 2], y[ETA + 3], y[ETA + 4], y[ETA + 5])
-            + (y[RATE], y[RATE + 1], y[RATE + 2], y[RATE + 3], y[RATE + 4], y[RATE + 5])
-            + (y[WORK], y[WORK + 1]))
+    return record(y, bit_rows, (nan, nan, surface_torque(p, y), nan))
 
 
 @njit_inline

@@ -46,24 +46,56 @@ from ..layout import (AXIAL_STICK, P_BETA, P_J, P_KI, P_KP, P_KT, P_LAM, P_OMEGA
                       P_T0, P_TLIM, P_V0, TORSIONAL_STICK)
 from ..table import table
 
-__all__ = ["motor", "rhs", "sample", "events", "stick_margin"]
+__all__ = ["command", "integral_rate", "limit_event", "motor", "rhs", "sample", "events",
+           "stick_margin"]
 
 
 @njit_inline
-def motor(p, tab, t, y):
-    """``(T_m, T_unsat, e, T_s)``: the motor torque (limited), the controller's output before
-    the limit, the error and the surface torque, at ``(t, y)``."""
-    surface = p[P_T0] + y[8] - y[2]
-    error = -y[9] - p[P_KT] * (y[8] - y[2])
+def command(p, tab, t, twist, speed, integral):
+    """``(T_m, T_unsat, e)``: the controller's motor torque (limited), its output before
+    the limit and its error, given the surface torque's deviation ``twist = T_s - T0``,
+    the top's speed less ``omega0`` and the controller's integral ``z`` (module
+    docstring).  The controller of every system with a top drive (the lumped one here,
+    the driven string's of :mod:`.driven_string`)."""
+    error = -speed - p[P_KT] * twist
     if p[P_SCHEDULE] != 0.0:
         error += table(tab, p, t)[0] - p[P_OMEGA0]
-    unsat = p[P_T0] + p[P_KP] * error + p[P_KI] * y[10]
+    unsat = p[P_T0] + p[P_KP] * error + p[P_KI] * integral
     limit = p[P_TLIM]
     torque = unsat
     if torque > limit:
         torque = limit
     elif torque < -limit:
         torque = -limit
+    return torque, unsat, error
+
+
+@njit_inline
+def integral_rate(p, torque, unsat, error):
+    """``z' = e + (T_m - T_unsat) / kp``: the integral with back-calculation anti-windup."""
+    dz = error
+    if torque != unsat:
+        dz += (torque - unsat) / p[P_KP]
+    return dz
+
+
+@njit_inline
+def limit_event(p, unsat, side):
+    """The kink slot's value: the controller's output reaching the torque limit (``side``
+    +1 from inside the limit, -1 from beyond it; ``inf`` without one)."""
+    limit = p[P_TLIM]
+    if limit < math.inf:
+        return side * (limit - abs(unsat))
+    return np.inf
+
+
+@njit_inline
+def motor(p, tab, t, y):
+    """``(T_m, T_unsat, e, T_s)``: the motor torque (limited), the controller's output before
+    the limit, the error and the surface torque, at ``(t, y)``."""
+    twist = y[8] - y[2]
+    surface = p[P_T0] + y[8] - y[2]
+    torque, unsat, error = command(p, tab, t, twist, y[9], y[10])
     return torque, unsat, error, surface
 
 
@@ -72,9 +104,7 @@ def rhs(mode, axial, p, tab, t, y, nD):
     """The derivatives of the state (:data:`~drillsim.kernel.layout.NSTATE_TOP_DRIVE`) given the
     axial part ``axial = (u', u'', g, torque)`` (:func:`.drilling.axial`)."""
     torque_m, unsat, error, surface = motor(p, tab, t, y)
-    dz = error
-    if torque_m != unsat:
-        dz += (torque_m - unsat) / p[P_KP]
+    dz = integral_rate(p, torque_m, unsat, error)
     omega0 = p[P_OMEGA0]
     top = ((torque_m - surface) / p[P_J], dz, torque_m * (omega0 + y[9]))
     if mode == TORSIONAL_STICK:
@@ -113,8 +143,4 @@ def events(mode, p, tab, t, y, nD, side):
         e_rotation = stick_margin(p, y, nD)
     else:
         e_rotation = y[3] + p[P_OMEGA0]
-    limit = p[P_TLIM]
-    e_limit = np.inf
-    if limit < math.inf:
-        e_limit = side * (limit - abs(motor(p, tab, t, y)[1]))
-    return e_rotation, e_limit
+    return e_rotation, limit_event(p, motor(p, tab, t, y)[1], side)
