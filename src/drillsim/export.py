@@ -166,7 +166,8 @@ _DIMENSIONLESS = (     # name, long_name, comment
 _TOP_DRIVE = (        # a top drive's recorded quantities (docs/control.md)
     ("top_speed", "top drive speed", "omega0 + chi', chi the top's angle less omega0 tau"),
     ("motor_torque", "motor torque T_m", "the controller's output within the torque limit"),
-    ("surface_torque", "surface torque T_s", "the string's torque at the top, T0 + chi - phi"),
+    ("surface_torque", "surface torque T_s", "the string's torque at the top (T0 + chi - phi on "
+     "the lumped string)"),
     ("controller_integral", "controller integral z", "the integral of the speed error"),
 )
 _REDUCED = {           # the reduced model's own meaning of some of them
@@ -198,6 +199,8 @@ _MODEL_TITLES = {
     "reduced": "the reduced torsional model (5.7)",
     "top_drive": "the full model under a top drive and its controller (docs/control.md)",
     "string": "the full model's bit on a reduced string, the top stiff (docs/string.md)",
+    "driven_string": "the full model's bit on a reduced string turned by a top drive under its "
+                     "controller (docs/string.md)",
     "fast": "the fast axial subsystem (4.3)-(4.5)",
 }
 
@@ -286,7 +289,7 @@ def run_series(r: SimulationResult) -> tuple:
             long_name, comment = _REDUCED.get(name, (long_name, comment))
         variables.append(Variable(name, np.asarray(getattr(r, name), dtype=float), "1",
                                   long_name, comment))
-    if r.model == Model.TOP_DRIVE:
+    if r.model in (Model.TOP_DRIVE, Model.DRIVEN_STRING):
         variables += [Variable(name, np.asarray(getattr(r, name), dtype=float), "1", long_name,
                                comment) for name, long_name, comment in _TOP_DRIVE]
     if r.model == Model.STRING:
@@ -649,7 +652,7 @@ def to_physical(result: SimulationResult, start: float | None = None) -> Physica
     require_scales(result)
     arrays = _physical_arrays(result)
     summary = None
-    if result.model in (Model.FULL, Model.STRING):      # the bit's law, on either string
+    if result.model in (Model.FULL, Model.STRING, Model.DRIVEN_STRING):   # the bit's law
         if start is not None or result.status == Status.NOT_DRILLING:
             summary = result_in_field_units(result, 0.0 if start is None else start)
         else:

@@ -84,8 +84,10 @@ class SimulationResult:
         modes zero), ``string_work`` and ``string_dissipation`` its modes and energy
         terms, ``string`` its :class:`~drillsim.string.system.StringSystem`.  With a
         string and a controlled top drive (``model == "driven_string"``) it has both: the
-        top drive's rows and the string's, ``surface_torque`` the top element's torque and
-        ``string`` the :class:`~drillsim.string.driven.DrivenString`.
+        top drive's rows and the string's, ``surface_torque`` the top element's torque,
+        ``top_work`` the motor's work on the string about nominal drilling
+        (``int (T_m - T0) chi'``, a term of its energy balance) and ``string`` the
+        :class:`~drillsim.string.driven.DrivenString`.
     events : list of drillsim.events.Event
         Mode switches and bouncing, ``(t, kind)`` with ``kind`` an
         :class:`~drillsim.events.EventKind` (equal to its string, e.g. ``"axial_stick"``).
@@ -128,8 +130,8 @@ class SimulationResult:
         top = segment.samples.shape[0] == L.NR_TOP_DRIVE
         for row, name in enumerate(TOP_DRIVE_COLUMNS, start=L.R_TOP_SPEED):
             setattr(self, name, segment.samples[row] if top else None)
-        if (self.model in (Model.STRING, Model.DRIVEN_STRING)
-                and segment.samples.shape[0] == L.NR_STRING):
+        if segment.samples.shape[0] == L.record_rows(self.model) and self.model in (
+                Model.STRING, Model.DRIVEN_STRING):
             self._string_rows(segment.samples)
         self._integrator = integrator
         self._dphi_range = None if integrator is None else integrator.dphi_range
@@ -149,6 +151,7 @@ class SimulationResult:
         if self.model == Model.DRIVEN_STRING:     # its top drive's rows, as the lumped one's
             for row, name in enumerate(TOP_DRIVE_COLUMNS, start=L.R_TOP_SPEED):
                 setattr(self, name, samples[row])
+            self.top_work = samples[L.R_TOP_WORK]
         self.surface_torque = samples[L.R_SURFACE_TORQUE]
         self.modal = samples[L.R_MODAL:L.R_MODAL + modes]
         self.modal_rates = samples[L.R_MODAL + modes:L.R_MODAL + 2 * modes]

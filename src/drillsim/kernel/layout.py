@@ -180,8 +180,9 @@ NSTATE_TOP_DRIVE = 12
 NSTATE_STRING = NSTATE + 2 * STRING_MODES + 2
 #: The length of the driven string's state: the string's, then the top drive's four (its
 #: angle and speed, the controller's integral and the motor's work, as
-#: :data:`NSTATE_TOP_DRIVE`'s) from :data:`F_TOP_DRIVEN` on
-NSTATE_DRIVEN_STRING = NSTATE_STRING + 4
+#: :data:`NSTATE_TOP_DRIVE`'s) from :data:`F_TOP_DRIVEN` on, and the motor's work on the
+#: string about nominal drilling, ``int (T_m - T0) chi'``
+NSTATE_DRIVEN_STRING = NSTATE_STRING + 5
 #: Where the driven string's top-drive states start in ``fs``
 F_TOP_DRIVEN = F_U + NSTATE_STRING
 # -- the kernels' classes of p ------------------------------------------------------------
@@ -253,6 +254,10 @@ R_STRING_DISSIPATION = R_STRING_WORK + 1
 #: each; the contact's work on the string and the string's dissipation).  A driven
 #: string's record has the same rows, its top drive's filled in
 NR_STRING = R_STRING_DISSIPATION + 1
+#: The driven string's one row more: the motor's work on the string about nominal
+#: drilling (its energy balance's term, ``docs/string.md``)
+R_TOP_WORK = NR_STRING
+NR_DRIVEN_STRING = R_TOP_WORK + 1
 
 #: more switches than this within one grid step is reported as chattering
 MAX_SWITCHES_PER_STEP = 64
@@ -270,7 +275,9 @@ def record_rows(model):
     """The rows a record of ``model`` has (:data:`NR`, :data:`NR_TOP_DRIVE` or
     :data:`NR_STRING`)."""
     model = Model(model)
-    if model in (Model.STRING, Model.DRIVEN_STRING):
+    if model is Model.DRIVEN_STRING:
+        return NR_DRIVEN_STRING
+    if model is Model.STRING:
         return NR_STRING
     return NR_TOP_DRIVE if model is Model.TOP_DRIVE else NR
 

@@ -131,7 +131,7 @@ def stage(p, y, c, k):
         # the modes' coordinates and rates (string.ETA to string.WORK), then its integrals
         return kept + moved(y[8:20], c, k[8:20]) + y[20:]
     if MODEL == DRIVEN_STRING:
-        # the string's, then the top's angle, speed and integral, then the motor's work
+        # the string's, then the top's angle, speed and integral, then the motor's works
         return (kept + moved(y[8:20], c, k[8:20]) + y[20:22] + moved(y[22:25], c, k[22:25])
                 + y[25:])
     return kept

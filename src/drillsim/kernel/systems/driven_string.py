@@ -39,9 +39,10 @@ the modes move with ``chi'' = (r_t - d . r_e) / (j + m - d.d)`` and
 The state (:data:`~drillsim.kernel.layout.NSTATE_DRIVEN_STRING`) is the string's
 (:mod:`.string`: its dissipation now with the top's rate) and, from ``y[TOP]`` on, the
 top drive's four of :mod:`.top_drive`: ``chi``, ``chi'``, the controller's integral and
-the motor's work ``int T_m (omega0 + chi')``.  The energy
+the motor's work ``int T_m (omega0 + chi')``, then the motor's work on the string about
+nominal drilling ``W_m = int (T_m - T0) chi'``.  The energy
 ``E = v^T (M + j e_t e_t^T) v / 2 + w^T K w / 2`` (``v = (chi', phi', eta')``) obeys
-``E(t) - E(0) = W + int (T_m - T0) chi' - dissipation``.
+``E(t) - E(0) = W + W_m - dissipation``.
 """
 
 import numpy as np
@@ -157,7 +158,7 @@ def rhs(mode, axial, p, tab, t, y, nD):
     rates = (y[RATE], y[RATE + 1], y[RATE + 2], y[RATE + 3], y[RATE + 4], y[RATE + 5])
     power = dissipation(p, y)
     dz = top_drive.integral_rate(p, torque_m, unsat, error)
-    work_m = torque_m * (omega0 + dchi)
+    work_m = (torque_m * (omega0 + dchi), (torque_m - p[P_T0]) * dchi)
     if mode == TORSIONAL_STICK:
         # (2.17)-(2.18): X and Theta frozen; the bit's row is the constraint phi'' = 0
         g = friction_g(AXIAL_STICK, nD, p[P_LAM])
@@ -165,7 +166,7 @@ def rhs(mode, axial, p, tab, t, y, nD):
         ddchi, dd, holding = held(p, r_t, r_0, r_e)
         total = -nD + p[P_BETA] * p[P_LAM] * g + holding
         return ((-p[P_V0], 0.0, -omega0, 0.0, omega0 * omega0, g, nD, 0.0) + rates + dd
-                + (y[3] * total, power, dchi, ddchi, dz, work_m))
+                + (y[3] * total, power, dchi, ddchi, dz) + work_m)
     d0, d1, g, torque_b = axial
     dphi = y[3]
     r_t, r_0, r_e = forces(p, y, torque_m, nD, g)
@@ -175,16 +176,18 @@ def rhs(mode, axial, p, tab, t, y, nD):
     ddphi = p[P_D_INV_CROSS] * b_t + p[P_D_INV_BIT] * b_0
     dd = modal_accelerations(p, r_e, ddchi, ddphi)
     return ((d0, d1, dphi, ddphi, dphi * dphi, g, nD, torque_b * (omega0 + dphi)) + rates + dd
-            + (dphi * (-nD + p[P_BETA] * p[P_LAM] * g), power, dchi, ddchi, dz, work_m))
+            + (dphi * (-nD + p[P_BETA] * p[P_LAM] * g), power, dchi, ddchi, dz) + work_m)
 
 
 @njit
 def sample(p, tab, t, y, bit_rows):
     """The recorded quantities (:func:`.string.record`): the bit's, the top drive's (its
     speed, the motor torque, the surface torque and the controller's integral, as
-    :func:`.top_drive.sample` has them), the modes' and the string's integrals."""
+    :func:`.top_drive.sample` has them), the modes' and the string's integrals, and the
+    motor's work on the string about nominal drilling."""
     torque_m, _, _, surface = motor(p, tab, t, y)
-    return string.record(y, bit_rows, (p[P_OMEGA0] + y[TOP + 1], torque_m, surface, y[TOP + 2]))
+    return (string.record(y, bit_rows, (p[P_OMEGA0] + y[TOP + 1], torque_m, surface, y[TOP + 2]))
+            + (y[TOP + 4],))
 
 
 @njit_inline
