@@ -93,9 +93,14 @@ def test_a_sweep_on_a_string_takes_a_reduction_and_keeps_its_store_apart(tmp_pat
 def test_a_sweep_on_a_string_refuses_bad_input_before_any_work(system):
     with pytest.raises(ValueError, match="string must be"):
         drillsim.sweep(BASE, omega0=[5.0], string="16", progress=False)
-    drive = drillsim.TopDrive.pi(inertia=1.0, kp=1.0, ki=0.1)
-    with pytest.raises(ValueError, match="top_drive"):
-        drillsim.sweep(BASE, omega0=[5.0], string=system, top_drive=drive, progress=False)
+    # a stiff controller at the string's top: its step is the driven string's, below the
+    # string's own
+    drive = drillsim.TopDrive.pi(inertia=0.5, kp=400.0, ki=50.0)
+    limit = string.DrivenString.of(system, drive).step_limit()
+    assert 1.2 * limit < system.step_limit()
+    with pytest.raises(ValueError, match="stability limit of the string"):
+        drillsim.sweep(BASE, omega0=[5.0], string=system, top_drive=drive, dt=1.2 * limit,
+                       progress=False)
     light = string.StringSystem.of(string.craig_bampton(string.chain(string.uniform_line(0.01),
                                                                      16), 6))
     assert light.step_limit() < 0.04 < BASE.replace(omega0=5.0).tau_n0 / 4   # the bit allows it
@@ -124,9 +129,14 @@ def test_a_rig_map_reads_its_string_table(well_b):
     assert on_string.attrs["string_system"] == describe_string(system)
     assert "string_system" not in as_before.attrs and as_before.equals(forced)
     assert not np.allclose(on_string.data["std_dphi"], as_before.data["std_dphi"])
-    # a controlled drive maps the lumped string (a drive on the string is not composed)
+    # a controlled drive goes on the string (its top, docs/string.md), as the lumped one's
     with_drive = operating_sweep(resolved, top_drive=well_b.top_drive, **run)
-    assert "string_system" not in with_drive.attrs
+    lumped_drive = operating_sweep(resolved, top_drive=well_b.top_drive, string=False, **run)
+    assert with_drive.attrs["string_system"] == describe_string(system)
+    assert "string_system" not in lumped_drive.attrs
+    for other in (on_string, lumped_drive):
+        assert not np.allclose(with_drive.data["std_dphi"], other.data["std_dphi"])
+    assert np.all(np.isfinite(with_drive.data["max_surface_torque"]))
 
 
 def test_the_operating_map_names_its_string(well_b, tmp_path):
@@ -190,7 +200,7 @@ def test_drillsim_simulate_runs_a_rig_on_its_string_table(tmp_path, capsys):
     assert on_string["summary"]["std_dphi"] != lumped["summary"]["std_dphi"]
 
 
-def test_advise_maps_a_rig_on_its_string_and_says_what_it_skips(well_b):
+def test_advise_maps_a_rig_on_its_string_with_its_tuning_and_start_ups(well_b):
     pytest.importorskip("xarray")
     from drillsim.advise import advise, report_markdown
 
@@ -198,8 +208,11 @@ def test_advise_maps_a_rig_on_its_string_and_says_what_it_skips(well_b):
                                                               internal_damping=0.005))
     advice = advise(resolved, quick=True, designs=False, workers=1, progress=False)
     assert advice.map.attrs["drill_string"].startswith("resolved: 6 lumped elements")
-    assert "not composed" in advice.settings["string"]
-    assert advice.tuning is None and advice.startup is None     # need a drive on the string
+    assert "every map and start-up run" in advice.settings["string"]
+    # the tuning map: the soft-torque tuning at the top of the same resolved string
+    assert advice.tuning is not None
+    assert advice.tuning["map"].attrs["drill_string"] == advice.map.attrs["drill_string"]
+    assert "top_drive" in advice.tuning["map"].attrs
     assert "the maps run the string resolved: 6 lumped" in report_markdown(advice, image=None)
 
 
@@ -263,5 +276,9 @@ def test_a_string_takes_the_paper_s_stiff_drive(system):
     result = drillsim.sweep(BASE, omega0=[3.0], revolutions=20, transient=5, workers=1,
                             progress=False, string=system, top_drive=drillsim.TopDrive.stiff())
     assert result.failures() == []
-    with pytest.raises(ValueError, match="controlled top_drive"):
-        drillsim.simulate(BASE, 20.0, string=system, top_drive=drillsim.TopDrive.pi(1, 10, 10))
+    # a controlled one is the string's top instead (docs/string.md)
+    driven = drillsim.sweep(BASE, omega0=[3.0], revolutions=20, transient=5, workers=1,
+                            progress=False, string=system,
+                            top_drive=drillsim.TopDrive.pi(1, 10, 10))
+    assert driven.failures() == []
+    assert driven.data["std_dphi"].ravel()[0] != result.data["std_dphi"].ravel()[0]

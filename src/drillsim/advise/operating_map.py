@@ -188,8 +188,7 @@ def operating_sweep(rig: Rig, rpm: ArrayLike | None = None, wob: ArrayLike | Non
         raise ValueError("starts must be a mapping of names to initial kicks dphi0/omega0, e.g. "
                          f"{DEFAULT_STARTS}; got {starts!r}")
     drive = map_top_drive(rig, top_drive)
-    controlled = drive is not None and not drive.is_stiff
-    system = map_string(rig, False if controlled and string is None else string)
+    system = map_string(rig, string)
     return sweep(base, omega0=omega0, W0=W0, starts=starts, revolutions=revolutions,
                  transient=transient, dt=dt, executor=executor, store=store, progress=progress,
                  workers=workers, top_drive=drive, string=system)
@@ -244,9 +243,9 @@ def operating_map(rig: Rig, rpm: ArrayLike | None = None, wob: ArrayLike | None 
         paper's stiff drive (the rig's ``[top_drive]`` is used only when given here).
     string : drillsim.string.StringSystem, bool or None
         The string above the bit (:func:`drillsim.string.maps.map_string`): default the
-        rig's ``[string]`` table resolved, or the paper's lumped string without one (and
-        with a ``top_drive``: a top drive on the string is not composed); ``False``: the
-        lumped string; ``True``: the rig's table, required.
+        rig's ``[string]`` table resolved (with a controlled ``top_drive`` at its top,
+        :class:`~drillsim.string.DrivenString`), or the paper's lumped string without
+        one; ``False``: the lumped string; ``True``: the rig's table, required.
 
     Returns
     -------

@@ -166,10 +166,10 @@ def advise(rig: Rig, *, severity_limit: float | None = None, quick: bool = False
 
     Notes
     -----
-    A rig with a ``[string]`` table is mapped on its resolved string (the main map and the
-    design maps, :func:`~drillsim.advise.operating_map`); the tuning map and the start-up
-    runs, which need a controlled top drive on the string (not composed yet,
-    ``docs/string.md``), are then skipped, and ``settings["string"]`` says so.
+    A rig with a ``[string]`` table is mapped on its resolved string (the main map, the
+    design maps and the tuning map, :func:`~drillsim.advise.operating_map`, the controlled
+    drives at its top, ``docs/string.md``), and its start-up runs are on it too;
+    ``settings["string"]`` says so.
     """
     V.instance("rig", rig, Rig, "a drillsim.field.Rig")
     severity_limit = V.real("severity_limit", default_severity(rig, severity_limit), gt=0)
@@ -177,9 +177,8 @@ def advise(rig: Rig, *, severity_limit: float | None = None, quick: bool = False
                     starts=dict(starts))
     rpm, wob = _axes(rig, settings["resolution"])
     if rig.string_model is not None:
-        settings["string"] = ("resolved ([string]); no tuning map or start-up runs (a top "
-                              "drive on the string is not composed)")
-        tuning = startup = False
+        settings["string"] = ("resolved ([string]): every map and start-up run, the top drives "
+                              "at its top")
     run = dict(starts=starts, revolutions=settings["revolutions"], executor=executor,
                workers=workers, progress=progress)
     ds = operating_map(rig, rpm=rpm, wob=wob, store=store, **run)

@@ -45,8 +45,9 @@ from ..model import simulate
 from ..sweeps import START_DIM, SweepResult, map_dt, run_cell
 from ..sweeps.cell import (AXIAL_REGIMES, STATUSES, TORSIONAL_REGIMES, empty_columns,
                            failed_record, finish_columns)
-from ..sweeps.engine import MAP_TOP_DRIVE_SHARE
+from ..sweeps.engine import MAP_TOP_DRIVE_SHARE, stability_limit
 from ..sweeps.grid import describe_top_drive
+from ..string.maps import map_string
 from .operating_map import map_dataset, map_top_drive
 from .recommend import safe_points
 
@@ -54,6 +55,7 @@ if TYPE_CHECKING:
     from collections.abc import Sequence
     import xarray
     from ..params import Params
+    from ..string.system import StringSystem
     from .recommend import Recommendation
 
 __all__ = ["SPIN_THEN_LOAD", "LOAD_THEN_SPIN", "RAMP", "DEFAULT_RAMPS_S", "WAY_TEXT",
@@ -104,10 +106,9 @@ def start_state(params: Params, way: str, top_drive: TopDrive | None = None) -> 
             "top_state0": (chi, speed if way == LOAD_THEN_SPIN else 0.0, z)}
 
 
-def _step(params, drive):
-    """The map's step (:func:`drillsim.sweep`'s rule with a top drive)."""
-    return map_dt(params) if drive is None else min(
-        map_dt(params), MAP_TOP_DRIVE_SHARE * drive.stability_limit())
+def _step(params, drive, string):
+    """The map's step (:func:`drillsim.sweep`'s rule with a top drive and a string)."""
+    return min(map_dt(params), MAP_TOP_DRIVE_SHARE * stability_limit(drive, string))
 
 
 def _bounced_record(run):
@@ -122,18 +123,23 @@ def _bounced_record(run):
     return rec
 
 
-def _record(params, way, drive, ramp_tau, revolutions, transient):
+def _record(params, way, drive, ramp_tau, revolutions, transient, string):
     """One way's run measured as a map's point: the record of :func:`run_cell`."""
-    dt = _step(params, drive)
+    dt = _step(params, drive, string)
     if way != RAMP:
         return run_cell(params, dt, revolutions, transient,
                         **({} if drive is None else {"top_drive": drive}),
-                        start=start_state(params, way, drive))
+                        start=start_state(params, way, drive), string=string)
     start = start_state(params, RAMP, drive)
     run = simulate(params, ramp_tau, dt=dt, record_every=0, top_drive=drive.replace(
-        omega_ref=ramp(params.omega0, ramp_tau)), **start)
+        omega_ref=ramp(params.omega0, ramp_tau)), string=string, **start)
     if run.status != Status.FINISHED:
         return _bounced_record(run)
+    if string is not None:
+        # the ramp's run continued (its set-point, clamped at the end of its table, is the
+        # set speed from there on): a start state cannot carry the string's modes
+        return run_cell(params, dt, revolutions, transient, top_drive=drive, start=run,
+                        string=string)
     rec = run_cell(params, dt, revolutions, transient, top_drive=drive,
                    start={"state0": run.final_state, "history": run.history_anchors(),
                           "top_state0": run.final_top_state})
@@ -141,16 +147,16 @@ def _record(params, way, drive, ramp_tau, revolutions, transient):
     return rec
 
 
-def _point_map(rig, rpm, wob, drive, ways, revolutions, transient):
+def _point_map(rig, rpm, wob, drive, ways, revolutions, transient, string):
     """The runs of ``ways`` at one point with one drive, as a 1 x 1 operating map."""
     p = rig.params(rpm=rpm, wob_kn=wob)
     columns = empty_columns(len(ways))
     for k, (way, ramp_s) in enumerate(ways):
         tau = math.nan if way != RAMP else float(p.scales.from_field("time", ramp_s, "s"))
         try:
-            rec = _record(p, way, drive, tau, revolutions, transient)
+            rec = _record(p, way, drive, tau, revolutions, transient, string)
         except Exception as exc:  # noqa: BLE001 - a failed run, recorded as a map's cell is
-            rec = failed_record(_step(p, drive), f"{type(exc).__name__}: {exc}")
+            rec = failed_record(_step(p, drive, string), f"{type(exc).__name__}: {exc}")
         for name, value in rec.items():
             columns[name][k] = value
     columns = {n: c.reshape(1, 1, -1) for n, c in finish_columns(columns).items()}
@@ -171,8 +177,8 @@ def _start_name(way, ramp_s):
 
 def startup_runs(rig: Rig, points: Sequence[tuple], *,
                  drives: dict | None = None, ramps_s: Sequence[float] = DEFAULT_RAMPS_S,
-                 revolutions: float = 150.0, transient: float | None = None
-                 ) -> xarray.Dataset:
+                 revolutions: float = 150.0, transient: float | None = None,
+                 string: StringSystem | bool | None = None) -> xarray.Dataset:
     """Start the bit each way at each point, with each drive (module docstring).
 
     Parameters
@@ -190,6 +196,11 @@ def startup_runs(rig: Rig, points: Sequence[tuple], *,
     revolutions, transient
         Bit revolutions measured after the ramp, as a map's point (default transient: a
         sixth of them).
+    string : drillsim.string.StringSystem, bool or None
+        The string above the bit, as an operating map's
+        (:func:`~drillsim.string.maps.map_string`: default the rig's ``[string]`` table
+        resolved, each controlled drive at its top; the string starts at rest, its modes
+        still).
 
     Returns
     -------
@@ -210,6 +221,7 @@ def startup_runs(rig: Rig, points: Sequence[tuple], *,
               for r, w in points]
     if not points:
         raise ValueError("points: give at least one (RPM, WOB) point")
+    system = map_string(rig, string)
     per_point = []
     for rpm, wob in points:
         parts = []
@@ -218,7 +230,7 @@ def startup_runs(rig: Rig, points: Sequence[tuple], *,
             model = None if model is None or model.is_stiff else model
             ways = [(SPIN_THEN_LOAD, math.nan), (LOAD_THEN_SPIN, math.nan)] + (
                 [] if model is None else [(RAMP, r) for r in ramps])
-            ds = _point_map(rig, rpm, wob, model, ways, revolutions, transient)
+            ds = _point_map(rig, rpm, wob, model, ways, revolutions, transient, system)
             labels = [f"{name}: {s}" for s in ds[START_DIM].values]
             parts.append(ds.assign_coords({
                 START_DIM: labels, "way": (START_DIM, [w for w, _ in ways]),

@@ -27,28 +27,22 @@ __all__ = ["sweep_string", "describe_string", "map_string", "LUMPED"]
 LUMPED = "lumped (the paper's: one spring on the bit, no pipe inertia)"
 
 
-def sweep_string(string: StringSystem | Reduction | None,
-                 top_drive: object | None = None) -> StringSystem | None:
+def sweep_string(string: StringSystem | Reduction | None) -> StringSystem | None:
     """``string=`` of a sweep as a :class:`~drillsim.string.system.StringSystem` (a
-    reduction is made one), or None.
+    reduction is made one), or None.  A controlled top drive of the sweep goes on it as
+    in :func:`drillsim.simulate` (:class:`~drillsim.string.driven.DrivenString`).
 
     Raises
     ------
     ValueError
-        For anything else, and for a string with a ``top_drive`` other than the paper's
-        stiff drive (a top drive on the string is not composed, ``docs/string.md``).
+        For anything else.
     """
     if string is None:
         return None
     if not isinstance(string, (StringSystem, Reduction)):
         raise ValueError(f"string must be a drillsim.string.StringSystem, a "
                          f"drillsim.string.Reduction or None, got {type(string).__name__}")
-    system = string if isinstance(string, StringSystem) else StringSystem.of(string)
-    if top_drive is not None and not getattr(top_drive, "is_stiff", False):
-        raise ValueError("string= cannot be combined with a controlled top_drive= (the "
-                         "string's top is the stiff drive; a top drive on the string is not "
-                         "composed yet, docs/string.md)")
-    return system
+    return string if isinstance(string, StringSystem) else StringSystem.of(string)
 
 
 def describe_string(system: StringSystem) -> dict:

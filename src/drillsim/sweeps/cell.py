@@ -19,6 +19,7 @@ from ..control.top_drive import TopDrive
 from ..events import Status
 from ..model import simulate
 from ..params import Params
+from ..result import SimulationResult
 from ..classify import (AXIAL_EVENT_KINDS, AXIAL_REGIMES, TORSIONAL_REGIMES, classify_axial,
                         classify_torsional, rms_ratio)
 from ..string.system import StringSystem
@@ -144,7 +145,8 @@ def _combine(summaries, angles):
 
 def run_cell(params: Params, dt: float | None, revolutions: float, transient: float,
              dphi0: float | None = None, tol: float | None = None,
-             top_drive: TopDrive | None = None, start: dict | None = None,
+             top_drive: TopDrive | None = None,
+             start: dict | SimulationResult | None = None,
              string: StringSystem | None = None) -> dict:
     """Simulate and classify one cell.
 
@@ -168,9 +170,12 @@ def run_cell(params: Params, dt: float | None, revolutions: float, transient: fl
     top_drive : drillsim.TopDrive, optional
         The drive at the top of the string (:func:`drillsim.simulate`); with a controlled
         one the record holds the surface torque's extremes over the window.
-    start : dict, optional
+    start : dict or SimulationResult, optional
         A start other than a kick: :func:`drillsim.simulate`'s ``state0``, ``history``
-        and ``top_state0`` for the first segment (``dphi0`` is then ignored).
+        and ``top_state0`` for the first segment (``dphi0`` is then ignored); or a
+        finished run to continue (:meth:`~drillsim.result.SimulationResult.continue_to`:
+        its top drive and its string's modes carried on as they are, which a start state
+        cannot give; ``t_final`` and ``revolutions_reached`` then count from its start).
     string : drillsim.string.StringSystem, optional
         The string above the bit (:func:`drillsim.simulate`'s ``string=``, the stiff top);
         the record then holds its surface torque's extremes over the window.
@@ -204,6 +209,8 @@ def run_cell(params: Params, dt: float | None, revolutions: float, transient: fl
     summaries, events, angles = [], [], []
     run = None
     estimates = []
+    if isinstance(start, SimulationResult):
+        run, start = start, None
     for revs in segments:
         run = (simulate(params, dt=dt, tol=tol, revolutions=revs, record_every=0, dphi0=dphi0,
                         top_drive=top_drive, string=string, **(start or {}))

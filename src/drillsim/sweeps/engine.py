@@ -31,6 +31,7 @@ from ..control.top_drive import TopDrive
 from ..driver import check_first_attempt, step_value, tolerance_steps
 from ..integrator import DEFAULT_TIME_LIMIT, check_duration, run_span
 from ..params import Params
+from ..string.driven import DrivenString
 from ..string.maps import describe_string, sweep_string
 from ..string.reduction import Reduction
 from ..string.system import StringSystem
@@ -42,7 +43,8 @@ from .grid import (START_DIM, default_chunk_size, describe_top_drive, estimated_
 from .result import SweepResult
 from .store import Store, arguments_key
 
-__all__ = ["sweep", "SerialExecutor", "SweepProgress", "default_workers", "pool_context"]
+__all__ = ["sweep", "SerialExecutor", "SweepProgress", "default_workers", "pool_context",
+           "stability_limit"]
 
 #: Bumped whenever a classification rule changes (part of a store's key).
 RULES_VERSION = 1
@@ -211,8 +213,7 @@ def _cell_dts(grid, params, drives, dt, tol, revolutions, transient, string=None
     longest = max(transient, 0.5 * (revolutions - transient))
     out = np.empty(len(params))
     for flat, (p, drive) in enumerate(zip(params, drives)):
-        limit = (math.inf if drive is None else drive.stability_limit()) if string is None \
-            else string.step_limit()
+        limit = stability_limit(drive, string)
         if tol is not None:
             value = tolerance_steps(p, tol, initial_step, limit)[0]
         elif dt is None:
@@ -226,7 +227,8 @@ def _cell_dts(grid, params, drives, dt, tol, revolutions, transient, string=None
             value = step_value(p, value)
             if value > limit:
                 what = ("the top drive's controller (docs/control.md)" if string is None
-                        else "the string (its highest kept mode; docs/string.md)")
+                        else "the string (its highest kept mode or its top drive's "
+                        "controller; docs/string.md)")
                 raise ValueError(f"dt = {value!r} is beyond the stability limit of {what}: "
                                  f"RK4 needs dt <= {limit:.6g} here")
         except ValueError as exc:
@@ -241,6 +243,16 @@ def _cell_dts(grid, params, drives, dt, tol, revolutions, transient, string=None
                              "a larger dt)") from None
         out[flat] = value
     return out
+
+
+def stability_limit(drive: TopDrive | None, string: StringSystem | None) -> float:
+    """The RK4 stability limit of a run with ``drive`` at the top of ``string`` (either may
+    be None): the controlled top drive's, the string's, or both together's
+    (:meth:`~drillsim.string.DrivenString.step_limit`); ``inf`` for the paper's model."""
+    controlled = drive is not None and not drive.is_stiff
+    if string is None:
+        return drive.stability_limit() if controlled else math.inf
+    return DrivenString.of(string, drive).step_limit() if controlled else string.step_limit()
 
 
 def _dt_description(dt, dts, top_drive=None, string=None):
@@ -424,8 +436,9 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
         (the cells run on revolutions).
     string : drillsim.string.StringSystem or drillsim.string.Reduction, optional
         The string above the bit of every cell (:func:`drillsim.simulate`'s ``string=``,
-        ``docs/string.md``; dimensionless, so the swept groups leave it unchanged).  Not
-        with a controlled ``top_drive``.  The records then hold its surface torque's
+        ``docs/string.md``; dimensionless, so the swept groups leave it unchanged); with a
+        controlled ``top_drive``, that drive at its top
+        (:class:`~drillsim.string.DrivenString`).  The records then hold its surface torque's
         extremes, the result's ``attrs["string_system"]`` the string
         (:func:`~drillsim.string.maps.describe_string`); the map's default step is at
         most ``MAP_TOP_DRIVE_SHARE`` of the string's RK4 limit, a given ``dt`` beyond the
@@ -457,7 +470,7 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
     _check_not_bootstrapping()
     max_cells = V.integer("max_cells", max_cells, ge=1)
     grid = make_grid(base_params, axes, starts, top_drive)
-    string = sweep_string(string, grid.top_drive)
+    string = sweep_string(string)
     if grid.size > max_cells:
         raise ValueError(f"the grid has {grid.size:.4g} cells ({' x '.join(map(str, grid.shape))})"
                          f", more than max_cells = {max_cells:g}; its set-up alone would need "
