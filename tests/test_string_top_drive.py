@@ -267,3 +267,58 @@ def test_bad_combinations_are_refused_before_any_work():
     # a stiff drive on the string is the string's own clamped top
     stiff = drillsim.simulate(FIG11, 5.0, dt=DT, string=system, top_drive=TopDrive.stiff())
     assert stiff.model == Model.STRING and stiff.final_top_state is None
+
+
+# -- the entry points ------------------------------------------------------------------------
+@pytest.fixture(scope="module")
+def resolved_rig():
+    text = drillsim.field.bundled_rig_path("well-b-pdc-8.5in").read_text()
+    return drillsim.field.loads_rig(text + "\n[string]\nelements = 8\ninternal_damping = 0.01\n",
+                                    origin="well.toml")
+
+
+def test_a_rig_runs_its_top_drive_at_the_top_of_its_string(resolved_rig):
+    rig = resolved_rig
+    run = drillsim.field.simulate(rig, "10 s", rpm=60, wob=50, top_drive=rig.top_drive)
+    assert run.model == Model.DRIVEN_STRING and run.status == "finished"
+    p = rig.params(rpm=60, wob_kn=50)
+    direct = drillsim.simulate(p, run.t_final, dt=run.dt, string=S.StringSystem.of_rig(rig),
+                               top_drive=rig.top_drive.model(rig))
+    assert np.array_equal(run.top_speed, direct.top_speed)
+    assert run.to_physical().summary is not None
+    lumped = drillsim.field.simulate(rig, "10 s", rpm=60, wob=50, top_drive=rig.top_drive,
+                                     string=None)
+    assert lumped.model == Model.TOP_DRIVE
+    assert drillsim.field.simulate(rig, "10 s", rpm=60, wob=50).model == Model.STRING
+
+
+def test_the_profile_along_a_driven_string_ends_on_the_runs_columns(resolved_rig):
+    from drillsim.string.profile import string_profile
+
+    rig = resolved_rig
+    run = drillsim.field.simulate(rig, "10 s", rpm=60, wob=50, top_drive=rig.top_drive)
+    times = [run.t[len(run.t) // 3], run.t[-1]]
+    profile = string_profile(run, times)
+    index = [len(run.t) // 3, len(run.t) - 1]
+    assert np.allclose(profile.speed[:, 0], run.top_speed[index], rtol=0.0, atol=1e-12)
+    assert np.allclose(profile.speed[:, -1], FIG11.omega0 * 0 + run.params.omega0
+                       + run.dphi[index], rtol=0.0, atol=1e-12)
+    assert np.allclose(profile.torque[:, 0], run.surface_torque[index], rtol=0.0, atol=1e-12)
+    assert np.ptp(profile.speed[-1]) > 1e-3          # the string does not turn as one
+
+
+def test_start_ups_run_on_the_string_with_the_rigs_drive(resolved_rig):
+    pytest.importorskip("xarray")
+    from drillsim.advise.startup import RAMP, startup_runs
+
+    rig = resolved_rig
+    runs = startup_runs(rig, [(60.0, 50.0)], drives={"rig": rig.top_drive}, ramps_s=(5.0,),
+                        revolutions=12.0)
+    lumped = startup_runs(rig, [(60.0, 50.0)], drives={"rig": rig.top_drive}, ramps_s=(5.0,),
+                          revolutions=12.0, string=False)
+    assert list(runs["way"].values) == list(lumped["way"].values)
+    assert RAMP in list(runs["way"].values)
+    status = runs["status"].values.ravel()
+    assert all(s in ("finished", "bounced") for s in status), status
+    assert not np.allclose(runs["severity"].values, lumped["severity"].values)
+    assert np.all(np.isfinite(runs["surface_torque_swing_kn_m"].values))

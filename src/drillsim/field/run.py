@@ -18,6 +18,7 @@ from ..params import Params
 from .. import units as U
 from ..string.system import StringSystem
 from .rig import Rig
+from .top_drive import RigTopDrive
 
 if TYPE_CHECKING:
     from ..result import SimulationResult
@@ -108,7 +109,10 @@ def simulate(point: Rig | Params, duration: str, *, rpm: float | str | None = No
         table runs on its resolved string (``string=`` its
         :meth:`StringSystem.of_rig <drillsim.string.StringSystem.of_rig>`, as ``drillsim
         simulate --rig`` does) unless ``string`` is given (``string=None``: the paper's
-        lumped string).
+        lumped string).  ``top_drive`` may be the rig's drive in field units
+        (``top_drive=rig.top_drive``, a :class:`~drillsim.field.RigTopDrive`, in the rig's
+        groups through :meth:`~drillsim.field.RigTopDrive.model`): at the top of the rig's
+        string, resolved or lumped; without it the top is the paper's stiff drive.
 
     Returns
     -------
@@ -140,6 +144,8 @@ def simulate(point: Rig | Params, duration: str, *, rpm: float | str | None = No
                               wob_kn=operating_value("wob", wob, "force", "kN"))
         if point.string_model is not None and "string" not in kwargs:
             kwargs["string"] = StringSystem.of_rig(point)
+        if isinstance(kwargs.get("top_drive"), RigTopDrive):
+            kwargs["top_drive"] = kwargs["top_drive"].model(point)
     elif isinstance(point, Params):
         if rpm is not None or wob is not None:
             raise ValueError("rpm and wob are for a rig; these groups have their operating "

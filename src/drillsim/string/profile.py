@@ -4,7 +4,10 @@ From a run of ``drillsim.simulate(..., string=)`` (recorded, ``record_every >= 1
 reduced coordinates ``q = (phi, eta)`` and their rates at a sample give the chain's nodal
 angles and speeds about nominal drilling
 (:meth:`~drillsim.string.system.StringSystem.along`, ``u = T q``); the top node, clamped,
-turns at ``omega0``.  Each element's torque is the paper's nominal torque ``T0`` less
+turns at ``omega0``.  Under a controlled top drive
+(:class:`~drillsim.string.driven.DrivenString`) the top node turns with the drive, at
+``chi`` (:meth:`~drillsim.string.driven.DrivenString.top_angle`), and the others at
+``chi`` plus the chain's response to the twist ``(phi - chi, eta)``.  Each element's torque is the paper's nominal torque ``T0`` less
 its stiffness's response to its twist, with the steel's retardation (``docs/string.md``,
 "The bit on the string"):
 
@@ -95,11 +98,16 @@ def string_profile(result: SimulationResult, times: ArrayLike) -> StringProfile:
                valid=f"{t[0]:g} <= tau <= {t[-1]:g} (the run)")
     index = np.abs(t[None, :] - times[:, None]).argmin(axis=1)
     m = system.modes
-    q = np.vstack([result.phi[index], result.modal[:m, index]])
-    rates = np.vstack([result.dphi[index], result.modal_rates[:m, index]])
+    top = np.zeros((2, 1, len(index)))                        # the top's angle and rate
+    if hasattr(system, "top_angle"):                          # a DrivenString
+        top[0, 0] = system.top_angle(result)[index]
+        top[1, 0] = result.top_speed[index] - result.params.omega0
+        system = system.string
+    q = np.vstack([result.phi[index] - top[0, 0], result.modal[:m, index]])
+    rates = np.vstack([result.dphi[index] - top[1, 0], result.modal_rates[:m, index]])
     zero = np.zeros((1, len(index)))
-    angle = np.vstack([zero, system.along(q)]).T              # (k, N + 1), the top first
-    rate = np.vstack([zero, system.along(rates)]).T
+    angle = (top[0] + np.vstack([zero, system.along(q)])).T   # (k, N + 1), the top first
+    rate = (top[1] + np.vstack([zero, system.along(rates)])).T
     chain = system.reduction.chain
     k = element_stiffnesses(chain.stiffness) * chain.line.flexibility      # k_e / C
     twist = np.diff(angle, axis=1) + system.internal * np.diff(rate, axis=1)
