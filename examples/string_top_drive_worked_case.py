@@ -75,7 +75,7 @@ def linear_rows(rig, system):
             first = roots[np.argmin(roots.imag)]          # the longest period
             least = roots[np.argmin(-roots.real / np.abs(roots))]
             for root in ((first,) if base is paper else (first, least)):
-                cells.append(f"{-root.real / abs(root):.4f}, "
+                cells.append(f"{round(-root.real / abs(root), 4) + 0.0:.4f}, "
                              f"{2 * math.pi / root.imag * seconds:.3f}")
         rows.append(f"| {name} | " + " | ".join(cells) + " |")
     return rows
