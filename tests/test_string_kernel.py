@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import drillsim
-from drillsim import Model, TopDrive, field
+from drillsim import Model, field
 from drillsim import string as S
 from drillsim.events import Mode
 from drillsim.kernel import layout as L
@@ -199,8 +199,9 @@ def test_bad_strings_are_refused_before_any_work():
         S.StringSystem.of(S.craig_bampton(S.chain(line, 16), 7))
     with pytest.raises(ValueError, match="string"):
         drillsim.simulate(FIG11, 10.0, string=S.chain(line, 4))
-    with pytest.raises(ValueError, match="top_drive"):
-        drillsim.simulate(FIG11, 10.0, string=_paper_string(), top_drive=TopDrive.soft_torque(5.0))
+    # (a controlled top drive goes on the string: tests/test_string_top_drive.py)
+    with pytest.raises(ValueError, match="rotation"):
+        drillsim.simulate(FIG11, 10.0, string=_paper_string(), rotation=lambda t: 0 * t + 5.0)
 
 
 def test_a_continued_string_run_is_the_run_in_one_go():

@@ -162,9 +162,10 @@ class Integrator:
     cutoff : float
         Reduced model: the speed from which the law is zero.
     top_drive : sequence of float, optional
-        ``Model.TOP_DRIVE`` and ``Model.DRIVEN_STRING``: the controller's kernel values ``(J / I, kp, ki, kt, torque
-        limit, schedule)`` (:data:`drillsim.kernel.layout.TOP_DRIVE_SLOTS`; ``table`` is
-        then the speed set-point's schedule when ``schedule`` is 1.0).
+        ``Model.TOP_DRIVE`` and ``Model.DRIVEN_STRING``: the controller's kernel values
+        ``(J / I, kp, ki, kt, torque limit, schedule)``
+        (:data:`drillsim.kernel.layout.TOP_DRIVE_SLOTS`; ``table`` is then the speed
+        set-point's schedule when ``schedule`` is 1.0).
     top_state : sequence of float
         ``Model.TOP_DRIVE`` and ``Model.DRIVEN_STRING``: the top's angle and speed less
         ``(omega0 t, omega0)`` and the controller's integral at ``t0`` (``docs/control.md``).

@@ -7,9 +7,9 @@ angles and speeds about nominal drilling
 turns at ``omega0``.  Under a controlled top drive
 (:class:`~drillsim.string.driven.DrivenString`) the top node turns with the drive, at
 ``chi`` (:meth:`~drillsim.string.driven.DrivenString.top_angle`), and the others at
-``chi`` plus the chain's response to the twist ``(phi - chi, eta)``.  Each element's torque is the paper's nominal torque ``T0`` less
-its stiffness's response to its twist, with the steel's retardation (``docs/string.md``,
-"The bit on the string"):
+``chi`` plus the chain's response to the twist ``(phi - chi, eta)``.  Each element's
+torque is the paper's nominal torque ``T0`` less its stiffness's response to its twist,
+with the steel's retardation (``docs/string.md``, "The bit on the string"):
 
     T_e = T0 - (k_e / C) [(u_below - u_above) + t_v (u_below' - u_above')]
 

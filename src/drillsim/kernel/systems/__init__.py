@@ -9,7 +9,8 @@ code ``MODEL`` (:class:`~drillsim.events.Model`).  Each function is
 tuple ``p`` (:data:`~drillsim.kernel.layout.PARAMETER_CLASSES`: one kernel for the paper's
 four systems, one for the top drive, one for the string, one for the driven string), with
 its comparisons of ``MODEL`` settled where they can be, so that a kernel holds its own
-systems' branches only, and its state has its own length (``NSTATE`` of its class).  The systems:
+systems' branches only, and its state has its own length (``NSTATE`` of its class).  The
+systems:
 
 :mod:`.full`
     the full model (2.10)-(2.12);

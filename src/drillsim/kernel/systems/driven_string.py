@@ -45,7 +45,6 @@ nominal drilling ``W_m = int (T_m - T0) chi'``.  The energy
 ``E(t) - E(0) = W + W_m - dissipation``.
 """
 
-import numpy as np
 
 from ..._jit import njit, njit_inline
 from ..contact import friction_g
