@@ -106,7 +106,7 @@ def start_state(params: Params, way: str, top_drive: TopDrive | None = None) -> 
             "top_state0": (chi, speed if way == LOAD_THEN_SPIN else 0.0, z)}
 
 
-def _step(params, drive, string):
+def _step(params, drive, string=None):
     """The map's step (:func:`drillsim.sweep`'s rule with a top drive and a string)."""
     return min(map_dt(params), MAP_TOP_DRIVE_SHARE * stability_limit(drive, string))
 
