@@ -28,6 +28,7 @@ if TYPE_CHECKING:
     from .accuracy import ErrorEstimate
     from .export import PhysicalRun
     from .integrator import Progress
+    from .string.driven import DrivenString
     from .string.system import StringSystem
 
 __all__ = ["SimulationResult"]
@@ -138,9 +139,10 @@ class SimulationResult:
         self._watched_range = None if integrator is None else integrator.watched_range
 
     @property
-    def string(self) -> StringSystem | None:
-        """The reduced string of a run on one (``model == "string"``), else None: its
-        integrator's, carried by every continuation."""
+    def string(self) -> StringSystem | DrivenString | None:
+        """The reduced string of a run on one (``model == "string"``; with a controlled top
+        drive, ``"driven_string"``, its :class:`~drillsim.string.driven.DrivenString`), else
+        None: its integrator's, carried by every continuation."""
         return None if self._integrator is None else self._integrator.string
 
     def _string_rows(self, samples):

@@ -261,10 +261,12 @@ def _dt_description(dt, dts, top_drive=None, string=None):
     digest = hashlib.sha256(np.ascontiguousarray(dts).tobytes()).hexdigest()
     if dt is None:
         rule = f"map default: min({MAP_STRETCHED_STEP} / sqrt(n psi), tau_n0 / 20"
-        if top_drive is not None and not top_drive.is_stiff:
+        controlled = top_drive is not None and not top_drive.is_stiff
+        if controlled and string is None:
             rule += f", {MAP_TOP_DRIVE_SHARE:g} x the top drive's stability limit"
         if string is not None:
-            rule += f", {MAP_TOP_DRIVE_SHARE:g} x the string's stability limit"
+            rule += (f", {MAP_TOP_DRIVE_SHARE:g} x the "
+                     f"{'driven ' if controlled else ''}string's stability limit")
         rule += ")"
     elif callable(dt):
         rule = f"callable {getattr(dt, '__qualname__', repr(dt))}"
