@@ -67,8 +67,8 @@ class Model(_Word):
     #: Craig-Bampton reduction of its torsional line with the top stiff (``docs/string.md``).
     STRING = "string"
     #: The string resolved along its length with a controlled top drive at its top: the
-    #: top's inertia and speed controller of :attr:`TOP_DRIVE` above the string of
-    #: :attr:`STRING` (``docs/string.md``, "A top drive on the string").
+    #: top drive's inertia and speed controller above the resolved string
+    #: (``docs/string.md``, "A top drive on the string").
     DRIVEN_STRING = "driven_string"
 
     @property

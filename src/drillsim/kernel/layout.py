@@ -283,7 +283,7 @@ def record_rows(model):
 
 
 def top_states(model):
-    """Where the top drive's four states start in ``fs`` for ``model`` (:data:`F_X0` for
+    """Where the top drive's four states start in ``fs`` for ``model`` (``F_X0`` for
     the lumped top drive, :data:`F_TOP_DRIVEN` for the driven string), or None without a
     controlled top drive."""
     model = Model(model)
