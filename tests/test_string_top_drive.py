@@ -322,3 +322,18 @@ def test_start_ups_run_on_the_string_with_the_rigs_drive(resolved_rig):
     assert all(s in ("finished", "bounced") for s in status), status
     assert not np.allclose(runs["severity"].values, lumped["severity"].values)
     assert np.all(np.isfinite(runs["surface_torque_swing_kn_m"].values))
+
+
+def test_a_driven_string_run_plots_in_field_units_and_along_the_string(resolved_rig):
+    pytest.importorskip("matplotlib")
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from drillsim.string.plot import plot_string
+
+    rig = resolved_rig
+    run = drillsim.field.simulate(rig, "10 s", rpm=60, wob=50, top_drive=rig.top_drive)
+    for figure in (run.plot(), run.plot(field=True), plot_string(run)):
+        assert figure.axes and all(ax.has_data() for ax in figure.axes[:1])
+        plt.close(figure)
