@@ -66,9 +66,9 @@ class Model(_Word):
     #: The full model's bit at the bottom of a string resolved along its length, a
     #: Craig-Bampton reduction of its torsional line with the top stiff (``docs/string.md``).
     STRING = "string"
-    #: The string resolved along its length with a controlled top drive at its top: the
-    #: top drive's inertia and speed controller above the resolved string
-    #: (``docs/string.md``, "A top drive on the string").
+    #: The string resolved along its length with a controlled top drive at its top (the
+    #: top drive's inertia and speed controller above the resolved string,
+    #: ``docs/string.md``, "A top drive on the string").
     DRIVEN_STRING = "driven_string"
 
     @property

@@ -178,10 +178,10 @@ NSTATE_TOP_DRIVE = 12
 #: coordinates and rates, ``STRING_MODES`` each from ``F_X0`` on, the contact's work on
 #: the string and the string's dissipation)
 NSTATE_STRING = NSTATE + 2 * STRING_MODES + 2
-#: The length of the driven string's state: the string's, then the top drive's four (its
+#: The length of the driven string's state (the string's, then the top drive's four, its
 #: angle and speed, the controller's integral and the motor's work, as
-#: :data:`NSTATE_TOP_DRIVE`'s) from :data:`F_TOP_DRIVEN` on, and the motor's work on the
-#: string about nominal drilling, ``int (T_m - T0) chi'``
+#: :data:`NSTATE_TOP_DRIVE`'s, from :data:`F_TOP_DRIVEN` on, and the motor's work on the
+#: string about nominal drilling, ``int (T_m - T0) chi'``)
 NSTATE_DRIVEN_STRING = NSTATE_STRING + 5
 #: Where the driven string's top-drive states start in ``fs``
 F_TOP_DRIVEN = F_U + NSTATE_STRING
@@ -214,7 +214,7 @@ StringParameters = _kernel_parameters(
     P_FIELDS + ("mass", "stiffness", "schur", "mud", "internal")
     + tuple(f"{name}{j}" for name in ("coupling", "w2") for j in range(STRING_MODES))
     + tuple(f"top{j}" for j in range(STRING_MODES + 1)))
-#: The driven string's kernel: the string's tuple and its own slots
+#: The driven string's kernel, the string's tuple and its own slots
 #: (:data:`DRIVEN_STRING_SLOTS`), with the top drive's state
 DrivenStringParameters = _kernel_parameters(
     "DrivenStringParameters", (DRIVEN_STRING,), NSTATE_DRIVEN_STRING,
@@ -252,10 +252,11 @@ R_STRING_DISSIPATION = R_STRING_WORK + 1
 #: The rows a string's record has (the top drive's, with the surface torque and the
 #: controller's NaN; the modes' coordinates and rates from ``R_MODAL`` on, ``STRING_MODES``
 #: each; the contact's work on the string and the string's dissipation).  A driven
-#: string's record has the same rows, its top drive's filled in
+#: string's record has these rows, its top drive's filled in, and one more
+#: (:data:`R_TOP_WORK`)
 NR_STRING = R_STRING_DISSIPATION + 1
-#: The driven string's one row more: the motor's work on the string about nominal
-#: drilling (its energy balance's term, ``docs/string.md``)
+#: The driven string's one row more (the motor's work on the string about nominal
+#: drilling, its energy balance's term, ``docs/string.md``)
 R_TOP_WORK = NR_STRING
 NR_DRIVEN_STRING = R_TOP_WORK + 1
 

@@ -1,11 +1,11 @@
 """The string resolved along its length, turned at its top by a controlled top drive.
 
-The string of :mod:`.string` (its bit's angle and fixed-interface modes) with its top no
+The string of :mod:`~drillsim.kernel.systems.string` (its bit's angle and fixed-interface modes) with its top no
 longer stiff: the top's angle is a second boundary coordinate of the Craig-Bampton
 reduction (``docs/string.md``, "A top drive on the string"), the top an inertia ``J``
 (``j = J / I``) turned by the motor of the top drive's controller
 (:func:`.top_drive.command`: the gains, the torque limit and its anti-windup, the
-schedule, exactly as :mod:`.top_drive` has them).  On ``(chi, phi, eta)``, deviations
+schedule, exactly as :mod:`~drillsim.kernel.systems.top_drive` has them).  On ``(chi, phi, eta)``, deviations
 from nominal drilling in the paper's units, the reduced string with the top is
 
     [[j + m, d_0, d^T], [d_0, a, c^T], [d, c, 1]] (chi, phi, eta)''  =  (r_t, r_0, r_e)
@@ -27,7 +27,7 @@ boundary ``(chi, phi)`` whose inverse is precomputed:
 The controller reads the surface torque ``T_s = T0 - s.(w + t_v w')``, the top
 element's torque (what a sensor at the top of the string measures).  With no pipe
 inertia and no mode, ``m = d_0 = 0``, ``a = k_b = s = 1``: the lumped top drive of
-:mod:`.top_drive`, its arithmetic arranged differently (``docs/string.md`` states by how
+:mod:`~drillsim.kernel.systems.top_drive`, its arithmetic arranged differently (``docs/string.md`` states by how
 much the runs differ).
 
 A torsional stick is integrated, the bit's row the constraint ``phi'' = 0``: the top and
@@ -37,8 +37,8 @@ the modes move with ``chi'' = (r_t - d . r_e) / (j + m - d.d)`` and
 (2.17)-(2.18): the stick ends when it reaches 0 (:func:`stick_margin`).
 
 The state (:data:`~drillsim.kernel.layout.NSTATE_DRIVEN_STRING`) is the string's
-(:mod:`.string`: its dissipation now with the top's rate) and, from ``y[TOP]`` on, the
-top drive's four of :mod:`.top_drive`: ``chi``, ``chi'``, the controller's integral and
+(:mod:`~drillsim.kernel.systems.string`: its dissipation now with the top's rate) and, from ``y[TOP]`` on, the
+top drive's four of :mod:`~drillsim.kernel.systems.top_drive`: ``chi``, ``chi'``, the controller's integral and
 the motor's work ``int T_m (omega0 + chi')``, then the motor's work on the string about
 nominal drilling ``W_m = int (T_m - T0) chi'``.  The energy
 ``E = v^T (M + j e_t e_t^T) v / 2 + w^T K w / 2`` (``v = (chi', phi', eta')``) obeys
@@ -64,7 +64,7 @@ TOP = NSTATE_STRING
 
 @njit_inline
 def top_coupled(p, values):
-    """``d . values`` over the modes."""
+    """``d.values``: the top's couplings to the modes times ``values``."""
     total = 0.0
     for j in range(STRING_MODES):
         total += p[P_D_COUPLING + j] * values[j]

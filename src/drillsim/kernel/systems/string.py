@@ -78,7 +78,7 @@ def modal_forces(p, y):
 
 @njit_inline
 def coupled(p, values):
-    """``c . values`` over the modes."""
+    """``c.values``: the modes' couplings to the bit times ``values``."""
     total = 0.0
     for j in range(STRING_MODES):
         total += p[P_S_COUPLING + j] * values[j]
@@ -87,7 +87,7 @@ def coupled(p, values):
 
 @njit_inline
 def bit_row(p, y, twist, twist_rate, nD, g):
-    """``r_0 = -k_b (w + t_v w') - n Delta + beta lam g - k (a phi' + c . eta')``: the bit's
+    """``r_0 = -k_b (w + t_v w') - n Delta + beta lam g - k (a phi' + c.eta')``: the bit's
     row of the forces with the contact's ``F``, in the order of (2.11), for the bit's
     twist ``w`` from the top (``phi`` under the stiff top) and its rate; the mud's term
     on the string's absolute speeds."""
