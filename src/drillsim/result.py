@@ -28,6 +28,7 @@ if TYPE_CHECKING:
     from .accuracy import ErrorEstimate
     from .export import PhysicalRun
     from .integrator import Progress
+    from .string.driven import DrivenString
     from .string.system import StringSystem
 
 __all__ = ["SimulationResult"]
@@ -82,7 +83,12 @@ class SimulationResult:
         (``model == "string"``, ``docs/string.md``) ``surface_torque`` is the stiff top's
         torque on the string, and ``modal``, ``modal_rates`` (shape ``(6, m)``, the unused
         modes zero), ``string_work`` and ``string_dissipation`` its modes and energy
-        terms, ``string`` its :class:`~drillsim.string.system.StringSystem`.
+        terms, ``string`` its :class:`~drillsim.string.system.StringSystem`.  With a
+        string and a controlled top drive (``model == "driven_string"``) it has both: the
+        top drive's rows and the string's, ``surface_torque`` the top element's torque,
+        ``top_work`` the motor's work on the string about nominal drilling
+        (``int (T_m - T0) chi'``, a term of its energy balance) and ``string`` the
+        :class:`~drillsim.string.driven.DrivenString`.
     events : list of drillsim.events.Event
         Mode switches and bouncing, ``(t, kind)`` with ``kind`` an
         :class:`~drillsim.events.EventKind` (equal to its string, e.g. ``"axial_stick"``).
@@ -125,16 +131,18 @@ class SimulationResult:
         top = segment.samples.shape[0] == L.NR_TOP_DRIVE
         for row, name in enumerate(TOP_DRIVE_COLUMNS, start=L.R_TOP_SPEED):
             setattr(self, name, segment.samples[row] if top else None)
-        if self.model == Model.STRING and segment.samples.shape[0] == L.NR_STRING:
+        if segment.samples.shape[0] == L.record_rows(self.model) and self.model in (
+                Model.STRING, Model.DRIVEN_STRING):
             self._string_rows(segment.samples)
         self._integrator = integrator
         self._dphi_range = None if integrator is None else integrator.dphi_range
         self._watched_range = None if integrator is None else integrator.watched_range
 
     @property
-    def string(self) -> StringSystem | None:
-        """The reduced string of a run on one (``model == "string"``), else None: its
-        integrator's, carried by every continuation."""
+    def string(self) -> StringSystem | DrivenString | None:
+        """The reduced string of a run on one (``model == "string"``; with a controlled top
+        drive, ``"driven_string"``, its :class:`~drillsim.string.driven.DrivenString`), else
+        None: its integrator's, carried by every continuation."""
         return None if self._integrator is None else self._integrator.string
 
     def _string_rows(self, samples):
@@ -142,6 +150,10 @@ class SimulationResult:
         coordinates and rates (``modal``, ``modal_rates``, one row per mode, the unused
         ones zero), the contact's work on the string and its dissipation."""
         modes = L.STRING_MODES
+        if self.model == Model.DRIVEN_STRING:     # its top drive's rows, as the lumped one's
+            for row, name in enumerate(TOP_DRIVE_COLUMNS, start=L.R_TOP_SPEED):
+                setattr(self, name, samples[row])
+            self.top_work = samples[L.R_TOP_WORK]
         self.surface_torque = samples[L.R_SURFACE_TORQUE]
         self.modal = samples[L.R_MODAL:L.R_MODAL + modes]
         self.modal_rates = samples[L.R_MODAL + modes:L.R_MODAL + 2 * modes]
@@ -195,7 +207,7 @@ class SimulationResult:
     def final_top_state(self) -> tuple | None:
         """With a top drive, its ``(chi, chi', z)`` at :attr:`t_final` (``top_state0`` of a
         run that continues this one); ``None`` for the other models."""
-        if self.model != Model.TOP_DRIVE or self._integrator is None:
+        if self.model not in (Model.TOP_DRIVE, Model.DRIVEN_STRING) or self._integrator is None:
             return None
         return self._integrator.top_state
 
@@ -343,9 +355,9 @@ class SimulationResult:
         )
         if self._dphi_range is not None:
             out["min_dphi"], out["max_dphi"] = self._dphi_range
-        if self.model == Model.TOP_DRIVE:
+        if self.model in (Model.TOP_DRIVE, Model.DRIVEN_STRING):
             out["mean_motor_power"] = float(d.motor_work / T)
-        if self.model in (Model.TOP_DRIVE, Model.STRING):
+        if self.model in (Model.TOP_DRIVE, Model.STRING, Model.DRIVEN_STRING):
             out["min_surface_torque"], out["max_surface_torque"] = self._watched_range
         return out
 
