@@ -180,11 +180,11 @@ class Atlas:
                      self.sweeps if {"up", "down"} <= set(names) else None)
 
 
-def _add(here, measured, name, settled):
-    """File the run ``measured`` (from the start ``name``) among the attractors ``here``."""
-    found = attractor(measured)
+def _add(here, found, name, settled):
+    """File the attractor ``found`` (measured after ``settled``, the run from the start
+    ``name``) among the attractors ``here``."""
     for entry in here:
-        if entry.same(found, measured.params.omega0):
+        if entry.same(found, settled.params.omega0):
             entry.starts.append(name)
             return
     here.append(FoundAttractor(kind(found), found, [name], settled))
@@ -231,13 +231,13 @@ def attractors(params: Params, parameter: str, values: ArrayLike, *, seeds: int 
         names += ["up", "down"]
         for i in range(values.size):
             for name, point in (("up", swept.up[i]), ("down", swept.down[i])):
-                # the sweep keeps the settled run only: measured again from it
-                _add(found[i], _measured(point.settled, settle, measure), name, point.settled)
+                # the sweep measured it already, on the same continuation of its settled run
+                _add(found[i], point.attractor, name, point.settled)
     names += [s.name for s in family]
     for i, value in enumerate(values):
         here = params.replace(**{parameter: float(value)})
         for start in family:
             run = simulate_fixed(here, t_end=settle, dt=dt, dphi0=start.kick * here.omega0,
                                  record_every=0)
-            _add(found[i], _measured(run, settle, measure), start.name, run)
+            _add(found[i], attractor(_measured(run, settle, measure)), start.name, run)
     return Atlas(parameter=parameter, values=values, found=found, names=names, sweeps=swept)

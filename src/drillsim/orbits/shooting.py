@@ -326,13 +326,13 @@ def correct(section_at: Callable, trace: Trace | None, value: float,
     for _ in range(MAX_ROUNDS):
         nodes = None if trace is None else Profile.read(trace)
         counter = [0]
-        returned = []
+        last = {}
 
         def residual(y, nodes=nodes):
             z, v = (y[:-1], y[-1]) if free else (y, value)
             counter[0] += 1
             crossing = section_at(v).cross(None if nodes is None else nodes.with_unknowns(z))
-            returned.append((crossing.trace, v))
+            last.update(y=np.array(y), value=v, crossing=crossing)
             r = np.zeros(0) if nodes is None else \
                 Profile.read(crossing.trace, like=nodes).unknowns() - z
             return np.append(r, constraint(crossing, v)) if free else r
@@ -347,9 +347,9 @@ def correct(section_at: Callable, trace: Trace | None, value: float,
             # or moved one past the window's start: go on from the last return, on its own
             # structure
             runs += counter[0]
-            if not returned or isinstance(exc, NoReturn) and exc.reason != "invalid":
+            if not last or isinstance(exc, NoReturn) and exc.reason != "invalid":
                 raise
-            trace, value = returned[-1]
+            trace, value = last["crossing"].trace, last["value"]
             continue
         iterations += found.iterations
         runs += counter[0]
@@ -360,8 +360,11 @@ def correct(section_at: Callable, trace: Trace | None, value: float,
         z, v = (found.x[:-1], found.x[-1]) if free else (found.x, value)
         section = section_at(v)
         solution = None if nodes is None else nodes.with_unknowns(z)
-        crossing = section.cross(solution)
-        runs += 1
+        if np.array_equal(last["y"], found.x):
+            crossing = last["crossing"]     # Newton's last evaluation was at its solution
+        else:
+            crossing = section.cross(solution)
+            runs += 1
         if nodes is None or _consistent(solution, crossing.trace):
             return dict(profile=solution, value=v, crossing=crossing, section=section,
                         residual=found.norm, iterations=iterations, runs=runs)
@@ -387,15 +390,16 @@ def _consistent(solution, returned):
 
 
 def floquet_multipliers(mapping: Callable[[np.ndarray], np.ndarray], z: np.ndarray,
-                        count: int = 6) -> tuple:
+                        count: int = 6, value: np.ndarray | None = None) -> tuple:
     """Leading eigenvalues of the Jacobian of ``mapping`` (``z -> P(z)``) at its fixed point ``z``.
 
     Arnoldi's method is run twice, from two random vectors; the values of the first run
     are returned with, as their error, the distance to the nearest value of the second
     (the finite differences make the products inexact, so the two Krylov spaces give
-    slightly different Ritz values, and their spread measures it).
+    slightly different Ritz values, and their spread measures it).  ``value`` is
+    ``mapping(z)`` when it is known already (one run fewer).
     """
-    value = mapping(z)
+    value = mapping(z) if value is None else value
 
     def product(v):
         return difference_quotient(mapping, z, value, v, FD_SCALE)
@@ -520,7 +524,9 @@ def finish(found: dict, multipliers: int) -> PeriodicOrbit:
     runs = found["runs"]
     if multipliers and profile is not None:
         mapping = FixedNodes(section, profile)
-        values, errors = floquet_multipliers(mapping, profile.unknowns(), multipliers)
+        # the return at the solution is the mapping's value there
+        values, errors = floquet_multipliers(mapping, profile.unknowns(), multipliers,
+                                             Profile.read(crossing.trace, like=profile).unknowns())
         runs += mapping.runs
     else:
         values, errors = np.zeros(0, dtype=complex), np.zeros(0)
