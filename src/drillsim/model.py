@@ -113,7 +113,7 @@ def _angle_history(params, state, history, dt, speed0):
         if anchors[0][1] > anchors[-1][1] - 2.0 * math.pi / params.n:
             raise ValueError("history: the anchors must go back by one blade spacing in angle "
                              "(Theta(0) - 2 pi / n)")
-        return _ends_at(anchors, state), [row[1] for row in kinks]     # keyed by angle
+        return _ends_at(anchors, state), kinks[:, 1]                   # keyed by angle
     return _ends_at(anchors, state), []
 
 
@@ -122,7 +122,7 @@ def _ends_at(anchors, state):
     u0, du0, phi0, dphi0 = state
     last = anchors[-1]
     if last[3] != du0 or last[5] != dphi0:
-        anchors.append([0.0, phi0, u0, du0, phi0, dphi0])
+        return np.vstack([anchors, [[0.0, phi0, u0, du0, phi0, dphi0]]])
     return anchors
 
 
@@ -139,7 +139,7 @@ def _anchor_array(history, params, state):
     """Anchors given as rows ``(tau, u, du, phi, dphi[, kink])``, used as they are.
 
     Returns the kernel's anchors ``(t, Theta, u, du, phi, dphi)`` and the anchors flagged
-    as kinks (switches whose trace through the delay is still to come).
+    as kinks (switches whose trace through the delay is still to come), as arrays (rows).
     """
     try:
         a = np.array(history, dtype=float)
@@ -162,8 +162,8 @@ def _anchor_array(history, params, state):
         raise ValueError("the last anchor (tau = 0) must match state0 in position (u, phi)")
     table = np.column_stack([a[:, 0], params.omega0 * a[:, 0] + a[:, 3], a[:, 1], a[:, 2],
                              a[:, 3], a[:, 4]])
-    kinks = [] if a.shape[1] == 5 else table[a[:, 5] != 0.0].tolist()
-    return table.tolist(), kinks
+    kinks = table[:0] if a.shape[1] == 5 else table[a[:, 5] != 0.0]
+    return table, kinks
 
 
 def _time_history(params, state, history, dt, span):
@@ -191,8 +191,8 @@ def _time_history(params, state, history, dt, span):
             raise ValueError(f"history: the anchors must reach back to tau = {-span:g} "
                              "(1.5 times the initial delay)")
         if anchors[-1][3] != du0:
-            anchors.append([0.0, 0.0, u0, du0, 0.0, 0.0])
-        return anchors, [row[0] for row in kinks]                      # keyed by time
+            anchors = np.vstack([anchors, [[0.0, 0.0, u0, du0, 0.0, 0.0]]])
+        return anchors, kinks[:, 0]                                    # keyed by time
     if anchors[-1][3] != du0:
         anchors.append([0.0, 0.0, u0, du0, 0.0, 0.0])
     return anchors, []

@@ -121,9 +121,14 @@ def _read_curve_at(tau, theta, x, dx, dtheta, angles, out):
         out[3, k] = max(hb.hermite_slope(th0, th1, m0, m1, hr, s), 0.0)
 
 
-def _segments(knots, at):
-    """Index of the knot interval holding each of ``at`` (clamped to the first and the last)."""
-    return np.clip(np.searchsorted(knots, at, side="right") - 1, 0, knots.size - 2)
+def _node_angles(bounds, fractions):
+    """The angles of a profile's nodes (:meth:`Profile.angles`) from its pieces' ends and fractions."""
+    parts = []
+    for i, f in enumerate(fractions):
+        a, b = bounds[i], bounds[i + 1]
+        parts += [[a], a + f * (b - a)]
+    parts.append([bounds[-1]])
+    return np.concatenate(parts)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -291,17 +296,13 @@ class Profile:
 
     def angles(self) -> np.ndarray:
         """The nodes' angles: each piece's start, its interior nodes, and finally 0."""
-        parts = []
-        for i, f in enumerate(self.fractions):
-            a, b = self.bounds[i], self.bounds[i + 1]
-            parts.append(np.concatenate([[a], a + f * (b - a)]))
-        parts.append([self.bounds[-1]])
-        return np.concatenate(parts)
+        return _node_angles(self.bounds, self.fractions)
 
-    def depth_of_cut(self) -> float:
-        """The bit's depth of cut at the exit (2.19): ``delta = n (X - X(Theta - 2 pi / n))``."""
-        at = _read_curve(self.times, self.angles(), self.x, self.rate, self.speeds,
-                         [-2.0 * math.pi / self.n])
+    def depth_of_cut(self, angles: np.ndarray | None = None) -> float:
+        """The bit's depth of cut at the exit (2.19): ``delta = n (X - X(Theta - 2 pi / n))``
+        (``angles``: the nodes' :meth:`angles`, when known)."""
+        at = _read_curve(self.times, self.angles() if angles is None else angles, self.x,
+                         self.rate, self.speeds, [-2.0 * math.pi / self.n])
         return -self.n * float(at[1][0])
 
     # -- the unknowns of Newton's method ------------------------------------------
@@ -363,10 +364,7 @@ class Profile:
                 raise StructureChange(f"the profile has {kinks.size} kinks where "
                                       f"{like.kink_count} were expected")
             fractions = like.fractions
-        shell = cls(bounds=bounds, fractions=fractions, x=np.zeros(0), rate=np.zeros(0),
-                    times=np.zeros(0), speeds=np.zeros(0), stick_time=trace.stick_time,
-                    n=trace.n, top=np.array(trace.top))
-        times, x, dx, dtheta = trace.evaluate(shell.angles())
+        times, x, dx, dtheta = trace.evaluate(_node_angles(bounds, fractions))
         times[-1], x[-1], dtheta[-1] = trace.tau[-1], 0.0, 0.0
         dx[-1] = trace.dx[-1]
         if like is None:
@@ -375,7 +373,8 @@ class Profile:
             times, speeds = like.times, like.speeds
             ratio = np.where(dtheta > 0.0, speeds / np.where(dtheta > 0.0, dtheta, 1.0), 1.0)
             rate = dx * ratio
-        return dataclasses.replace(shell, x=x, rate=rate, times=times, speeds=speeds)
+        return cls(bounds=bounds, fractions=fractions, x=x, rate=rate, times=times,
+                   speeds=speeds, stick_time=trace.stick_time, n=trace.n, top=np.array(trace.top))
 
     def history(self, params: Params) -> tuple:
         """``state0`` and ``history`` that start :func:`drillsim.simulate` at the stick exit.
@@ -383,7 +382,8 @@ class Profile:
         The past is the curve through the nodes with their times and speeds, then the
         stick (see :func:`section_history`).
         """
-        return section_history(params, self.depth_of_cut(), self.times, self.angles(),
+        angles = self.angles()
+        return section_history(params, self.depth_of_cut(angles), self.times, angles,
                                self.x, self.rate, self.speeds, self.kink_nodes())
 
 
@@ -405,17 +405,25 @@ def section_history(params: Params, depth_of_cut: float, tau: np.ndarray, theta:
     v0, omega0, lam = params.v0, params.omega0, params.lam
     excess = depth_of_cut - (params.W0 - lam)
     phi0 = float(contact.stick_reaction(excess, params))
+    m = tau.size
     entry = tau[-1]
-    # the slip, the stick entry again with the rates the stick sets, and the exit
-    tau = np.concatenate([tau, [entry, 0.0]])
-    x = np.concatenate([x, [0.0, 0.0]])
-    du = np.concatenate([dx - v0, [-v0, -v0]])
-    phi = np.concatenate([phi0 + theta - omega0 * tau[:-2], [phi0 - omega0 * entry, phi0]])
-    dphi = np.concatenate([np.maximum(dtheta - omega0, -omega0), [-omega0, -omega0]])
-    phi = monotone_angle(tau, phi, omega0)
-    marks = np.concatenate([np.asarray(kinks, dtype=float), [0.0, 0.0]])
-    history = np.column_stack([tau, x - v0 * tau, du, phi, dphi, marks])
-    history[-1, 1] = 0.0
+    # the slip (rows :m), the stick entry again with the rates the stick sets, and the exit
+    history = np.empty((m + 2, 6))
+    times = history[:, 0]
+    times[:m], times[m], times[m + 1] = tau, entry, 0.0
+    history[:m, 1] = x - v0 * tau
+    history[m, 1] = 0.0 - v0 * entry
+    history[m + 1, 1] = 0.0
+    history[:m, 2] = dx - v0
+    history[m:, 2] = -v0
+    phi = np.empty(m + 2)
+    phi[:m] = phi0 + theta - omega0 * tau
+    phi[m], phi[m + 1] = phi0 - omega0 * entry, phi0
+    history[:, 3] = monotone_angle(times, phi, omega0)
+    history[:m, 4] = np.maximum(dtheta - omega0, -omega0)
+    history[m:, 4] = -omega0
+    history[:m, 5] = kinks
+    history[m:, 5] = 0.0
     # the exit row is the state itself (its angle may have moved by an ulp, see below)
     return (0.0, -v0, float(history[-1, 3]), -omega0), history
 
