@@ -251,8 +251,9 @@ class _Problem:
     born from, where the period and the stick barely differ.
     """
 
-    def __init__(self, orbit, parameter):
+    def __init__(self, orbit, parameter, errors=True):
         self.parameter = parameter
+        self.errors = errors            # estimate the multipliers' uncertainty at each point
         self.section = section_along(orbit, parameter)
         start = self.value(orbit)
         self.scale = np.array([orbit.period] * (orbit.cycles + 1) + [abs(start) if start else 1.0])
@@ -289,7 +290,7 @@ def _corrected(problem, before, last, ds, tol, multipliers):
         return tangent @ (problem.crossing_q(crossing, value) - q_pred)
 
     found = correct(problem.section, trace, p_pred, constraint, tol=tol, max_iter=8)
-    return finish(found, multipliers), found["iterations"]
+    return finish(found, multipliers, problem.errors), found["iterations"]
 
 
 def _natural(problem, guess, value, tol, multipliers):
@@ -297,7 +298,7 @@ def _natural(problem, guess, value, tol, multipliers):
     section = problem.section(value)
     trace = None if guess.profile is None else section.cross(guess.profile).trace
     found = correct(lambda v: section, trace, value, tol=tol)
-    return finish(found, multipliers)
+    return finish(found, multipliers, problem.errors)
 
 
 def _unstable_count(orbit):
@@ -334,7 +335,8 @@ def continue_orbit(orbit: PeriodicOrbit, parameter: str, *, step: float = 0.05,
                    bounds: tuple[float, float] | None = None, max_points: int = 100,
                    min_step: float | None = None, max_step: float | None = None, tol: float = 1e-10,
                    multipliers: int = 6, locate: bool = True,
-                   second: PeriodicOrbit | None = None) -> Branch:
+                   second: PeriodicOrbit | None = None,
+                   multiplier_errors: bool = True) -> Branch:
     """Follow a stick-slip orbit as one parameter changes.
 
     Parameters
@@ -362,6 +364,11 @@ def continue_orbit(orbit: PeriodicOrbit, parameter: str, *, step: float = 0.05,
     locate : bool
         Locate folds and stability changes by bisection (else report them between the
         two points that bracket them).
+    multiplier_errors : bool
+        Estimate the multipliers' uncertainty at each point
+        (:attr:`~drillsim.orbits.PeriodicOrbit.multiplier_errors`: a second Arnoldi run,
+        about as many runs of the section map as the multipliers themselves); False
+        leaves it NaN (the stability and the bifurcations use the multipliers only).
     second : PeriodicOrbit, optional
         The branch's second point (the same model and ``cycles``): the branch goes on
         along the secant from ``orbit`` through it, instead of starting with a natural
@@ -390,13 +397,14 @@ def continue_orbit(orbit: PeriodicOrbit, parameter: str, *, step: float = 0.05,
     tol = V.checked("tol", tol, lambda v: v > 0, "tol > 0")
     multipliers = multipliers_value(multipliers)
     locate = V.instance("locate", locate, bool, "True or False")
+    multiplier_errors = V.instance("multiplier_errors", multiplier_errors, bool, "True or False")
     if bounds is not None:
         lo, hi = V.real_vector("bounds", bounds, 2, labels=("lo", "hi"))
     min_step = abs(step) / 64.0 if min_step is None else V.checked(
         "min_step", min_step, lambda v: 0 < v <= abs(step), f"0 < min_step <= |step| = {abs(step):g}")
     max_step = 8.0 * abs(step) if max_step is None else V.checked(
         "max_step", max_step, lambda v: v >= abs(step), f"max_step >= |step| = {abs(step):g}")
-    problem = _Problem(orbit, parameter)
+    problem = _Problem(orbit, parameter, multiplier_errors)
     start = problem.value(orbit)
     if bounds is not None:
         if not lo < hi or not lo <= start <= hi:

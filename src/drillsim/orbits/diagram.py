@@ -180,7 +180,9 @@ def bifurcation_diagram(params: Params, values: ArrayLike, *, parameter: str = "
     max_points : int
         Points per direction of each branch.
     multipliers : int
-        Multipliers per orbit (stability along the branches).
+        Multipliers per orbit (stability along the branches; the branches' orbits carry
+        no estimate of their uncertainty, ``continue_orbit(..., multiplier_errors=False)``,
+        which the diagram does not use).
     reduced : bool
         Compute the reduced model's orbits too.
     seeds : int
@@ -224,7 +226,8 @@ def bifurcation_diagram(params: Params, values: ArrayLike, *, parameter: str = "
                 continue
             backward, forward = (continue_orbit(seed, parameter, step=sign * step,
                                                 bounds=bounds, max_points=max_points,
-                                                multipliers=multipliers)
+                                                multipliers=multipliers,
+                                                multiplier_errors=False)
                                  for sign in (-1.0, 1.0))
             branches.append(Branch.joined(backward, forward))
     _cascades(branches, step, bounds, max_points, multipliers, max_cycles)
@@ -270,7 +273,8 @@ def _cascades(branches, step, bounds, max_points, multipliers, max_cycles):
                 continue
             try:
                 doubled = doubled_branch(branch, point, step=step, bounds=bounds,
-                                         max_points=max_points, multipliers=multipliers)
+                                         max_points=max_points, multipliers=multipliers,
+                                         multiplier_errors=False)
             except (NoReturn, ShootingError):
                 continue
             branches.append(doubled)

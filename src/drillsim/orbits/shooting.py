@@ -103,7 +103,8 @@ class PeriodicOrbit(Display):
         so all its multipliers are 0).
     multiplier_errors : ndarray
         Their uncertainty: the distance to the nearest value of a second Arnoldi run from
-        another starting vector (:func:`floquet_multipliers`).
+        another starting vector (:func:`floquet_multipliers`); NaN where it was not
+        estimated (the points of a branch followed with ``multiplier_errors=False``).
     stable : bool
         All multipliers inside the unit circle.
     iterations, evaluations : int
@@ -390,14 +391,16 @@ def _consistent(solution, returned):
 
 
 def floquet_multipliers(mapping: Callable[[np.ndarray], np.ndarray], z: np.ndarray,
-                        count: int = 6, value: np.ndarray | None = None) -> tuple:
+                        count: int = 6, value: np.ndarray | None = None,
+                        errors: bool = True) -> tuple:
     """Leading eigenvalues of the Jacobian of ``mapping`` (``z -> P(z)``) at its fixed point ``z``.
 
     Arnoldi's method is run twice, from two random vectors; the values of the first run
     are returned with, as their error, the distance to the nearest value of the second
     (the finite differences make the products inexact, so the two Krylov spaces give
     slightly different Ritz values, and their spread measures it).  ``value`` is
-    ``mapping(z)`` when it is known already (one run fewer).
+    ``mapping(z)`` when it is known already (one run fewer).  With ``errors=False`` the
+    second run is not made (about half the runs) and the errors are NaN.
     """
     value = mapping(z) if value is None else value
 
@@ -406,6 +409,8 @@ def floquet_multipliers(mapping: Callable[[np.ndarray], np.ndarray], z: np.ndarr
 
     steps = min(z.size, count + 6)
     first, _ = leading_eigenvalues(product, z.size, count=count, steps=steps, seed=1)
+    if not errors:
+        return first, np.full(first.size, np.nan)
     second, _ = leading_eigenvalues(product, z.size, count=count + 2, steps=steps, seed=2)
     errors = np.array([np.min(np.abs(second - mu)) for mu in first]) if second.size else \
         np.full(first.size, np.inf)
@@ -518,18 +523,20 @@ def multipliers_value(value: int) -> int:
     return V.integer("multipliers", value, ge=0, le=MAX_MULTIPLIERS)
 
 
-def finish(found: dict, multipliers: int) -> PeriodicOrbit:
-    """The :class:`PeriodicOrbit` of what :func:`correct` found (multipliers at fixed parameters)."""
+def finish(found: dict, multipliers: int, errors: bool = True) -> PeriodicOrbit:
+    """The :class:`PeriodicOrbit` of what :func:`correct` found (multipliers at fixed
+    parameters; their uncertainty unless ``errors`` is False, :func:`floquet_multipliers`)."""
     section, profile, crossing = found["section"], found["profile"], found["crossing"]
     runs = found["runs"]
     if multipliers and profile is not None:
         mapping = FixedNodes(section, profile)
         # the return at the solution is the mapping's value there
-        values, errors = floquet_multipliers(mapping, profile.unknowns(), multipliers,
-                                             Profile.read(crossing.trace, like=profile).unknowns())
+        values, spread = floquet_multipliers(
+            mapping, profile.unknowns(), multipliers,
+            Profile.read(crossing.trace, like=profile).unknowns(), errors)
         runs += mapping.runs
     else:
-        values, errors = np.zeros(0, dtype=complex), np.zeros(0)
+        values, spread = np.zeros(0, dtype=complex), np.zeros(0)
     period = crossing.period
     end = crossing.stick
     laps = crossing.laps or (crossing,)
@@ -551,7 +558,7 @@ def finish(found: dict, multipliers: int) -> PeriodicOrbit:
         params=params, model=section.model, dt=section.dt, period=period,
         stick=crossing.stick_time, slip=period - crossing.stick_time, dtheta_max=high,
         dtheta_min=low, amplitude=0.5 * (high - low), residual=float(found["residual"]),
-        multipliers=values, multiplier_errors=errors,
+        multipliers=values, multiplier_errors=spread,
         stable=bool(np.all(np.abs(values) < 1.0)), iterations=found["iterations"],
         evaluations=runs, mean_rate_of_penetration=float(rop), profile=profile,
         trace=crossing.trace, orbit=orbit, switches=switching_pattern(crossing.events),
