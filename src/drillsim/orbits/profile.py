@@ -122,7 +122,7 @@ def _read_curve_at(tau, theta, x, dx, dtheta, angles, out):
 
 
 def _node_angles(bounds, fractions):
-    """The angles of a profile's nodes (:meth:`Profile.angles`) from its pieces' ends and fractions."""
+    """The nodes' angles (:meth:`Profile.angles`) from the pieces' ends and fractions."""
     parts = []
     for i, f in enumerate(fractions):
         a, b = bounds[i], bounds[i + 1]
