@@ -366,7 +366,7 @@ def continue_orbit(orbit: PeriodicOrbit, parameter: str, *, step: float = 0.05,
         two points that bracket them).
     multiplier_errors : bool
         Estimate the multipliers' uncertainty at each point
-        (:attr:`~drillsim.orbits.PeriodicOrbit.multiplier_errors`: a second Arnoldi run,
+        (``PeriodicOrbit.multiplier_errors``: a second Arnoldi run,
         about as many runs of the section map as the multipliers themselves); False
         leaves it NaN (the stability and the bifurcations use the multipliers only).
     second : PeriodicOrbit, optional
