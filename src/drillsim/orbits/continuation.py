@@ -364,11 +364,6 @@ def continue_orbit(orbit: PeriodicOrbit, parameter: str, *, step: float = 0.05,
     locate : bool
         Locate folds and stability changes by bisection (else report them between the
         two points that bracket them).
-    multiplier_errors : bool
-        Estimate the multipliers' uncertainty at each point
-        (``PeriodicOrbit.multiplier_errors``: a second Arnoldi run,
-        about as many runs of the section map as the multipliers themselves); False
-        leaves it NaN (the stability and the bifurcations use the multipliers only).
     second : PeriodicOrbit, optional
         The branch's second point (the same model and ``cycles``): the branch goes on
         along the secant from ``orbit`` through it, instead of starting with a natural
@@ -376,6 +371,11 @@ def continue_orbit(orbit: PeriodicOrbit, parameter: str, *, step: float = 0.05,
         coordinates, as ``min_step`` and ``max_step`` are).  For a branch that is not a graph
         over the parameter where it starts, as the doubled branch at a period doubling
         (:func:`~drillsim.orbits.doubled_branch`).
+    multiplier_errors : bool
+        Estimate the multipliers' uncertainty at each point
+        (``PeriodicOrbit.multiplier_errors``: a second Arnoldi run,
+        about as many runs of the section map as the multipliers themselves); False
+        leaves it NaN (the stability and the bifurcations use the multipliers only).
 
     Returns
     -------

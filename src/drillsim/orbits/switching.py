@@ -132,8 +132,8 @@ def doubled_branch(branch: Branch, point: SpecialPoint | None = None, *, step: f
     of it the branch lies: beyond it for a supercritical doubling, before it for a
     subcritical one).  ``|step|`` is the first arclength step (in the parameter's
     units; limits ``|step| / 64`` to ``8 |step|`` by default); ``bounds``, ``max_points``, ``tol``, ``multipliers`` and
-    ``options`` (``min_step``, ``max_step``, ``locate``) are those of
-    :func:`~drillsim.orbits.continue_orbit`.
+    ``options`` (``min_step``, ``max_step``, ``locate``, ``multiplier_errors``) are those
+    of :func:`~drillsim.orbits.continue_orbit`.
     """
     point = _doubling(branch, point)
     step = V.checked("step", step, lambda v: v != 0.0, "step != 0")
