@@ -412,9 +412,9 @@ def floquet_multipliers(mapping: Callable[[np.ndarray], np.ndarray], z: np.ndarr
     if not errors:
         return first, np.full(first.size, np.nan)
     second, _ = leading_eigenvalues(product, z.size, count=count + 2, steps=steps, seed=2)
-    errors = np.array([np.min(np.abs(second - mu)) for mu in first]) if second.size else \
+    spread = np.array([np.min(np.abs(second - mu)) for mu in first]) if second.size else \
         np.full(first.size, np.inf)
-    return first, errors
+    return first, spread
 
 
 def _guess_trace(section, guess, transient):
