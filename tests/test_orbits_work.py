@@ -10,7 +10,9 @@ What is checked against what:
 * the family of starts files the sweeps' own measurements (no second measurement);
 * a section's history, given to the integrator as an array, runs as the same history
   given as lists (the kernel sees the same anchors), and fills the rows of the formulas
-  of :func:`~drillsim.orbits.profile.section_history`.
+  of :func:`~drillsim.orbits.profile.section_history`;
+* the diagram's legend, placed on one layout of the figure where it lies inside the
+  axes, goes to the corner a layout per corner finds.
 """
 
 import numpy as np
@@ -111,3 +113,38 @@ def test_the_section_history_rows_are_the_docstring_formulas(orbit4):
         np.concatenate([trace.kinks.astype(float), [0.0, 0.0]])])
     assert np.array_equal(rows, expected)
     assert state0 == (0.0, -p.v0, float(expected[-1, 3]), -p.omega0)
+
+
+def _laid_out_per_corner(ax, **options):
+    """The corner a layout per corner finds (what legend_in_empty_space did before)."""
+    from drillsim.drawing.style import CORNERS, points_under
+
+    best = None
+    for corner in CORNERS:
+        legend = ax.legend(loc=corner, **options)
+        ax.figure.draw_without_rendering()
+        covered = points_under(ax, legend.get_window_extent())
+        if best is None or covered < best[0]:
+            best = (covered, corner)
+    return best[1]
+
+
+@pytest.mark.parametrize("entries, size", [(2, (6.0, 4.0)), (11, (6.0, 3.0)), (9, (5.0, 2.4))])
+def test_the_legend_goes_where_a_layout_per_corner_puts_it(entries, size):
+    # two entries fit inside the axes at every corner (one layout for all), eleven at the
+    # upper corners only, nine at none (a layout of their own, as before)
+    pytest.importorskip("matplotlib")
+    from matplotlib.figure import Figure
+    from matplotlib.legend import Legend
+
+    from drillsim.drawing.style import legend_in_empty_space
+
+    fig = Figure(figsize=size, layout="constrained")
+    ax = fig.add_subplot()
+    t = np.linspace(0.0, 1.0, 200)
+    for k in range(entries):
+        ax.plot(t, (1.0 - t) ** (k + 2) + 0.01 * k, label=f"curve {k}")   # dense upper left
+    ax.set_xlabel("t")
+    expected = _laid_out_per_corner(ax)
+    legend_in_empty_space(ax)
+    assert ax.get_legend()._loc == Legend.codes[expected]

@@ -100,16 +100,30 @@ def legend_in_empty_space(ax: Axes, **options) -> None:
 
     matplotlib's ``loc="best"`` weighs the lines' vertices too, but it also takes the
     middle positions and draws over a dense trace when every place is taken; here the
-    corners are compared on the drawn figure.
+    corners are compared on the drawn figure.  The figure is laid out once: a legend
+    that lies inside the axes does not move them (their extent for the layout holds it
+    already), so while the first corner's and each next one's do, the next corners are
+    measured on that layout; one that sticks out is measured on a layout of its own.
     """
     best = None
+    laid_out = False        # the current layout is the one every legend inside the axes has
     for corner in CORNERS:
         legend = ax.legend(loc=corner, **options)
-        ax.figure.draw_without_rendering()
-        covered = points_under(ax, legend.get_window_extent())
+        box = legend.get_window_extent() if laid_out else None
+        if box is None or not _inside(box, ax.bbox):
+            ax.figure.draw_without_rendering()
+            box = legend.get_window_extent()
+            laid_out = best is None and _inside(box, ax.bbox)
+        covered = points_under(ax, box)
         if best is None or covered < best[0]:
             best = (covered, corner)
     ax.legend(loc=best[1], **options)
+
+
+def _inside(box: matplotlib.transforms.Bbox, frame: matplotlib.transforms.Bbox) -> bool:
+    """Whether ``box`` lies within ``frame`` (display units)."""
+    return (box.x0 >= frame.x0 and box.x1 <= frame.x1 and box.y0 >= frame.y0
+            and box.y1 <= frame.y1)
 
 
 def cell_edges(centres: ArrayLike) -> np.ndarray:
