@@ -8,13 +8,15 @@ Run from the repository root with the project's Python:
 In ONE run, for the source of commit ``--before`` (``git archive``) and the current
 source, each with its own numba cache (compiled first by an untimed warm-up process):
 ``drillsim.figures.orbits.diagram_data(name, quick=True)`` -- the data of the quick
-gallery's entries ``orbits-fig11`` and ``orbits-fig13`` -- each in a fresh process after
-a short warm-up run there (the cache warm, as a gallery worker computes an entry), the
-two sources in turn for ``--rounds`` rounds so that a burst of load on the shared
-machine hits both alike.  It reports the best wall time of each (and that process's CPU
-time), the ratio after / before, the runs of the section map (``FullSection.cross``
-counted in the process), the load average around the runs, and whether the two sources'
-data are the same (every array and number equal, bit for bit).
+gallery's entries ``orbits-fig11`` and ``orbits-fig13`` -- and its figure (drawn and
+saved as the gallery does), each in a fresh process after a short warm-up run there (the
+cache warm, as a gallery worker computes an entry), the two sources in turn for
+``--rounds`` rounds so that a burst of load on the shared machine hits both alike.  It
+reports the best wall time of each (and that process's CPU time), the figure's, the
+ratio after / before of the whole entry, the runs of the section map
+(``FullSection.cross`` counted in the process), the load average around the runs, and
+whether the two sources' data and pictures are the same (every array and number equal,
+the PNG files byte for byte).
 
 Options: ``--before`` (default ``d06690b``, the last commit before issue 21's speed
 work), ``--rounds`` (default 2), ``--quick`` (one round, printed only), ``--no-write``.
@@ -45,12 +47,19 @@ print(json.dumps({"file": drillsim.__file__}))
 """
 
 ENTRY_CODE = r"""
-import json, os, pickle, time
+import io, json, os, pickle, time
+import matplotlib
+matplotlib.use("Agg")
 import drillsim
 from drillsim.orbits import periodic_orbit
 from drillsim.orbits import section as S
-from drillsim.figures.orbits import diagram_data
+from drillsim.figures.orbits import diagram_data, diagram_figure
 periodic_orbit(drillsim.Params.preset("fig11"), multipliers=2)   # the compiled code loaded
+from matplotlib.figure import Figure
+warm = Figure(layout="constrained")
+warm.add_subplot().plot([0, 1], label=r"$\dot\Theta$")
+warm.axes[0].legend()
+warm.savefig(io.BytesIO(), dpi=120)                                 # matplotlib loaded
 runs = [0]
 cross = S.FullSection.cross
 def counted(self, *args, **kwargs):
@@ -61,10 +70,16 @@ load = os.getloadavg()[0]
 cpu, wall = time.process_time(), time.perf_counter()
 data = diagram_data(os.environ["BENCH_ENTRY"], quick=True)
 wall, cpu = time.perf_counter() - wall, time.process_time() - cpu
+draw = time.perf_counter()
+picture = io.BytesIO()
+diagram_figure(data).savefig(picture, dpi=120)      # as the gallery draws the entry
+draw = time.perf_counter() - draw
 with open(os.environ["BENCH_OUT"], "wb") as f:
     pickle.dump(data, f)
-print(json.dumps({"wall": wall, "cpu": cpu, "runs": runs[0], "file": drillsim.__file__,
-                  "load": 0.5 * (load + os.getloadavg()[0])}))
+with open(os.environ["BENCH_OUT"] + ".png", "wb") as f:
+    f.write(picture.getvalue())
+print(json.dumps({"wall": wall, "cpu": cpu, "draw": draw, "runs": runs[0],
+                  "file": drillsim.__file__, "load": 0.5 * (load + os.getloadavg()[0])}))
 """
 
 
@@ -108,14 +123,19 @@ def measure(trees, rounds, work, log=print):
                 got = R.run_python(ENTRY_CODE, _env(trees[name], caches[name], BENCH_ENTRY=entry,
                                                      BENCH_OUT=out), timeout=1800)[0]
                 if entry not in best[name] or got["wall"] < best[name][entry]["wall"]:
-                    best[name][entry] = got
+                    best[name][entry] = dict(got, draw=min(got["draw"], best[name].get(
+                        entry, got)["draw"]))
+                else:
+                    best[name][entry]["draw"] = min(best[name][entry]["draw"], got["draw"])
     differ = {}
     for entry in ENTRIES:
-        data = []
+        data, pictures = [], []
         for i in range(len(names)):
             with open(os.path.join(work, f"{entry}-{i}.pkl"), "rb") as f:
                 data.append(pickle.load(f))
-        differ[entry] = same_data(*data)
+            with open(os.path.join(work, f"{entry}-{i}.pkl.png"), "rb") as f:
+                pictures.append(f.read())
+        differ[entry] = same_data(*data) + ([] if pictures[0] == pictures[1] else ["picture"])
     return best, differ
 
 
@@ -128,24 +148,29 @@ def body(info, args):
     before, after = best[args.before], best["this source"]
     lines = ["## The quick gallery's orbit entries", "", R.stamp(info, COMMAND), "",
              f"`diagram_data(name, quick=True)` of `drillsim.figures.orbits` (the data of the "
-             f"gallery entries `orbits-fig11` and `orbits-fig13`), each in a fresh process "
-             f"with its numba cache warm, the source of `{args.before}` and this source in "
-             f"turn, best of {rounds} round(s); wall time (that process's CPU time), runs of "
-             "the section map, and the load average around each best run:", "",
-             f"| entry | before (`{args.before}`) | after (this source) | after / before | "
-             "runs of the section map | load | data |",
+             f"gallery entries `orbits-fig11` and `orbits-fig13`) and its figure "
+             f"(`diagram_figure`, saved as the gallery saves it, PNG at 120 dpi), each in a "
+             f"fresh process with its numba cache warm and matplotlib loaded, the source of "
+             f"`{args.before}` and this source in turn, best of {rounds} round(s): the data's "
+             "wall time (that process's CPU time) and the figure's, runs of the section map, "
+             "the load average around each best run, and whether the two sources' data and "
+             "pictures are the same:", "",
+             f"| entry | before (`{args.before}`): data, figure | after (this source): data, "
+             "figure | entry after / before | runs of the section map | load | data, picture |",
              "| --- | --- | --- | --- | --- | --- | --- |"]
     for entry in ENTRIES:
         b, a = before[entry], after[entry]
         same = "the same, bit for bit" if not differ[entry] else \
             "differ: " + ", ".join(differ[entry][:6])
-        lines.append(f"| `orbits-{entry}` | {R.fmt_time(b['wall'])} ({R.fmt_time(b['cpu'])}) | "
-                     f"{R.fmt_time(a['wall'])} ({R.fmt_time(a['cpu'])}) | "
-                     f"{a['wall'] / b['wall']:.2f} | {b['runs']} -> {a['runs']} | "
-                     f"{b['load']:.2f}, {a['load']:.2f} | {same} |")
-    met = all(after[e]["wall"] < 10.0 for e in ENTRIES)
-    lines += ["", "Issue 21's aim, each quick orbit entry under 10 s on this machine, is "
-              f"**{'met' if met else 'not met'}**."]
+        ratio = (a["wall"] + a["draw"]) / (b["wall"] + b["draw"])
+        lines.append(f"| `orbits-{entry}` | {R.fmt_time(b['wall'])} ({R.fmt_time(b['cpu'])}), "
+                     f"{R.fmt_time(b['draw'])} | {R.fmt_time(a['wall'])} "
+                     f"({R.fmt_time(a['cpu'])}), {R.fmt_time(a['draw'])} | {ratio:.2f} | "
+                     f"{b['runs']} -> {a['runs']} | {b['load']:.2f}, {a['load']:.2f} | "
+                     f"{same} |")
+    met = all(after[e]["wall"] + after[e]["draw"] < 10.0 for e in ENTRIES)
+    lines += ["", "Issue 21's aim, each quick orbit entry (its data and its figure) under 10 s "
+              f"on this machine, is **{'met' if met else 'not met'}**."]
     return "\n".join(lines)
 
 
