@@ -10,8 +10,9 @@ from drillsim import Model, field
 from drillsim import string as S
 from drillsim.events import Mode
 from drillsim.kernel import layout as L
-from drillsim.kernel import systems
 from drillsim.kernel.systems import string as string_system
+
+from _kernel_linear import kernel_matrix
 
 FIG11 = drillsim.Params.preset("fig11")
 DT = drillsim.default_dt(FIG11)
@@ -72,18 +73,9 @@ def _linear_part(system):
     """The kernel's vector field of the string on ``(phi, eta, phi', eta')`` with the
     contact at its nominal value (``n Delta = 0``, downward slip), as a matrix."""
     p = L.parameter_vector(FIG11, Model.STRING, string=system.kernel_values())
-    tab = np.zeros((2, 2))
     m = system.modes
     rows = [2] + [8 + j for j in range(m)] + [3] + [8 + L.STRING_MODES + j for j in range(m)]
-    zero = (0.0,) * L.NSTATE_STRING
-    base = np.array(systems.rhs(int(Mode.SLIP_DOWN), p, tab, 0.0, zero, 0.0))
-    A = np.zeros((2 * (m + 1), 2 * (m + 1)))
-    for k, row in enumerate(rows):
-        y = list(zero)
-        y[row] = 1.0
-        A[:, k] = (np.array(systems.rhs(int(Mode.SLIP_DOWN), p, tab, 0.0, tuple(y), 0.0))
-                   - base)[rows]
-    return A
+    return kernel_matrix(p, rows, L.NSTATE_STRING)
 
 
 def test_the_kernels_linear_string_has_the_chains_modes():

@@ -12,8 +12,9 @@ from drillsim import string as S
 from drillsim.control import at_rest, linear_string_polynomial, ramp
 from drillsim.events import Mode
 from drillsim.kernel import layout as L
-from drillsim.kernel import systems
 from drillsim.kernel.systems import driven_string
+
+from _kernel_linear import kernel_matrix
 
 FIG11 = drillsim.Params.preset("fig11")
 DT = drillsim.default_dt(FIG11)
@@ -49,16 +50,7 @@ def _linear_part(driven):
     top = driven_string.TOP
     rows = ([top, 2] + [8 + j for j in range(m)] + [top + 1, 3]
             + [8 + L.STRING_MODES + j for j in range(m)] + [top + 2])
-    zero = (0.0,) * L.NSTATE_DRIVEN_STRING
-    tab = np.zeros((2, 2))
-    base = np.array(systems.rhs(int(Mode.SLIP_DOWN), p, tab, 0.0, zero, 0.0))
-    A = np.zeros((len(rows), len(rows)))
-    for k, row in enumerate(rows):
-        y = list(zero)
-        y[row] = 1.0
-        A[:, k] = (np.array(systems.rhs(int(Mode.SLIP_DOWN), p, tab, 0.0, tuple(y), 0.0))
-                   - base)[rows]
-    return A
+    return kernel_matrix(p, rows, L.NSTATE_DRIVEN_STRING)
 
 
 def _sorted(roots):

@@ -39,6 +39,23 @@ NUMBA_ENABLED = _numba is not None and not _numba.config.DISABLE_JIT
 _KERNEL_SOURCES = ("_jit.py", "events.py", "history.py", "kernel")
 
 
+def kernel_source_files() -> list:
+    """The compiled sources whose hash keys the cache directory: ``_KERNEL_SOURCES``, a
+    folder with every ``.py`` file below it (its subpackages too, e.g. ``kernel/systems``),
+    in a fixed order."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    files = []
+    for name in _KERNEL_SOURCES:
+        path = os.path.join(here, name)
+        if not os.path.isdir(path):
+            files.append(path)
+            continue
+        for folder, subfolders, names in os.walk(path):
+            subfolders.sort()
+            files += [os.path.join(folder, f) for f in sorted(names) if f.endswith(".py")]
+    return files
+
+
 def _cache_dir():
     """A cache directory keyed by the kernels' sources, under ``NUMBA_CACHE_DIR`` if set.
 
@@ -49,15 +66,10 @@ def _cache_dir():
     """
     import hashlib
 
-    here = os.path.dirname(os.path.abspath(__file__))
     digest = hashlib.sha256()
-    for name in _KERNEL_SOURCES:
-        path = os.path.join(here, name)
-        files = ([os.path.join(path, f) for f in sorted(os.listdir(path)) if f.endswith(".py")]
-                 if os.path.isdir(path) else [path])
-        for file in files:
-            with open(file, "rb") as f:
-                digest.update(f.read())
+    for file in kernel_source_files():
+        with open(file, "rb") as f:
+            digest.update(f.read())
     base = os.environ.get("NUMBA_CACHE_DIR") or os.path.join(
         os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache"),
         "drillsim")

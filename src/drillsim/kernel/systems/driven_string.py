@@ -51,7 +51,7 @@ from ..contact import friction_g
 from ..layout import (AXIAL_STICK, P_BETA, P_D_BIT, P_D_COUPLING, P_D_HELD_CROSS, P_D_HELD_INV,
                       P_D_INV_BIT, P_D_INV_CROSS, P_D_INV_TOP, P_D_MASS, P_LAM, P_OMEGA0,
                       P_S_COUPLING, P_S_INTERNAL, P_S_MUD, P_S_STIFFNESS, P_T0, P_V0,
-                      NSTATE_STRING, STRING_MODES, TORSIONAL_STICK)
+                      NSTATE_STRING, TORSIONAL_STICK)
 from . import string, top_drive
 from .string import RATE
 
@@ -65,10 +65,7 @@ TOP = NSTATE_STRING
 @njit_inline
 def top_coupled(p, values):
     """``d.values``: the top's couplings to the modes times ``values``."""
-    total = 0.0
-    for j in range(STRING_MODES):
-        total += p[P_D_COUPLING + j] * values[j]
-    return total
+    return string.coupled(p, values, P_D_COUPLING)
 
 
 @njit_inline

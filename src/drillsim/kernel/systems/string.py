@@ -77,11 +77,12 @@ def modal_forces(p, y):
 
 
 @njit_inline
-def coupled(p, values):
-    """``c.values``: the modes' couplings to the bit times ``values``."""
+def coupled(p, values, first=P_S_COUPLING):
+    """``c.values``: the modes' couplings to the bit times ``values`` (``first``: the slot
+    of another boundary's couplings, e.g. the top's ``d`` of :mod:`.driven_string`)."""
     total = 0.0
     for j in range(STRING_MODES):
-        total += p[P_S_COUPLING + j] * values[j]
+        total += p[first + j] * values[j]
     return total
 
 
