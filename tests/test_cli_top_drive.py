@@ -93,3 +93,45 @@ def test_an_unknown_key_in_the_files_drive_table_is_refused(tmp_path, capsys):
     config.write_text('[top_drive]\ncontroller = "pi"\ninerta = 5.0\n[axes]\nomega0 = [2.0, 4.0]\n')
     code, _, err = _sweep(capsys, "--config", str(config))
     assert code == 2 and "unknown key(s) in [top_drive]: inerta" in err
+
+
+# -- drillsim simulate --rig ... --rig-top-drive -----------------------------------------
+
+def _simulate(capsys, *args):
+    try:
+        code = main(["simulate", *args])
+    except SystemExit as exc:
+        code = exc.code
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+def test_simulate_turns_the_string_by_the_rig_s_top_drive(capsys):
+    from drillsim import field
+
+    point = ("--rig", "well-b-pdc-8.5in", "--rpm", "60", "--wob", "50", "--dt", "0.005",
+             "--duration", "20s", "--json")
+    code, out, err = _simulate(capsys, *point, "--rig-top-drive")
+    assert code == 0, err
+    driven = json.loads(out)
+    rig = field.load_rig("well-b-pdc-8.5in")
+    assert driven["top_drive"] == rig.top_drive.text()
+    library = field.simulate(rig, "20 s", rpm=60, wob=50, dt=0.005, top_drive=rig.top_drive)
+    assert library.model == drillsim.Model.TOP_DRIVE
+    assert driven["summary"]["std_dphi"] == library.summary()["std_dphi"]
+    # the lumped top drive's run has its summary in field units too
+    assert driven["field"]["rop_m_per_h"] == pytest.approx(
+        library.to_physical().summary.rop_m_per_h, rel=1e-12)
+    code, out, err = _simulate(capsys, *point)
+    assert code == 0 and "top_drive" not in json.loads(out)
+    assert json.loads(out)["summary"]["std_dphi"] != driven["summary"]["std_dphi"]
+
+
+@pytest.mark.parametrize("args, fragment", [
+    (("--rig-top-drive",), "give --rig FILE.toml with one"),
+    (("--rig", "pdc-8.5in-5in-dp", "--rpm", "60", "--wob", "25", "--rig-top-drive"),
+     "has no [top_drive] table"),
+])
+def test_simulate_refuses_a_rig_top_drive_it_does_not_have(args, fragment, capsys):
+    code, out, err = _simulate(capsys, *args)
+    assert code == 2 and fragment in err and err.count("\n") == 1

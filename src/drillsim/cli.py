@@ -105,6 +105,7 @@ def _add_field_options(parser):
     group.add_argument("--units", choices=("si", "imperial"), default="si",
                        help="units of the summary in field units: si (kN, kN m, m/h, mm) or "
                             "imperial (klbf, ft lbf, ft/h, in); default %(default)s")
+    return group
 
 
 def _simulate_params(args):
@@ -249,7 +250,11 @@ def _add_simulate(sub):
         "come from --preset (default: fig11).",
     )
     _add_param_options(sim)
-    _add_field_options(sim)
+    field = _add_field_options(sim)
+    field.add_argument("--rig-top-drive", action="store_true",
+                       help="turn the string by the rig's [top_drive] (its controller and "
+                            "gains, docs/control.md; at the top of its [string] when it has "
+                            "one) instead of the paper's stiff drive")
     run = sim.add_argument_group("the run")
     run.add_argument("--t-end", type=float,
                      help="end time tau (default: 100, or no limit with --revolutions)")
@@ -284,6 +289,20 @@ def _add_simulate(sub):
                      help="write the time series to FILE.nc (netCDF with the parameters, the "
                           "summary and the events; needs xarray) or FILE.csv (one column per "
                           "quantity, units in the header)")
+
+
+def _rig_top_drive(args, rig):
+    """The :class:`~drillsim.TopDrive` of ``--rig-top-drive`` (None without it), checked
+    before the run."""
+    if not args.rig_top_drive:
+        return None
+    if rig is None:
+        raise ValueError("--rig-top-drive turns the string by a rig file's [top_drive]: give "
+                         "--rig FILE.toml with one")
+    if rig.top_drive is None:
+        raise ValueError(f"--rig-top-drive: the rig {rig.name or args.rig!r} has no "
+                         "[top_drive] table (docs/control.md says what it holds)")
+    return rig.top_drive.model(rig)
 
 
 def _plot_suffixes():
@@ -323,6 +342,7 @@ def _simulate(args):
         t_end, revolutions = length.get("t_end"), length.get("revolutions")
     if t_end is None and revolutions is None:
         t_end = 100.0
+    top_drive = _rig_top_drive(args, rig)
     string = None
     if rig is not None and rig.string_model is not None:       # the rig's [string] table
         from .string.system import StringSystem
@@ -330,7 +350,8 @@ def _simulate(args):
         string = StringSystem.of_rig(rig)
     result = simulate(params, t_end, dt=args.dt, tol=args.tol, dphi0=args.dphi0,
                       state0=args.state0, record_every=args.record_every,
-                      revolutions=revolutions, time_limit=args.time_limit, string=string)
+                      revolutions=revolutions, time_limit=args.time_limit, string=string,
+                      top_drive=top_drive)
     for option, path in (("--plot", plot), ("--out", out)):
         if path is not None and result.t.size < 2:
             raise ValueError(f"{option}: nothing to {'plot' if option == '--plot' else 'write'}, "
@@ -350,6 +371,8 @@ def _simulate(args):
                 from .string.maps import describe_string
 
                 document["string"] = describe_string(string)
+            if top_drive is not None:
+                document["top_drive"] = rig.top_drive.text()
             if field is not None and args.units != "si":
                 document["field_" + args.units] = {
                     k: {"value": v, "unit": u} for k, (v, u) in field.converted(args.units).items()}
@@ -364,6 +387,8 @@ def _simulate(args):
             if string is not None:
                 print(f"  on its [string]: {string.reduction.chain.elements} elements, "
                       f"{string.modes} modes (docs/string.md)")
+            if top_drive is not None:
+                print(f"  turned by its [top_drive]: {rig.top_drive.text()}")
         print(f"  dt = {result.dt:.6g}, {summary['steps']} steps, {summary['events']} mode "
               f"switches; {result.message}")
         est = result.error_estimate

@@ -571,8 +571,9 @@ class PhysicalRun(Display):
     summary : drillsim.field.FieldResults or None
         The operating point's figures (rate of penetration, bit speed, weight and
         torque on bit, depth of cut per revolution, MSE, stick fraction, severity),
-        from :mod:`drillsim.field_results`; None for a model other than the full one
-        (the reduced model has no axial motion, hence no rate of penetration or MSE).
+        from :mod:`drillsim.field_results`; None for a model without the bit's law
+        (the reduced model has no axial motion, hence no rate of penetration or MSE;
+        under an imposed rotation or delay the bit's motion is not its own).
     time_s : ndarray
         Sample times [s].
     bit_speed_rpm : ndarray
@@ -652,7 +653,8 @@ def to_physical(result: SimulationResult, start: float | None = None) -> Physica
     require_scales(result)
     arrays = _physical_arrays(result)
     summary = None
-    if result.model in (Model.FULL, Model.STRING, Model.DRIVEN_STRING):   # the bit's law
+    # the systems with the bit's law, whatever turns the string and however it is resolved
+    if result.model in (Model.FULL, Model.TOP_DRIVE, Model.STRING, Model.DRIVEN_STRING):
         if start is not None or result.status == Status.NOT_DRILLING:
             summary = result_in_field_units(result, 0.0 if start is None else start)
         else:
@@ -660,8 +662,8 @@ def to_physical(result: SimulationResult, start: float | None = None) -> Physica
             summary = field_results(result.params, **means,
                                     growth=run_growth(result, severity=means["severity"]))
     elif start is not None:
-        raise ValueError(f"to_physical(start=...): a summary in field units is for the full "
-                         f"model only (this run is of the {result.model!r} model)")
+        raise ValueError(f"to_physical(start=...): a summary in field units is for a model "
+                         f"with the bit's law (this run is of the {result.model!r} model)")
     return PhysicalRun(summary=summary, **arrays)
 
 

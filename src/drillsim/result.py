@@ -452,7 +452,7 @@ class SimulationResult:
         drillsim.export.PhysicalRun
             ``summary`` (a :class:`drillsim.field.FieldResults`: rate of penetration,
             bit speed, weight and torque on bit, depth of cut per revolution, MSE, ...;
-            None for a model other than the full one) and the arrays ``time_s``,
+            None for a model without the bit's law: the reduced model, an imposed rotation or delay) and the arrays ``time_s``,
             ``bit_speed_rpm``, ``rop_m_per_h``, ``wob_kn``, ``torque_kn_m``,
             ``depth_of_cut_mm``.
 
