@@ -354,7 +354,7 @@ def test_to_physical_of_the_reduced_model_has_no_axial_figures(reduced):
     assert phys.summary is None and phys.rop_m_per_h is None
     assert phys.bit_speed_rpm == pytest.approx(
         P_FIELD.scales.rpm(P_FIELD.omega0 + reduced.dphi), rel=1e-14)
-    with pytest.raises(ValueError, match="full model only"):
+    with pytest.raises(ValueError, match="for a model with the bit.s law"):
         reduced.to_physical(start=10.0)
 
 
