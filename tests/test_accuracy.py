@@ -105,13 +105,19 @@ def test_the_other_drivers_take_a_tolerance():
     assert fixed.mean_friction() == pytest.approx(fast.mean_friction(), rel=1e-4)
 
 
-def test_a_step_beyond_the_stability_limit_is_refused():
+def test_a_step_beyond_the_stability_limit_is_refused_by_the_smallest_limit():
     limit = 2 * math.sqrt(2) / FIG11.sqrt_npsi
-    for p, dt in ((FIG11.replace(omega0=0.001), 100.0), (FIG11.replace(omega0=0.5), 0.5),
-                  (FIG11, 1.01 * limit)):
-        with pytest.raises(ValueError, match="stability limit"):
+    # slow rotation, a long delay: the stability limit is the smaller one, and is named
+    for p, dt in ((FIG11.replace(omega0=0.001), 100.0), (FIG11.replace(omega0=0.5), 0.5)):
+        with pytest.raises(ValueError, match=r"stability limit of the scheme: dt <= "
+                                             rf"{limit:.6g} here .*resolution allows"):
             drillsim.simulate(p, 5.0, dt=dt)
     drillsim.simulate(FIG11.replace(omega0=0.5), 2.0, dt=0.99 * limit)   # below: accepted
+    # at omega0 = 4 the delay's resolution is the smaller: the range it names is the run's
+    assert FIG11.tau_n0 / 4 < limit
+    with pytest.raises(ValueError, match=r"valid range: 0 < dt < tau_n0/4 = 0\.0654498 .*"
+                                         rf"the scheme allows dt <= {limit:.6g}"):
+        drillsim.simulate(FIG11, 5.0, dt=1.01 * limit)
 
 
 def test_the_estimate_of_the_issue_panel_case_is_within_its_tolerance():

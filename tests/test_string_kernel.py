@@ -176,7 +176,9 @@ def test_the_string_runs_at_a_tolerance_within_its_step_limit():
     r = drillsim.simulate(FIG11, 100.0, string=system, tol=1e-4)
     assert r.error_estimate is not None and r.error_estimate.value < 1e-4
     assert 4.0 * r.dt < system.step_limit()
-    with pytest.raises(ValueError, match="stability limit"):
+    # refused by the smallest of the run's limits (here the delay's resolution), the
+    # string's named with it (tests/test_string_maps.py has a string whose limit binds)
+    with pytest.raises(ValueError, match=rf"the string allows dt <= {system.step_limit():.6g}"):
         drillsim.simulate(FIG11, 10.0, dt=1.01 * system.step_limit(), string=system)
 
 

@@ -24,7 +24,7 @@ if TYPE_CHECKING:
     from collections.abc import Callable, Iterable, Sequence
     from .integrator import Progress
 
-__all__ = ["RunArguments", "stability_limit", "step_value", "stop_mask", "thresholds_of",
+__all__ = ["RunArguments", "StepLimit", "stability_limit", "step_value", "stop_mask", "thresholds_of",
            "record_every_value", "initial_state", "STOPPABLE", "RK4_IMAGINARY_LIMIT"]
 
 #: The event kinds a run can be stopped on (``stop_on=``).
@@ -81,6 +81,28 @@ def thresholds_of(stop_on: str | Threshold | Iterable[str | Threshold],
 
 
 @dataclasses.dataclass(frozen=True)
+class StepLimit:
+    """A stability limit of a system's own on a fixed step (a top drive's, a string's).
+
+    Attributes
+    ----------
+    value : float
+        The largest stable step.
+    what : str
+        Whose limit it is, as the refusal names it (``"the string"``).
+    why : str
+        What makes it the fastest motion of the model.
+    page : str
+        The page that says more (``"docs/string.md"``).
+    """
+
+    value: float
+    what: str
+    why: str
+    page: str
+
+
+@dataclasses.dataclass(frozen=True)
 class RunArguments:
     """The validated arguments every driver shares.
 
@@ -103,11 +125,13 @@ class RunArguments:
                  record_events: Threshold | Iterable[Threshold] = (),
                  progress: bool | Callable[[Progress], object] | None = None,
                  time_limit: float = DEFAULT_TIME_LIMIT, max_events: int = DEFAULT_MAX_EVENTS,
-                 default_dt: Callable[[Params], float] | None) -> RunArguments:
+                 default_dt: Callable[[Params], float] | None,
+                 own_limit: StepLimit | None = None) -> RunArguments:
         """Check the shared arguments.
 
         ``default_dt(params)`` is the step when ``dt`` is None; a ``default_dt`` of None
-        leaves ``dt`` None (the step is then chosen for a tolerance).
+        leaves ``dt`` None (the step is then chosen for a tolerance).  ``own_limit``: the
+        system's own limit on a fixed step (:func:`step_value`).
         """
         V.instance("params", params, Params, "a drillsim.Params")
         if t_end is None and revolutions is None:
@@ -118,7 +142,7 @@ class RunArguments:
         if dt is None and default_dt is not None:
             dt = default_dt(params)
         if dt is not None:
-            dt = step_value(params, dt)
+            dt = step_value(params, dt, own_limit=own_limit)
         if not (progress is None or isinstance(progress, bool) or callable(progress)):
             raise ValueError(f"progress must be True, False or a callable, got {progress!r}")
         time_limit = V.real("time_limit", time_limit, gt=0, allow_inf=True,
@@ -145,19 +169,33 @@ def stability_limit(params: Params) -> float:
     return RK4_IMAGINARY_LIMIT / max(params.sqrt_npsi, 1.0)
 
 
-def step_value(params: Params, dt: float, name: str = "dt") -> float:
-    """A step: ``0 < dt < tau_n0 / 4`` (the delay resolved) and within :func:`stability_limit`."""
-    limit = stability_limit(params)
-    resolution = params.tau_n0 / 4
+def step_value(params: Params, dt: float, name: str = "dt",
+               own_limit: StepLimit | None = None) -> float:
+    """A step within every limit of the run: :func:`stability_limit` (the axial
+    oscillation), ``dt < tau_n0 / 4`` (the delay resolved) and the system's own
+    ``own_limit`` (a top drive's or a string's fastest motion).
+
+    A step beyond one is refused by the smallest of them, whose range is the run's valid
+    range, with the others named too.
+    """
     dt = V.real(name, dt, gt=0)
-    if dt > limit:
-        raise ValueError(f"{name} = {dt!r} is beyond the stability limit of the scheme: RK4 needs "
-                         f"{name} sqrt(n psi) <= 2 sqrt(2), i.e. {name} <= {limit:.6g} here (the "
-                         "axial oscillation, frequency sqrt(n psi), is the fastest of the "
-                         "model); docs/numerics.md")
-    if not dt < resolution:
-        raise ValueError(f"{name} = {dt!r} is out of range; valid range: 0 < {name} < tau_n0/4 = "
-                         f"{resolution:.6g} (the delay must span several steps)")
+    resolution = params.tau_n0 / 4
+    axial = StepLimit(stability_limit(params), "the scheme",
+                      f"RK4 needs {name} sqrt(n psi) <= 2 sqrt(2): the axial oscillation, "
+                      "frequency sqrt(n psi), is the fastest of the model", "docs/numerics.md")
+    stable = sorted([axial] + ([] if own_limit is None else [own_limit]),
+                    key=lambda limit: limit.value)
+    named = [f"{limit.what} allows {name} <= {limit.value:.6g}" for limit in stable]
+    if not dt < resolution and resolution <= stable[0].value:
+        raise ValueError(f"{name} = {dt!r} is out of range; valid range: 0 < {name} < "
+                         f"tau_n0/4 = {resolution:.6g} (the delay must span several steps; "
+                         f"{'; '.join(named)})")
+    smallest = stable[0]
+    if dt > smallest.value:
+        others = named[1:] + [f"the delay's resolution allows {name} < {resolution:.6g}"]
+        raise ValueError(f"{name} = {dt!r} is beyond the stability limit of {smallest.what}: "
+                         f"{name} <= {smallest.value:.6g} here ({smallest.why}; "
+                         f"{'; '.join(others)}); {smallest.page}")
     return dt
 
 

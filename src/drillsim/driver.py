@@ -62,8 +62,8 @@ def with_tolerance(params: Params, args: RunArguments, tol: float | None,
     ``build(dt) -> (model, state, anchors, kinks, table, system)`` sets a run up for a step
     (see :class:`~drillsim.integrator.Integrator`; ``system`` the keyword arguments of the
     system's own, a dict).  ``step_limit`` is a stability limit of the system's own (a top
-    drive's), below the model's: a fixed ``args.dt`` beyond it is refused, and the
-    tolerance's steps stay below it.
+    drive's, a string's), below the model's: the tolerance's steps stay below it (a fixed
+    ``args.dt`` beyond it was refused by :meth:`RunArguments.validate`).
     With a fixed ``args.dt`` it runs once; otherwise :func:`drillsim.accuracy.solve`
     chooses the step and the result carries its ``error_estimate``.
     """
@@ -82,11 +82,6 @@ def with_tolerance(params: Params, args: RunArguments, tol: float | None,
     if args.dt is not None:
         if tol is not None:
             raise ValueError("give dt (a fixed step) or tol (an accuracy), not both")
-        if args.dt > step_limit:
-            raise ValueError(f"dt = {args.dt!r} is beyond the stability limit of the top drive's "
-                             f"controller: RK4 needs dt <= {step_limit:.6g} here (the top's "
-                             "motion under its gains, about 2.78 j / kp, is the fastest of the "
-                             "model); docs/control.md")
         return run(args.dt, True, None)
     tol = default_tol if tol is None else V.real("tol", tol, gt=0, lt=1,
                                                  valid="0 < tol < 1 (a relative error)")

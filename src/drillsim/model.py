@@ -14,6 +14,7 @@ import numpy as np
 
 from . import _validation as V
 from . import accuracy, dense
+from .arguments import StepLimit
 from .driver import RunArguments, initial_state, not_drilling, with_tolerance
 from .events import Model, Threshold
 from .integrator import DEFAULT_MAX_EVENTS, DEFAULT_TIME_LIMIT
@@ -330,9 +331,11 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
     cubic Hermite (:mod:`drillsim.tables`), accurate to ``O(dt^4)`` like the
     integrator.
     """
+    system = None if string is None else _string_system(string, top_drive)
     args = RunArguments.validate(params, t_end, dt, record_every, revolutions, stop_on,
                                  record_events=record_events, progress=progress,
-                                 time_limit=time_limit, max_events=max_events, default_dt=None)
+                                 time_limit=time_limit, max_events=max_events, default_dt=None,
+                                 own_limit=_own_limit(system, top_drive))
     if rotation is not None and delay is not None:
         raise ValueError("give at most one of rotation= and delay=")
     if string is not None and (rotation is not None or delay is not None):
@@ -354,12 +357,6 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
                              "modelled)")
         build = _delay_setup(params, state, history, delay, args.t_end)
     elif string is not None:
-        system = _string_system(string, top_drive)
-        if args.dt is not None and args.dt > system.step_limit():
-            raise ValueError(f"dt = {args.dt!r} is beyond the stability limit of the string: "
-                             f"RK4 needs dt <= {system.step_limit():.6g} here (its highest kept "
-                             "mode, or its top drive's controller, is the fastest of the "
-                             "model); docs/string.md")
         build = _string_setup(params, state, history, system, args.t_end, top_drive,
                               top_state0)
     else:
@@ -440,6 +437,20 @@ def _schedule(top_drive, t_end, dt):
     return hermite_table(top_drive.omega_ref, 0.0, t_end + dt, 0.5 * dt,
                          derivative=getattr(top_drive.omega_ref, "derivative", None),
                          name="omega_ref")
+
+
+def _own_limit(system, top_drive):
+    """The :class:`~drillsim.arguments.StepLimit` of a string ``system`` or a controlled
+    lumped ``top_drive`` on a fixed step (None for the paper's systems)."""
+    if system is not None:
+        return StepLimit(system.step_limit(), "the string",
+                         "its highest kept mode, or its top drive's controller, is the "
+                         "fastest of the model", "docs/string.md")
+    if top_drive is not None and isinstance(top_drive, TopDrive) and not top_drive.is_stiff:
+        return StepLimit(top_drive.stability_limit(), "the top drive's controller",
+                         "the top's motion under its gains, about 2.78 j / kp, is the "
+                         "fastest of the model", "docs/control.md")
+    return None
 
 
 def _string_system(string, top_drive):
