@@ -206,6 +206,9 @@ def test_the_controlled_roots_are_the_decay_measured_in_long_runs(top):
     (lambda: drillsim.simulate(FIG11, 10.0, dt=drillsim.default_dt(FIG11),
                                top_drive=TopDrive.pi(1.0, 1e4, 0.0)), "dt"),
     (lambda: controlled_roots(FIG11, TopDrive.stiff()), "top_drive"),
+    # gains given without a controller: the default is the stiff drive, which takes none
+    (lambda: TopDrive(inertia=5.0, kp=3.0, ki=1.0), "inertia, kp, ki given to the stiff"),
+    (lambda: TopDrive(kp=-1.0, ki=math.nan), "kp, ki given to the stiff"),
 ])
 def test_bad_input_is_refused_with_its_name(make, name):
     with pytest.raises(ValueError, match=name):

@@ -57,6 +57,16 @@ _TUNED_ON = {name: tuple(g for g in needed + optional if g != "torque_limit")
              if name in ("soft_torque", "torque_feedback")}
 
 
+def _is(value, default) -> bool:
+    """Whether a field holds its default (``None`` by identity, a number by value)."""
+    if default is None:
+        return value is None
+    try:
+        return bool(value == default)
+    except Exception:      # a type a number does not compare with: not the default
+        return False
+
+
 def tuned_gains(controller: str) -> tuple:
     """The gains (of ``kp, ki, kt``) the controller's tuning sets itself: none for a
     ``"pi"`` or the stiff drive."""
@@ -115,6 +125,16 @@ class TopDrive(Display):
     def __post_init__(self) -> None:
         V.choice("controller", self.controller, CONTROLLERS)
         if self.controller == "stiff":
+            given = [name for name, value, default in (
+                ("inertia", self.inertia, 0.0), ("kp", self.kp, math.inf), ("ki", self.ki, 0.0),
+                ("kt", self.kt, 0.0), ("torque_limit", self.torque_limit, math.inf),
+                ("omega_ref", self.omega_ref, None)) if not _is(value, default)]
+            if given:
+                raise ValueError(f"TopDrive: {', '.join(given)} given to the stiff drive (the "
+                                 "default controller), which has none; choose a controller: "
+                                 "TopDrive.pi(inertia, kp, ki), TopDrive.soft_torque(inertia), "
+                                 "TopDrive.torque_feedback(inertia, kp) or TopDrive(controller="
+                                 "'pi', ...)")
             return
         V.real("inertia", self.inertia, gt=0, valid="inertia = J / I > 0")
         V.real("kp", self.kp, gt=0, valid="0 < kp < inf (kp = K_p / sqrt(C I))")
