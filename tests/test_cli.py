@@ -333,3 +333,12 @@ def test_an_unknown_option_is_named_against_its_own_command(args, owner, capsys)
     assert code == 2 and err.count("\n") == 1
     assert err.startswith(f"{owner}: error: unrecognized arguments: --bogus")
     assert f"(see {owner} --help)" in err
+
+
+def test_a_sweep_whose_every_cell_fails_is_one_line_exit_1(capsys):
+    # an absurd weight on bit: every cell's integrator fails, the map holds nothing
+    code, out, err = _run(capsys, "sweep", "--preset", "fig11", "--omega0", "3,4", "--W0", "1e6",
+                          "--revolutions", "20", "--workers", "1", "--quiet")
+    assert code == 1 and err.count("\n") == 1 and "Traceback" not in err
+    assert err.startswith("drillsim: error: sweep: no cell gave a result (2 of 2 failed), e.g. "
+                          "at omega0 = 3: ")

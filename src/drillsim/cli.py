@@ -993,6 +993,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     except OSError as exc:
         print(f"drillsim: error: {_one_line(exc)}", file=sys.stderr)
         return 1
+    except RuntimeError as exc:
+        from .sweeps.engine import NoCellResult
+
+        if not isinstance(exc, NoCellResult):
+            raise
+        # a map (sweep, advise) whose every cell failed: the first one's reason, one line
+        print(f"drillsim: error: {_one_line(exc)}", file=sys.stderr)
+        return 1
     except KeyboardInterrupt:
         print("drillsim: interrupted" + ("; the store keeps the finished chunks"
                                          if getattr(args, "store", None) else ""),

@@ -14,12 +14,12 @@ object as ``drillsim.sweeps.sweep``), exported by the package root.
 from .cell import FIELDS, MAP_STRETCHED_STEP, STATUSES, TEXT_FIELDS, map_dt, run_cell
 from .classify import (AXIAL_REGIMES, RMS_TOLERANCE, TORSIONAL_REGIMES, classify_axial,
                        classify_torsional)
-from .engine import SerialExecutor, SweepProgress, default_workers, sweep
+from .engine import NoCellResult, SerialExecutor, SweepProgress, default_workers, sweep
 from .grid import PARAM_NAMES, START_DIM, TOP_DRIVE_AXES
 from .result import SweepResult
 from .store import StoreBusyError, StoreError, StoreMismatchError
 
-__all__ = ["sweep", "SweepResult", "SerialExecutor", "SweepProgress", "StoreError",
+__all__ = ["sweep", "SweepResult", "SerialExecutor", "SweepProgress", "NoCellResult", "StoreError",
            "StoreMismatchError", "StoreBusyError", "AXIAL_REGIMES", "TORSIONAL_REGIMES",
            "RMS_TOLERANCE", "FIELDS", "TEXT_FIELDS", "STATUSES", "MAP_STRETCHED_STEP",
            "PARAM_NAMES", "START_DIM", "TOP_DRIVE_AXES", "classify_axial", "classify_torsional",

@@ -43,8 +43,12 @@ from .grid import (START_DIM, default_chunk_size, describe_top_drive, estimated_
 from .result import SweepResult
 from .store import Store, arguments_key
 
-__all__ = ["sweep", "SerialExecutor", "SweepProgress", "default_workers", "pool_context",
-           "stability_limit"]
+__all__ = ["sweep", "SerialExecutor", "SweepProgress", "NoCellResult", "default_workers",
+           "pool_context", "stability_limit"]
+
+class NoCellResult(RuntimeError):
+    """Every cell of a map failed: there is nothing to read (:func:`sweep`'s "Raises")."""
+
 
 #: Bumped whenever a classification rule changes (part of a store's key).
 RULES_VERSION = 1
@@ -464,9 +468,9 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
         For an invalid argument (named), before any work is done: what
         :func:`drillsim.simulate` refuses for a cell (a step beyond the stability
         limit, a run longer than its duration guard allows) is refused for the sweep.
-    RuntimeError
-        When every cell failed (the map would hold nothing), with the first failed
-        cell's parameters and error; a store keeps the records.
+    NoCellResult
+        A ``RuntimeError``: every cell failed (the map would hold nothing), with the
+        first failed cell's parameters and error; a store keeps the records.
 
     Notes
     -----
@@ -518,7 +522,7 @@ def sweep(base_params: Params, *, revolutions: float = 300, transient: float | N
     result = _assemble(grid, run, columns, arguments, stats)
     failed = int(np.count_nonzero(result.data["error"] != ""))
     if failed == grid.size:
-        raise RuntimeError(f"sweep: no cell gave a result ({failed} of {grid.size} failed), e.g. "
+        raise NoCellResult(f"sweep: no cell gave a result ({failed} of {grid.size} failed), e.g. "
                            f"{_first_failure(result)}"
                            + ("; the store keeps their records" if store is not None else ""))
     if failed and progress is not False:
