@@ -215,3 +215,16 @@ def test_the_examples_of_figures_only_are_real_entries(capsys, monkeypatch):
     assert len(examples) == 3
     for example in examples:
         assert set(example.split(",")) <= known, example
+
+
+def test_the_json_names_the_file_a_bundled_rig_was_read_from(capsys, tmp_path, monkeypatch):
+    from pathlib import Path
+
+    from drillsim import field
+
+    monkeypatch.chdir(tmp_path)          # no file of that name here: the bundled one is read
+    code, out, err = _run(capsys, "simulate", "--rig", "well-b-pdc-8.5in", "--rpm", "60",
+                          "--wob", "50", "--t-end", "5", "--json")
+    assert code == 0, err
+    named = Path(json.loads(out)["rig"]["file"])
+    assert named.exists() and named == field.bundled_rig_path("well-b-pdc-8.5in")

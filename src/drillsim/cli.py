@@ -241,6 +241,13 @@ def _rig_source(option, value):
                          f"{', '.join(bundled_rigs())}") from None
 
 
+def _rig_file(source):
+    """The path of the file a rig was read from: a bundled rig's in the package."""
+    from .field import bundled_rig_path, is_bundled_name
+
+    return str(bundled_rig_path(source) if is_bundled_name(source) else Path(source).resolve())
+
+
 # -- simulate ----------------------------------------------------------------------------
 
 def _add_simulate(sub):
@@ -364,7 +371,7 @@ def _simulate(args):
                     "message": result.message, "t_final": result.t_final,
                     "revolutions": reached, "summary": summary}
         if rig is not None:
-            document["rig"] = {"file": str(Path(args.rig).resolve()), "name": rig.name,
+            document["rig"] = {"file": _rig_file(args.rig), "name": rig.name,
                                "rpm": point[0], "wob_kn": point[1]}
             document["field"] = None if field is None else field.as_dict()
             if string is not None:
