@@ -217,3 +217,17 @@ def test_a_change_that_makes_an_impossible_rig_is_named():
         DesignChange("blades", -6).apply(RIG)
     with pytest.raises(ValueError, match="changes must be"):
         sensitivity(RIG, rpm=100.0, wob_kn=25.0, changes=["blades"])
+
+
+def test_a_failed_run_says_so_in_its_field_summary():
+    from drillsim import field
+
+    rig = field.load_rig("well-b-pdc-8.5in")
+    # an absurd weight: the bit races, its delay falls below the step and the run fails
+    failed = field.simulate(rig, "10 s", rpm=60, wob=1e4, dt=0.005)
+    assert failed.status == "failed"
+    summary = failed.to_physical().summary
+    assert summary.failed and summary.notes().startswith("failed")
+    assert "| failed: the figures are up to the failure |" in field.results_table([summary])
+    fine = field.simulate(rig, "10 s", rpm=60, wob=50, dt=0.005).to_physical().summary
+    assert not fine.failed and not fine.notes().startswith("failed")

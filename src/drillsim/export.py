@@ -661,6 +661,8 @@ def to_physical(result: SimulationResult, start: float | None = None) -> Physica
             means = _exact_means(result)
             summary = field_results(result.params, **means,
                                     growth=run_growth(result, severity=means["severity"]))
+        if result.status == Status.FAILED:      # said in its notes, not read as a result
+            summary = dataclasses.replace(summary, failed=True)
     elif start is not None:
         raise ValueError(f"to_physical(start=...): a summary in field units is for a model "
                          f"with the bit's law (this run is of the {result.model!r} model)")

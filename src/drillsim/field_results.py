@@ -82,6 +82,7 @@ class FieldResults(Display):
     bounced: bool = False
     growing: bool = False
     severity_projected: float | None = None
+    failed: bool = False
 
     def __post_init__(self):
         if self.severity_projected is None:
@@ -101,6 +102,7 @@ class FieldResults(Display):
         "duration_s": Quantity("s", "time averaged over"),
         "drilling": Quantity("", "the bit drills"),
         "bounced": Quantity("", "the run bounced"),
+        "failed": Quantity("", "the run failed (its figures are up to the failure)"),
     }
 
     def as_dict(self) -> dict:
@@ -142,7 +144,10 @@ class FieldResults(Display):
         return out
 
     def notes(self) -> str:
-        """What to read with care: bounced, not drilling, or still growing (empty if none)."""
+        """What to read with care: failed, bounced, not drilling, or still growing (empty if
+        none)."""
+        if self.failed:
+            return "failed: the figures are up to the failure"
         if self.bounced:
             return "bounced"
         if not self.drilling:
