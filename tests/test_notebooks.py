@@ -51,6 +51,11 @@ def test_the_sequel_executes_and_shows_what_its_text_says():
     assert "lumped 2 pi sqrt(I/C): 4.2069 s" in streams and "[5.1925 1.4603 0.7963]" in streams
     assert "lumped    stick-slip cycle 4.21 s" in streams
     assert "resolved  stick-slip cycle 5.19 s" in streams
+    # ... and the rig's drive and its soft-torque tuning on the resolved string: the tuning
+    # cures the stick-slip there too (docs/string.md, "A top drive on the string")
+    sticking = [float(streams.split(f"{name} stick fraction ")[1].split(",")[0])
+                for name in ("stiff drive       ", "the rig's PI      ", "soft-torque tuning")]
+    assert sticking[0] > sticking[1] > 0 and sticking[2] == 0
     # 3. the period-1 orbit of docs/orbits.md, and the coexistence at omega0 = 1
     assert "period 6.3583527253, largest multipliers [0.48541 0.13411]" in streams
     assert "oscillation  reached from paper" in streams

@@ -393,7 +393,7 @@ def _simulate(args):
             print(f"  rig {rig.name!r} at {point[0]:g} rpm and {wob:.6g} {unit}")
             if string is not None:
                 print(f"  on its [string]: {string.reduction.chain.elements} elements, "
-                      f"{string.modes} modes (docs/string.md)")
+                      f"{string.modes} modes kept (docs/string.md)")
             if top_drive is not None:
                 print(f"  turned by its [top_drive]: {rig.top_drive.text()}")
         print(f"  dt = {result.dt:.6g}, {summary['steps']} steps, {summary['events']} mode "

@@ -53,8 +53,8 @@ class StringModel:
     modes : int
         For ``"auto"``: how many modes must meet ``accuracy``, 1 to 10 (default 3: a
         string whose first mode alone is right can stick in the wrong cycles; on Well B
-        the ``N = 3`` of the first mode at 1 % misses two sticks in three, docs/string.md,
-        "The ``N`` for 1 % on the rig").
+        the ``N = 3`` of the first mode at 1 % sticks in three cycles of five only,
+        docs/string.md, "The ``N`` for 1 % on the rig").
     internal_damping, mud_damping : float
         Damping ratios of the first torsional mode, ``0`` to ``0.5``.
     mass : str
