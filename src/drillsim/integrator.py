@@ -32,6 +32,7 @@ from .events import EventList, Model, RunStats, Status, Threshold
 from .kernel import buffers as B
 from .kernel import layout as L
 from .kernel import run as kernel_run
+from .kernel.systems.string import ETA, RATE
 
 if typing.TYPE_CHECKING:
     from collections.abc import Callable, Sequence
@@ -172,7 +173,10 @@ class Integrator:
     string : drillsim.string.StringSystem or drillsim.string.DrivenString, optional
         ``Model.STRING`` (``Model.DRIVEN_STRING``: with its top drive): the reduced string
         (its kernel values, :meth:`~drillsim.string.StringSystem.kernel_values`, go to the
-        kernel; it is kept as its ``string``); its modes start at rest.
+        kernel; it is kept as its ``string``).
+    string_state : sequence of float
+        With ``string``: the kept modes' coordinates ``eta_1 .. eta_m`` then their rates at
+        ``t0`` (``2 m`` numbers); empty, the modes start at rest.
     t0 : float
         Initial time.
     max_events : int
@@ -191,7 +195,8 @@ class Integrator:
                  top_drive: Sequence[float] | None = None,
                  top_state: Sequence[float] = (0.0, 0.0, 0.0), t0: float = 0.0,
                  max_events: int = DEFAULT_MAX_EVENTS,
-                 string: StringSystem | DrivenString | None = None) -> None:
+                 string: StringSystem | DrivenString | None = None,
+                 string_state: Sequence[float] = ()) -> None:
         model = Model(model)
         self.params = params
         self.model = model
@@ -219,6 +224,13 @@ class Integrator:
         top = L.top_states(model)
         if top is not None:
             fs[top:top + 3] = top_state
+        if len(string_state):
+            modes = len(string_state) // 2
+            if string is None or len(string_state) != 2 * string.modes:
+                raise ValueError("string_state: the kept modes' coordinates and rates are given "
+                                 "for, and only for, a string")
+            fs[L.F_U + ETA:L.F_U + ETA + modes] = string_state[:modes]
+            fs[L.F_U + RATE:L.F_U + RATE + modes] = string_state[modes:]
         fs[L.F_T] = fs[L.F_GRID0] = t0
         fs[L.F_DT] = self.dt
         fs[L.F_TEND] = t0
@@ -281,6 +293,18 @@ class Integrator:
         """The top drive's ``(chi, chi', z)`` at :attr:`t` (zeros without a top drive):
         its angle and speed less ``(omega0 t, omega0)`` and the controller's integral."""
         return self._own_states()[:3]
+
+    @property
+    def string_state(self) -> tuple:
+        """With a string, its kept modes' coordinates then their rates at :attr:`t`
+        (``2 m`` numbers, the ``string_state`` of a run that continues this one); empty
+        without one."""
+        if self.string is None:
+            return ()
+        modes = self.string.modes
+        y = self.fs[L.F_U:]
+        return tuple(float(v) for v in np.concatenate(
+            [y[ETA:ETA + modes], y[RATE:RATE + modes]]))
 
     def _own_states(self) -> tuple:
         """The top drive's four states ``(chi, chi', z, motor work)`` (zeros without one)."""

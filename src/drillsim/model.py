@@ -212,7 +212,8 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
              record_events: Threshold | Iterable[Threshold] = (),
              t_eval: ArrayLike | None = None, top_drive: TopDrive | None = None,
              top_state0: Sequence[float] | None = None,
-             string: StringSystem | Reduction | None = None) -> SimulationResult:
+             string: StringSystem | Reduction | None = None,
+             string_state0: Sequence[float] | None = None) -> SimulationResult:
     """Simulate the full model (2.10)-(2.12) with its stick phases and bit bouncing.
 
     Parameters
@@ -310,6 +311,13 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
         (:class:`~drillsim.string.DrivenString`, ``model == "driven_string"``), and the
         result records its speed, motor torque and controller's integral too.  Not with
         ``rotation`` or ``delay``.
+    string_state0 : sequence of 2 m floats, optional
+        With ``string`` (``m`` kept modes): the modes' coordinates ``eta_1 .. eta_m``, then
+        their rates ``eta_1' .. eta_m'``, at ``tau = 0`` (in the paper's units, each mode
+        scaled to a unit modal inertia, as ``modal`` and ``modal_rates`` record them);
+        default all zero, the modes at rest.  With the result's
+        :attr:`~drillsim.result.SimulationResult.final_string_state`, ``final_state`` and
+        ``history_anchors()`` a run continues another from any string state.
 
     Returns
     -------
@@ -338,6 +346,8 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
     if string is not None and (rotation is not None or delay is not None):
         raise ValueError("string= cannot be combined with rotation= or delay= (the string "
                          "turns the bit: its speed is not imposed)")
+    if string_state0 is not None and string is None:
+        raise ValueError("string_state0 needs string= (the paper's lumped string has no modes)")
     state = initial_state(params, dphi0, state0)
     if t_eval is not None:
         t_eval = dense.t_eval_values(t_eval, args.t_end, args.record_every)
@@ -361,7 +371,7 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
                              "mode, or its top drive's controller, is the fastest of the "
                              "model); docs/string.md")
         build = _string_setup(params, state, history, system, args.t_end, top_drive,
-                              top_state0)
+                              top_state0, _string_state(system, string_state0))
     else:
         build = _angle_setup(params, state, history, args.t_end, top_drive, top_state0)
     if not params.drilling:
@@ -456,22 +466,35 @@ def _string_system(string, top_drive):
     return DrivenString.of(system, top_drive)
 
 
-def _string_setup(params, state, history, system, t_end, top_drive, top_state0):
+def _string_state(system, string_state0):
+    """``string_state0`` checked against the kept modes of ``system``: ``2 m`` floats (an
+    empty tuple for the modes at rest)."""
+    if string_state0 is None:
+        return ()
+    m = system.modes
+    labels = ([f"eta{j}" for j in range(1, m + 1)] + [f"deta{j}" for j in range(1, m + 1)]
+              if m else None)
+    return V.real_vector("string_state0", string_state0, 2 * m, labels=labels)
+
+
+def _string_setup(params, state, history, system, t_end, top_drive, top_state0, string_state):
     """``build(dt)`` for the bit at the bottom of the reduced string ``system`` (a
-    :class:`DrivenString`: turned by its controlled top drive)."""
+    :class:`DrivenString`: turned by its controlled top drive), its modes starting at
+    ``string_state``."""
     if not isinstance(system, DrivenString):
         _no_top_state(top_state0)
 
         def build(dt):
             anchors, kinks = _angle_history(params, state, history, dt, params.omega0)
-            return Model.STRING, state, anchors, kinks, None, {"string": system}
+            return (Model.STRING, state, anchors, kinks, None,
+                    {"string": system, "string_state": string_state})
         return build
     own = _top_drive_system(params, t_end, top_drive, top_state0)
 
     def build(dt):
         anchors, kinks = _angle_history(params, state, history, dt, params.omega0)
         return (Model.DRIVEN_STRING, state, anchors, kinks, _schedule(top_drive, t_end, dt),
-                dict(own, string=system))
+                dict(own, string=system, string_state=string_state))
     return build
 
 

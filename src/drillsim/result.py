@@ -211,6 +211,15 @@ class SimulationResult:
             return None
         return self._integrator.top_state
 
+    @property
+    def final_string_state(self) -> tuple | None:
+        """On a string, its kept modes' coordinates then their rates at :attr:`t_final`
+        (``2 m`` numbers: the ``string_state0`` of a run that continues this one);
+        ``None`` for the other models."""
+        if self.model not in (Model.STRING, Model.DRIVEN_STRING) or self._integrator is None:
+            return None
+        return self._integrator.string_state
+
     def mode_names(self) -> list:
         """The recorded modes as strings (the reduced model: "turning" or "torsional_stick")."""
         names = L.MODE_NAMES
