@@ -44,6 +44,7 @@ from .._jit import njit
 from ..params import Params
 
 if TYPE_CHECKING:
+    from collections.abc import Callable
     from numpy.typing import ArrayLike
     from ..result import SimulationResult
 
@@ -157,6 +158,10 @@ class Trace:
         controller's integral ``z`` at the exit, two numbers (its angle is fixed there:
         the string's torque just overcomes the reaction); empty for the paper's stiff
         drive.
+    string : ndarray
+        On a resolved string (``docs/string.md``), its kept modes' coordinates then their
+        rates at the exit (``2 m`` numbers, :attr:`~drillsim.result.SimulationResult.
+        final_string_state`); empty for the paper's lumped string.
     """
 
     tau: np.ndarray
@@ -169,6 +174,7 @@ class Trace:
     n: int
     dt: float
     top: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(0))
+    string: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(0))
 
     def valid(self) -> bool:
         """A trace is always a valid state (its anchors are the integrator's)."""
@@ -187,10 +193,12 @@ class Trace:
         """The bit's depth of cut at the exit (2.19): ``delta = n (X - X(Theta - 2 pi / n))``."""
         return -self.n * float(self.evaluate([-2.0 * math.pi / self.n])[1][0])
 
-    def history(self, params: Params) -> tuple:
-        """``state0`` and ``history`` that start :func:`drillsim.simulate` at the exit with this past."""
+    def history(self, params: Params, exit_angle: Callable[[float], float] | None = None
+                ) -> tuple:
+        """``state0`` and ``history`` that start :func:`drillsim.simulate` at the exit with this
+        past (``exit_angle``: as in :func:`section_history`)."""
         return section_history(params, self.depth_of_cut(), self.tau, self.theta, self.x,
-                               self.dx, self.dtheta, self.kinks)
+                               self.dx, self.dtheta, self.kinks, exit_angle)
 
 
 def trace_from_run(result: SimulationResult, stick_entry: float) -> Trace:
@@ -235,9 +243,11 @@ def trace_from_run(result: SimulationResult, stick_entry: float) -> Trace:
     kinks = clock != np.round(clock / result.dt) * result.dt
     kinks[-1] = False
     top = result.final_top_state
+    modes = result.final_string_state
     return Trace(tau=rows[:, 0], theta=np.minimum(theta, 0.0), x=x, dx=dx, dtheta=dtheta,
                  kinks=kinks, stick_time=-t_entry, n=params.n, dt=result.dt,
-                 top=np.zeros(0) if top is None else np.array(top[1:]))
+                 top=np.zeros(0) if top is None else np.array(top[1:]),
+                 string=np.zeros(0) if modes is None else np.array(modes))
 
 
 @dataclasses.dataclass(frozen=True)
@@ -273,6 +283,9 @@ class Profile:
     top : ndarray
         Under a top drive, its ``(chi', z)`` at the exit (:attr:`Trace.top`; empty for the
         stiff drive): unknowns too.
+    string : ndarray
+        On a resolved string, its kept modes' coordinates and rates at the exit
+        (:attr:`Trace.string`; empty for the lumped string): unknowns too.
     """
 
     bounds: np.ndarray
@@ -284,6 +297,7 @@ class Profile:
     stick_time: float
     n: int
     top: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(0))
+    string: np.ndarray = dataclasses.field(default_factory=lambda: np.zeros(0))
 
     @property
     def size(self) -> int:
@@ -307,9 +321,10 @@ class Profile:
 
     # -- the unknowns of Newton's method ------------------------------------------
     def unknowns(self) -> np.ndarray:
-        """The kinks' angles, ``x`` at every node but the last (the bit), every ``X'``, and a
-        top drive's ``(chi', z)``."""
-        return np.concatenate([self.bounds[1:-1], self.x[:-1], self.rate, self.top])
+        """The kinks' angles, ``x`` at every node but the last (the bit), every ``X'``, a
+        top drive's ``(chi', z)`` and a resolved string's modes and their rates."""
+        return np.concatenate([self.bounds[1:-1], self.x[:-1], self.rate, self.top,
+                               self.string])
 
     def with_unknowns(self, z: np.ndarray) -> Profile:
         """The profile with the pieces, fractions, times and speeds of this one and the values ``z``."""
@@ -317,9 +332,11 @@ class Profile:
         bounds = self.bounds.copy()
         bounds[1:-1] = z[:k]
         end = k + 2 * m - 1
+        top = end + self.top.size
         return dataclasses.replace(self, bounds=bounds, x=np.append(z[k:k + m - 1], 0.0),
                                    rate=np.asarray(z[k + m - 1:end]),
-                                   top=np.asarray(z[end:end + self.top.size]))
+                                   top=np.asarray(z[end:top]),
+                                   string=np.asarray(z[top:top + self.string.size]))
 
     def valid(self) -> bool:
         """Whether the pieces are in order (a long Newton step can swap a kink past another)."""
@@ -374,28 +391,33 @@ class Profile:
             ratio = np.where(dtheta > 0.0, speeds / np.where(dtheta > 0.0, dtheta, 1.0), 1.0)
             rate = dx * ratio
         return cls(bounds=bounds, fractions=fractions, x=x, rate=rate, times=times,
-                   speeds=speeds, stick_time=trace.stick_time, n=trace.n, top=np.array(trace.top))
+                   speeds=speeds, stick_time=trace.stick_time, n=trace.n, top=np.array(trace.top),
+                   string=np.array(trace.string))
 
-    def history(self, params: Params) -> tuple:
+    def history(self, params: Params, exit_angle: Callable[[float], float] | None = None
+                ) -> tuple:
         """``state0`` and ``history`` that start :func:`drillsim.simulate` at the stick exit.
 
         The past is the curve through the nodes with their times and speeds, then the
-        stick (see :func:`section_history`).
+        stick (see :func:`section_history`, also for ``exit_angle``).
         """
         angles = self.angles()
         return section_history(params, self.depth_of_cut(angles), self.times, angles,
-                               self.x, self.rate, self.speeds, self.kink_nodes())
+                               self.x, self.rate, self.speeds, self.kink_nodes(), exit_angle)
 
 
 def section_history(params: Params, depth_of_cut: float, tau: np.ndarray, theta: np.ndarray,
-                    x: np.ndarray, dx: np.ndarray, dtheta: np.ndarray, kinks: np.ndarray) -> tuple:
+                    x: np.ndarray, dx: np.ndarray, dtheta: np.ndarray, kinks: np.ndarray,
+                    exit_angle: Callable[[float], float] | None = None) -> tuple:
     """``state0`` and ``history`` of :func:`drillsim.simulate` at a torsional stick exit.
 
     The bit is at rest (``u' = -v0``, ``phi' = -omega0``), ``u = 0`` (the axial drift is
     a translation the model does not see), and ``phi`` is the reaction of the frozen
     depth of cut, ``phi = -n Delta + beta lam c`` with ``n Delta = delta - (W0 - lam)`` and
     ``c = clip(n Delta / lam, 0, 1)``: the twist at which the torque just overcomes it
-    (2.17)-(2.18).  The past is the slip given by the rows ``(tau, theta, x, X',
+    (2.17)-(2.18).  On a resolved string the twist at which the held bit's torque
+    vanishes also reads the string's modes: ``exit_angle(reaction)`` is then the bit's
+    ``phi`` at the exit (:meth:`drillsim.string.StringSystem.exit_angle`).  The past is the slip given by the rows ``(tau, theta, x, X',
     Theta')`` (the last one the stick entry), then the stick until ``tau = 0``: history
     rows ``(tau, u, du, phi, dphi, kink)`` with ``u = x - v0 tau``,
     ``phi = phi(0) + theta - omega0 tau``, and ``kink`` 1 at the rows ``kinks`` marks, so
@@ -405,6 +427,8 @@ def section_history(params: Params, depth_of_cut: float, tau: np.ndarray, theta:
     v0, omega0, lam = params.v0, params.omega0, params.lam
     excess = depth_of_cut - (params.W0 - lam)
     phi0 = float(contact.stick_reaction(excess, params))
+    if exit_angle is not None:
+        phi0 = float(exit_angle(phi0))
     m = tau.size
     entry = tau[-1]
     # the slip (rows :m), the stick entry again with the rates the stick sets, and the exit

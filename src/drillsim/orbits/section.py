@@ -33,6 +33,8 @@ from ..control.top_drive import TopDrive
 from ..events import Model, Status
 from ..model import default_dt, simulate
 from ..params import Params
+from ..string.reduction import Reduction
+from ..string.system import StringSystem
 from ..torsional import simulate as simulate_reduced
 from .profile import Trace, trace_from_run
 
@@ -123,15 +125,30 @@ class FullSection:
         the string's torque just overcoming the reaction).  Without an integral gain
         (``ki = 0``) the integral feeds nothing back and only drifts by each period's
         mean error, so it is no state of an orbit: the section holds it at 0.
+    string : StringSystem or Reduction, optional
+        The string above the bit resolved along its length (``docs/string.md``, the
+        stiff top): the section state then holds its kept modes' coordinates and rates at
+        the exit too, and the bit's angle there is where the torque holding the bit
+        vanishes with the modes as they are (:meth:`StringSystem.exit_angle`), no
+        longer the lumped reaction.  Not with a controlled ``top_drive`` (not done: the
+        held torque would read the controller's motor torque).
     """
 
     model = Model.FULL
 
     def __init__(self, params: Params, dt: float | None = None,
-                 top_drive: TopDrive | None = None) -> None:
+                 top_drive: TopDrive | None = None,
+                 string: StringSystem | Reduction | None = None) -> None:
         self.params = params
         self.dt = default_dt(params) if dt is None else dt
         self.top_drive = None if top_drive is None or top_drive.is_stiff else top_drive
+        if string is not None and not isinstance(string, StringSystem):
+            string = StringSystem.of(string)
+        if string is not None and self.top_drive is not None:
+            raise ValueError("string: the section map on a string turned by a controlled "
+                             "top drive is not available (give top_drive=None or "
+                             "TopDrive.stiff() with string=)")
+        self.string = string
         self.max_time = MAX_SLIP_PERIODS * 2.0 * math.pi
 
     def start(self, state: Profile | Trace) -> dict:
@@ -140,8 +157,14 @@ class FullSection:
         None for the stiff drive; else the drive and its state at the exit, at the angle
         where the string's torque equals the reaction (``chi - phi = -phi(0)``, with
         :func:`~drillsim.orbits.profile.section_history` putting ``phi(0)`` at the
-        reaction).
+        reaction); on a resolved string, the string and its modes' state at the exit.
         """
+        if self.string is not None:
+            modes = np.asarray(state.string, dtype=float)
+            if modes.size != 2 * self.string.modes:
+                raise NoReturn("invalid", "the section state has no state of the string's "
+                               f"{self.string.modes} modes", 0.0)
+            return {"string": self.string, "string_state0": tuple(modes)}
         if self.top_drive is None:
             return {}
         top = np.asarray(state.top, dtype=float)
@@ -149,6 +172,15 @@ class FullSection:
             raise NoReturn("invalid", "the section state has no top-drive state", 0.0)
         integral = 0.0 if self.top_drive.ki == 0.0 else float(top[1])
         return {"top_drive": self.top_drive, "top_state0": (0.0, float(top[0]), integral)}
+
+    def exit_angle(self, state: Profile | Trace):
+        """``reaction -> phi`` at the exit of ``state`` on a resolved string
+        (:meth:`StringSystem.exit_angle` with the state's modes), None for the lumped
+        string (``phi`` is the reaction)."""
+        if self.string is None:
+            return None
+        system, omega0, modes = self.string, self.params.omega0, state.string
+        return lambda reaction: system.exit_angle(reaction, omega0, modes)
 
     def _held(self, crossing: Crossing) -> Crossing:
         """``crossing`` with the controller's integral held at 0 where it feeds nothing
@@ -167,7 +199,7 @@ class FullSection:
         """
         if not state.valid():
             raise NoReturn("invalid", "the profile's kinks are out of order", 0.0)
-        state0, history = state.history(self.params)
+        state0, history = state.history(self.params, self.exit_angle(state))
         slip = simulate(self.params, t_end=self.max_time, dt=self.dt, state0=state0,
                         history=history, stop_on=("torsional_stick",),
                         record_every=record_every, **self.start(state))

@@ -43,6 +43,8 @@ from ..params import Params
 from ..torsional.law import CUTOFFS
 from ..torsional.reduced import LAWS
 from ..result import SimulationResult
+from ..string.reduction import Reduction
+from ..string.system import StringSystem
 from .krylov import difference_quotient, leading_eigenvalues, newton_krylov
 from .measure import speed_extrema
 from .profile import Profile, StructureChange, Trace
@@ -207,12 +209,13 @@ class PeriodicOrbit(Display):
 
 def make_section(params: Params, model: str = "full", dt: float | None = None,
                  law: str = "analytical", cutoff: str = "omega_s",
-                 cycles: int = 1, top_drive: TopDrive | None = None
+                 cycles: int = 1, top_drive: TopDrive | None = None,
+                 string: StringSystem | Reduction | None = None
                  ) -> FullSection | ReducedSection | IteratedSection:
     """The section map of ``model`` for ``params``, iterated ``cycles`` times.
 
-    ``law``, ``cutoff``: reduced model only; ``cycles > 1``, ``top_drive``: full model
-    only (the reduced model's map is constant, so its only orbit crosses the section once
+    ``law``, ``cutoff``: reduced model only; ``cycles > 1``, ``top_drive``, ``string``:
+    full model only (the reduced model's map is constant, so its only orbit crosses the section once
     per period).
     """
     if not isinstance(params, Params):
@@ -239,17 +242,25 @@ def make_section(params: Params, model: str = "full", dt: float | None = None,
         if model != Model.FULL:
             raise ValueError("top_drive needs model = 'full' (the reduced model (5.7) has no "
                              "string to drive)")
+    if string is not None:
+        V.instance("string", string, (StringSystem, Reduction),
+                   "a drillsim.string.StringSystem, a Reduction or None")
+        if model != Model.FULL:
+            raise ValueError("string needs model = 'full' (the reduced model (5.7) has the "
+                             "paper's lumped string)")
+        if not isinstance(string, StringSystem):
+            string = StringSystem.of(string)
     if dt is not None:
         dt = V.checked("dt", dt, lambda v: 0 < v < params.tau_n0 / 4,
                        f"0 < dt < tau_n0/4 = {params.tau_n0 / 4:.6g}")
     if model == Model.FULL:
-        section = FullSection(params, dt, top_drive)
+        section = FullSection(params, dt, top_drive, string)
         if cycles > 1:
             section = IteratedSection(section, cycles)
     else:
         section = ReducedSection(params, dt, law=law, cutoff=cutoff)
     section.options = {"dt": dt, "law": law, "cutoff": cutoff, "cycles": cycles,
-                       "top_drive": top_drive}
+                       "top_drive": top_drive, "string": string}
     return section
 
 
@@ -432,7 +443,7 @@ def _guess_trace(section, guess, transient):
     elif guess is None:
         base = section.section if isinstance(section, IteratedSection) else section
         run = simulate(section.params, t_end=transient, dt=section.dt, record_every=0,
-                       top_drive=base.top_drive)
+                       top_drive=base.top_drive, string=base.string)
         if run.status != Status.FINISHED:
             raise NoReturn("bounced" if run.bounced else "failed",
                            f"the transient run from the default start ended early: "
@@ -447,7 +458,8 @@ def periodic_orbit(params: Params, guess: SimulationResult | Trace | PeriodicOrb
                    model: str = "full", dt: float | None = None, tol: float = 1e-10,
                    transient: float = 100.0, max_iter: int = 10, multipliers: int = 6,
                    law: str = "analytical", cutoff: str = "omega_s",
-                   cycles: int = 1, top_drive: TopDrive | None = None) -> PeriodicOrbit:
+                   cycles: int = 1, top_drive: TopDrive | None = None,
+                   string: StringSystem | Reduction | None = None) -> PeriodicOrbit:
     """The stick-slip periodic orbit of the full or the reduced model, with its stability.
 
     Parameters
@@ -483,6 +495,11 @@ def periodic_orbit(params: Params, guess: SimulationResult | Trace | PeriodicOrb
         The full model under a controlled top drive (``docs/control.md``); its speed
         and the controller's integral at the exit join the section state.  A
         simulation given as ``guess`` must have been run with the same drive.
+    string : drillsim.string.StringSystem or Reduction, optional
+        The full model's bit on the string resolved along its length (``docs/string.md``,
+        the stiff top; ``docs/orbits.md``, "On the resolved string"): its kept modes'
+        coordinates and rates at the exit join the section state.  A simulation given as
+        ``guess`` must have been run on the same string.
 
     Returns
     -------
@@ -498,7 +515,7 @@ def periodic_orbit(params: Params, guess: SimulationResult | Trace | PeriodicOrb
     ValueError
         For invalid arguments.
     """
-    section = make_section(params, model, dt, law, cutoff, cycles, top_drive)
+    section = make_section(params, model, dt, law, cutoff, cycles, top_drive, string)
     tol = V.checked("tol", tol, lambda v: v > 0, "tol > 0")
     transient = V.checked("transient", transient, lambda v: v > 0, "transient > 0")
     max_iter = V.integer("max_iter", max_iter, ge=1)

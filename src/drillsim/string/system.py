@@ -194,6 +194,40 @@ class StringSystem:
                   + list(np.concatenate([self.top, pad])))
         return tuple(float(v) for v in values)
 
+    def exit_angle(self, reaction: float, omega0: float, state: np.ndarray) -> float:
+        """The bit's ``phi`` at a torsional stick exit: where the torque holding the bit vanishes.
+
+        In a stick the torque that holds the bit is ``lambda = c.r_e - r_0`` with the
+        contact frozen at its reaction (``docs/string.md``, "The bit on the string"); it
+        ends the stick when it reaches 0.  With the bit at rest (``phi' = -omega0``) it is
+        linear in ``phi``, and zero at
+
+            k_b phi = reaction - k_b t_v phi' - c.r_e - k (a phi' + c.eta'),
+            r_j = -w_j^2 (eta_j + t_v eta_j') - k (c_j phi' + eta_j'),
+
+        which for the paper's string (``k_b = a = 1``, no mode, no damping) is
+        ``phi = reaction``, the paper's (2.17)-(2.18).
+
+        Parameters
+        ----------
+        reaction : float
+            The contact's frozen term ``-n Delta + beta lam g`` (the axial stick's ``g``).
+        omega0 : float
+            The nominal speed (the bit at rest: ``phi' = -omega0``).
+        state : array_like, shape (2 m,)
+            The kept modes' coordinates then their rates (``simulate``'s
+            ``string_state0``).
+        """
+        m = self.modes
+        state = np.asarray(state, dtype=float)
+        eta, rates = state[:m], state[m:2 * m]
+        dphi = -omega0
+        forces = (-self.squared_frequencies * (eta + self.internal * rates)
+                  - self.mud * (self.coupling * dphi + rates))
+        held = (reaction - self.stiffness * self.internal * dphi - float(self.coupling @ forces)
+                - self.mud * (self.mass * dphi + float(self.coupling @ rates)))
+        return held / self.stiffness
+
     def energy(self, q: np.ndarray, rates: np.ndarray) -> np.ndarray:
         """``q'^T M q' / 2 + q^T K q / 2``: the string's energy about nominal drilling, for
         coordinates and rates of shape ``(modes + 1,)`` or ``(modes + 1, samples)``."""
