@@ -5,14 +5,25 @@ result's ``final_string_state``), and the section map on the torsional stick exi
 kept modes' coordinates and rates as unknowns beside the bottom-hole profile.
 """
 
+import dataclasses
+
 import numpy as np
 import pytest
 
 import drillsim
 from drillsim import string as S
+from drillsim.kernel import layout as L
+from drillsim.kernel.systems import string as string_system
+from drillsim.orbits import periodic_orbit
+from drillsim.orbits.section import FullSection
 
 FIG11 = drillsim.Params.preset("fig11")
 DT = drillsim.default_dt(FIG11)
+#: Figure 11's base at omega0 = 5: on the damped string below, its stick-slip repeats every
+#: cycle (at Figure 11's omega0 = 4 it does not: the exit spacing wanders by 0.05)
+STRING_CASE = FIG11.replace(omega0=5.0)
+#: the paper's lumped string as a line: one massless spring C = 1 on the body I = 1
+PAPER_LINE = S.Line("torsional", (S.Piece(1.0, 1.0, 0.0),), 1.0)
 
 
 def _damped_system(elements=16, modes=4, ratio=1.5, internal=0.01):
@@ -74,3 +85,98 @@ def test_a_string_state_moves_the_modes_from_the_start():
     assert kicked.modal_rates[:2, 0].tolist() == [0.0, -0.2]
     rest = drillsim.simulate(FIG11, 1.0, dt=DT, string=system, string_state0=(0, 0, 0, 0))
     assert np.array_equal(rest.dphi, drillsim.simulate(FIG11, 1.0, dt=DT, string=system).dphi)
+
+
+# -- the section map on the string ------------------------------------------------------------
+def test_the_paper_string_has_the_papers_orbit():
+    # one massless element and no mode: the paper's string, its stick integrated (its end
+    # an event located to dt**5) where the full model solves it in closed form
+    lumped = periodic_orbit(FIG11)
+    orbit = periodic_orbit(FIG11, string=S.craig_bampton(S.chain(PAPER_LINE, 1), 0))
+    assert orbit.profile.string.size == 0 and orbit.residual < 1e-10
+    assert orbit.period == pytest.approx(6.3583527253, abs=1e-10)
+    assert abs(orbit.period - lumped.period) < 1e-12
+    assert abs(orbit.stick - lumped.stick) < 1e-10
+    assert np.allclose(orbit.multipliers[:2].real, [0.48541, 0.13411], atol=1e-5)
+    assert np.abs(orbit.multipliers[:2] - lumped.multipliers[:2]).max() < 1e-5
+
+
+@pytest.fixture(scope="module")
+def damped():
+    """The damped string (pipe inertia 1.5, the steel's ratio 0.01, 16 elements, 4 modes) at
+    ``STRING_CASE``: a long run, its section map, and the orbit by Newton from the run."""
+    system = _damped_system()
+    run = drillsim.simulate(STRING_CASE, 3000.0, dt=drillsim.default_dt(STRING_CASE),
+                            string=system, record_every=0)
+    orbit = periodic_orbit(STRING_CASE, guess=run, string=system)
+    return system, run, FullSection(STRING_CASE, string=system), orbit
+
+
+def test_the_string_orbit_is_the_long_runs_cycle(damped):
+    system, run, section, orbit = damped
+    # Measured: period 7.8364748345, the run's spacing over its last 1000 time units the
+    # same to 2e-11 (spread 4e-11); the modes' state at the exit to 1e-9
+    assert orbit.residual < 1e-9 and orbit.profile.string.size == 2 * system.modes
+    exits = run.events_of("torsional_slip")
+    spacing = np.diff(exits[exits > 2000.0])
+    assert spacing.size > 100 and np.ptp(spacing) < 1e-9
+    assert abs(orbit.period - spacing.mean()) < 1e-8
+    assert orbit.period / periodic_orbit(STRING_CASE).period > 1.2     # the pipe's inertia
+    at_exit = section.first_crossing(run).trace.string
+    assert np.abs(at_exit).max() > 0.01
+    assert np.abs(orbit.trace.string - at_exit).max() < 1e-7
+
+
+def test_the_exit_angle_zeroes_the_kernels_holding_torque(damped):
+    system, _, section, orbit = damped
+    trace = orbit.trace
+    excess = trace.depth_of_cut() - (STRING_CASE.W0 - STRING_CASE.lam)
+    p = L.parameter_vector(STRING_CASE, drillsim.Model.STRING, string=system.kernel_values())
+    pad = np.zeros(L.STRING_MODES - system.modes)
+    m = system.modes
+
+    def margin(phi):
+        y = np.concatenate([[0.0, -STRING_CASE.v0, phi, -STRING_CASE.omega0], np.zeros(4),
+                            trace.string[:m], pad, trace.string[m:], pad, np.zeros(2)])
+        return string_system.stick_margin(p, tuple(y), excess)
+
+    state0, _ = trace.history(STRING_CASE, section.exit_angle(trace))
+    reaction, _ = trace.history(STRING_CASE)            # the lumped string's exit angle
+    assert abs(margin(state0[2])) < 1e-12
+    assert abs(margin(reaction[2])) > 1e-3
+
+
+def _measured_decay(orbit, section, eps=1e-3, periods=30, settled=1e-3):
+    """The leading multiplier measured in a run started off the orbit: the profile and the
+    modes scaled by ``1 + eps``, the ratio of successive periods' deviations from the
+    orbit's once it settles (as ``drillsim.orbits.findings.measured_decay``)."""
+    trace = dataclasses.replace(orbit.trace, x=orbit.trace.x * (1.0 + eps),
+                                string=orbit.trace.string * (1.0 + eps))
+    state0, history = trace.history(orbit.params, section.exit_angle(trace))
+    run = drillsim.simulate(orbit.params, periods * orbit.period, dt=orbit.dt, state0=state0,
+                            history=history, record_every=0, **section.start(trace))
+    exits = run.events_of("torsional_slip")
+    d = np.diff(np.concatenate([[0.0], exits[exits > 0.5 * orbit.period]])) - orbit.period
+    ratios = [d[i + 1] / d[i] for i in range(d.size - 1) if abs(d[i + 1]) > 1e-7]
+    for before, ratio in zip(ratios, ratios[1:]):
+        if abs(ratio - before) < settled:
+            return ratio
+    return np.nan
+
+
+def test_the_leading_multiplier_against_the_measured_decay(damped):
+    _, _, section, orbit = damped
+    # Measured: 0.86999 from the Jacobian (then -0.5138, a pair of modulus 0.196)
+    lead = orbit.leading_multiplier
+    assert abs(lead.imag) == 0.0 and 0.5 < lead.real < 1.0 and orbit.stable
+    assert abs(_measured_decay(orbit, section) - lead.real) < 3e-3
+
+
+def test_the_section_on_a_string_is_validated():
+    system = _damped_system(8, 2)
+    with pytest.raises(ValueError, match="string needs model = 'full'"):
+        periodic_orbit(FIG11, model="reduced", string=system)
+    with pytest.raises(ValueError, match="string must be a drillsim.string.StringSystem"):
+        periodic_orbit(FIG11, string="16 elements")
+    with pytest.raises(ValueError, match="controlled top drive is not available"):
+        FullSection(FIG11, string=system, top_drive=drillsim.TopDrive.soft_torque(2.0))
