@@ -39,6 +39,7 @@ from ..torsional import simulate as simulate_reduced
 from .profile import Trace, trace_from_run
 
 if TYPE_CHECKING:
+    from collections.abc import Callable
     from ..result import SimulationResult
     from .profile import Profile
 
@@ -173,7 +174,7 @@ class FullSection:
         integral = 0.0 if self.top_drive.ki == 0.0 else float(top[1])
         return {"top_drive": self.top_drive, "top_state0": (0.0, float(top[0]), integral)}
 
-    def exit_angle(self, state: Profile | Trace):
+    def exit_angle(self, state: Profile | Trace) -> Callable[[float], float] | None:
         """``reaction -> phi`` at the exit of ``state`` on a resolved string
         (:meth:`StringSystem.exit_angle` with the state's modes), None for the lumped
         string (``phi`` is the reaction)."""
