@@ -13,6 +13,7 @@ import pytest
 import drillsim
 from drillsim import string as S
 from drillsim.kernel import layout as L
+from drillsim.kernel.systems import driven_string
 from drillsim.kernel.systems import string as string_system
 from drillsim.orbits import periodic_orbit
 from drillsim.orbits.section import FullSection
@@ -178,5 +179,47 @@ def test_the_section_on_a_string_is_validated():
         periodic_orbit(FIG11, model="reduced", string=system)
     with pytest.raises(ValueError, match="string must be a drillsim.string.StringSystem"):
         periodic_orbit(FIG11, string="16 elements")
-    with pytest.raises(ValueError, match="controlled top drive is not available"):
-        FullSection(FIG11, string=system, top_drive=drillsim.TopDrive.soft_torque(2.0))
+    scheduled = drillsim.TopDrive.pi(100.0, 1.0, 0.01, omega_ref=lambda t: 0 * t + 5.0)
+    with pytest.raises(ValueError, match="without a speed schedule"):
+        FullSection(FIG11, string=system, top_drive=scheduled)
+
+
+def test_the_orbit_of_a_string_turned_by_a_top_drive():
+    # A slow PI at the top of the damped string (j = 100, kp = 1, ki = 0.01): the section
+    # state holds the drive's (chi', z) and the modes'.  Measured: period 7.7214767781,
+    # leading pair 0.96384 +/- 0.06311i (modulus 0.96590); the long run still converges at
+    # that rate: its spacings' largest deviation from the orbit's period is 1.09e-3 over
+    # [1000, 2000] and 2.45e-5 over [2000, 3000], a ratio 0.022 where the multiplier's
+    # modulus to the power of the 129.5 periods between says 0.011
+    system = _damped_system()
+    drive = drillsim.TopDrive.pi(100.0, 1.0, 0.01)
+    run = drillsim.simulate(STRING_CASE, 3000.0, dt=drillsim.default_dt(STRING_CASE),
+                            string=system, top_drive=drive, record_every=0)
+    orbit = periodic_orbit(STRING_CASE, guess=run, string=system, top_drive=drive)
+    assert orbit.residual < 1e-9 and orbit.stable
+    assert orbit.profile.top.size == 2 and orbit.profile.string.size == 2 * system.modes
+    exits = run.events_of("torsional_slip")
+    deviation = np.abs(np.diff(exits) - orbit.period)
+    early = deviation[(exits[1:] > 1000.0) & (exits[1:] <= 2000.0)].max()
+    late = deviation[exits[1:] > 2000.0].max()
+    assert late < 1e-4
+    predicted = abs(orbit.leading_multiplier) ** (1000.0 / orbit.period)
+    assert predicted / 3.0 < late / early < 3.0 * predicted
+    # the drive's state at the exit: the run's next exit is the orbit's to its convergence
+    section = FullSection(STRING_CASE, string=system, top_drive=drive)
+    at_exit = section.first_crossing(run).trace
+    assert np.abs(at_exit.string - orbit.trace.string).max() < 1e-5
+    assert np.abs(at_exit.top - orbit.trace.top).max() < 1e-3
+    # the exit angle zeroes the kernel's held torque of the driven string
+    p = L.parameter_vector(STRING_CASE, drillsim.Model.DRIVEN_STRING,
+                           top_drive=drive.kernel_values(),
+                           string=S.DrivenString.of(system, drive).kernel_values())
+    trace = orbit.trace
+    state0, _ = trace.history(STRING_CASE, section.exit_angle(trace))
+    m = system.modes
+    y = np.zeros(L.NSTATE_DRIVEN_STRING)
+    y[:4] = state0
+    y[8:8 + m], y[14:14 + m] = trace.string[:m], trace.string[m:]
+    y[driven_string.TOP + 1:driven_string.TOP + 3] = trace.top
+    excess = trace.depth_of_cut() - (STRING_CASE.W0 - STRING_CASE.lam)
+    assert abs(driven_string.stick_margin(p, np.zeros((2, 2)), 0.0, tuple(y), excess)) < 1e-12

@@ -416,8 +416,8 @@ def section_history(params: Params, depth_of_cut: float, tau: np.ndarray, theta:
     depth of cut, ``phi = -n Delta + beta lam c`` with ``n Delta = delta - (W0 - lam)`` and
     ``c = clip(n Delta / lam, 0, 1)``: the twist at which the torque just overcomes it
     (2.17)-(2.18).  On a resolved string the twist at which the held bit's torque
-    vanishes also reads the string's modes: ``exit_angle(reaction)`` is then the bit's
-    ``phi`` at the exit (:meth:`drillsim.string.StringSystem.exit_angle`).  The past is the slip given by the rows ``(tau, theta, x, X',
+    vanishes also reads the string's modes: ``exit_angle(n Delta)`` is then the bit's
+    ``phi`` at the exit (:func:`drillsim.orbits.exit.exit_angle`).  The past is the slip given by the rows ``(tau, theta, x, X',
     Theta')`` (the last one the stick entry), then the stick until ``tau = 0``: history
     rows ``(tau, u, du, phi, dphi, kink)`` with ``u = x - v0 tau``,
     ``phi = phi(0) + theta - omega0 tau``, and ``kink`` 1 at the rows ``kinks`` marks, so
@@ -426,9 +426,8 @@ def section_history(params: Params, depth_of_cut: float, tau: np.ndarray, theta:
     """
     v0, omega0, lam = params.v0, params.omega0, params.lam
     excess = depth_of_cut - (params.W0 - lam)
-    phi0 = float(contact.stick_reaction(excess, params))
-    if exit_angle is not None:
-        phi0 = float(exit_angle(phi0))
+    phi0 = float(contact.stick_reaction(excess, params) if exit_angle is None
+                 else exit_angle(excess))
     m = tau.size
     entry = tau[-1]
     # the slip (rows :m), the stick entry again with the rates the stick sets, and the exit

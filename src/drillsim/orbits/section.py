@@ -36,6 +36,7 @@ from ..params import Params
 from ..string.reduction import Reduction
 from ..string.system import StringSystem
 from ..torsional import simulate as simulate_reduced
+from .exit import exit_angle
 from .profile import Trace, trace_from_run
 
 if TYPE_CHECKING:
@@ -130,9 +131,11 @@ class FullSection:
         The string above the bit resolved along its length (``docs/string.md``, the
         stiff top): the section state then holds its kept modes' coordinates and rates at
         the exit too, and the bit's angle there is where the torque holding the bit
-        vanishes with the modes as they are (:meth:`StringSystem.exit_angle`), no
-        longer the lumped reaction.  Not with a controlled ``top_drive`` (not done: the
-        held torque would read the controller's motor torque).
+        vanishes with the modes as they are (:mod:`drillsim.orbits.exit`), no longer
+        the lumped reaction.  With a controlled ``top_drive`` too, the string's top is
+        that drive (``simulate(..., string=, top_drive=)``), and the state holds both
+        the drive's and the modes' (a drive with a speed schedule ``omega_ref`` is
+        refused: the map would not be autonomous).
     """
 
     model = Model.FULL
@@ -145,10 +148,11 @@ class FullSection:
         self.top_drive = None if top_drive is None or top_drive.is_stiff else top_drive
         if string is not None and not isinstance(string, StringSystem):
             string = StringSystem.of(string)
-        if string is not None and self.top_drive is not None:
-            raise ValueError("string: the section map on a string turned by a controlled "
-                             "top drive is not available (give top_drive=None or "
-                             "TopDrive.stiff() with string=)")
+        if string is not None and self.top_drive is not None and \
+                self.top_drive.omega_ref is not None:
+            raise ValueError("top_drive: the section map on a string needs a drive without a "
+                             "speed schedule (omega_ref=None): with one the map changes with "
+                             "time")
         self.string = string
         self.max_time = MAX_SLIP_PERIODS * 2.0 * math.pi
 
@@ -160,28 +164,36 @@ class FullSection:
         :func:`~drillsim.orbits.profile.section_history` putting ``phi(0)`` at the
         reaction); on a resolved string, the string and its modes' state at the exit.
         """
+        out = {}
         if self.string is not None:
             modes = np.asarray(state.string, dtype=float)
             if modes.size != 2 * self.string.modes:
                 raise NoReturn("invalid", "the section state has no state of the string's "
                                f"{self.string.modes} modes", 0.0)
-            return {"string": self.string, "string_state0": tuple(modes)}
+            out = {"string": self.string, "string_state0": tuple(modes)}
         if self.top_drive is None:
-            return {}
-        top = np.asarray(state.top, dtype=float)
+            return out
+        top = self._top(state)
+        return dict(out, top_drive=self.top_drive, top_state0=(0.0, float(top[0]), float(top[1])))
+
+    def _top(self, state: Profile | Trace) -> np.ndarray:
+        """The top drive's ``(chi', z)`` of ``state``, ``z`` held at 0 for ``ki = 0``."""
+        top = np.array(state.top, dtype=float)
         if top.size != 2:
             raise NoReturn("invalid", "the section state has no top-drive state", 0.0)
-        integral = 0.0 if self.top_drive.ki == 0.0 else float(top[1])
-        return {"top_drive": self.top_drive, "top_state0": (0.0, float(top[0]), integral)}
+        if self.top_drive.ki == 0.0:
+            top[1] = 0.0
+        return top
 
     def exit_angle(self, state: Profile | Trace) -> Callable[[float], float] | None:
-        """``reaction -> phi`` at the exit of ``state`` on a resolved string
-        (:meth:`StringSystem.exit_angle` with the state's modes), None for the lumped
-        string (``phi`` is the reaction)."""
+        """``n Delta -> phi`` at the exit of ``state`` on a resolved string
+        (:func:`drillsim.orbits.exit.exit_angle` with the state's modes, and its top
+        drive's state), None for the lumped string (``phi`` is the reaction)."""
         if self.string is None:
             return None
-        system, omega0, modes = self.string, self.params.omega0, state.string
-        return lambda reaction: system.exit_angle(reaction, omega0, modes)
+        top = None if self.top_drive is None else self._top(state)
+        return exit_angle(self.params, self.string, self.top_drive,
+                          np.asarray(state.string, dtype=float), top)
 
     def _held(self, crossing: Crossing) -> Crossing:
         """``crossing`` with the controller's integral held at 0 where it feeds nothing
