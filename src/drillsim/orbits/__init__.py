@@ -7,7 +7,8 @@ objects behind what is seen:
 - :func:`periodic_orbit` -- a stick-slip periodic orbit of the full model (2.10)-(2.12) or
   of the reduced model (5.7), by shooting on the torsional stick exit, with its Floquet
   multipliers (:mod:`~drillsim.orbits.shooting`, :mod:`~drillsim.orbits.section`,
-  :mod:`~drillsim.orbits.profile`);
+  :mod:`~drillsim.orbits.profile`); on the string resolved along its length too
+  (``string=``, the bit's exit angle from :mod:`~drillsim.orbits.exit`);
 - :func:`continue_orbit` -- pseudo-arclength continuation in a ``Params`` field, with
   folds, multiplier crossings and branch ends located by bisection
   (:mod:`~drillsim.orbits.continuation`);

@@ -8,9 +8,9 @@ the modes' state, and under a controlled top drive the top's and the controller'
 in ``phi`` (piecewise linear where the drive's torque limit is reached), so the angle is
 solved for:
 
-* under the stiff top in closed form (:meth:`drillsim.string.StringSystem.exit_angle`);
+* under the stiff top in closed form (:meth:`drillsim.string.system.StringSystem.exit_angle`);
 * under a controlled top drive on the kernel's own held torque
-  (:func:`drillsim.kernel.systems.driven_string.stick_margin`) by the secant method, exact
+  (``drillsim.kernel.systems.driven_string.stick_margin``) by the secant method, exact
   in one step on a linear piece.
 """
 

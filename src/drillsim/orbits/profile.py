@@ -160,8 +160,9 @@ class Trace:
         drive.
     string : ndarray
         On a resolved string (``docs/string.md``), its kept modes' coordinates then their
-        rates at the exit (``2 m`` numbers, :attr:`~drillsim.result.SimulationResult.
-        final_string_state`); empty for the paper's lumped string.
+        rates at the exit (``2 m`` numbers, the run's
+        :attr:`~drillsim.result.SimulationResult.final_string_state`); empty for the
+        paper's lumped string.
     """
 
     tau: np.ndarray
