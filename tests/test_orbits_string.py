@@ -15,7 +15,7 @@ from drillsim import string as S
 from drillsim.kernel import layout as L
 from drillsim.kernel.systems import driven_string
 from drillsim.kernel.systems import string as string_system
-from drillsim.orbits import periodic_orbit
+from drillsim.orbits import continue_orbit, periodic_orbit
 from drillsim.orbits.section import FullSection
 
 FIG11 = drillsim.Params.preset("fig11")
@@ -223,3 +223,21 @@ def test_the_orbit_of_a_string_turned_by_a_top_drive():
     y[driven_string.TOP + 1:driven_string.TOP + 3] = trace.top
     excess = trace.depth_of_cut() - (STRING_CASE.W0 - STRING_CASE.lam)
     assert abs(driven_string.stick_margin(p, np.zeros((2, 2)), 0.0, tuple(y), excess)) < 1e-12
+
+
+def test_the_string_branch_has_a_fold_that_bounds_the_attractor(damped):
+    # Measured: upward from omega0 = 5 the leading multiplier reaches 1 at a fold at
+    # 5.0032917; long runs repeat every exit at 5.0025 (spread 3.8e-10 over the last 1000
+    # time units, the branch's period there to 1e-9) and not at 5.0040 (spread 0.21)
+    system, _, _, orbit = damped
+    branch = continue_orbit(orbit, "omega0", step=0.02, max_points=5)
+    folds = [s for s in branch.special if s.kind == "fold"]
+    assert len(folds) == 1 and 5.0025 < folds[0].value < 5.0040
+    spreads = {}
+    for omega0 in (5.0025, 5.0040):
+        params = STRING_CASE.replace(omega0=omega0)
+        run = drillsim.simulate(params, 4000.0, dt=drillsim.default_dt(params), string=system,
+                                record_every=0)
+        exits = run.events_of("torsional_slip")
+        spreads[omega0] = np.ptp(np.diff(exits[exits > 3000.0]))
+    assert spreads[5.0025] < 1e-8 and spreads[5.0040] > 1e-2
