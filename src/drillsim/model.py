@@ -312,9 +312,10 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
         (:class:`~drillsim.string.DrivenString`, ``model == "driven_string"``), and the
         result records its speed, motor torque and controller's integral too.  Not with
         ``rotation`` or ``delay``.
-    string_state0 : sequence of 2 m floats, optional
-        With ``string`` (``m`` kept modes): the modes' coordinates ``eta_1 .. eta_m``, then
-        their rates ``eta_1' .. eta_m'``, at ``tau = 0`` (in the paper's units, each mode
+    string_state0 : sequence of float, optional
+        With ``string`` (``m`` kept modes), ``2 m`` numbers: the modes' coordinates
+        ``eta_1 .. eta_m``, then their rates ``eta_1' .. eta_m'``, at ``tau = 0`` (in the
+        paper's units, each mode
         scaled to a unit modal inertia, as ``modal`` and ``modal_rates`` record them);
         default all zero, the modes at rest.  With the result's
         :attr:`~drillsim.result.SimulationResult.final_string_state`, ``final_state`` and
