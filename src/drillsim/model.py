@@ -315,8 +315,8 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
     string_state0 : sequence of float, optional
         With ``string`` (``m`` kept modes), ``2 m`` numbers: the modes' coordinates
         ``eta_1 .. eta_m``, then their rates ``eta_1' .. eta_m'``, at ``tau = 0`` (in the
-        paper's units, each mode
-        scaled to a unit modal inertia, as ``modal`` and ``modal_rates`` record them);
+        paper's units, each mode scaled to a unit modal inertia, as ``modal`` and
+        ``modal_rates`` record them);
         default all zero, the modes at rest.  With the result's
         :attr:`~drillsim.result.SimulationResult.final_string_state`, ``final_state`` and
         ``history_anchors()`` a run continues another from any string state.
