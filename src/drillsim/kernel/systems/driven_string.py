@@ -53,7 +53,6 @@ from ..layout import (AXIAL_STICK, P_BETA, P_D_BIT, P_D_COUPLING, P_D_HELD_CROSS
                       P_S_COUPLING, P_S_INTERNAL, P_S_MUD, P_S_STIFFNESS, P_T0, P_V0,
                       NSTATE_STRING, TORSIONAL_STICK)
 from . import string, top_drive
-from .string import RATE
 
 __all__ = ["TOP", "rhs", "sample", "events", "stick_margin", "surface_torque", "motor",
            "finite"]
@@ -98,7 +97,7 @@ def forces(p, y, torque_m, nD, g):
     w, dw = twist(y)
     dchi = y[TOP + 1]
     mud = p[P_S_MUD]
-    rates = (y[RATE], y[RATE + 1], y[RATE + 2], y[RATE + 3], y[RATE + 4], y[RATE + 5])
+    rates = y[14:20]     # y[RATE:WORK], by literals (.string)
     modal = string.modal_forces(p, y)
     r_e = (modal[0] - mud * p[P_D_COUPLING] * dchi, modal[1] - mud * p[P_D_COUPLING + 1] * dchi,
            modal[2] - mud * p[P_D_COUPLING + 2] * dchi,
@@ -116,9 +115,7 @@ def held(p, r_t, r_0, r_e):
     """``(chi'', eta'', lambda)`` with the bit held (``phi'' = 0``): the top's and the modes'
     accelerations and the torque that holds the bit."""
     ddchi = (r_t - top_coupled(p, r_e)) * p[P_D_HELD_INV]
-    dd = (r_e[0] - p[P_D_COUPLING] * ddchi, r_e[1] - p[P_D_COUPLING + 1] * ddchi,
-          r_e[2] - p[P_D_COUPLING + 2] * ddchi, r_e[3] - p[P_D_COUPLING + 3] * ddchi,
-          r_e[4] - p[P_D_COUPLING + 4] * ddchi, r_e[5] - p[P_D_COUPLING + 5] * ddchi)
+    dd = string.less(p, r_e, P_D_COUPLING, ddchi)
     holding = p[P_D_HELD_CROSS] * ddchi + string.coupled(p, r_e) - r_0
     return ddchi, dd, holding
 
@@ -128,7 +125,7 @@ def dissipation(p, y):
     """``v^T D v``: the string's damping's power (:func:`.string.twisted_dissipation` and
     the mud's terms of the top's rate)."""
     dchi = y[TOP + 1]
-    rates = (y[RATE], y[RATE + 1], y[RATE + 2], y[RATE + 3], y[RATE + 4], y[RATE + 5])
+    rates = y[14:20]     # y[RATE:WORK], by literals (.string)
     top = dchi * (p[P_D_MASS] * dchi + 2.0 * (p[P_D_BIT] * y[3] + top_coupled(p, rates)))
     return string.twisted_dissipation(p, y, y[3] - dchi) + p[P_S_MUD] * top
 
@@ -136,12 +133,7 @@ def dissipation(p, y):
 @njit_inline
 def modal_accelerations(p, r_e, ddchi, ddphi):
     """``eta'' = r_e - d chi'' - c phi''``."""
-    return (r_e[0] - p[P_D_COUPLING] * ddchi - p[P_S_COUPLING] * ddphi,
-            r_e[1] - p[P_D_COUPLING + 1] * ddchi - p[P_S_COUPLING + 1] * ddphi,
-            r_e[2] - p[P_D_COUPLING + 2] * ddchi - p[P_S_COUPLING + 2] * ddphi,
-            r_e[3] - p[P_D_COUPLING + 3] * ddchi - p[P_S_COUPLING + 3] * ddphi,
-            r_e[4] - p[P_D_COUPLING + 4] * ddchi - p[P_S_COUPLING + 4] * ddphi,
-            r_e[5] - p[P_D_COUPLING + 5] * ddchi - p[P_S_COUPLING + 5] * ddphi)
+    return string.less(p, string.less(p, r_e, P_D_COUPLING, ddchi), P_S_COUPLING, ddphi)
 
 
 @njit
@@ -151,7 +143,7 @@ def rhs(mode, axial, p, tab, t, y, nD):
     torque_m, unsat, error, _ = motor(p, tab, t, y)
     omega0 = p[P_OMEGA0]
     dchi = y[TOP + 1]
-    rates = (y[RATE], y[RATE + 1], y[RATE + 2], y[RATE + 3], y[RATE + 4], y[RATE + 5])
+    rates = y[14:20]     # y[RATE:WORK], by literals (.string)
     power = dissipation(p, y)
     dz = top_drive.integral_rate(p, torque_m, unsat, error)
     work_m = (torque_m * (omega0 + dchi), (torque_m - p[P_T0]) * dchi)

@@ -41,13 +41,13 @@ stick) and the dissipation ``int q'^T D q'``, so that the string's energy
 
 import numpy as np
 
-from ..._jit import njit, njit_inline
+from ..._jit import njit, njit_inline, unrolled
 from ..contact import friction_g
 from ..layout import (AXIAL_STICK, P_BETA, P_LAM, P_OMEGA0, P_S_COUPLING, P_S_INTERNAL,
                       P_S_MASS, P_S_MUD, P_S_SCHUR, P_S_STIFFNESS, P_S_TOP, P_S_W2, P_T0,
                       P_V0, STRING_MODES, TORSIONAL_STICK)
 
-__all__ = ["ETA", "RATE", "WORK", "modal_force", "modal_forces", "coupled", "bit_row",
+__all__ = ["ETA", "RATE", "WORK", "modal_force", "modal_forces", "coupled", "less", "bit_row",
            "bit_force", "twisted_dissipation", "dissipation", "rhs", "top_twist",
            "surface_torque", "record", "sample", "events", "stick_margin", "finite"]
 
@@ -55,9 +55,9 @@ __all__ = ["ETA", "RATE", "WORK", "modal_force", "modal_forces", "coupled", "bit
 ETA = 8
 RATE = ETA + STRING_MODES
 WORK = RATE + STRING_MODES
-# the tuples below (and the stage of ``drillsim.kernel.systems.stage``) are written out
-# for six modes
-assert STRING_MODES == 6 and WORK == 20
+# the modal forces below are written out for six modes, and the slices of the state
+# (here and in the stage of ``drillsim.kernel.systems.stage``) by their literal bounds
+assert STRING_MODES == 6 and RATE == 14 and WORK == 20
 
 
 @njit_inline
@@ -86,13 +86,22 @@ def coupled(p, values, first=P_S_COUPLING):
     return total
 
 
+@unrolled("values[{i}] - p[first + {i}] * factor", length=lambda p, values, first, factor:
+          len(values))
+def less(p, values, first, factor):
+    """``values - factor couplings``, elementwise: ``values[j] - p[first + j] factor`` (the
+    modes' accelerations from their forces, the couplings ``c`` from ``P_S_COUPLING``, the
+    top's ``d`` of :mod:`.driven_string`)."""
+    return tuple([v - p[first + j] * factor for j, v in enumerate(values)])
+
+
 @njit_inline
 def bit_row(p, y, twist, twist_rate, nD, g):
     """``r_0 = -k_b (w + t_v w') - n Delta + beta lam g - k (a phi' + c.eta')``: the bit's
     row of the forces with the contact's ``F``, in the order of (2.11), for the bit's
     twist ``w`` from the top (``phi`` under the stiff top) and its rate; the mud's term
     on the string's absolute speeds."""
-    rates = (y[RATE], y[RATE + 1], y[RATE + 2], y[RATE + 3], y[RATE + 4], y[RATE + 5])
+    rates = y[14:20]     # y[RATE:WORK] (numba slices a tuple by literals only)
     dphi = y[3]
     return (-(p[P_S_STIFFNESS] * (twist + p[P_S_INTERNAL] * twist_rate)) - nD
             + p[P_BETA] * p[P_LAM] * g - p[P_S_MUD] * (p[P_S_MASS] * dphi + coupled(p, rates)))
@@ -134,7 +143,7 @@ def rhs(mode, axial, p, y, nD):
     forces = modal_forces(p, y)
     on_modes = coupled(p, forces)
     omega0 = p[P_OMEGA0]
-    rates = (y[RATE], y[RATE + 1], y[RATE + 2], y[RATE + 3], y[RATE + 4], y[RATE + 5])
+    rates = y[14:20]     # y[RATE:WORK] (numba slices a tuple by literals only)
     power = dissipation(p, y)
     if mode == TORSIONAL_STICK:
         # (2.17)-(2.18): X and Theta frozen; the bit's row is the constraint phi'' = 0
@@ -146,13 +155,9 @@ def rhs(mode, axial, p, y, nD):
     d0, d1, g, torque_b = axial
     dphi = y[3]
     ddphi = (bit_force(p, y, nD, g) - on_modes) * p[P_S_SCHUR]
-    accelerations = (forces[0] - p[P_S_COUPLING] * ddphi, forces[1] - p[P_S_COUPLING + 1] * ddphi,
-                     forces[2] - p[P_S_COUPLING + 2] * ddphi,
-                     forces[3] - p[P_S_COUPLING + 3] * ddphi,
-                     forces[4] - p[P_S_COUPLING + 4] * ddphi,
-                     forces[5] - p[P_S_COUPLING + 5] * ddphi)
     return ((d0, d1, dphi, ddphi, dphi * dphi, g, nD, torque_b * (omega0 + dphi)) + rates
-            + accelerations + (dphi * (-nD + p[P_BETA] * p[P_LAM] * g), power))
+            + less(p, forces, P_S_COUPLING, ddphi)
+            + (dphi * (-nD + p[P_BETA] * p[P_LAM] * g), power))
 
 
 @njit_inline
@@ -178,12 +183,7 @@ def record(y, bit_rows, top_rows):
     :func:`.drilling.sample`), the top drive's four (``top_rows``: its speed, the motor
     torque, the surface torque, the controller's integral), the modes' coordinates and
     rates, the contact's work on the string and its dissipation."""
-    return ((bit_rows[0], bit_rows[1], bit_rows[2], bit_rows[3], bit_rows[4], bit_rows[5],
-             bit_rows[6], bit_rows[7], bit_rows[8], bit_rows[9], bit_rows[10])
-            + top_rows
-            + (y[ETA], y[ETA + 1], y[ETA + 2], y[ETA + 3], y[ETA + 4], y[ETA + 5])
-            + (y[RATE], y[RATE + 1], y[RATE + 2], y[RATE + 3], y[RATE + 4], y[RATE + 5])
-            + (y[WORK], y[WORK + 1]))
+    return bit_rows[:11] + top_rows + y[8:22]     # y[ETA:WORK + 2]
 
 
 @njit
