@@ -341,10 +341,11 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
     integrator.
     """
     system = None if string is None else _string_system(string, top_drive)
+    own_limit = _own_limit(system, top_drive)
     args = RunArguments.validate(params, t_end, dt, record_every, revolutions, stop_on,
                                  record_events=record_events, progress=progress,
                                  time_limit=time_limit, max_events=max_events, default_dt=None,
-                                 own_limit=_own_limit(system, top_drive))
+                                 own_limit=own_limit)
     if rotation is not None and delay is not None:
         raise ValueError("give at most one of rotation= and delay=")
     if string is not None and (rotation is not None or delay is not None):
@@ -378,9 +379,7 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
     try:
         result = with_tolerance(params, args, tol, build, default_tol=accuracy.DEFAULT_TOL,
                                 first_step=accuracy.initial_step,
-                                step_limit=(math.inf if top_drive is None
-                                            else top_drive.stability_limit())
-                                if string is None else system.step_limit())
+                                step_limit=math.inf if own_limit is None else own_limit.value)
     except KeyboardInterrupt as exc:
         attach_partial_result(exc, params, Model.FULL)
         raise
