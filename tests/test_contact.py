@@ -34,7 +34,7 @@ def test_numpy_counterpart_equals_the_kernel_law(draw):
     got = contact.bit_forces(modes, nD, params)
     for i in range(nD.size):
         mode = int(modes[i])
-        expected = kc.bit_forces(mode, p, nD[i])
+        expected = kc.bit_forces(mode, p, nD[i], nD[i])
         assert tuple(float(v[i]) for v in got) == expected
         assert int(contact.axial_mode_at_rest(nD[i], params.lam)) == \
             kc.axial_mode_at_rest(nD[i], params.lam)

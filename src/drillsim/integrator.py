@@ -32,7 +32,7 @@ from .events import EventList, Model, RunStats, Status, Threshold
 from .kernel import buffers as B
 from .kernel import layout as L
 from .kernel import run as kernel_run
-from .kernel.systems.string import ETA, RATE
+from .kernel.systems.string import ETA
 
 if typing.TYPE_CHECKING:
     from collections.abc import Callable, Sequence
@@ -132,6 +132,34 @@ class Integrals(typing.NamedTuple):
         return Integrals(*(a - b for a, b in zip(self, other)))
 
 
+def _axial_of(string):
+    """The axial line of a string (a :class:`StringSystem` or a :class:`DrivenString`'s), or
+    None."""
+    return getattr(string, "axial", None) or getattr(getattr(string, "string", None), "axial",
+                                                       None)
+
+
+def _string_blocks(string, model):
+    """``(start, coordinates)`` of each of the string's lines in the state and in a
+    ``string_state``: where its block starts in the state (its modes' coordinates, then
+    ``STRING_MODES`` on their rates), and the indices of its coordinates in the
+    ``string_state`` (its rates follow them): the torsional string's, then the axial line's
+    if it has one."""
+    blocks = [(ETA, np.arange(string.modes))]
+    axial = _axial_of(string)
+    if axial is not None:
+        start = L.AXIAL_DRIVEN_STRING if model == Model.DRIVEN_STRING else L.AXIAL_STRING
+        blocks.append((start, 2 * string.modes + np.arange(axial.modes)))
+    return blocks
+
+
+def _string_state_length(string):
+    """How many numbers a ``string_state`` of ``string`` has: its kept modes' coordinates
+    and rates, the torsional string's and the axial line's."""
+    axial = _axial_of(string)
+    return 2 * (string.modes + (0 if axial is None else axial.modes))
+
+
 def _empty_history():
     """A history the reduced model never reads (it has no delayed term)."""
     return np.zeros((8, hb.NCOL)), np.zeros(3, dtype=np.int64)
@@ -176,7 +204,8 @@ class Integrator:
         kernel; it is kept as its ``string``).
     string_state : sequence of float
         With ``string``: the kept modes' coordinates ``eta_1 .. eta_m`` then their rates at
-        ``t0`` (``2 m`` numbers); empty, the modes start at rest.
+        ``t0`` (``2 m`` numbers), then its axial line's likewise if it has one; empty, the
+        modes start at rest.
     t0 : float
         Initial time.
     max_events : int
@@ -225,12 +254,15 @@ class Integrator:
         if top is not None:
             fs[top:top + 3] = top_state
         if len(string_state):
-            modes = len(string_state) // 2
-            if string is None or len(string_state) != 2 * string.modes:
+            if string is None or len(string_state) != _string_state_length(string):
                 raise ValueError("string_state: the kept modes' coordinates and rates are given "
                                  "for, and only for, a string")
-            fs[L.F_U + ETA:L.F_U + ETA + modes] = string_state[:modes]
-            fs[L.F_U + RATE:L.F_U + RATE + modes] = string_state[modes:]
+            string_state = np.asarray(string_state, dtype=float)
+            for start, coordinates in _string_blocks(string, model):
+                m = len(coordinates)
+                fs[L.F_U + start:L.F_U + start + m] = string_state[coordinates]
+                fs[L.F_U + start + L.STRING_MODES:L.F_U + start + L.STRING_MODES + m] = (
+                    string_state[coordinates + m])
         fs[L.F_T] = fs[L.F_GRID0] = t0
         fs[L.F_DT] = self.dt
         fs[L.F_TEND] = t0
@@ -301,10 +333,12 @@ class Integrator:
         without one."""
         if self.string is None:
             return ()
-        modes = self.string.modes
         y = self.fs[L.F_U:]
-        return tuple(float(v) for v in np.concatenate(
-            [y[ETA:ETA + modes], y[RATE:RATE + modes]]))
+        parts = []
+        for start, coordinates in _string_blocks(self.string, self.model):
+            m = len(coordinates)
+            parts += [y[start:start + m], y[start + L.STRING_MODES:start + L.STRING_MODES + m]]
+        return tuple(float(v) for v in np.concatenate(parts))
 
     def _own_states(self) -> tuple:
         """The top drive's four states ``(chi, chi', z, motor work)`` (zeros without one)."""

@@ -317,7 +317,9 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
         ``eta_1 .. eta_m``, then their rates ``eta_1' .. eta_m'``, at ``tau = 0`` (in the
         paper's units, each mode scaled to a unit modal inertia, as ``modal`` and
         ``modal_rates`` record them);
-        default all zero, the modes at rest.  With the result's
+        with an axial line (``m_a`` modes, :class:`~drillsim.string.axial.AxialString`),
+        ``2 m_a`` more: its modes' coordinates then their rates; default all zero, the modes
+        at rest.  With the result's
         :attr:`~drillsim.result.SimulationResult.final_string_state`, ``final_state`` and
         ``history_anchors()`` a run continues another from any string state.
 
@@ -479,13 +481,16 @@ def _string_system(string, top_drive):
 
 def _string_state(system, string_state0):
     """``string_state0`` checked against the kept modes of ``system``: ``2 m`` floats (an
-    empty tuple for the modes at rest)."""
+    empty tuple for the modes at rest), then ``2 m_a`` for its axial line's ``m_a``."""
     if string_state0 is None:
         return ()
     m = system.modes
+    axial = system.string.axial if isinstance(system, DrivenString) else system.axial
+    m_a = 0 if axial is None else axial.modes
     labels = ([f"eta{j}" for j in range(1, m + 1)] + [f"deta{j}" for j in range(1, m + 1)]
-              if m else None)
-    return V.real_vector("string_state0", string_state0, 2 * m, labels=labels)
+              + [f"axial_eta{j}" for j in range(1, m_a + 1)]
+              + [f"axial_deta{j}" for j in range(1, m_a + 1)])
+    return V.real_vector("string_state0", string_state0, 2 * (m + m_a), labels=labels or None)
 
 
 def _string_setup(params, state, history, system, t_end, top_drive, top_state0, string_state):

@@ -148,7 +148,10 @@ class SimulationResult:
     def _string_rows(self, samples):
         """The string's recorded rows (``docs/string.md``): the surface torque, the modes'
         coordinates and rates (``modal``, ``modal_rates``, one row per mode, the unused
-        ones zero), the contact's work on the string and its dissipation."""
+        ones zero), the contact's work on the string and its dissipation; the axial line's
+        likewise (``axial_modal``, ``axial_modal_rates``, ``axial_work``,
+        ``axial_dissipation``) and the work of the impulses that stop the bit
+        (``axial_impulses``), all zero without an axial line."""
         modes = L.STRING_MODES
         if self.model == Model.DRIVEN_STRING:     # its top drive's rows, as the lumped one's
             for row, name in enumerate(TOP_DRIVE_COLUMNS, start=L.R_TOP_SPEED):
@@ -159,6 +162,12 @@ class SimulationResult:
         self.modal_rates = samples[L.R_MODAL + modes:L.R_MODAL + 2 * modes]
         self.string_work = samples[L.R_STRING_WORK]
         self.string_dissipation = samples[L.R_STRING_DISSIPATION]
+        # the axial line's block (zero without one: the paper's bit)
+        self.axial_modal = samples[L.R_AXIAL_MODAL:L.R_AXIAL_MODAL + modes]
+        self.axial_modal_rates = samples[L.R_AXIAL_MODAL + modes:L.R_AXIAL_MODAL + 2 * modes]
+        self.axial_work = samples[L.R_AXIAL_WORK]
+        self.axial_dissipation = samples[L.R_AXIAL_DISSIPATION]
+        self.axial_impulses = samples[L.R_AXIAL_IMPULSES]
 
     # -- what it is (drillsim.protocol.Run, read by export and plotting) -----------------
     @property
@@ -214,7 +223,8 @@ class SimulationResult:
     @property
     def final_string_state(self) -> tuple | None:
         """On a string, its kept modes' coordinates then their rates at :attr:`t_final`
-        (``2 m`` numbers: the ``string_state0`` of a run that continues this one);
+        (``2 m`` numbers, then its axial line's ``2 m_a``: the ``string_state0`` of a run
+        that continues this one);
         ``None`` for the other models."""
         if self.model not in (Model.STRING, Model.DRIVEN_STRING) or self._integrator is None:
             return None

@@ -294,7 +294,7 @@ _TABLES = {"rig": ("name", "source"), "steel": ("shear_modulus", "density"),
            "limits": tuple(LIMIT_KEYS),
            "top_drive": ("controller", "inertia", "kp", "ki", "kt", "torque_limit"),
            "string": ("elements", "accuracy", "modes", "internal_damping", "mud_damping",
-                      "mass")}
+                      "mass", "axial")}
 _OPTIONAL = {"rig": ("source",), "segment": ("shear_modulus", "density"),
              "bit": ("diameter", "radius", "mass", "inertia"), "limits": tuple(LIMIT_KEYS),
              "top_drive": ("inertia", "kp", "ki", "kt", "torque_limit"), "string": _TABLES["string"]}
@@ -496,6 +496,11 @@ class _Reader:
                 values[key] = self.number(data, key, where)
         if "mass" in data:
             values["mass"] = data["mass"]
+        if "axial" in data:
+            if not isinstance(data["axial"], bool):
+                self.fail(where, f"axial = {data['axial']!r} must be true or false (whether the "
+                          "axial line is resolved too)")
+            values["axial"] = data["axial"]
         return self.build(where, StringModel, **values)
 
 

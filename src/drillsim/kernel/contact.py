@@ -52,15 +52,17 @@ def friction_g(mode, nD, lam):
 
 
 @njit_inline
-def bit_forces(mode, p, nD):
+def bit_forces(mode, p, nD, held):
     """``(g, delta, wob, torque)`` of the contact in ``mode`` with depth-of-cut excess ``nD``.
 
     ``delta = W0 - lam + n Delta`` is the depth of cut (2.19), ``wob = delta + lam c`` the
     weight on bit and ``torque = delta + beta lam c`` the torque on bit, with
-    ``c = 1 - g`` the wearflat's share in contact.
+    ``c = 1 - g`` the wearflat's share in contact; in a stick ``g`` balances the held
+    bit's ``held`` (``n Delta`` under the paper's constant hook load; shifted by the
+    string's axial load, :func:`drillsim.kernel.systems.held_excess`).
     """
     lam = p[P_LAM]
-    g = friction_g(mode, nD, lam)
+    g = friction_g(mode, held, lam)
     delta = p[P_D0] + nD
     return g, delta, delta + lam * (1.0 - g), delta + p[P_BETA] * lam * (1.0 - g)
 

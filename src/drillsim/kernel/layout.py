@@ -125,13 +125,22 @@ P_S_MASS, P_S_STIFFNESS, P_S_SCHUR, P_S_MUD, P_S_INTERNAL = range(NP, NP + 5)
 P_S_COUPLING = NP + 5
 P_S_W2 = P_S_COUPLING + STRING_MODES
 P_S_TOP = P_S_W2 + STRING_MODES
+# the axial line's slots, after the torsional string's: its bit's reduced mass and
+# stiffness, its Schur complement's inverse, its mud and steel, then its modes' couplings
+# and squared frequencies from P_A_COUPLING and P_A_W2 on, one per mode
+P_A_MASS, P_A_STIFFNESS, P_A_SCHUR, P_A_MUD, P_A_INTERNAL = range(
+    P_S_TOP + 1 + STRING_MODES, P_S_TOP + 6 + STRING_MODES)
+P_A_COUPLING = P_A_INTERNAL + 1
+P_A_W2 = P_A_COUPLING + STRING_MODES
 #: The length of the string's parameter tuple
-NP_STRING = P_S_TOP + 1 + STRING_MODES
+NP_STRING = P_A_W2 + STRING_MODES
 #: The string's slots (:mod:`drillsim.kernel.systems.string`), in order the bit's reduced
 #: inertia ``a`` and stiffness ``k_b`` (over ``I`` and ``C``), ``1 / (a - c.c)``, the mud's decay
 #: rate and the steel's retardation time (in the paper's time), the modes' inertial
 #: couplings to the bit ``c_j``, their squared frequencies ``w_j^2``, and the surface
-#: torque's coefficients on the bit's angle and on each mode (``docs/string.md``)
+#: torque's coefficients on the bit's angle and on each mode (``docs/string.md``); then the
+#: axial line's (:mod:`drillsim.kernel.systems.axial_line`), the same five and two rows
+#: over the paper's ``M`` and time (no surface force: the top's hook load is ``W0``)
 STRING_SLOTS = tuple(range(NP, NP_STRING))
 # the driven string's slots, after the string's (in its class's tuple only); the top's
 # couplings to the modes from P_D_COUPLING on, one per mode
@@ -174,17 +183,25 @@ F_DU, F_PHI, F_DPHI, F_Q2, F_QG, F_QD, F_QP, F_X0 = range(F_U + 1, F_U + 9)
 NSTATE = 8
 #: The length of the top drive's state, with its four own
 NSTATE_TOP_DRIVE = 12
-#: The length of the string's state (the bit's and the integrals, the kept modes'
-#: coordinates and rates, ``STRING_MODES`` each from ``F_X0`` on, the contact's work on
-#: the string and the string's dissipation)
-NSTATE_STRING = NSTATE + 2 * STRING_MODES + 2
-#: The length of the driven string's state (the string's, then the top drive's four, its
-#: angle and speed, the controller's integral and the motor's work, as
+#: The length of the torsional string's states (the bit's and the integrals, the kept
+#: modes' coordinates and rates, ``STRING_MODES`` each from ``F_X0`` on, the contact's
+#: work on the string and the string's dissipation)
+NSTATE_TORSIONAL = NSTATE + 2 * STRING_MODES + 2
+#: The length of the axial line's block (:mod:`drillsim.kernel.systems.axial_line`): its
+#: modes' coordinates and rates, ``STRING_MODES`` each, the contact's work on it, its
+#: dissipation and the work of the impulses that stop the bit
+NSTATE_AXIAL = 2 * STRING_MODES + 3
+#: The length of the string's state: the torsional string's, then the axial line's block
+NSTATE_STRING = NSTATE_TORSIONAL + NSTATE_AXIAL
+#: The length of the driven string's state (the torsional string's, then the top drive's
+#: four, its angle and speed, the controller's integral and the motor's work, as
 #: :data:`NSTATE_TOP_DRIVE`'s, from :data:`F_TOP_DRIVEN` on, and the motor's work on the
-#: string about nominal drilling, ``int (T_m - T0) chi'``)
-NSTATE_DRIVEN_STRING = NSTATE_STRING + 5
+#: string about nominal drilling, ``int (T_m - T0) chi'``; then the axial line's block)
+NSTATE_DRIVEN_STRING = NSTATE_TORSIONAL + 5 + NSTATE_AXIAL
 #: Where the driven string's top-drive states start in ``fs``
-F_TOP_DRIVEN = F_U + NSTATE_STRING
+F_TOP_DRIVEN = F_U + NSTATE_TORSIONAL
+#: Where the axial line's block starts in the state of the string and of the driven string
+AXIAL_STRING, AXIAL_DRIVEN_STRING = NSTATE_TORSIONAL, NSTATE_TORSIONAL + 5
 # -- the kernels' classes of p ------------------------------------------------------------
 #: The names of the parameter tuple's items, in order (the fields of its classes)
 P_FIELDS = ("n", "psi", "beta", "lam", "W0", "omega0", "v0", "kappa", "dtheta", "d0", "tau_n0",
@@ -213,7 +230,9 @@ StringParameters = _kernel_parameters(
     "StringParameters", (STRING,), NSTATE_STRING,
     P_FIELDS + ("mass", "stiffness", "schur", "mud", "internal")
     + tuple(f"{name}{j}" for name in ("coupling", "w2") for j in range(STRING_MODES))
-    + tuple(f"top{j}" for j in range(STRING_MODES + 1)))
+    + tuple(f"top{j}" for j in range(STRING_MODES + 1))
+    + ("axial_mass", "axial_stiffness", "axial_schur", "axial_mud", "axial_internal")
+    + tuple(f"axial_{name}{j}" for name in ("coupling", "w2") for j in range(STRING_MODES)))
 #: The driven string's kernel, the string's tuple and its own slots
 #: (:data:`DRIVEN_STRING_SLOTS`), with the top drive's state
 DrivenStringParameters = _kernel_parameters(
@@ -249,12 +268,16 @@ NR_TOP_DRIVE = 15
 R_MODAL = NR_TOP_DRIVE
 R_STRING_WORK = R_MODAL + 2 * STRING_MODES
 R_STRING_DISSIPATION = R_STRING_WORK + 1
+# the axial line's rows: its modes' coordinates and rates, its three integrals
+R_AXIAL_MODAL = R_STRING_DISSIPATION + 1
+R_AXIAL_WORK = R_AXIAL_MODAL + 2 * STRING_MODES
+R_AXIAL_DISSIPATION, R_AXIAL_IMPULSES = R_AXIAL_WORK + 1, R_AXIAL_WORK + 2
 #: The rows a string's record has (the top drive's, with the surface torque and the
 #: controller's NaN; the modes' coordinates and rates from ``R_MODAL`` on, ``STRING_MODES``
-#: each; the contact's work on the string and the string's dissipation).  A driven
-#: string's record has these rows, its top drive's filled in, and one more
-#: (:data:`R_TOP_WORK`)
-NR_STRING = R_STRING_DISSIPATION + 1
+#: each; the contact's work on the string and the string's dissipation; the axial line's
+#: block from ``R_AXIAL_MODAL`` on, as its state).  A driven string's record has these
+#: rows, its top drive's filled in, and one more (:data:`R_TOP_WORK`)
+NR_STRING = R_AXIAL_IMPULSES + 1
 #: The driven string's one row more (the motor's work on the string about nominal
 #: drilling, its energy balance's term, ``docs/string.md``)
 R_TOP_WORK = NR_STRING

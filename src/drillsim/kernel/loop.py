@@ -30,15 +30,16 @@ from .layout import (AXIAL_STICK, EV_ANGLE_STOP, EV_BOUNCE, EV_BREAKPOINT, EV_CU
                      F_T_TORSIONAL_STICK, F_U, F_W_MAX, F_W_MIN, I_BREAKPOINTS, I_BUDGET,
                      I_COUNT0, I_GROW, I_K, I_LOCATE_ITERS, I_MODE, I_NREC, I_RECORD_EVERY, I_RHS,
                      I_STATUS, I_STEPS, I_STOP_MASK, I_SWITCHES, MAX_GRADED_PER_STEP,
-                     MAX_SWITCHES_PER_STEP, MODE_UNSET, N_ROOTS, P_OMEGA0, P_V0, RUNNING, R_T,
+                     MAX_SWITCHES_PER_STEP, MODE_UNSET, N_ROOTS, P_OMEGA0, RUNNING, R_T,
                      SLOT_THRESHOLD, STOPPED, TORSIONAL_STICK, event_tol)
 from .state import read_state, write_state
 from .stepper import rk4
 from .switching import initial_mode, switch_rule
 from .thresholds import arm, cross, jumps, nearest, stick_crossing
-from .systems import (delay_key, delayed_lookup, exact_stick, history_key, initial_side,
-                      keeps_history, state_finite, stick_entry, stick_exit_mode, stick_exit_time,
-                      stick_motion, switch_key, theta_of, watched)
+from .systems import (axial_stop, delay_key, delayed_lookup, exact_stick, held_excess,
+                      history_key, initial_side, keeps_history, state_finite, stick_entry,
+                      stick_exit_mode, stick_exit_time, stick_motion, switch_key, theta_of,
+                      watched)
 
 __all__ = ["run", "graded_step", "GRADE_ZONE", "GRADE_POWER", "GRADE_FLOOR"]
 
@@ -170,7 +171,7 @@ def apply_switch(p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, th, slot, mode,
     no mode either, and is stored (and stops the run if terminal) when its direction is
     the one asked for.
     """
-    new_mode, code, status, project = switch_rule(slot, mode, p, nD)
+    new_mode, code, status, project = switch_rule(slot, mode, p, held_excess(p, y, nD))
     if code == EV_BREAKPOINT:
         iss[I_BREAKPOINTS] += 1
         bp_pop_passed(BP, bidx, delay_key(p, tab, t, y[2]))
@@ -200,7 +201,7 @@ def apply_switch(p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, th, slot, mode,
         if cross(th, nearest(th, p, tab, t, y, mode, nD)[1], ev_t, ev_k, iss, t) == STOPPED:
             status = STOPPED
     elif project:
-        y = (y[0], -p[P_V0]) + y[2:]   # onto X' = 0
+        y = axial_stop(p, y)   # onto X' = 0
     switched = code != EV_BREAKPOINT and code != EV_CUTOFF and code != EV_THRESHOLD
     if switched:
         iss[I_SWITCHES] += 1
@@ -246,7 +247,7 @@ def advance_to_grid(p, tab, fs, iss, H, hidx, BP, bidx, ev_t, ev_k, th, t, y, mo
             if not exited:
                 break
             # the torque overcomes the reaction: turn again from rest
-            mode = stick_exit_mode(p, nD)
+            mode = stick_exit_mode(p, held_excess(p, y, nD))
             push_anchor(p, H, hidx, t, y)
             fs[F_TEXIT] = np.inf
             add_event(ev_t, ev_k, iss, t, EV_TORSIONAL_SLIP)

@@ -16,14 +16,19 @@ from .layout import (AXIAL_STICK, BOUNCED, EV_ANGLE_STOP, EV_AXIAL_STICK, EV_BOU
                      FINISHED, P_LAM, P_OMEGA0, RUNNING, SLIP_DOWN, SLIP_UP, SLOT_AXIAL,
                      SLOT_BOUNCE, SLOT_BREAKPOINT, SLOT_CUTOFF, SLOT_REVOLUTIONS, SLOT_ROTATION,
                      SLOT_THRESHOLD, TORSIONAL_STICK)
-from .systems import axial_start_mode, rhs, stick_entry, stick_exit_mode, stick_exit_time, turns
+from .systems import (axial_start_mode, held_excess, rhs, stick_entry, stick_exit_mode,
+                      stick_exit_time, turns)
 
 __all__ = ["switch_rule", "initial_mode"]
 
 
 @njit_inline
-def switch_rule(slot, mode, p, nD):
+def switch_rule(slot, mode, p, held):
     """The switch table: what crossing ``slot`` in ``mode`` does.
+
+    ``held`` is the depth of cut's excess an axially held bit's contact balances
+    (:func:`~drillsim.kernel.systems.held_excess`: ``n Delta`` under the paper's constant
+    hook load), the one thing of the state the rules read.
 
     Returns
     -------
@@ -54,7 +59,7 @@ def switch_rule(slot, mode, p, nD):
         return mode, EV_BOUNCE, BOUNCED, False
     if slot == SLOT_ROTATION:
         if mode == TORSIONAL_STICK:
-            return stick_exit_mode(p, nD), EV_TORSIONAL_SLIP, RUNNING, False
+            return stick_exit_mode(p, held), EV_TORSIONAL_SLIP, RUNNING, False
         return TORSIONAL_STICK, EV_TORSIONAL_STICK, RUNNING, False
     if slot == SLOT_CUTOFF:
         return mode, EV_CUTOFF, RUNNING, False
@@ -65,7 +70,7 @@ def switch_rule(slot, mode, p, nD):
     if mode == AXIAL_STICK:
         new = SLIP_DOWN if slot == SLOT_AXIAL else SLIP_UP
     else:
-        new = axial_mode_at_rest(nD, p[P_LAM])
+        new = axial_mode_at_rest(held, p[P_LAM])
         project = new == mode or new == AXIAL_STICK
     if new == AXIAL_STICK:
         return new, EV_AXIAL_STICK, RUNNING, project
@@ -82,7 +87,7 @@ def initial_mode(p, tab, t, y, nD):
     at rest (``Theta' = 0``) whose torque does not overcome the reaction starts in
     torsional stick, with ``X' = 0`` imposed (2.18).  Returns ``(mode, y, t_exit)``.
     """
-    mode = axial_start_mode(p, y[1], nD)
+    mode = axial_start_mode(p, y[1], held_excess(p, y, nD))
     t_exit = np.inf
     if p[P_OMEGA0] + y[3] == 0.0 and turns(p):
         acceleration = rhs(mode, p, tab, t, y, nD)[3]

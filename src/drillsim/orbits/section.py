@@ -148,6 +148,11 @@ class FullSection:
         self.top_drive = None if top_drive is None or top_drive.is_stiff else top_drive
         if string is not None and not isinstance(string, StringSystem):
             string = StringSystem.of(string)
+        if string is not None and string.axial is not None:
+            raise ValueError("string: the section map is defined on the torsional string with "
+                             "the paper's axial bit; this string resolves its axial line too "
+                             "(StringSystem.axial), whose modes the section does not carry "
+                             "(docs/string.md, \"The axial string\")")
         if string is not None and self.top_drive is not None and \
                 self.top_drive.omega_ref is not None:
             raise ValueError("top_drive: the section map on a string needs a drive without a "

@@ -20,6 +20,9 @@
 - :mod:`~drillsim.string.settings`: :class:`StringModel`, a rig file's ``[string]`` table;
 - :mod:`~drillsim.string.system`: :class:`StringSystem`, a reduction in the paper's units
   as the kernel's string system integrates it (``drillsim.simulate(..., string=)``);
+- :mod:`~drillsim.string.axial`: :class:`AxialString`, the axial line's reduction in the
+  paper's units, a :class:`StringSystem`'s ``axial`` (``docs/string.md``, "The axial
+  string");
 - :mod:`~drillsim.string.driven`: :class:`DrivenString`, that string with a controlled
   top drive at its top (``drillsim.simulate(..., string=, top_drive=)``);
 - :mod:`~drillsim.string.maps`: the string of a sweep or an operating map
@@ -43,6 +46,7 @@ from .convergence import Convergence, auto_elements, convergence
 from .reduction import Reduction, craig_bampton, smallest_reduction
 from .settings import StringModel
 from .system import MAX_MODES, StringSystem
+from .axial import AxialString
 from .driven import DrivenString
 
 __all__ = ["StringDamping", "Line", "Piece", "Top", "MOTIONS", "torsional_line", "axial_line",
@@ -50,4 +54,4 @@ __all__ = ["StringDamping", "Line", "Piece", "Top", "MOTIONS", "torsional_line",
            "chain_modes",
            "continuum_modes", "continuum_shape", "frequency_function", "Convergence",
            "convergence", "auto_elements", "Reduction", "craig_bampton", "smallest_reduction",
-           "StringModel", "StringSystem", "MAX_MODES", "DrivenString"]
+           "StringModel", "StringSystem", "MAX_MODES", "AxialString", "DrivenString"]

@@ -32,7 +32,8 @@ import numpy as np
 
 from .chain import chain
 from .line import Top
-from .system import MAX_MODES, RK4_RADIUS, ROUNDOFF, StringSystem
+from .scaled import MAX_MODES, RK4_RADIUS, ROUNDOFF
+from .system import StringSystem
 
 if TYPE_CHECKING:
     from ..control.top_drive import TopDrive
@@ -176,10 +177,13 @@ class DrivenString:
     def step_limit(self) -> float:
         """The largest RK4 step the string and its top drive are stable at: :data:`RK4_RADIUS`
         over the largest root's modulus, the bit free or held (a stiff controller's root
-        ``-kp / j`` may be the fastest, or the string's highest kept mode)."""
+        ``-kp / j`` may be the fastest, or the string's highest kept mode), and the
+        string's axial line's (:meth:`~drillsim.string.axial.AxialString.step_limit`)."""
         fastest = max(float(np.abs(self.eigenvalues(False)).max()),
                       float(np.abs(self.eigenvalues(True)).max()))
-        return RK4_RADIUS / fastest if fastest > 0.0 else math.inf
+        limit = RK4_RADIUS / fastest if fastest > 0.0 else math.inf
+        axial = self.string.axial
+        return limit if axial is None else min(limit, axial.step_limit())
 
     def kernel_values(self) -> tuple:
         """The values of the kernel's string slots and then its driven string's

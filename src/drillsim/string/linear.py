@@ -8,19 +8,24 @@ depth of cut linearised through the angle condition (2.12) as for the lumped mod
 
 .. math::
 
-    u'' = -\psi\, n\Delta, \qquad M q'' + D q' + K q = -e_{\rm bit}\, n\Delta, \qquad
+    M_a q_a'' + D_a q_a' + K_a q_a = -\psi\, e_{\rm bit}\, n\Delta, \qquad
+    M q'' + D q' + K q = -e_{\rm bit}\, n\Delta, \qquad
     n\Delta = n\,[u - u(\tau - \tau_{no})] - n\kappa\,[\varphi - \varphi(\tau - \tau_{no})],
 
-``q = (phi, eta)``.  ``e^{s tau}`` solves it iff ``det Z(s) = 0``,
+``q = (phi, eta)``, ``q_a = (u, eta_a)`` the axial line's
+(:class:`~drillsim.string.axial.AxialString`; without one ``q_a = u``, ``M_a = 1``,
+``K_a = D_a = 0``: the paper's ``u'' = -psi n Delta``).  ``e^{s tau}`` solves it iff
+``det Z(s) = 0``,
 
 .. math::
 
-    Z(s) = \begin{pmatrix} s^2 + \psi n E & -\psi n \kappa E\, e_{\rm bit}^T \\
-    n E\, e_{\rm bit} & s^2 M + s D + K - n\kappa E\, e_{\rm bit} e_{\rm bit}^T \end{pmatrix},
-    \qquad E = 1 - e^{-s \tau_{no}},
+    Z(s) = \begin{pmatrix} s^2 M_a + s D_a + K_a + \psi n E\, e_{\rm bit} e_{\rm bit}^T
+    & -\psi n \kappa E\, e_{\rm bit} e_{\rm bit}^T \\
+    n E\, e_{\rm bit} e_{\rm bit}^T & s^2 M + s D + K - n\kappa E\, e_{\rm bit} e_{\rm bit}^T
+    \end{pmatrix}, \qquad E = 1 - e^{-s \tau_{no}},
 
-which for the paper's string (``M = K = 1``, ``D = 0``) is the lumped model's
-``chi(s)``.  :func:`torsional_root` follows the root of the string's first torsional
+which for the paper's string (``M = K = 1``, ``D = 0``) without an axial line is the
+lumped model's ``chi(s)``.  :func:`torsional_root` follows the root of the string's first torsional
 mode from its undamped frequency by the secant method; :func:`linearisation` gives the
 delay equation's matrices for the collocation of :mod:`drillsim.spectral`;
 :func:`peak_growth_rate` measures a run's growth rate from its peaks, to set against the
@@ -53,50 +58,64 @@ def _check(params, system):
                          f"{type(system).__name__}")
 
 
+def _axial_matrices(system):
+    """``(M_a, K_a, D_a)`` of the axial line on ``q_a = (u, eta_a)``; without one, the paper's
+    bit on its own mass: ``M_a = 1``, ``K_a = D_a = 0``."""
+    if system.axial is None:
+        return np.ones((1, 1)), np.zeros((1, 1)), np.zeros((1, 1))
+    return system.axial.matrices()
+
+
 def linearisation(params: Params, system: StringSystem) -> tuple:
-    """``x' = A0 x(tau) + A1 x(tau - tau_n0)`` for ``x = (u, u', q, q')`` (module docstring).
+    """``x' = A0 x(tau) + A1 x(tau - tau_n0)`` for ``x = (q_a, q_a', q, q')`` (module
+    docstring; ``q_a = u`` without an axial line).
 
     Returns
     -------
     A0, A1 : ndarray
-        Square, of ``2 m + 4`` rows for ``m`` kept modes.
+        Square, of ``2 m + 2 m_a + 4`` rows for ``m`` kept torsional and ``m_a`` axial modes.
     tau : float
         The delay ``tau_n0``.
     """
     _check(params, system)
     n, psi, kappa = params.n, params.psi, params.v0 / params.omega0
-    M, K, D = system.matrices()
-    k = len(M)
-    size = 2 + 2 * k
+    blocks = (_axial_matrices(system), system.matrices())
+    size = sum(2 * len(M) for M, _, _ in blocks)
     now, delayed = np.zeros((size, size)), np.zeros((size, size))
-    now[0, 1] = 1.0
-    now[1, 0], now[1, 2] = -psi * n, psi * n * kappa
-    delayed[1, 0], delayed[1, 2] = psi * n, -psi * n * kappa
-    now[2:2 + k, 2 + k:] = np.eye(k)
-    inverse = np.linalg.inv(M)
-    bit = inverse[:, 0]                                  # M^-1 e_bit
-    now[2 + k:, 2:2 + k] = -inverse @ K
-    now[2 + k:, 2 + k:] = -inverse @ D
-    now[2 + k:, 0] -= n * bit
-    now[2 + k:, 2] += n * kappa * bit
-    delayed[2 + k:, 0] += n * bit
-    delayed[2 + k:, 2] -= n * kappa * bit
+    phi = 2 * len(blocks[0][0])           # where the torsional block's phi is
+    start = 0
+    for (M, K, D), force in zip(blocks, (psi, 1.0)):
+        # M q'' + D q' + K q = -force e_bit n Delta, n Delta from u (x[0]) and phi
+        k = len(M)
+        rates = slice(start + k, start + 2 * k)
+        now[start:start + k, rates] = np.eye(k)
+        inverse = np.linalg.inv(M)
+        bit = force * n * inverse[:, 0]                 # force n M^-1 e_bit
+        now[rates, start:start + k] = -inverse @ K
+        now[rates, rates] = -inverse @ D
+        now[rates, 0] -= bit
+        now[rates, phi] += kappa * bit
+        delayed[rates, 0] += bit
+        delayed[rates, phi] -= kappa * bit
+        start += 2 * k
     return now, delayed, params.tau_n0
 
 
 def characteristic_matrix(s: complex, params: Params, system: StringSystem) -> np.ndarray:
-    """``Z(s)`` of the module docstring, shape ``(m + 2, m + 2)``."""
+    """``Z(s)`` of the module docstring, shape ``(m + m_a + 2, m + m_a + 2)``."""
     _check(params, system)
     n, psi, kappa = params.n, params.psi, params.v0 / params.omega0
     E = -np.expm1(-s * params.tau_n0)
+    M_a, K_a, D_a = _axial_matrices(system)
     M, K, D = system.matrices()
-    k = len(M)
-    Z = np.zeros((k + 1, k + 1), dtype=complex)
-    Z[0, 0] = s * s + psi * n * E
-    Z[0, 1] = -psi * n * kappa * E
-    Z[1, 0] = n * E
-    Z[1:, 1:] = s * s * M + s * D + K
-    Z[1, 1] -= n * kappa * E
+    a, k = len(M_a), len(M)
+    Z = np.zeros((a + k, a + k), dtype=complex)
+    Z[:a, :a] = s * s * M_a + s * D_a + K_a
+    Z[0, 0] += psi * n * E
+    Z[0, a] = -psi * n * kappa * E
+    Z[a, 0] = n * E
+    Z[a:, a:] = s * s * M + s * D + K
+    Z[a, a] -= n * kappa * E
     return Z
 
 

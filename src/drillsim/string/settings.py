@@ -9,12 +9,16 @@
     internal_damping = 0.005                    # damping ratio of the first torsional mode
     mud_damping = 0.03                          # from the steel, and from the mud
     mass = "lumped"                             # or "consistent"
+    axial = false                               # true: the axial line resolved too
 
 The damping ratios are those each mechanism gives the first torsional mode of the
 continuum with the top clamped (:mod:`drillsim.string.damping`: a Kelvin-Voigt
 retardation time ``t_v = 2 zeta_i / omega_1`` and a mud decay rate
-``k = 2 zeta_m omega_1``, the same for the axial motion).  Without the table the rig is
-the paper's lumped string (one element, no pipe inertia, no damping of its own).
+``k = 2 zeta_m omega_1``, the same for the axial motion).  With ``axial = true`` the axial line is resolved too
+(its top free under the hook load, its own ``N``: ``docs/string.md``, "The axial
+string"); by default the bit keeps the paper's constant hook load on its own mass.
+Without the table the rig is the paper's lumped string (one element, no pipe inertia, no
+damping of its own).
 """
 
 from __future__ import annotations
@@ -59,6 +63,8 @@ class StringModel:
         Damping ratios of the first torsional mode, ``0`` to ``0.5``.
     mass : str
         ``"lumped"`` or ``"consistent"`` (:mod:`drillsim.string.chain`).
+    axial : bool
+        Whether the axial line is resolved too (default False: the paper's hook load).
     """
 
     elements: int | str = "auto"
@@ -67,6 +73,7 @@ class StringModel:
     internal_damping: float = 0.0
     mud_damping: float = 0.0
     mass: str = "lumped"
+    axial: bool = False
 
     def __post_init__(self):
         set_ = object.__setattr__
@@ -84,6 +91,7 @@ class StringModel:
                                     valid=f"{RATIO_RANGE[0]:g} <= {name} <= "
                                           f"{RATIO_RANGE[1]:g} (a damping ratio)"))
         V.choice("mass", self.mass, MASSES)
+        V.choice("axial", self.axial, (True, False))
 
     def damping(self, rig: Rig) -> StringDamping:
         """The :class:`StringDamping` of these ratios on ``rig``'s first torsional mode."""

@@ -26,25 +26,16 @@ import numpy as np
 import scipy.linalg
 
 from .. import _validation as V
-from .build import torsional_line
+from .axial import LUMPED_VALUES, AxialString
+from .build import axial_line, torsional_line
 from .chain import chain
 from .reduction import Reduction, craig_bampton
+from .scaled import MAX_MODES, RK4_RADIUS, ROUNDOFF, scaled
 
 if TYPE_CHECKING:
     from ..field.rig import Rig
 
 __all__ = ["StringSystem", "MAX_MODES", "RK4_RADIUS"]
-
-#: The most fixed-interface modes the kernel's string keeps (the kernel's
-#: ``STRING_MODES``; ``tests/test_string_kernel.py`` checks they agree).
-MAX_MODES = 6
-#: The radius of the largest half-disc in the left half-plane inside RK4's stability
-#: region (2.6156, computed along every ray; on the imaginary axis it is ``2 sqrt 2``,
-#: on the real axis 2.785).
-RK4_RADIUS = 2.6155
-#: The relative size of the reduced stiffness's coupling terms (and of the modal
-#: inertias' departure from 1) accepted as round-off.
-ROUNDOFF = 1e-9
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
@@ -74,6 +65,9 @@ class StringSystem:
         ``T0 - s.(q + t_v q')``).
     scale : numpy.ndarray
         The reduction's coordinates from ``q``: ``(u_b, eta) = scale * q``.
+    axial : AxialString or None
+        The axial line above the bit (``docs/string.md``, "The axial string"); None: the
+        paper's constant hook load on the bit's own mass, (2.10).
     """
 
     reduction: Reduction
@@ -85,13 +79,18 @@ class StringSystem:
     internal: float
     top: np.ndarray
     scale: np.ndarray
+    axial: AxialString | None = None
 
     @classmethod
-    def of(cls, reduction: Reduction) -> "StringSystem":
+    def of(cls, reduction: Reduction, axial: Reduction | AxialString | None = None
+           ) -> "StringSystem":
         """The system of a Craig-Bampton reduction of a torsional line with its top clamped
-        and at most :data:`MAX_MODES` modes kept."""
+        and at most :data:`MAX_MODES` modes kept, and optionally of the axial line's
+        (:class:`AxialString`, or the reduction it is made of)."""
         V.instance("string", reduction, Reduction,
                    "a drillsim.string.Reduction (string.craig_bampton) or StringSystem")
+        if axial is not None and not isinstance(axial, AxialString):
+            axial = AxialString.of(axial)
         line = reduction.chain.line
         if line.motion != "torsional":
             raise ValueError(f"string: the reduction is of the {line.motion} line; the kernel's "
@@ -101,50 +100,47 @@ class StringSystem:
             raise ValueError("string: its top must be clamped (Top.clamped(): the reduction's "
                              "modes are the string's with its top held); a controlled top drive "
                              "goes on it as simulate(..., string=, top_drive=) (DrivenString)")
-        if reduction.modes > MAX_MODES:
-            raise ValueError(f"string: {reduction.modes} modes kept; valid range: 0 <= modes <= "
-                             f"{MAX_MODES} (the kernel's string state)")
         inertia, stiffness = line.body, 1.0 / line.flexibility
         time = math.sqrt(inertia / stiffness)
-        m = reduction.modes
-        mass = reduction.mass / inertia
-        rigidity = reduction.stiffness / stiffness
-        scale = np.concatenate([[1.0], 1.0 / np.sqrt(np.diag(mass)[1:])])
-        mass = scale[:, None] * mass * scale[None, :]
-        rigidity = scale[:, None] * rigidity * scale[None, :]
-        off = rigidity - np.diag(np.diag(rigidity))
-        if np.abs(off).max(initial=0.0) > ROUNDOFF * np.abs(np.diag(rigidity)).max():
-            raise ValueError("string: the reduced stiffness is not diagonal (not a Craig-Bampton "
-                             "reduction of string.craig_bampton)")
-        if np.abs(mass[1:, 1:] - np.eye(m)).max(initial=0.0) > ROUNDOFF:
-            raise ValueError("string: the kept modes are not orthogonal in inertia (not a "
-                             "Craig-Bampton reduction of string.craig_bampton)")
+        mass, rigidity, scale = scaled(reduction, "string", inertia, stiffness)
         K = reduction.chain.stiffness
         first = K[0, 0] + (K[0, 1] if len(K) > 1 else 0.0)     # the top element's stiffness
         top = first * reduction.transform[0] * scale / stiffness
         damping = line.damping
         return cls(reduction, float(mass[0, 0]), float(rigidity[0, 0]), mass[0, 1:].copy(),
                    np.diag(rigidity)[1:].copy(), damping.mud * time, damping.internal / time,
-                   top, scale)
+                   top, scale, axial)
 
     @classmethod
-    def of_rig(cls, rig: Rig, modes: int | None = None) -> "StringSystem":
+    def of_rig(cls, rig: Rig, modes: int | None = None, axial: bool | None = None
+               ) -> "StringSystem":
         """The system of ``rig``'s torsional string as its ``[string]`` table resolves it
         (:class:`~drillsim.string.settings.StringModel`: the chain's ``N``, its mass and
         damping), the top clamped, reduced to ``modes`` fixed-interface modes (default: as
-        many as the chain's interior has, at most :data:`MAX_MODES`)."""
+        many as the chain's interior has, at most :data:`MAX_MODES`); with ``axial`` (default:
+        the table's ``axial``) its axial line too, the top free under the hook load, its own
+        ``N`` (:meth:`~drillsim.string.settings.StringModel.element_count`) reduced to as
+        many modes."""
         model = getattr(rig, "string_model", None)
         if model is None:
             raise ValueError("rig: it has no [string] table (the paper's lumped string); add "
                              "one to resolve the string (docs/string.md)")
-        line = torsional_line(rig, damping=model.damping(rig))
-        full = chain(line, model.element_count(rig), model.mass)
-        interior = len(full.mass) - 1
-        if modes is None:
-            modes = min(MAX_MODES, interior)
-        modes = V.integer("modes", modes, ge=0, le=min(MAX_MODES, interior),
-                          valid=f"integer 0 <= modes <= {min(MAX_MODES, interior)}")
-        return cls.of(craig_bampton(full, modes))
+        axial = model.axial if axial is None else V.choice("axial", axial, (True, False))
+        damping = model.damping(rig)
+        lines = [("torsional", torsional_line(rig, damping=damping))]
+        if axial:
+            lines.append(("axial", axial_line(rig, damping=damping)))
+        reductions = []
+        for motion, line in lines:
+            full = chain(line, model.element_count(rig, motion), model.mass)
+            interior = len(full.mass) - 1
+            if modes is None:
+                kept = min(MAX_MODES, interior)
+            else:
+                kept = V.integer("modes", modes, ge=0, le=min(MAX_MODES, interior),
+                                 valid=f"integer 0 <= modes <= {min(MAX_MODES, interior)}")
+            reductions.append(craig_bampton(full, kept))
+        return cls.of(*reductions)
 
     @property
     def modes(self) -> int:
@@ -178,20 +174,25 @@ class StringSystem:
 
     def step_limit(self) -> float:
         """The largest RK4 step the string alone is stable at: :data:`RK4_RADIUS` over the
-        largest root's modulus (the kept modes' highest frequency bounds the step)."""
-        return RK4_RADIUS / float(np.abs(self.eigenvalues()).max())
+        largest root's modulus (the kept modes' highest frequency bounds the step), the
+        axial line's too (:meth:`AxialString.step_limit`)."""
+        limit = RK4_RADIUS / float(np.abs(self.eigenvalues()).max())
+        return limit if self.axial is None else min(limit, self.axial.step_limit())
 
     def kernel_values(self) -> tuple:
         """The values of the kernel's string slots, in the order of
         ``drillsim.kernel.layout.STRING_SLOTS``: ``a``, ``k_b``, ``1 / (a - c.c)``, ``k``,
         ``t_v``, the couplings, the squared frequencies and the surface torque's
-        coefficients, each padded with zeros to :data:`MAX_MODES` modes."""
+        coefficients, each padded with zeros to :data:`MAX_MODES` modes; then the axial
+        line's (:meth:`AxialString.kernel_values`; without one, the paper's bit,
+        ``drillsim.string.axial.LUMPED_VALUES``)."""
         pad = np.zeros(MAX_MODES - self.modes)
         schur = 1.0 / (self.mass - float(self.coupling @ self.coupling))
         values = ([self.mass, self.stiffness, schur, self.mud, self.internal]
                   + list(np.concatenate([self.coupling, pad]))
                   + list(np.concatenate([self.squared_frequencies, pad]))
-                  + list(np.concatenate([self.top, pad])))
+                  + list(np.concatenate([self.top, pad]))
+                  + list(LUMPED_VALUES if self.axial is None else self.axial.kernel_values()))
         return tuple(float(v) for v in values)
 
     def exit_angle(self, reaction: float, omega0: float, state: np.ndarray) -> float:

@@ -28,6 +28,8 @@ systems:
 :mod:`.driven_string`
     the bit at the bottom of the string turned by the top drive of :mod:`.top_drive`
     (``docs/string.md``, "A top drive on the string");
+:mod:`.axial_line`
+    the axial line above the bit of both strings (``docs/string.md``, "The axial string");
 
 with what the three drilling systems share in :mod:`.drilling` and the contact law in
 :mod:`drillsim.kernel.contact`.  A new system is a module here, its code and parameter
@@ -47,8 +49,8 @@ from . import delay, drilling, driven_string, full, reduced, rotation, string, t
 __all__ = ["stage", "state_finite", "delayed_term", "delayed_lookup", "delay_key", "switch_key",
            "history_key",
            "keeps_history", "turns", "exact_stick", "rhs", "sample", "physical_events", "stick_entry",
-           "stick_motion", "initial_side", "watched", "torsional_reaction", "stick_exit_time", "stick_exit_mode", "axial_start_mode",
-           "theta_of"]
+           "stick_motion", "initial_side", "watched", "torsional_reaction", "stick_exit_time",
+           "stick_exit_mode", "axial_start_mode", "held_excess", "axial_stop", "theta_of"]
 
 theta_of = drilling.theta_of
 
@@ -129,12 +131,15 @@ def stage(p, y, c, k):
     if MODEL == TOP_DRIVE:
         return kept + moved(y[8:11], c, k[8:11]) + y[11:]
     if MODEL == STRING:
-        # the modes' coordinates and rates (string.ETA to string.WORK), then its integrals
-        return kept + moved(y[8:20], c, k[8:20]) + y[20:]
+        # the modes' coordinates and rates (string.ETA to string.WORK), then its integrals,
+        # then the axial line's modes (string.AXIAL on) and its integrals
+        return (kept + moved(y[8:20], c, k[8:20]) + y[20:22] + moved(y[22:34], c, k[22:34])
+                + y[34:])
     if MODEL == DRIVEN_STRING:
-        # the string's, then the top's angle, speed and integral, then the motor's works
+        # the string's, then the top's angle, speed and integral, then the motor's works,
+        # then the axial line's block (driven_string.AXIAL on)
         return (kept + moved(y[8:20], c, k[8:20]) + y[20:22] + moved(y[22:25], c, k[22:25])
-                + y[25:])
+                + y[25:27] + moved(y[27:39], c, k[27:39]) + y[39:])
     return kept
 
 
@@ -153,6 +158,30 @@ def state_finite(p, y):
 
 
 @per_system
+def held_excess(p, y, nD):
+    """The depth of cut's excess an axially held bit's contact balances, what the axial
+    stick's friction and bounds (2.15) read (:mod:`drillsim.kernel.contact`): ``n Delta``
+    under the paper's constant hook load, shifted by the string's axial load on the bit
+    where an axial line is resolved (:func:`.axial_line.held`)."""
+    if MODEL == STRING:
+        return string.held(p, y, nD)
+    if MODEL == DRIVEN_STRING:
+        return driven_string.held(p, y, nD)
+    return nD
+
+
+@per_system
+def axial_stop(p, y):
+    """The state with the bit stopped axially, ``X' = 0``: ``u' = -v0``, and on a string
+    the impulse's share in its axial line (:func:`.axial_line.stop`)."""
+    if MODEL == STRING:
+        return string.stop(p, y)
+    if MODEL == DRIVEN_STRING:
+        return driven_string.stop(p, y)
+    return (y[0], -p[P_V0]) + y[2:]
+
+
+@per_system
 def rhs(mode, p, tab, t, y, nD):
     """Right-hand side in mode ``mode`` at ``(t, y)`` given ``n Delta``.
 
@@ -164,7 +193,7 @@ def rhs(mode, p, tab, t, y, nD):
     if MODEL == REDUCED:
         return reduced.rhs(mode, p, tab, t, y[2], y[3])
     # the drilling systems share the axial equation and the contact: computed once
-    axial = drilling.axial(mode, p, y[1], nD)
+    axial = drilling.axial(mode, p, y[1], nD, held_excess(p, y, nD))
     if MODEL == FULL:
         return full.rhs(axial, p, y[2], y[3], nD)
     if MODEL == TOP_DRIVE:
@@ -183,7 +212,7 @@ def sample(p, tab, t, y, mode, nD, s):
     """The recorded quantities at ``(t, y)`` in ``mode``, as a tuple indexed by ``R_*``."""
     if MODEL == REDUCED:
         return reduced.sample(p, tab, t, y, mode)
-    bit = drilling.sample(p, t, y, mode, nD, s)
+    bit = drilling.sample(p, t, y, mode, nD, s, held_excess(p, y, nD))
     if MODEL == TOP_DRIVE:
         return top_drive.sample(p, tab, t, y, bit)
     if MODEL == STRING:
@@ -201,7 +230,8 @@ def physical_events(mode, p, tab, t, y, nD, side):
     if MODEL == REDUCED:
         e_rotation, e_cutoff = reduced.events(mode, p, y[3], side)
         return inf, inf, e_rotation, inf, e_cutoff
-    e_axial, e_upper, e_bounce = drilling.axial_events(mode, p, y[1], nD)
+    e_axial, e_upper, e_bounce = drilling.axial_events(mode, p, y[1], nD,
+                                                       held_excess(p, y, nD))
     if MODEL == TOP_DRIVE:
         e_rotation, e_limit = top_drive.events(mode, p, tab, t, y, nD, side)
         return e_axial, e_upper, e_rotation, e_bounce, e_limit
@@ -246,9 +276,11 @@ def initial_side(p, tab, t, y):
 @per_system
 def stick_entry(p, y):
     """The state at the entry of a torsional stick: ``Theta' = 0`` and, where the bit moves
-    axially, ``X' = 0`` (2.17)-(2.18)."""
-    du = y[1] if MODEL == REDUCED else -p[P_V0]
-    return (y[0], du, y[2], -p[P_OMEGA0]) + y[4:]
+    axially, ``X' = 0`` (2.17)-(2.18), :func:`axial_stop`."""
+    stopped = (y[0], y[1], y[2], -p[P_OMEGA0]) + y[4:]
+    if MODEL == REDUCED:
+        return stopped
+    return axial_stop(p, stopped)
 
 
 @per_system
@@ -288,16 +320,18 @@ def stick_exit_time(p, tab, t, y, nD):
 
 
 @per_system
-def stick_exit_mode(p, nD):
-    """The mode in which the bit turns again after a torsional stick."""
+def stick_exit_mode(p, held):
+    """The mode in which the bit turns again after a torsional stick (``held``: the held
+    bit's depth of cut's excess, :func:`held_excess`)."""
     if MODEL == REDUCED:
         return reduced.TURNING
-    return drilling.stick_exit_mode(p, nD)
+    return drilling.stick_exit_mode(p, held)
 
 
 @per_system
-def axial_start_mode(p, du, nD):
-    """The mode of an initial state before the torsional stick test."""
+def axial_start_mode(p, du, held):
+    """The mode of an initial state before the torsional stick test (``held`` as in
+    :func:`stick_exit_mode`)."""
     if MODEL == REDUCED:
         return SLIP_DOWN
-    return drilling.axial_start_mode(p, du, nD)
+    return drilling.axial_start_mode(p, du, held)

@@ -29,10 +29,13 @@ def theta_of(p, t, phi):
 
 
 @njit_inline
-def axial(mode, p, du, nD):
+def axial(mode, p, du, nD, held):
     """``(u', u'', g, torque)``: the axial equation (2.10) in ``mode`` and the contact's
-    friction and torque on bit; in axial stick ``X' = 0`` is held (``u' = -v0``)."""
-    g, _, _, torque = bit_forces(mode, p, nD)
+    friction and torque on bit; in axial stick ``X' = 0`` is held (``u' = -v0``), its
+    friction that of the held bit's ``held`` (:func:`~drillsim.kernel.systems.held_excess`).
+    ``u''`` is the contact's force on the bit's mass, which a string's axial line shares
+    with its own (:mod:`.axial_line`)."""
+    g, _, _, torque = bit_forces(mode, p, nD, held)
     if mode == AXIAL_STICK:
         d0 = -p[P_V0]
         d1 = 0.0
@@ -77,22 +80,23 @@ def switch_angle(p, t, phi):
 
 
 @njit_inline
-def sample(p, t, y, mode, nD, s):
+def sample(p, t, y, mode, nD, s, held):
     """The recorded quantities (rows ``R_*``): the state, the delay ``t - s``, and the
     contact's friction, depth of cut, weight and torque on bit (no top drive: its four
     rows NaN)."""
-    g, delta, wob, torque = bit_forces(mode, p, nD)
+    g, delta, wob, torque = bit_forces(mode, p, nD, held)
     nan = np.nan
     return (t, y[0], y[1], y[2], y[3], t - s, g, delta, wob, torque, float(mode), nan, nan,
             nan, nan)
 
 
 @njit_inline
-def axial_events(mode, p, du, nD):
+def axial_events(mode, p, du, nD, held):
     """``(axial, upper, bounce)`` event values, positive inside ``mode`` (``inf``: inactive).
 
-    Slip: ``X' = v0 + u'`` reaching 0; axial stick: its two bounds (2.15); bouncing: the
-    depth of cut ``delta = W0 - lam + n Delta`` reaching 0 (2.19), out of axial stick.
+    Slip: ``X' = v0 + u'`` reaching 0; axial stick: its two bounds (2.15) on the held bit's
+    ``held``; bouncing: the depth of cut ``delta = W0 - lam + n Delta`` reaching 0 (2.19),
+    out of axial stick.
     """
     inf = np.inf
     e_axial = e_upper = e_bounce = inf
@@ -101,7 +105,7 @@ def axial_events(mode, p, du, nD):
     elif mode == SLIP_UP:
         e_axial = -(du + p[P_V0])
     elif mode == AXIAL_STICK:
-        e_axial, e_upper = stick_margins(nD, p[P_LAM])
+        e_axial, e_upper = stick_margins(held, p[P_LAM])
     if mode != TORSIONAL_STICK and mode != AXIAL_STICK:
         e_bounce = p[P_D0] + nD
     return e_axial, e_upper, e_bounce
@@ -121,9 +125,10 @@ def stick_motion(p, y, nD, dts):
 
 
 @njit_inline
-def stick_exit_mode(p, nD):
-    """The mode in which the bit turns again: axial stick or slip by (2.15)."""
-    return axial_mode_at_rest(nD, p[P_LAM])
+def stick_exit_mode(p, held):
+    """The mode in which the bit turns again: axial stick or slip by (2.15) on the held
+    bit's ``held``."""
+    return axial_mode_at_rest(held, p[P_LAM])
 
 
 @njit_inline
@@ -133,11 +138,12 @@ def torsional_reaction(p, nD):
 
 
 @njit_inline
-def axial_start_mode(p, du, nD):
-    """The axial mode of an initial state: the sign of ``X' = v0 + u'``, (2.15) at 0."""
+def axial_start_mode(p, du, held):
+    """The axial mode of an initial state: the sign of ``X' = v0 + u'``, (2.15) at 0 on the
+    held bit's ``held``."""
     v0 = p[P_V0]
     if du > -v0:
         return SLIP_DOWN
     if du < -v0:
         return SLIP_UP
-    return axial_mode_at_rest(nD, p[P_LAM])
+    return axial_mode_at_rest(held, p[P_LAM])

@@ -51,20 +51,24 @@ from ..contact import friction_g
 from ..layout import (AXIAL_STICK, P_BETA, P_D_BIT, P_D_COUPLING, P_D_HELD_CROSS, P_D_HELD_INV,
                       P_D_INV_BIT, P_D_INV_CROSS, P_D_INV_TOP, P_D_MASS, P_LAM, P_OMEGA0,
                       P_S_COUPLING, P_S_INTERNAL, P_S_MUD, P_S_STIFFNESS, P_T0, P_V0,
-                      NSTATE_STRING, TORSIONAL_STICK)
-from . import string, top_drive
+                      AXIAL_DRIVEN_STRING, NSTATE_TORSIONAL, TORSIONAL_STICK)
+from . import axial_line, string, top_drive
+from .modal import coupled, less
 
-__all__ = ["TOP", "rhs", "sample", "events", "stick_margin", "surface_torque", "motor",
-           "finite"]
+__all__ = ["TOP", "AXIAL", "rhs", "sample", "events", "held", "stop", "stick_margin",
+           "surface_torque", "motor", "finite"]
 
 #: Where the top drive's states start in the state
-TOP = NSTATE_STRING
+TOP = NSTATE_TORSIONAL
+#: Where the axial line's block starts (:mod:`.axial_line`)
+AXIAL = AXIAL_DRIVEN_STRING
+assert TOP == 22 and AXIAL == 27     # the literal slices below
 
 
 @njit_inline
 def top_coupled(p, values):
     """``d.values``: the top's couplings to the modes times ``values``."""
-    return string.coupled(p, values, P_D_COUPLING)
+    return coupled(p, values, P_D_COUPLING)
 
 
 @njit_inline
@@ -111,12 +115,12 @@ def forces(p, y, torque_m, nD, g):
 
 
 @njit_inline
-def held(p, r_t, r_0, r_e):
+def held_torque(p, r_t, r_0, r_e):
     """``(chi'', eta'', lambda)`` with the bit held (``phi'' = 0``): the top's and the modes'
     accelerations and the torque that holds the bit."""
     ddchi = (r_t - top_coupled(p, r_e)) * p[P_D_HELD_INV]
-    dd = string.less(p, r_e, P_D_COUPLING, ddchi)
-    holding = p[P_D_HELD_CROSS] * ddchi + string.coupled(p, r_e) - r_0
+    dd = less(p, r_e, P_D_COUPLING, ddchi)
+    holding = p[P_D_HELD_CROSS] * ddchi + coupled(p, r_e) - r_0
     return ddchi, dd, holding
 
 
@@ -133,13 +137,14 @@ def dissipation(p, y):
 @njit_inline
 def modal_accelerations(p, r_e, ddchi, ddphi):
     """``eta'' = r_e - d chi'' - c phi''``."""
-    return string.less(p, string.less(p, r_e, P_D_COUPLING, ddchi), P_S_COUPLING, ddphi)
+    return less(p, less(p, r_e, P_D_COUPLING, ddchi), P_S_COUPLING, ddphi)
 
 
 @njit
 def rhs(mode, axial, p, tab, t, y, nD):
     """The derivatives of the state (:data:`~drillsim.kernel.layout.NSTATE_DRIVEN_STRING`)
-    given the axial part ``axial = (u', u'', g, torque)`` (:func:`.drilling.axial`)."""
+    given the axial part ``axial = (u', u'', g, torque)`` (:func:`.drilling.axial`, its
+    ``u''`` the contact's force: the axial line's :func:`.axial_line.rates` moves the bit)."""
     torque_m, unsat, error, _ = motor(p, tab, t, y)
     omega0 = p[P_OMEGA0]
     dchi = y[TOP + 1]
@@ -147,24 +152,25 @@ def rhs(mode, axial, p, tab, t, y, nD):
     power = dissipation(p, y)
     dz = top_drive.integral_rate(p, torque_m, unsat, error)
     work_m = (torque_m * (omega0 + dchi), (torque_m - p[P_T0]) * dchi)
+    d0, contact, g, torque_b = axial
+    stuck = mode == AXIAL_STICK or mode == TORSIONAL_STICK
+    ddu, line = axial_line.rates(p, y[27:42], y[0], y[1], contact, stuck)
+    r_t, r_0, r_e = forces(p, y, torque_m, nD, g)
     if mode == TORSIONAL_STICK:
-        # (2.17)-(2.18): X and Theta frozen; the bit's row is the constraint phi'' = 0
-        g = friction_g(AXIAL_STICK, nD, p[P_LAM])
-        r_t, r_0, r_e = forces(p, y, torque_m, nD, g)
-        ddchi, dd, holding = held(p, r_t, r_0, r_e)
+        # (2.17)-(2.18): X and Theta frozen; the bit's row is the constraint phi'' = 0,
+        # the contact's friction the held bit's (``g`` of :func:`held`)
+        ddchi, dd, holding = held_torque(p, r_t, r_0, r_e)
         total = -nD + p[P_BETA] * p[P_LAM] * g + holding
         return ((-p[P_V0], 0.0, -omega0, 0.0, omega0 * omega0, g, nD, 0.0) + rates + dd
-                + (y[3] * total, power, dchi, ddchi, dz) + work_m)
-    d0, d1, g, torque_b = axial
+                + (y[3] * total, power, dchi, ddchi, dz) + work_m + line)
     dphi = y[3]
-    r_t, r_0, r_e = forces(p, y, torque_m, nD, g)
     b_t = r_t - top_coupled(p, r_e)
-    b_0 = r_0 - string.coupled(p, r_e)
+    b_0 = r_0 - coupled(p, r_e)
     ddchi = p[P_D_INV_TOP] * b_t + p[P_D_INV_CROSS] * b_0
     ddphi = p[P_D_INV_CROSS] * b_t + p[P_D_INV_BIT] * b_0
     dd = modal_accelerations(p, r_e, ddchi, ddphi)
-    return ((d0, d1, dphi, ddphi, dphi * dphi, g, nD, torque_b * (omega0 + dphi)) + rates + dd
-            + (dphi * (-nD + p[P_BETA] * p[P_LAM] * g), power, dchi, ddchi, dz) + work_m)
+    return ((d0, ddu, dphi, ddphi, dphi * dphi, g, nD, torque_b * (omega0 + dphi)) + rates + dd
+            + (dphi * (-nD + p[P_BETA] * p[P_LAM] * g), power, dchi, ddchi, dz) + work_m + line)
 
 
 @njit
@@ -174,18 +180,30 @@ def sample(p, tab, t, y, bit_rows):
     :func:`.top_drive.sample` has them), the modes' and the string's integrals, and the
     motor's work on the string about nominal drilling."""
     torque_m, _, _, surface = motor(p, tab, t, y)
-    return (string.record(y, bit_rows, (p[P_OMEGA0] + y[TOP + 1], torque_m, surface, y[TOP + 2]))
-            + (y[TOP + 4],))
+    return (string.record(y, bit_rows, (p[P_OMEGA0] + y[TOP + 1], torque_m, surface, y[TOP + 2]),
+                          y[27:42]) + (y[TOP + 4],))
+
+
+@njit_inline
+def held(p, y, nD):
+    """The depth of cut's excess the held bit's contact balances (:func:`.axial_line.held`)."""
+    return axial_line.held(p, y[27:42], y[0], y[1], nD)
+
+
+@njit_inline
+def stop(p, y):
+    """The state with the bit stopped axially, ``X' = 0`` (:func:`.axial_line.stop`)."""
+    return (y[0], -p[P_V0]) + y[2:27] + axial_line.stop(p, y[27:42], y[1])
 
 
 @njit_inline
 def stick_margin(p, tab, t, y, nD):
     """Positive while the bit stays stuck: the torque ``lambda`` that holds it with the
     contact frozen at its reaction (module docstring)."""
-    g = friction_g(AXIAL_STICK, nD, p[P_LAM])
+    g = friction_g(AXIAL_STICK, held(p, y, nD), p[P_LAM])
     torque_m = motor(p, tab, t, y)[0]
     r_t, r_0, r_e = forces(p, y, torque_m, nD, g)
-    return held(p, r_t, r_0, r_e)[2]
+    return held_torque(p, r_t, r_0, r_e)[2]
 
 
 @njit
@@ -202,5 +220,7 @@ def events(mode, p, tab, t, y, nD, side):
 
 @njit_inline
 def finite(y):
-    """Whether the string's and the top's states are finite (below ``1e300``)."""
-    return string.finite(y) and abs(y[TOP]) < 1e300 and y[TOP + 1] == y[TOP + 1]
+    """Whether the string's, the axial line's and the top's states are finite (below
+    ``1e300``)."""
+    return (string.modes_finite(y) and axial_line.finite(y[27:42]) and abs(y[TOP]) < 1e300
+            and y[TOP + 1] == y[TOP + 1])

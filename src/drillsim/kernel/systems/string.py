@@ -41,23 +41,28 @@ stick) and the dissipation ``int q'^T D q'``, so that the string's energy
 
 import numpy as np
 
-from ..._jit import njit, njit_inline, unrolled
+from ..._jit import njit, njit_inline
 from ..contact import friction_g
-from ..layout import (AXIAL_STICK, P_BETA, P_LAM, P_OMEGA0, P_S_COUPLING, P_S_INTERNAL,
-                      P_S_MASS, P_S_MUD, P_S_SCHUR, P_S_STIFFNESS, P_S_TOP, P_S_W2, P_T0,
-                      P_V0, STRING_MODES, TORSIONAL_STICK)
+from ..layout import (AXIAL_STICK, AXIAL_STRING, P_BETA, P_LAM, P_OMEGA0, P_S_COUPLING,
+                      P_S_INTERNAL, P_S_MASS, P_S_MUD, P_S_SCHUR, P_S_STIFFNESS, P_S_TOP,
+                      P_S_W2, P_T0, P_V0, STRING_MODES, TORSIONAL_STICK)
+from . import axial_line
+from .modal import coupled, less
 
-__all__ = ["ETA", "RATE", "WORK", "modal_force", "modal_forces", "coupled", "less", "bit_row",
+__all__ = ["ETA", "RATE", "WORK", "AXIAL", "modal_force", "modal_forces", "bit_row",
            "bit_force", "twisted_dissipation", "dissipation", "rhs", "top_twist",
-           "surface_torque", "record", "sample", "events", "stick_margin", "finite"]
+           "surface_torque", "record", "sample", "events", "held", "stop", "stick_margin",
+           "modes_finite", "finite"]
 
 #: Where the modes' coordinates, their rates and the two integrals start in the state
 ETA = 8
 RATE = ETA + STRING_MODES
 WORK = RATE + STRING_MODES
+#: Where the axial line's block starts (:mod:`.axial_line`)
+AXIAL = AXIAL_STRING
 # the modal forces below are written out for six modes, and the slices of the state
 # (here and in the stage of ``drillsim.kernel.systems.stage``) by their literal bounds
-assert STRING_MODES == 6 and RATE == 14 and WORK == 20
+assert STRING_MODES == 6 and RATE == 14 and WORK == 20 and AXIAL == 22
 
 
 @njit_inline
@@ -74,25 +79,6 @@ def modal_forces(p, y):
     """The rows ``r_e`` of every mode (:func:`modal_force`)."""
     return (modal_force(p, y, 0), modal_force(p, y, 1), modal_force(p, y, 2),
             modal_force(p, y, 3), modal_force(p, y, 4), modal_force(p, y, 5))
-
-
-@njit_inline
-def coupled(p, values, first=P_S_COUPLING):
-    """``c.values``: the modes' couplings to the bit times ``values`` (``first``: the slot
-    of another boundary's couplings, e.g. the top's ``d`` of :mod:`.driven_string`)."""
-    total = 0.0
-    for j in range(STRING_MODES):
-        total += p[first + j] * values[j]
-    return total
-
-
-@unrolled("values[{i}] - p[first + {i}] * factor", length=lambda p, values, first, factor:
-          len(values))
-def less(p, values, first, factor):
-    """``values - factor couplings``, elementwise: ``values[j] - p[first + j] factor`` (the
-    modes' accelerations from their forces, the couplings ``c`` from ``P_S_COUPLING``, the
-    top's ``d`` of :mod:`.driven_string`)."""
-    return tuple([v - p[first + j] * factor for j, v in enumerate(values)])
 
 
 @njit_inline
@@ -139,25 +125,28 @@ def dissipation(p, y):
 @njit
 def rhs(mode, axial, p, y, nD):
     """The derivatives of the state (:data:`~drillsim.kernel.layout.NSTATE_STRING`) given the
-    axial part ``axial = (u', u'', g, torque)`` (:func:`.drilling.axial`)."""
+    axial part ``axial = (u', u'', g, torque)`` (:func:`.drilling.axial`, its ``u''`` the
+    contact's force: the axial line's :func:`.axial_line.rates` moves the bit)."""
     forces = modal_forces(p, y)
     on_modes = coupled(p, forces)
     omega0 = p[P_OMEGA0]
     rates = y[14:20]     # y[RATE:WORK] (numba slices a tuple by literals only)
     power = dissipation(p, y)
+    d0, contact, g, torque_b = axial
+    stuck = mode == AXIAL_STICK or mode == TORSIONAL_STICK
+    ddu, line = axial_line.rates(p, y[22:37], y[0], y[1], contact, stuck)
     if mode == TORSIONAL_STICK:
-        # (2.17)-(2.18): X and Theta frozen; the bit's row is the constraint phi'' = 0
-        g = friction_g(AXIAL_STICK, nD, p[P_LAM])
+        # (2.17)-(2.18): X and Theta frozen; the bit's row is the constraint phi'' = 0,
+        # the contact's friction the held bit's (``g`` of :func:`held`)
         holding = on_modes - bit_force(p, y, nD, g)
         total = -nD + p[P_BETA] * p[P_LAM] * g + holding
         return ((-p[P_V0], 0.0, -omega0, 0.0, omega0 * omega0, g, nD, 0.0) + rates + forces
-                + (y[3] * total, power))
-    d0, d1, g, torque_b = axial
+                + (y[3] * total, power) + line)
     dphi = y[3]
     ddphi = (bit_force(p, y, nD, g) - on_modes) * p[P_S_SCHUR]
-    return ((d0, d1, dphi, ddphi, dphi * dphi, g, nD, torque_b * (omega0 + dphi)) + rates
+    return ((d0, ddu, dphi, ddphi, dphi * dphi, g, nD, torque_b * (omega0 + dphi)) + rates
             + less(p, forces, P_S_COUPLING, ddphi)
-            + (dphi * (-nD + p[P_BETA] * p[P_LAM] * g), power))
+            + (dphi * (-nD + p[P_BETA] * p[P_LAM] * g), power) + line)
 
 
 @njit_inline
@@ -178,12 +167,13 @@ def surface_torque(p, y):
 
 
 @njit_inline
-def record(y, bit_rows, top_rows):
+def record(y, bit_rows, top_rows, line):
     """The recorded quantities of a string: the bit's (``bit_rows``,
     :func:`.drilling.sample`), the top drive's four (``top_rows``: its speed, the motor
     torque, the surface torque, the controller's integral), the modes' coordinates and
-    rates, the contact's work on the string and its dissipation."""
-    return bit_rows[:11] + top_rows + y[8:22]     # y[ETA:WORK + 2]
+    rates, the contact's work on the string and its dissipation, and the axial line's
+    block ``line``."""
+    return bit_rows[:11] + top_rows + y[8:22] + line     # y[ETA:WORK + 2]
 
 
 @njit
@@ -191,14 +181,26 @@ def sample(p, t, y, bit_rows):
     """The recorded quantities (:func:`record`), the stiff top's rows the surface torque
     and NaN."""
     nan = np.nan
-    return record(y, bit_rows, (nan, nan, surface_torque(p, y), nan))
+    return record(y, bit_rows, (nan, nan, surface_torque(p, y), nan), y[22:37])
+
+
+@njit_inline
+def held(p, y, nD):
+    """The depth of cut's excess the held bit's contact balances (:func:`.axial_line.held`)."""
+    return axial_line.held(p, y[22:37], y[0], y[1], nD)
+
+
+@njit_inline
+def stop(p, y):
+    """The state with the bit stopped axially, ``X' = 0`` (:func:`.axial_line.stop`)."""
+    return (y[0], -p[P_V0]) + y[2:22] + axial_line.stop(p, y[22:37], y[1])
 
 
 @njit_inline
 def stick_margin(p, y, nD):
     """Positive while the bit stays stuck: the torque ``lambda = c.r_e - r_0`` that holds
     it, with the contact frozen at its reaction (module docstring)."""
-    g = friction_g(AXIAL_STICK, nD, p[P_LAM])
+    g = friction_g(AXIAL_STICK, held(p, y, nD), p[P_LAM])
     return coupled(p, modal_forces(p, y)) - bit_force(p, y, nD, g)
 
 
@@ -212,9 +214,16 @@ def events(mode, p, y, nD):
 
 
 @njit_inline
-def finite(y):
-    """Whether the modes' coordinates and rates are finite (below ``1e300``)."""
+def modes_finite(y):
+    """Whether the torsional modes' coordinates and rates are finite (below ``1e300``)."""
     for i in range(ETA, WORK):
         if not abs(y[i]) < 1e300:
             return False
     return True
+
+
+@njit_inline
+def finite(y):
+    """Whether the modes' coordinates and rates, the torsional string's and the axial
+    line's, are finite."""
+    return modes_finite(y) and axial_line.finite(y[22:37])

@@ -1,0 +1,152 @@
+"""The string's axial line above the bit (docs/string.md, "The axial string").
+
+What is checked: the paper's bit is the limit (to the last bit with no pipe mass; a rigid
+line is the paper's model with ``psi / a``), the line's energy balance (order 4), the
+invariants of a held bit (``X' = 0``, the modes moving on), a run split in two, the
+linearised roots against a run's growth rate, and the input checks.
+"""
+
+import numpy as np
+import pytest
+
+import drillsim
+from drillsim import field
+from drillsim import string as S
+from drillsim.events import Mode
+from drillsim.orbits.section import FullSection
+from drillsim.string import linear
+
+FIG11 = drillsim.Params.preset("fig11")
+DT = drillsim.default_dt(FIG11)
+PAPER_LINE = S.Line("torsional", (S.Piece(1.0, 1.0, 0.0),), 1.0)
+PAPER = S.craig_bampton(S.chain(PAPER_LINE, 1), 0)
+#: a pipe of 2.15 times the BHA's mass (Well B's ratio), its stiffness 3.8 in the paper's
+#: units (its wave travel time 0.75 of the torsional time scale, Well B's 0.505 s / 0.67 s)
+DAMPING = S.StringDamping(internal=0.002, mud=0.05)
+
+
+def _axial_line(damping=DAMPING, top=S.Top.free(), mass=2.15):
+    return S.Line("axial", (S.Piece(1.0, 3.8, mass),), 1.0, top, damping, 1.0)
+
+
+def _system(elements=16, modes=6, damping=DAMPING, torsional=PAPER):
+    axial = S.craig_bampton(S.chain(_axial_line(damping), elements), modes)
+    return S.StringSystem.of(torsional, axial=axial)
+
+
+def _energy_residual(run, system):
+    m = system.axial.modes
+    q = np.vstack([run.u, run.axial_modal[:m]])
+    v = np.vstack([run.du, run.axial_modal_rates[:m]])
+    energy = system.axial.energy(q, v)
+    return energy - energy[0] - (run.axial_work + run.axial_impulses - run.axial_dissipation)
+
+
+def test_a_massless_line_is_the_papers_bit_to_the_last_bit():
+    massless = S.craig_bampton(S.chain(_axial_line(S.StringDamping(), mass=0.0), 1), 0)
+    system = S.StringSystem.of(PAPER, axial=massless)
+    assert system.axial.kernel_values() == S.axial.LUMPED_VALUES
+    with_line = drillsim.simulate(FIG11, 100.0, dt=DT, string=system)
+    without = drillsim.simulate(FIG11, 100.0, dt=DT, string=PAPER)
+    for name in ("u", "du", "phi", "dphi", "wob", "torque"):
+        assert np.array_equal(getattr(with_line, name), getattr(without, name)), name
+    assert with_line.events == without.events
+
+
+def test_a_rigid_line_is_the_papers_model_with_its_mass():
+    rigid = S.StringSystem.of(PAPER, axial=S.craig_bampton(S.chain(_axial_line(
+        S.StringDamping()), 16), 0))
+    a = rigid.axial.mass
+    assert a == pytest.approx(3.15, rel=1e-12) and rigid.axial.stiffness == 0.0
+    run = drillsim.simulate(FIG11, 100.0, dt=DT, string=rigid)
+    paper = drillsim.simulate(FIG11.replace(psi=FIG11.psi / a), 100.0, dt=DT)
+    assert run.events_of("axial_stick").size == paper.events_of("axial_stick").size > 10
+    assert [e.kind for e in run.events] == [e.kind for e in paper.events]
+    np.testing.assert_allclose([e.t for e in run.events], [e.t for e in paper.events], atol=1e-9)
+    for name in ("u", "phi", "dphi"):
+        assert np.abs(getattr(run, name) - getattr(paper, name)).max() < 1e-9, name
+
+
+def test_the_lines_energy_balance_converges_at_order_4():
+    system = _system()
+    residuals = []
+    for factor in (1, 2, 4):
+        run = drillsim.simulate(FIG11, 100.0, dt=DT / factor, string=system)
+        assert run.status == "finished"
+        residuals.append(np.abs(_energy_residual(run, system)).max())
+        scale = run.axial_dissipation[-1]
+    assert residuals[-1] < 1e-6 * scale
+    orders = np.log2(np.array(residuals[:-1]) / np.array(residuals[1:]))
+    assert np.all(orders > 3.5), orders
+
+
+def test_a_held_bit_stays_put_while_the_line_moves():
+    system = _system()
+    run = drillsim.simulate(FIG11, 100.0, dt=DT, string=system)
+    held = (run.mode == int(Mode.AXIAL_STICK)) | (run.mode == int(Mode.TORSIONAL_STICK))
+    assert held.sum() > 1000 and (run.mode == int(Mode.TORSIONAL_STICK)).any()
+    assert np.all(run.du[held] == -FIG11.v0)                 # X' = 0, exactly
+    assert np.abs(run.axial_modal_rates[:, held]).max() > 0.01
+    # the contact is the held bit's: its weight on bit follows the line's load, not W0
+    axial_stick = run.mode == int(Mode.AXIAL_STICK)
+    lumped = drillsim.simulate(FIG11, 100.0, dt=DT, string=PAPER)
+    assert np.ptp(run.wob[axial_stick]) > 0.1
+    assert np.ptp(lumped.wob[lumped.mode == int(Mode.AXIAL_STICK)]) < 1e-12
+
+
+def test_a_run_split_in_two_carries_the_lines_modes():
+    system = _system(12, 4)
+    split = round(40.0 / DT) * DT
+    whole = drillsim.simulate(FIG11, 80.0, dt=DT, string=system)
+    first = drillsim.simulate(FIG11, split, dt=DT, string=system)
+    state = first.final_string_state
+    assert len(state) == 8
+    assert np.array_equal(state, np.concatenate([first.axial_modal[:4, -1],
+                                                 first.axial_modal_rates[:4, -1]]))
+    rest = drillsim.simulate(FIG11, 80.0 - split, dt=DT, string=system, string_state0=state,
+                             state0=first.final_state, history=first.history_anchors())
+    at = np.searchsorted(whole.t, split - 0.5 * DT)
+    assert np.array_equal(rest.axial_modal[:, 0], whole.axial_modal[:, at])
+    assert np.abs(rest.u - whole.u[at:]).max() < 1e-8
+    assert np.abs(rest.axial_modal - whole.axial_modal[:, at:]).max() < 1e-8
+
+
+def test_the_linear_root_with_the_line_is_a_runs_growth_rate():
+    first = S.continuum_modes(S.uniform_line(1.5), 1).rad_per_s[0]
+    damping = S.StringDamping.from_ratios(first, internal=1e-3)
+    torsional = S.craig_bampton(S.chain(S.uniform_line(1.5, damping=damping), 8), 2)
+    system = _system(12, 4, damping, torsional)
+    params = drillsim.Params(n=6, psi=20.0, beta=0.276, lam=2.3, W0=9.0, omega0=7.0)
+    root = linear.torsional_root(params, system)
+    without = linear.torsional_root(params, S.StringSystem.of(torsional))
+    assert without.real < 0.0 < root.real        # the line destabilises nominal drilling
+    run = drillsim.simulate(params, 1500.0, dt=params.tau_n0 / 20.0, dphi0=1e-6 * 7.0,
+                            string=system, record_every=5)
+    assert linear.peak_growth_rate(run.t, run.dphi, 500.0) == pytest.approx(root.real,
+                                                                            rel=0.02)
+
+
+def test_the_axial_line_is_checked():
+    with pytest.raises(ValueError, match="axial: the reduction is of the torsional line"):
+        S.StringSystem.of(PAPER, axial=PAPER)
+    spring = S.Top.drive(1.0, 1.0, 1.0)
+    with pytest.raises(ValueError, match="axial: its top must be free"):
+        S.AxialString.of(S.craig_bampton(S.chain(_axial_line(top=spring), 4), 1))
+    system = _system(8, 2)
+    with pytest.raises(ValueError, match="string_state0 must be a sequence"):
+        drillsim.simulate(FIG11, 1.0, dt=DT, string=system, string_state0=(0.0, 0.0))
+    with pytest.raises(ValueError, match="resolves its axial line too"):
+        FullSection(FIG11, string=system)
+
+
+def test_a_rig_resolves_its_axial_line_on_request():
+    text = field.bundled_rig_path("well-b-pdc-8.5in").read_text()
+    rig = field.loads_rig(text + '\n[string]\nelements = 16\naxial = true\n', origin="w.toml")
+    assert rig.string_model.axial is True
+    system = S.StringSystem.of_rig(rig)
+    ratio = S.axial_line(rig).inertia_ratio
+    assert system.axial.mass == pytest.approx(1.0 + ratio, rel=1e-12)
+    assert system.axial.modes == 6 and system.axial.stiffness == 0.0
+    assert S.StringSystem.of_rig(rig, axial=False).axial is None
+    with pytest.raises(field.RigFileError, match="axial = 1 must be true or false"):
+        field.loads_rig(text + '\n[string]\naxial = 1\n', origin="w.toml")
