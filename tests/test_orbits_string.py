@@ -138,7 +138,8 @@ def test_the_exit_angle_zeroes_the_kernels_holding_torque(damped):
 
     def margin(phi):
         y = np.concatenate([[0.0, -STRING_CASE.v0, phi, -STRING_CASE.omega0], np.zeros(4),
-                            trace.string[:m], pad, trace.string[m:], pad, np.zeros(2)])
+                            trace.string[:m], pad, trace.string[m:], pad,
+                            np.zeros(2 + L.NSTATE_AXIAL)])
         return string_system.stick_margin(p, tuple(y), excess)
 
     state0, _ = trace.history(STRING_CASE, section.exit_angle(trace))

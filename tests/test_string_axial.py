@@ -10,9 +10,11 @@ import numpy as np
 import pytest
 
 import drillsim
+from _kernel_linear import kernel_matrix
 from drillsim import field
 from drillsim import string as S
 from drillsim.events import Mode
+from drillsim.kernel import layout as L
 from drillsim.orbits.section import FullSection
 from drillsim.string import linear
 
@@ -150,3 +152,63 @@ def test_a_rig_resolves_its_axial_line_on_request():
     assert S.StringSystem.of_rig(rig, axial=False).axial is None
     with pytest.raises(field.RigFileError, match="axial = 1 must be true or false"):
         field.loads_rig(text + '\n[string]\naxial = 1\n', origin="w.toml")
+
+
+# -- the axial line under a string turned by a controlled top drive -----------------------
+DRIVE = drillsim.TopDrive.pi(2.0, 100.0, 2.0, torque_limit=2.1)
+#: slow enough that the bit sticks on the string with its axial line (at omega0 = 4 the
+#: line's mass keeps it turning)
+SLOWER = FIG11.replace(omega0=3.0)
+
+
+def _torsional_pipe():
+    first = S.continuum_modes(S.uniform_line(1.5), 1).rad_per_s[0]
+    line = S.uniform_line(1.5, damping=S.StringDamping.from_ratios(first, internal=0.01,
+                                                                   mud=0.003))
+    return S.craig_bampton(S.chain(line, 16), 6)
+
+
+def test_a_massless_line_under_a_top_drive_is_the_driven_strings_bit():
+    massless = S.craig_bampton(S.chain(_axial_line(S.StringDamping(), mass=0.0), 1), 0)
+    torsional = _torsional_pipe()
+    runs = [drillsim.simulate(FIG11, 60.0, dt=DT, string=S.StringSystem.of(torsional, axial=a),
+                              top_drive=DRIVE) for a in (massless, None)]
+    assert runs[0].model == drillsim.Model.DRIVEN_STRING
+    for name in ("u", "phi", "top_speed", "surface_torque", "modal"):
+        assert np.array_equal(getattr(runs[0], name), getattr(runs[1], name)), name
+
+
+def test_the_lines_energy_balance_under_a_top_drive():
+    system = _system(12, 4, torsional=_torsional_pipe())
+    residuals = []
+    for factor in (2, 4):
+        run = drillsim.simulate(SLOWER, 130.0, dt=DT / factor, dphi0=-0.9 * SLOWER.omega0,
+                                string=system, top_drive=DRIVE)
+        assert run.stats.counts["torsional_stick"] >= 3
+        residuals.append(np.abs(_energy_residual(run, system)).max())
+        # and the torsional string's balance with the motor's work, as without the line
+        energy = run.string.energy(run)
+        torsional = (energy - energy[0]) - (run.string_work + run.top_work
+                                            - run.string_dissipation)
+        assert np.abs(torsional).max() < 1e-5 * energy.max()
+    assert residuals[1] < 1e-6 * run.axial_dissipation[-1]
+    assert 8.0 < residuals[0] / residuals[1] < 32.0        # the scheme's order 4
+    held = run.mode >= int(Mode.AXIAL_STICK)
+    assert np.all(run.du[held] == -SLOWER.v0)
+    state = run.final_string_state
+    assert len(state) == 2 * 6 + 2 * 4
+    assert np.array_equal(state[12:], np.concatenate([run.axial_modal[:4, -1],
+                                                     run.axial_modal_rates[:4, -1]]))
+
+
+def test_the_kernels_linear_line_is_the_reductions():
+    system = _system(12, 4)
+    p = L.parameter_vector(FIG11, drillsim.Model.STRING, string=system.kernel_values())
+    start = L.AXIAL_STRING
+    rows = ([0] + [start + j for j in range(4)] + [1]
+            + [start + L.STRING_MODES + j for j in range(4)])
+    M, K, D = system.axial.matrices()
+    expected = np.block([[np.zeros((5, 5)), np.eye(5)],
+                         [-np.linalg.solve(M, K), -np.linalg.solve(M, D)]])
+    np.testing.assert_allclose(kernel_matrix(p, rows, L.NSTATE_STRING), expected,
+                               rtol=1e-12, atol=1e-12)
