@@ -355,6 +355,11 @@ def _simulate(args):
         from .string.system import StringSystem
 
         string = StringSystem.of_rig(rig)
+    if rig is not None:           # the options checked: a point far outside is said, and run
+        from .field.operating import far_outside
+
+        for message in far_outside(rig, rpm=point[0], wob_kn=point[1], names=("--rpm", "--wob")):
+            print(f"drillsim: warning: {message}", file=sys.stderr)
     result = simulate(params, t_end, dt=args.dt, tol=args.tol, dphi0=args.dphi0,
                       state0=args.state0, record_every=args.record_every,
                       revolutions=revolutions, time_limit=args.time_limit, string=string,
@@ -366,6 +371,11 @@ def _simulate(args):
     summary = result.summary()
     reached = _revolutions(result)
     field = result.to_physical().summary if rig is not None else None
+    readings = None
+    if field is not None:
+        from .field.instruments import TopReadings
+
+        readings = TopReadings.of(result)      # what the rig floor reads, in field units too
     if args.json:
         document = {"params": params.as_dict(), "dt": result.dt, "status": result.status,
                     "message": result.message, "t_final": result.t_final,
@@ -374,15 +384,17 @@ def _simulate(args):
             document["rig"] = {"file": _rig_file(args.rig), "name": rig.name,
                                "rpm": point[0], "wob_kn": point[1]}
             document["field"] = None if field is None else field.as_dict()
+            if readings is not None:
+                document["field"].update(readings.as_dict())
             if string is not None:
-                from .string.maps import describe_string
-
-                document["string"] = describe_string(string)
+                document["string"] = _describe_run_string(string, top_drive)
             if top_drive is not None:
                 document["top_drive"] = rig.top_drive.text()
             if field is not None and args.units != "si":
+                converted = {**field.converted(args.units),
+                             **(readings.converted(args.units) if readings else {})}
                 document["field_" + args.units] = {
-                    k: {"value": v, "unit": u} for k, (v, u) in field.converted(args.units).items()}
+                    k: {"value": v, "unit": u} for k, (v, u) in converted.items()}
         print(json.dumps(_json_safe(document), indent=2))
     else:
         print(f"drillsim: {params}")
@@ -418,12 +430,29 @@ def _simulate(args):
             for text, key in _FIELD_LINES:
                 value, unit = converted.get(key, (getattr(field, key), ""))
                 print(f"  {text:25s} {value:.4g} {unit}".rstrip())
+            if readings is not None:
+                converted = readings.converted(args.units)
+                for text, key in _TOP_LINES:
+                    if key in converted:
+                        print(f"  {text:25s} {converted[key][0]:.4g} {converted[key][1]}")
             if field.notes():
                 print(f"  {'note':25s} {field.notes()}")
     written = _write_run(result, plot, out, units=args.units if rig is not None else None)
     for path in written:
         print(f"wrote {path}", file=sys.stderr if args.json else sys.stdout)
     return 0 if result.success else 1
+
+
+def _describe_run_string(string, top_drive):
+    """The JSON ``string`` block: the string the run integrates, its top held (the stiff
+    drive) or turned by the rig's controlled top drive (the driven string, as
+    :func:`drillsim.simulate` builds it)."""
+    from .string.driven import DrivenString
+    from .string.maps import describe_driven_string, describe_string
+
+    if top_drive is None or top_drive.is_stiff:
+        return {**describe_string(string), "top": "stiff"}
+    return describe_driven_string(DrivenString.of(string, top_drive))
 
 
 _RUN_OUT = (".nc", ".csv")
@@ -433,6 +462,12 @@ _FIELD_LINES = (("rate of penetration", "rop_m_per_h"), ("bit speed (mean)", "bi
                 ("weight on bit (mean)", "mean_wob_kn"),
                 ("torque on bit (mean)", "mean_torque_kn_m"), ("MSE", "mse_mpa"),
                 ("stick-slip severity", "severity"))
+#: The readings at the top of the string (TopReadings) ``simulate`` prints after them.
+_TOP_LINES = (("surface torque (least)", "min_surface_torque_kn_m"),
+              ("surface torque (largest)", "max_surface_torque_kn_m"),
+              ("top drive speed (least)", "min_top_speed_rpm"),
+              ("top drive speed (largest)", "max_top_speed_rpm"),
+              ("motor power (mean)", "mean_motor_power_kw"))
 
 
 def _json_safe(value):

@@ -20,6 +20,10 @@
 - :mod:`~drillsim.growth`: whether a run's oscillation still grows, and to what;
 - :mod:`~drillsim.field.run`: :func:`simulate`, a run of a rig's operating point for a
   duration with its unit (``"60 s"``, ``"300 rev"``);
+- :mod:`~drillsim.field.operating`: an operating point far outside its rig's
+  ``[operating]`` window, warned of (:class:`OperatingRangeWarning`) and run;
+- :mod:`~drillsim.field.instruments`: :class:`TopReadings`, a run's surface torque, top
+  drive speed and motor power in field units;
 - :mod:`~drillsim.field.plot`: :func:`~drillsim.field.plot.plot_field_run`, a run in field
   units, readable over a long run (envelopes, a zoom on its end).
 
@@ -36,6 +40,8 @@ from .results import (FieldResults, field_results, mechanical_specific_energy,
                       not_drilling_results, result_in_field_units, results_table, run_means)
 from .rig import (OperatingRange, Rig, RigFileError, bundled_rig_path, bundled_rigs,
                   is_bundled_name, load_rig, loads_rig)
+from .instruments import TopReadings
+from .operating import OperatingRangeWarning
 from .run import parse_duration, simulate
 from .scales import PhysicalScales
 from .sensitivity import (DEFAULT_CHANGES, DesignChange, SensitivityRow, sensitivity,
@@ -50,4 +56,5 @@ __all__ = ["RigTopDrive", "Bit", "Rock", "FieldBoundaries", "boundaries", "RANGE
            "is_bundled_name", "PhysicalScales", "DEFAULT_CHANGES", "DesignChange",
            "SensitivityRow", "sensitivity", "sensitivity_table", "results_table", "STEEL_DENSITY",
            "STEEL_SHEAR_MODULUS", "DrillString", "Segment", "polar_moment", "Growth",
-           "run_growth", "parse_duration", "simulate", "Limits"]
+           "run_growth", "parse_duration", "simulate", "Limits", "TopReadings",
+           "OperatingRangeWarning"]

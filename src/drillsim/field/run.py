@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING
 from ..params import Params
 from .. import units as U
 from ..string.system import StringSystem
+from .operating import warn_far_outside
 from .rig import Rig
 from .top_drive import RigTopDrive
 
@@ -114,6 +115,13 @@ def simulate(point: Rig | Params, duration: str, *, rpm: float | str | None = No
         groups through :meth:`~drillsim.field.RigTopDrive.model`): at the top of the rig's
         string, resolved or lumped; without it the top is the paper's stiff drive.
 
+    Warns
+    -----
+    drillsim.field.operating.OperatingRangeWarning
+        When ``rpm`` or ``wob`` is far outside the rig's ``[operating]`` range
+        (:func:`~drillsim.field.operating.far_outside`: beyond its ends by more than a
+        factor 2); the point is run all the same.
+
     Returns
     -------
     SimulationResult
@@ -140,8 +148,10 @@ def simulate(point: Rig | Params, duration: str, *, rpm: float | str | None = No
             raise ValueError(f"a rig needs its operating point: give {' and '.join(missing)} "
                              "(e.g. rpm=120, wob=50 in RPM and kN, or rpm=\"120 RPM\", "
                              "wob=\"20 klbf\")")
-        params = point.params(rpm=operating_value("rpm", rpm, "rotary_speed", "rpm"),
-                              wob_kn=operating_value("wob", wob, "force", "kN"))
+        speed = operating_value("rpm", rpm, "rotary_speed", "rpm")
+        weight = operating_value("wob", wob, "force", "kN")
+        params = point.params(rpm=speed, wob_kn=weight)
+        warn_far_outside(point, rpm=speed, wob_kn=weight)
         if point.string_model is not None and "string" not in kwargs:
             kwargs["string"] = StringSystem.of_rig(point)
         if isinstance(kwargs.get("top_drive"), RigTopDrive):
