@@ -60,7 +60,7 @@ class TopReadings(Display):
     }
 
     @classmethod
-    def of(cls, result: SimulationResult) -> "TopReadings | None":
+    def of(cls, result: SimulationResult) -> TopReadings | None:
         """The readings of ``result`` (its parameters need scales); None for a run without
         them (the paper's lumped string under its stiff drive) or with no duration."""
         summary = result.summary()
