@@ -148,7 +148,7 @@ def test_a_rig_resolves_its_axial_line_on_request():
     system = S.StringSystem.of_rig(rig)
     ratio = S.axial_line(rig).inertia_ratio
     assert system.axial.mass == pytest.approx(1.0 + ratio, rel=1e-12)
-    assert system.axial.modes == 6 and system.axial.stiffness == 0.0
+    assert system.axial.modes == 12 and system.axial.stiffness == 0.0
     assert S.StringSystem.of_rig(rig, axial=False).axial is None
     with pytest.raises(field.RigFileError, match="axial = 1 must be true or false"):
         field.loads_rig(text + '\n[string]\naxial = 1\n', origin="w.toml")
@@ -206,7 +206,7 @@ def test_the_kernels_linear_line_is_the_reductions():
     p = L.parameter_vector(FIG11, drillsim.Model.STRING, string=system.kernel_values())
     start = L.AXIAL_STRING
     rows = ([0] + [start + j for j in range(4)] + [1]
-            + [start + L.STRING_MODES + j for j in range(4)])
+            + [start + L.AXIAL_MODES + j for j in range(4)])
     M, K, D = system.axial.matrices()
     expected = np.block([[np.zeros((5, 5)), np.eye(5)],
                          [-np.linalg.solve(M, K), -np.linalg.solve(M, D)]])

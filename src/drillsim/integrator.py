@@ -140,16 +140,15 @@ def _axial_of(string):
 
 
 def _string_blocks(string, model):
-    """``(start, coordinates)`` of each of the string's lines in the state and in a
+    """``(start, most, coordinates)`` of each of the string's lines in the state and in a
     ``string_state``: where its block starts in the state (its modes' coordinates, then
-    ``STRING_MODES`` on their rates), and the indices of its coordinates in the
-    ``string_state`` (its rates follow them): the torsional string's, then the axial line's
-    if it has one."""
-    blocks = [(ETA, np.arange(string.modes))]
+    ``most`` on their rates), and the indices of its coordinates in the ``string_state``
+    (its rates follow them): the torsional string's, then the axial line's if it has one."""
+    blocks = [(ETA, L.STRING_MODES, np.arange(string.modes))]
     axial = _axial_of(string)
     if axial is not None:
         start = L.AXIAL_DRIVEN_STRING if model == Model.DRIVEN_STRING else L.AXIAL_STRING
-        blocks.append((start, 2 * string.modes + np.arange(axial.modes)))
+        blocks.append((start, L.AXIAL_MODES, 2 * string.modes + np.arange(axial.modes)))
     return blocks
 
 
@@ -258,11 +257,10 @@ class Integrator:
                 raise ValueError("string_state: the kept modes' coordinates and rates are given "
                                  "for, and only for, a string")
             string_state = np.asarray(string_state, dtype=float)
-            for start, coordinates in _string_blocks(string, model):
+            for start, most, coordinates in _string_blocks(string, model):
                 m = len(coordinates)
                 fs[L.F_U + start:L.F_U + start + m] = string_state[coordinates]
-                fs[L.F_U + start + L.STRING_MODES:L.F_U + start + L.STRING_MODES + m] = (
-                    string_state[coordinates + m])
+                fs[L.F_U + start + most:L.F_U + start + most + m] = string_state[coordinates + m]
         fs[L.F_T] = fs[L.F_GRID0] = t0
         fs[L.F_DT] = self.dt
         fs[L.F_TEND] = t0
@@ -335,9 +333,9 @@ class Integrator:
             return ()
         y = self.fs[L.F_U:]
         parts = []
-        for start, coordinates in _string_blocks(self.string, self.model):
+        for start, most, coordinates in _string_blocks(self.string, self.model):
             m = len(coordinates)
-            parts += [y[start:start + m], y[start + L.STRING_MODES:start + L.STRING_MODES + m]]
+            parts += [y[start:start + m], y[start + most:start + most + m]]
         return tuple(float(v) for v in np.concatenate(parts))
 
     def _own_states(self) -> tuple:

@@ -163,8 +163,9 @@ class SimulationResult:
         self.string_work = samples[L.R_STRING_WORK]
         self.string_dissipation = samples[L.R_STRING_DISSIPATION]
         # the axial line's block (zero without one: the paper's bit)
-        self.axial_modal = samples[L.R_AXIAL_MODAL:L.R_AXIAL_MODAL + modes]
-        self.axial_modal_rates = samples[L.R_AXIAL_MODAL + modes:L.R_AXIAL_MODAL + 2 * modes]
+        axial = L.AXIAL_MODES
+        self.axial_modal = samples[L.R_AXIAL_MODAL:L.R_AXIAL_MODAL + axial]
+        self.axial_modal_rates = samples[L.R_AXIAL_MODAL + axial:L.R_AXIAL_MODAL + 2 * axial]
         self.axial_work = samples[L.R_AXIAL_WORK]
         self.axial_dissipation = samples[L.R_AXIAL_DISSIPATION]
         self.axial_impulses = samples[L.R_AXIAL_IMPULSES]

@@ -429,9 +429,13 @@ def _string_text(described):
     """A map's string in words, from the sweep's description of it."""
     if described is None:
         return LUMPED
+    axial = described.get("axial")
+    axially = ("; axially the paper's hook load on the bit" if axial is None else
+               f"; axially {axial['elements']} elements, {axial['modes']} modes kept, pipe "
+               f"mass {axial['mass_ratio']:.4g} x the BHA's, top {axial['top']}")
     return (f"resolved: {described['elements']} {described['mass']} elements, "
             f"{described['modes']} modes kept, pipe inertia {described['inertia_ratio']:.4g} "
-            f"x the BHA's (docs/string.md)")
+            f"x the BHA's{axially} (docs/string.md)")
 
 
 def _drive_text(rig, drive):

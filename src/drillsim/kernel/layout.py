@@ -118,6 +118,9 @@ NP = 22
 TOP_DRIVE_SLOTS = (P_J, P_KP, P_KI, P_KT, P_TLIM, P_SCHEDULE)
 #: The most fixed-interface modes the string system keeps (unused ones are zero)
 STRING_MODES = 6
+#: The most its axial line keeps: the modes that matter reach past the bit's own axial
+#: frequency ``sqrt(n psi)`` (``docs/string.md``, "The axial string")
+AXIAL_MODES = 12
 # the string's slots, after the others (in its class's tuple only); the couplings, the
 # squared frequencies and the surface torque's coefficients on the modes from P_S_COUPLING,
 # P_S_W2 and P_S_TOP + 1 on, one per mode
@@ -131,9 +134,9 @@ P_S_TOP = P_S_W2 + STRING_MODES
 P_A_MASS, P_A_STIFFNESS, P_A_SCHUR, P_A_MUD, P_A_INTERNAL = range(
     P_S_TOP + 1 + STRING_MODES, P_S_TOP + 6 + STRING_MODES)
 P_A_COUPLING = P_A_INTERNAL + 1
-P_A_W2 = P_A_COUPLING + STRING_MODES
+P_A_W2 = P_A_COUPLING + AXIAL_MODES
 #: The length of the string's parameter tuple
-NP_STRING = P_A_W2 + STRING_MODES
+NP_STRING = P_A_W2 + AXIAL_MODES
 #: The string's slots (:mod:`drillsim.kernel.systems.string`), in order the bit's reduced
 #: inertia ``a`` and stiffness ``k_b`` (over ``I`` and ``C``), ``1 / (a - c.c)``, the mud's decay
 #: rate and the steel's retardation time (in the paper's time), the modes' inertial
@@ -188,9 +191,9 @@ NSTATE_TOP_DRIVE = 12
 #: work on the string and the string's dissipation)
 NSTATE_TORSIONAL = NSTATE + 2 * STRING_MODES + 2
 #: The length of the axial line's block (:mod:`drillsim.kernel.systems.axial_line`): its
-#: modes' coordinates and rates, ``STRING_MODES`` each, the contact's work on it, its
+#: modes' coordinates and rates, ``AXIAL_MODES`` each, the contact's work on it, its
 #: dissipation and the work of the impulses that stop the bit
-NSTATE_AXIAL = 2 * STRING_MODES + 3
+NSTATE_AXIAL = 2 * AXIAL_MODES + 3
 #: The length of the string's state: the torsional string's, then the axial line's block
 NSTATE_STRING = NSTATE_TORSIONAL + NSTATE_AXIAL
 #: The length of the driven string's state (the torsional string's, then the top drive's
@@ -232,7 +235,7 @@ StringParameters = _kernel_parameters(
     + tuple(f"{name}{j}" for name in ("coupling", "w2") for j in range(STRING_MODES))
     + tuple(f"top{j}" for j in range(STRING_MODES + 1))
     + ("axial_mass", "axial_stiffness", "axial_schur", "axial_mud", "axial_internal")
-    + tuple(f"axial_{name}{j}" for name in ("coupling", "w2") for j in range(STRING_MODES)))
+    + tuple(f"axial_{name}{j}" for name in ("coupling", "w2") for j in range(AXIAL_MODES)))
 #: The driven string's kernel, the string's tuple and its own slots
 #: (:data:`DRIVEN_STRING_SLOTS`), with the top drive's state
 DrivenStringParameters = _kernel_parameters(
@@ -270,7 +273,7 @@ R_STRING_WORK = R_MODAL + 2 * STRING_MODES
 R_STRING_DISSIPATION = R_STRING_WORK + 1
 # the axial line's rows: its modes' coordinates and rates, its three integrals
 R_AXIAL_MODAL = R_STRING_DISSIPATION + 1
-R_AXIAL_WORK = R_AXIAL_MODAL + 2 * STRING_MODES
+R_AXIAL_WORK = R_AXIAL_MODAL + 2 * AXIAL_MODES
 R_AXIAL_DISSIPATION, R_AXIAL_IMPULSES = R_AXIAL_WORK + 1, R_AXIAL_WORK + 2
 #: The rows a string's record has (the top drive's, with the surface torque and the
 #: controller's NaN; the modes' coordinates and rates from ``R_MODAL`` on, ``STRING_MODES``

@@ -8,7 +8,7 @@ the length it is called with (``drillsim._jit.unrolled``).
 
 from .._jit import njit_inline, unrolled
 
-__all__ = ["moved", "stepped", "read_state", "write_state"]
+__all__ = ["moved", "stepped", "window", "read_state", "write_state"]
 
 
 @unrolled("y[{i}] + c * k[{i}]", length=lambda y, c, k: len(y))
@@ -21,6 +21,15 @@ def moved(y, c, k):
 def stepped(y, h, acc):
     """``y + h acc / 6``: the end of an RK4 step from the weighted sum ``acc`` of its stages."""
     return tuple([a + h * b / 6.0 for a, b in zip(y, acc)])
+
+
+def window(start, length):
+    """A compiled ``y[start:start + length]`` of a state tuple, ``start`` and ``length``
+    fixed (numba slices a tuple by literal bounds only)."""
+    def part(y):
+        return tuple(y[start:start + length])
+    part.__name__ = part.__qualname__ = f"window_{start}_{length}"
+    return unrolled(f"y[{start} + {{i}}]", length=lambda y: length)(part)
 
 
 @unrolled("fs[start + {i}]", length=lambda fs, start, p: p.instance_class.NSTATE)

@@ -24,14 +24,14 @@ import numpy as np
 
 from .. import _validation as V
 from .reduction import Reduction
-from .scaled import MAX_MODES, RK4_RADIUS, scaled
+from .scaled import MAX_AXIAL_MODES, RK4_RADIUS, scaled
 
 __all__ = ["AxialString", "LUMPED_VALUES"]
 
 #: The kernel's axial slots without an axial line (``drillsim.kernel.layout.STRING_SLOTS``,
-#: the last seventeen): ``a = 1``, ``k_b = 0``, ``1 / (a - c.c) = 1``, no damping, no mode:
+#: the last ``5 + 2 MAX_AXIAL_MODES``): ``a = 1``, ``k_b = 0``, ``1 / (a - c.c) = 1``, no damping, no mode:
 #: the paper's (2.10) on the bit's own mass.
-LUMPED_VALUES = (1.0, 0.0, 1.0, 0.0, 0.0) + (0.0,) * (2 * MAX_MODES)
+LUMPED_VALUES = (1.0, 0.0, 1.0, 0.0, 0.0) + (0.0,) * (2 * MAX_AXIAL_MODES)
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
@@ -69,7 +69,7 @@ class AxialString:
     @classmethod
     def of(cls, reduction: Reduction) -> "AxialString":
         """The axial line of a Craig-Bampton reduction of an axial line with its top free or
-        clamped and at most :data:`~drillsim.string.system.MAX_MODES` modes kept."""
+        clamped and at most :data:`~drillsim.string.scaled.MAX_AXIAL_MODES` modes kept."""
         V.instance("axial", reduction, Reduction,
                    "a drillsim.string.Reduction of the axial line (string.craig_bampton)")
         line = reduction.chain.line
@@ -80,7 +80,8 @@ class AxialString:
             raise ValueError("axial: its top must be free (the hook load, Top.free()) or "
                              "clamped (Top.clamped())")
         time = line.time_scale
-        mass, rigidity, scale = scaled(reduction, "axial", line.body, line.body / time ** 2)
+        mass, rigidity, scale = scaled(reduction, "axial", line.body, line.body / time ** 2,
+                                       MAX_AXIAL_MODES)
         stiffness = 0.0 if line.top.is_free else float(rigidity[0, 0])
         damping = line.damping
         return cls(reduction, float(mass[0, 0]), stiffness, mass[0, 1:].copy(),
@@ -119,11 +120,11 @@ class AxialString:
         return RK4_RADIUS / fastest if fastest > 0.0 else np.inf
 
     def kernel_values(self) -> tuple:
-        """The values of the kernel's axial slots (the last seventeen of
+        """The values of the kernel's axial slots (the last of
         ``drillsim.kernel.layout.STRING_SLOTS``): ``a``, ``k_b``, ``1 / (a - c.c)``, ``k``,
         ``t_v``, the couplings and the squared frequencies padded with zeros to
-        :data:`~drillsim.string.system.MAX_MODES` modes."""
-        pad = np.zeros(MAX_MODES - self.modes)
+        :data:`~drillsim.string.scaled.MAX_AXIAL_MODES` modes."""
+        pad = np.zeros(MAX_AXIAL_MODES - self.modes)
         schur = 1.0 / (self.mass - float(self.coupling @ self.coupling))
         values = ([self.mass, self.stiffness, schur, self.mud, self.internal]
                   + list(np.concatenate([self.coupling, pad]))

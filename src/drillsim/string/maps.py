@@ -91,11 +91,19 @@ def describe_driven_string(driven: DrivenString) -> dict:
 
 
 def _chain(system: StringSystem) -> dict:
-    """The chain, the modes kept and the damping of a string (the descriptions' start)."""
+    """The chain, the modes kept and the damping of a string (the descriptions' start), and
+    its axial line's (``axial``: None for the paper's hook load on the bit)."""
     chain = system.reduction.chain
+    axial = system.axial
+    if axial is not None:
+        line = axial.reduction.chain
+        axial = {"elements": int(line.elements), "mass": line.mass_kind,
+                 "mass_ratio": float(line.line.inertia_ratio), "modes": int(axial.modes),
+                 "top": "free" if line.line.top.is_free else "clamped",
+                 "frequencies": [float(w) for w in np.sqrt(axial.squared_frequencies)]}
     return {"elements": int(chain.elements), "mass": chain.mass_kind,
             "inertia_ratio": float(chain.line.inertia_ratio), "modes": int(system.modes),
-            "mud": float(system.mud), "internal": float(system.internal)}
+            "mud": float(system.mud), "internal": float(system.internal), "axial": axial}
 
 
 def map_string(rig: Rig, string: StringSystem | Reduction | bool | None = None

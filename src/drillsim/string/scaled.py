@@ -14,11 +14,14 @@ import numpy as np
 
 from .reduction import Reduction
 
-__all__ = ["MAX_MODES", "RK4_RADIUS", "ROUNDOFF", "scaled"]
+__all__ = ["MAX_MODES", "MAX_AXIAL_MODES", "RK4_RADIUS", "ROUNDOFF", "scaled"]
 
-#: The most fixed-interface modes the kernel's string keeps, per motion (the kernel's
+#: The most fixed-interface modes the kernel's torsional string keeps (the kernel's
 #: ``STRING_MODES``; ``tests/test_string_kernel.py`` checks they agree).
 MAX_MODES = 6
+#: The most its axial line keeps (the kernel's ``AXIAL_MODES``): the axial modes that
+#: matter reach past the bit's own axial frequency ``sqrt(n psi)`` (``docs/string.md``).
+MAX_AXIAL_MODES = 12
 #: The radius of the largest half-disc in the left half-plane inside RK4's stability
 #: region (2.6156, computed along every ray; on the imaginary axis it is ``2 sqrt 2``,
 #: on the real axis 2.785).
@@ -28,17 +31,18 @@ RK4_RADIUS = 2.6155
 ROUNDOFF = 1e-9
 
 
-def scaled(reduction: Reduction, name: str, inertia: float, stiffness: float) -> tuple:
+def scaled(reduction: Reduction, name: str, inertia: float, stiffness: float,
+           most: int = MAX_MODES) -> tuple:
     """``(M, K, scale)``: the reduced inertia and stiffness over ``inertia`` and
     ``stiffness``, each mode scaled to a unit modal inertia (``(u_b, eta) = scale * q``).
 
-    Refuses, naming ``name``, more than :data:`MAX_MODES` modes, or a reduction whose
+    Refuses, naming ``name``, more than ``most`` modes, or a reduction whose
     stiffness is not diagonal or whose modes are not orthogonal in inertia (not one of
     :func:`~drillsim.string.reduction.craig_bampton`).
     """
-    if reduction.modes > MAX_MODES:
+    if reduction.modes > most:
         raise ValueError(f"{name}: {reduction.modes} modes kept; valid range: 0 <= modes <= "
-                         f"{MAX_MODES} (the kernel's string state)")
+                         f"{most} (the kernel's string state)")
     m = reduction.modes
     mass = reduction.mass / inertia
     rigidity = reduction.stiffness / stiffness

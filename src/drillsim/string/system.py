@@ -30,7 +30,7 @@ from .axial import LUMPED_VALUES, AxialString
 from .build import axial_line, torsional_line
 from .chain import chain
 from .reduction import Reduction, craig_bampton
-from .scaled import MAX_MODES, RK4_RADIUS, ROUNDOFF, scaled
+from .scaled import MAX_AXIAL_MODES, MAX_MODES, RK4_RADIUS, scaled
 
 if TYPE_CHECKING:
     from ..field.rig import Rig
@@ -118,29 +118,28 @@ class StringSystem:
         (:class:`~drillsim.string.settings.StringModel`: the chain's ``N``, its mass and
         damping), the top clamped, reduced to ``modes`` fixed-interface modes (default: as
         many as the chain's interior has, at most :data:`MAX_MODES`); with ``axial`` (default:
-        the table's ``axial``) its axial line too, the top free under the hook load, its own
-        ``N`` (:meth:`~drillsim.string.settings.StringModel.element_count`) reduced to as
-        many modes."""
+        the table's ``axial``) its axial line too, the top free under the hook load, on its
+        own ``N`` (:meth:`~drillsim.string.settings.StringModel.element_count`) reduced to as
+        many modes as its interior has, at most
+        :data:`~drillsim.string.scaled.MAX_AXIAL_MODES`."""
         model = getattr(rig, "string_model", None)
         if model is None:
             raise ValueError("rig: it has no [string] table (the paper's lumped string); add "
                              "one to resolve the string (docs/string.md)")
         axial = model.axial if axial is None else V.choice("axial", axial, (True, False))
         damping = model.damping(rig)
-        lines = [("torsional", torsional_line(rig, damping=damping))]
-        if axial:
-            lines.append(("axial", axial_line(rig, damping=damping)))
-        reductions = []
-        for motion, line in lines:
-            full = chain(line, model.element_count(rig, motion), model.mass)
-            interior = len(full.mass) - 1
-            if modes is None:
-                kept = min(MAX_MODES, interior)
-            else:
-                kept = V.integer("modes", modes, ge=0, le=min(MAX_MODES, interior),
-                                 valid=f"integer 0 <= modes <= {min(MAX_MODES, interior)}")
-            reductions.append(craig_bampton(full, kept))
-        return cls.of(*reductions)
+        full = chain(torsional_line(rig, damping=damping), model.element_count(rig), model.mass)
+        interior = len(full.mass) - 1
+        if modes is None:
+            modes = min(MAX_MODES, interior)
+        modes = V.integer("modes", modes, ge=0, le=min(MAX_MODES, interior),
+                          valid=f"integer 0 <= modes <= {min(MAX_MODES, interior)}")
+        if not axial:
+            return cls.of(craig_bampton(full, modes))
+        line = chain(axial_line(rig, damping=damping), model.element_count(rig, "axial"),
+                     model.mass)
+        return cls.of(craig_bampton(full, modes),
+                      axial=craig_bampton(line, min(MAX_AXIAL_MODES, len(line.mass) - 1)))
 
     @property
     def modes(self) -> int:

@@ -41,9 +41,9 @@ import numpy as np
 
 from ... import history as hb
 from ..._jit import njit, per_system
-from ..layout import (DELAY, DRIVEN_STRING, FULL, P_OMEGA0, P_T0, P_TLIM, P_V0, P_WC, REDUCED,
-                      ROTATION, SLIP_DOWN, STRING, TOP_DRIVE)
-from ..state import moved
+from ..layout import (AXIAL_MODES, DELAY, DRIVEN_STRING, FULL, NSTATE_AXIAL, P_OMEGA0, P_T0,
+                      P_TLIM, P_V0, P_WC, REDUCED, ROTATION, SLIP_DOWN, STRING, TOP_DRIVE)
+from ..state import moved, window
 from . import delay, drilling, driven_string, full, reduced, rotation, string, top_drive
 
 __all__ = ["stage", "state_finite", "delayed_term", "delayed_lookup", "delay_key", "switch_key",
@@ -53,6 +53,12 @@ __all__ = ["stage", "state_finite", "delayed_term", "delayed_lookup", "delay_key
            "stick_exit_mode", "axial_start_mode", "held_excess", "axial_stop", "theta_of"]
 
 theta_of = drilling.theta_of
+# the axial line's moving states (its modes' coordinates and rates) and its integrals, in
+# each string's state
+string_line = window(string.AXIAL, 2 * AXIAL_MODES)
+string_integrals = window(string.AXIAL + 2 * AXIAL_MODES, NSTATE_AXIAL - 2 * AXIAL_MODES)
+driven_line = window(driven_string.AXIAL, 2 * AXIAL_MODES)
+driven_integrals = window(driven_string.AXIAL + 2 * AXIAL_MODES, NSTATE_AXIAL - 2 * AXIAL_MODES)
 
 #: The system's code in a ``drillsim._jit.per_system`` function, settled in each kernel's
 #: copy of it (here it is no system's)
@@ -133,13 +139,13 @@ def stage(p, y, c, k):
     if MODEL == STRING:
         # the modes' coordinates and rates (string.ETA to string.WORK), then its integrals,
         # then the axial line's modes (string.AXIAL on) and its integrals
-        return (kept + moved(y[8:20], c, k[8:20]) + y[20:22] + moved(y[22:34], c, k[22:34])
-                + y[34:])
+        return (kept + moved(y[8:20], c, k[8:20]) + y[20:22]
+                + moved(string_line(y), c, string_line(k)) + string_integrals(y))
     if MODEL == DRIVEN_STRING:
         # the string's, then the top's angle, speed and integral, then the motor's works,
         # then the axial line's block (driven_string.AXIAL on)
         return (kept + moved(y[8:20], c, k[8:20]) + y[20:22] + moved(y[22:25], c, k[22:25])
-                + y[25:27] + moved(y[27:39], c, k[27:39]) + y[39:])
+                + y[25:27] + moved(driven_line(y), c, driven_line(k)) + driven_integrals(y))
     return kept
 
 

@@ -34,30 +34,31 @@ states (the modes' coordinates, their rates, ``W``, the dissipation, ``J``) and 
 here as a tuple ``b``; ``u`` and ``u'`` are the bit's ``y[0]`` and ``y[1]``.
 """
 
-from ..._jit import njit_inline
-from ..layout import (P_A_COUPLING, P_A_INTERNAL, P_A_MASS, P_A_MUD, P_A_SCHUR, P_A_STIFFNESS,
-                      P_A_W2, P_PSI, P_V0, STRING_MODES)
+from ..._jit import njit_inline, unrolled
+from ..layout import (AXIAL_MODES, P_A_COUPLING, P_A_INTERNAL, P_A_MASS, P_A_MUD, P_A_SCHUR,
+                      P_A_STIFFNESS, P_A_W2, P_PSI, P_V0)
+from ..state import window
 from .modal import coupled, less
 
-__all__ = ["modal_forces", "own_force", "load", "held", "rates", "stop", "finite"]
+__all__ = ["coordinates", "rates_of", "modal_forces", "own_force", "load", "held", "rates",
+           "stop", "finite"]
 
-# the block's rates are b[6:12] (numba slices a tuple by literals only)
-assert STRING_MODES == 6
-
-
-@njit_inline
-def modal_force(p, b, du, j):
-    """``r_j = -w_j^2 (eta_j + t_v eta_j') - k (c_j u' + eta_j')``: mode ``j``'s row."""
-    rate = b[STRING_MODES + j]
-    return (-p[P_A_W2 + j] * (b[j] + p[P_A_INTERNAL] * rate)
-            - p[P_A_MUD] * (p[P_A_COUPLING + j] * du + rate))
+#: The block's modes' coordinates and their rates (``AXIAL_MODES`` each)
+coordinates = window(0, AXIAL_MODES)
+rates_of = window(AXIAL_MODES, AXIAL_MODES)
+#: Where the block's integrals are: the contact's work, the dissipation, the impulses' work
+WORK, DISSIPATION, IMPULSES = 2 * AXIAL_MODES, 2 * AXIAL_MODES + 1, 2 * AXIAL_MODES + 2
 
 
-@njit_inline
+@unrolled(f"-p[{P_A_W2} + {{i}}] * (b[{{i}}] + p[{P_A_INTERNAL}] * b[{AXIAL_MODES} + {{i}}])"
+          f" - p[{P_A_MUD}] * (p[{P_A_COUPLING} + {{i}}] * du + b[{AXIAL_MODES} + {{i}}])",
+          length=lambda p, b, du: AXIAL_MODES)
 def modal_forces(p, b, du):
-    """The rows ``r_e`` of every mode (:func:`modal_force`)."""
-    return (modal_force(p, b, du, 0), modal_force(p, b, du, 1), modal_force(p, b, du, 2),
-            modal_force(p, b, du, 3), modal_force(p, b, du, 4), modal_force(p, b, du, 5))
+    """``r_j = -w_j^2 (eta_j + t_v eta_j') - k (c_j u' + eta_j')``: the rows ``r_e`` of
+    every mode."""
+    m = AXIAL_MODES
+    return tuple([-p[P_A_W2 + j] * (b[j] + p[P_A_INTERNAL] * b[m + j])
+                  - p[P_A_MUD] * (p[P_A_COUPLING + j] * du + b[m + j]) for j in range(m)])
 
 
 @njit_inline
@@ -65,7 +66,7 @@ def own_force(p, b, u, du):
     """``r_s = -k_b (u + t_v u') - k (a u' + c.eta')``: the line's own force on the bit's
     coordinate (its stiffness and its damping)."""
     return (-(p[P_A_STIFFNESS] * (u + p[P_A_INTERNAL] * du))
-            - p[P_A_MUD] * (p[P_A_MASS] * du + coupled(p, b[6:12], P_A_COUPLING)))
+            - p[P_A_MUD] * (p[P_A_MASS] * du + coupled(p, rates_of(b), P_A_COUPLING)))
 
 
 @njit_inline
@@ -86,8 +87,8 @@ def dissipation(p, b, du):
     """``q'^T D q' = k q'^T M q' + t_v q'^T K q'``: the line's damping's power."""
     inertial = p[P_A_MASS] * du * du
     elastic = p[P_A_STIFFNESS] * du * du
-    for j in range(STRING_MODES):
-        rate = b[STRING_MODES + j]
+    for j in range(AXIAL_MODES):
+        rate = b[AXIAL_MODES + j]
         inertial += 2.0 * p[P_A_COUPLING + j] * du * rate + rate * rate
         elastic += p[P_A_W2 + j] * rate * rate
     return p[P_A_MUD] * inertial + p[P_A_INTERNAL] * elastic
@@ -106,9 +107,9 @@ def rates(p, b, u, du, contact, stuck):
     own = own_force(p, b, u, du)
     power = dissipation(p, b, du)
     if stuck:
-        return 0.0, b[6:12] + forces + (du * (on_modes - own), power, 0.0)
+        return 0.0, rates_of(b) + forces + (du * (on_modes - own), power, 0.0)
     ddu = (contact + own - on_modes) * p[P_A_SCHUR]
-    return ddu, b[6:12] + less(p, forces, P_A_COUPLING, ddu) + (du * contact, power, 0.0)
+    return ddu, rates_of(b) + less(p, forces, P_A_COUPLING, ddu) + (du * contact, power, 0.0)
 
 
 @njit_inline
@@ -117,13 +118,14 @@ def stop(p, b, du):
     the modes' rates less ``c Delta u'``, the impulse's work added (module docstring)."""
     jump = -p[P_V0] - du
     work = jump * (du + 0.5 * jump) / p[P_A_SCHUR]
-    return b[:6] + less(p, b[6:12], P_A_COUPLING, jump) + (b[12], b[13], b[14] + work)
+    return (coordinates(b) + less(p, rates_of(b), P_A_COUPLING, jump)
+            + (b[WORK], b[DISSIPATION], b[IMPULSES] + work))
 
 
 @njit_inline
 def finite(b):
     """Whether the line's modes' coordinates and rates are finite (below ``1e300``)."""
-    for i in range(2 * STRING_MODES):
+    for i in range(2 * AXIAL_MODES):
         if not abs(b[i]) < 1e300:
             return False
     return True

@@ -51,7 +51,9 @@ from ..contact import friction_g
 from ..layout import (AXIAL_STICK, P_BETA, P_D_BIT, P_D_COUPLING, P_D_HELD_CROSS, P_D_HELD_INV,
                       P_D_INV_BIT, P_D_INV_CROSS, P_D_INV_TOP, P_D_MASS, P_LAM, P_OMEGA0,
                       P_S_COUPLING, P_S_INTERNAL, P_S_MUD, P_S_STIFFNESS, P_T0, P_V0,
-                      AXIAL_DRIVEN_STRING, NSTATE_TORSIONAL, TORSIONAL_STICK)
+                      AXIAL_DRIVEN_STRING, NSTATE_AXIAL, NSTATE_TORSIONAL,
+                      TORSIONAL_STICK)
+from ..state import window
 from . import axial_line, string, top_drive
 from .modal import coupled, less
 
@@ -60,8 +62,9 @@ __all__ = ["TOP", "AXIAL", "rhs", "sample", "events", "held", "stop", "stick_mar
 
 #: Where the top drive's states start in the state
 TOP = NSTATE_TORSIONAL
-#: Where the axial line's block starts (:mod:`.axial_line`)
+#: Where the axial line's block starts (:mod:`.axial_line`), and the block
 AXIAL = AXIAL_DRIVEN_STRING
+line_of = window(AXIAL, NSTATE_AXIAL)
 assert TOP == 22 and AXIAL == 27     # the literal slices below
 
 
@@ -154,7 +157,7 @@ def rhs(mode, axial, p, tab, t, y, nD):
     work_m = (torque_m * (omega0 + dchi), (torque_m - p[P_T0]) * dchi)
     d0, contact, g, torque_b = axial
     stuck = mode == AXIAL_STICK or mode == TORSIONAL_STICK
-    ddu, line = axial_line.rates(p, y[27:42], y[0], y[1], contact, stuck)
+    ddu, line = axial_line.rates(p, line_of(y), y[0], y[1], contact, stuck)
     r_t, r_0, r_e = forces(p, y, torque_m, nD, g)
     if mode == TORSIONAL_STICK:
         # (2.17)-(2.18): X and Theta frozen; the bit's row is the constraint phi'' = 0,
@@ -181,19 +184,19 @@ def sample(p, tab, t, y, bit_rows):
     motor's work on the string about nominal drilling."""
     torque_m, _, _, surface = motor(p, tab, t, y)
     return (string.record(y, bit_rows, (p[P_OMEGA0] + y[TOP + 1], torque_m, surface, y[TOP + 2]),
-                          y[27:42]) + (y[TOP + 4],))
+                          line_of(y)) + (y[TOP + 4],))
 
 
 @njit_inline
 def held(p, y, nD):
     """The depth of cut's excess the held bit's contact balances (:func:`.axial_line.held`)."""
-    return axial_line.held(p, y[27:42], y[0], y[1], nD)
+    return axial_line.held(p, line_of(y), y[0], y[1], nD)
 
 
 @njit_inline
 def stop(p, y):
     """The state with the bit stopped axially, ``X' = 0`` (:func:`.axial_line.stop`)."""
-    return (y[0], -p[P_V0]) + y[2:27] + axial_line.stop(p, y[27:42], y[1])
+    return (y[0], -p[P_V0]) + y[2:27] + axial_line.stop(p, line_of(y), y[1])
 
 
 @njit_inline
@@ -222,5 +225,5 @@ def events(mode, p, tab, t, y, nD, side):
 def finite(y):
     """Whether the string's, the axial line's and the top's states are finite (below
     ``1e300``)."""
-    return (string.modes_finite(y) and axial_line.finite(y[27:42]) and abs(y[TOP]) < 1e300
+    return (string.modes_finite(y) and axial_line.finite(line_of(y)) and abs(y[TOP]) < 1e300
             and y[TOP + 1] == y[TOP + 1])

@@ -6,7 +6,7 @@ top's) by an inertial coupling, a slot of the parameter tuple per mode from ``fi
 """
 
 from ..._jit import njit_inline, unrolled
-from ..layout import P_S_COUPLING, STRING_MODES
+from ..layout import P_S_COUPLING
 
 __all__ = ["coupled", "less"]
 
@@ -17,7 +17,7 @@ def coupled(p, values, first=P_S_COUPLING):
     torsional string's to the bit by default; the top's ``d`` of :mod:`.driven_string`, the
     axial line's of :mod:`.axial_line`)."""
     total = 0.0
-    for j in range(STRING_MODES):
+    for j in range(len(values)):
         total += p[first + j] * values[j]
     return total
 

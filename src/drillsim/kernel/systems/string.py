@@ -43,9 +43,10 @@ import numpy as np
 
 from ..._jit import njit, njit_inline
 from ..contact import friction_g
-from ..layout import (AXIAL_STICK, AXIAL_STRING, P_BETA, P_LAM, P_OMEGA0, P_S_COUPLING,
+from ..layout import (AXIAL_STICK, AXIAL_STRING, NSTATE_AXIAL, P_BETA, P_LAM, P_OMEGA0, P_S_COUPLING,
                       P_S_INTERNAL, P_S_MASS, P_S_MUD, P_S_SCHUR, P_S_STIFFNESS, P_S_TOP,
                       P_S_W2, P_T0, P_V0, STRING_MODES, TORSIONAL_STICK)
+from ..state import window
 from . import axial_line
 from .modal import coupled, less
 
@@ -58,8 +59,9 @@ __all__ = ["ETA", "RATE", "WORK", "AXIAL", "modal_force", "modal_forces", "bit_r
 ETA = 8
 RATE = ETA + STRING_MODES
 WORK = RATE + STRING_MODES
-#: Where the axial line's block starts (:mod:`.axial_line`)
+#: Where the axial line's block starts (:mod:`.axial_line`), and the block
 AXIAL = AXIAL_STRING
+line_of = window(AXIAL, NSTATE_AXIAL)
 # the modal forces below are written out for six modes, and the slices of the state
 # (here and in the stage of ``drillsim.kernel.systems.stage``) by their literal bounds
 assert STRING_MODES == 6 and RATE == 14 and WORK == 20 and AXIAL == 22
@@ -134,7 +136,7 @@ def rhs(mode, axial, p, y, nD):
     power = dissipation(p, y)
     d0, contact, g, torque_b = axial
     stuck = mode == AXIAL_STICK or mode == TORSIONAL_STICK
-    ddu, line = axial_line.rates(p, y[22:37], y[0], y[1], contact, stuck)
+    ddu, line = axial_line.rates(p, line_of(y), y[0], y[1], contact, stuck)
     if mode == TORSIONAL_STICK:
         # (2.17)-(2.18): X and Theta frozen; the bit's row is the constraint phi'' = 0,
         # the contact's friction the held bit's (``g`` of :func:`held`)
@@ -181,19 +183,19 @@ def sample(p, t, y, bit_rows):
     """The recorded quantities (:func:`record`), the stiff top's rows the surface torque
     and NaN."""
     nan = np.nan
-    return record(y, bit_rows, (nan, nan, surface_torque(p, y), nan), y[22:37])
+    return record(y, bit_rows, (nan, nan, surface_torque(p, y), nan), line_of(y))
 
 
 @njit_inline
 def held(p, y, nD):
     """The depth of cut's excess the held bit's contact balances (:func:`.axial_line.held`)."""
-    return axial_line.held(p, y[22:37], y[0], y[1], nD)
+    return axial_line.held(p, line_of(y), y[0], y[1], nD)
 
 
 @njit_inline
 def stop(p, y):
     """The state with the bit stopped axially, ``X' = 0`` (:func:`.axial_line.stop`)."""
-    return (y[0], -p[P_V0]) + y[2:22] + axial_line.stop(p, y[22:37], y[1])
+    return (y[0], -p[P_V0]) + y[2:22] + axial_line.stop(p, line_of(y), y[1])
 
 
 @njit_inline
@@ -226,4 +228,4 @@ def modes_finite(y):
 def finite(y):
     """Whether the modes' coordinates and rates, the torsional string's and the axial
     line's, are finite."""
-    return modes_finite(y) and axial_line.finite(y[22:37])
+    return modes_finite(y) and axial_line.finite(line_of(y))
