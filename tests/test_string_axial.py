@@ -149,9 +149,18 @@ def test_a_rig_resolves_its_axial_line_on_request():
     ratio = S.axial_line(rig).inertia_ratio
     assert system.axial.mass == pytest.approx(1.0 + ratio, rel=1e-12)
     assert system.axial.modes == 12 and system.axial.stiffness == 0.0
+    # its own N: the axial modes below 1.5 sqrt(n psi) (8 on Well B) within 1 %
+    assert system.axial.reduction.chain.elements == 50 == S.auto_elements(S.axial_line(rig),
+                                                                          0.01, 8)
+    assert system.reduction.chain.elements == 16
     assert S.StringSystem.of_rig(rig, axial=False).axial is None
+    fixed = field.loads_rig(text + '\n[string]\naxial = true\naxial_elements = 24\n',
+                            origin="w.toml")
+    assert S.StringSystem.of_rig(fixed).axial.reduction.chain.elements == 24
     with pytest.raises(field.RigFileError, match="axial = 1 must be true or false"):
         field.loads_rig(text + '\n[string]\naxial = 1\n', origin="w.toml")
+    with pytest.raises(field.RigFileError, match="axial_elements = 2.5 must be a whole"):
+        field.loads_rig(text + '\n[string]\naxial_elements = 2.5\n', origin="w.toml")
 
 
 # -- the axial line under a string turned by a controlled top drive -----------------------

@@ -294,7 +294,7 @@ _TABLES = {"rig": ("name", "source"), "steel": ("shear_modulus", "density"),
            "limits": tuple(LIMIT_KEYS),
            "top_drive": ("controller", "inertia", "kp", "ki", "kt", "torque_limit"),
            "string": ("elements", "accuracy", "modes", "internal_damping", "mud_damping",
-                      "mass", "axial")}
+                      "mass", "axial", "axial_elements")}
 _OPTIONAL = {"rig": ("source",), "segment": ("shear_modulus", "density"),
              "bit": ("diameter", "radius", "mass", "inertia"), "limits": tuple(LIMIT_KEYS),
              "top_drive": ("inertia", "kp", "ki", "kt", "torque_limit"), "string": _TABLES["string"]}
@@ -496,6 +496,12 @@ class _Reader:
                 values[key] = self.number(data, key, where)
         if "mass" in data:
             values["mass"] = data["mass"]
+        if "axial_elements" in data:
+            n = data["axial_elements"]
+            if n != "auto" and (isinstance(n, bool) or not isinstance(n, int)):
+                self.fail(where, f"axial_elements = {n!r} must be a whole number of elements "
+                          f"(1 to 2000) or \"auto\"")
+            values["axial_elements"] = n
         if "axial" in data:
             if not isinstance(data["axial"], bool):
                 self.fail(where, f"axial = {data['axial']!r} must be true or false (whether the "

@@ -45,6 +45,7 @@ from .modes import Modes, chain_modes
 from .convergence import Convergence, auto_elements, convergence
 from .reduction import Reduction, craig_bampton, smallest_reduction
 from .settings import StringModel
+from .scaled import MAX_AXIAL_MODES
 from .system import MAX_MODES, StringSystem
 from .axial import AxialString
 from .driven import DrivenString
@@ -54,4 +55,5 @@ __all__ = ["StringDamping", "Line", "Piece", "Top", "MOTIONS", "torsional_line",
            "chain_modes",
            "continuum_modes", "continuum_shape", "frequency_function", "Convergence",
            "convergence", "auto_elements", "Reduction", "craig_bampton", "smallest_reduction",
-           "StringModel", "StringSystem", "MAX_MODES", "AxialString", "DrivenString"]
+           "StringModel", "StringSystem", "MAX_MODES", "MAX_AXIAL_MODES", "AxialString",
+           "DrivenString"]

@@ -10,13 +10,20 @@
     mud_damping = 0.03                          # from the steel, and from the mud
     mass = "lumped"                             # or "consistent"
     axial = false                               # true: the axial line resolved too
+    axial_elements = "auto"                     # its N, or "auto" (see below)
 
 The damping ratios are those each mechanism gives the first torsional mode of the
 continuum with the top clamped (:mod:`drillsim.string.damping`: a Kelvin-Voigt
 retardation time ``t_v = 2 zeta_i / omega_1`` and a mud decay rate
 ``k = 2 zeta_m omega_1``, the same for the axial motion).  With ``axial = true`` the axial line is resolved too
 (its top free under the hook load, its own ``N``: ``docs/string.md``, "The axial
-string"); by default the bit keeps the paper's constant hook load on its own mass.
+string"); by default the bit keeps the paper's constant hook load on its own mass.  The
+axial line's ``N`` is ``axial_elements``, or for ``"auto"`` the smallest ``N`` whose axial
+modes below ``AXIAL_REACH sqrt(n psi)`` (the bit's own axial frequency, a rig's constant)
+are all within ``accuracy`` of the continuum's: on Well B the first 8, ``N = 50``
+(``examples/string_axial_worked_case.py``: the runs' stick fraction converges from
+about ``N = 48`` on, and keeps changing up to that; ``elements`` sets the torsional
+string's ``N`` only).
 Without the table the rig is the paper's lumped string (one element, no pipe inertia, no
 damping of its own).
 """
@@ -24,7 +31,10 @@ damping of its own).
 from __future__ import annotations
 
 import dataclasses
+import math
 from typing import TYPE_CHECKING
+
+import numpy as np
 
 from .. import _validation as V
 from .build import axial_line, torsional_line
@@ -37,10 +47,14 @@ from .line import MOTIONS
 if TYPE_CHECKING:
     from ..field.rig import Rig
 
-__all__ = ["StringModel", "ACCURACY_RANGE"]
+__all__ = ["StringModel", "ACCURACY_RANGE", "AXIAL_REACH"]
 
 #: The accuracies ``"auto"`` accepts (relative error of the first mode's frequency).
 ACCURACY_RANGE = (1e-4, 0.1)
+#: The axial modes that matter to the runs: those below this many times the bit's own axial
+#: frequency ``sqrt(n psi)`` (on Well B the runs' values move by under 2 % from the
+#: 8th fixed-interface mode on, at 1.38 times it; ``docs/string.md``, "The axial string")
+AXIAL_REACH = 1.5
 
 
 @dataclasses.dataclass(frozen=True)
@@ -65,6 +79,8 @@ class StringModel:
         ``"lumped"`` or ``"consistent"`` (:mod:`drillsim.string.chain`).
     axial : bool
         Whether the axial line is resolved too (default False: the paper's hook load).
+    axial_elements : int or "auto"
+        The axial line's ``N``, ``1 <= N <= 2000``, or ``"auto"`` (module docstring).
     """
 
     elements: int | str = "auto"
@@ -74,6 +90,7 @@ class StringModel:
     mud_damping: float = 0.0
     mass: str = "lumped"
     axial: bool = False
+    axial_elements: int | str = "auto"
 
     def __post_init__(self):
         set_ = object.__setattr__
@@ -92,6 +109,10 @@ class StringModel:
                                           f"{RATIO_RANGE[1]:g} (a damping ratio)"))
         V.choice("mass", self.mass, MASSES)
         V.choice("axial", self.axial, (True, False))
+        if self.axial_elements != "auto":
+            set_(self, "axial_elements", V.integer(
+                "axial_elements", self.axial_elements, ge=1, le=MAX_ELEMENTS,
+                valid=f"an integer 1 <= axial_elements <= {MAX_ELEMENTS}, or \"auto\""))
 
     def damping(self, rig: Rig) -> StringDamping:
         """The :class:`StringDamping` of these ratios on ``rig``'s first torsional mode."""
@@ -109,3 +130,16 @@ class StringModel:
             return self.elements
         line = torsional_line(rig) if motion == "torsional" else axial_line(rig)
         return auto_elements(line, self.accuracy, self.modes, self.mass)
+
+    def axial_element_count(self, rig: Rig) -> int:
+        """The ``N`` of ``rig``'s axial line when it is resolved in the runs:
+        ``axial_elements``, or for ``"auto"`` the smallest ``N`` whose axial modes below
+        :data:`AXIAL_REACH` ``sqrt(n psi)`` (at least one, at most ten) are all within
+        ``accuracy`` of the continuum's (module docstring)."""
+        if self.axial_elements != "auto":
+            return self.axial_elements
+        groups = rig.params(rpm=1.0, wob_kn=0.0)        # n and psi: the rig's, no point's
+        line = axial_line(rig)
+        reach = AXIAL_REACH * math.sqrt(groups.n * groups.psi)
+        modes = int(np.sum(continuum_modes(line, 10).omega < reach))
+        return auto_elements(line, self.accuracy, min(10, max(1, modes)), self.mass)

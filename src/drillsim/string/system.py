@@ -119,7 +119,7 @@ class StringSystem:
         damping), the top clamped, reduced to ``modes`` fixed-interface modes (default: as
         many as the chain's interior has, at most :data:`MAX_MODES`); with ``axial`` (default:
         the table's ``axial``) its axial line too, the top free under the hook load, on its
-        own ``N`` (:meth:`~drillsim.string.settings.StringModel.element_count`) reduced to as
+        own ``N`` (:meth:`~drillsim.string.settings.StringModel.axial_element_count`) reduced to as
         many modes as its interior has, at most
         :data:`~drillsim.string.scaled.MAX_AXIAL_MODES`."""
         model = getattr(rig, "string_model", None)
@@ -136,7 +136,7 @@ class StringSystem:
                           valid=f"integer 0 <= modes <= {min(MAX_MODES, interior)}")
         if not axial:
             return cls.of(craig_bampton(full, modes))
-        line = chain(axial_line(rig, damping=damping), model.element_count(rig, "axial"),
+        line = chain(axial_line(rig, damping=damping), model.axial_element_count(rig),
                      model.mass)
         return cls.of(craig_bampton(full, modes),
                       axial=craig_bampton(line, min(MAX_AXIAL_MODES, len(line.mass) - 1)))
