@@ -14,6 +14,7 @@ The reduction's size is set by the modes kept, not by the chain's ``N``; ``"auto
 the smallest ``N`` whose first ``StringModel.modes`` frequencies (three) are within 1 % of
 the continuum's (:func:`drillsim.string.auto_elements`), with as many modes as its
 interior has (at most six), as :meth:`~drillsim.string.StringSystem.of_rig` resolves it.
+The last case resolves the axial line too (``AXIAL``).
 """
 
 from __future__ import annotations
@@ -36,8 +37,14 @@ FIG11 = drillsim.Params.preset("fig11")
 T_END = 600.0
 REPEATS = 3
 CASES = (("lumped (the paper's full model)", None, None),
-         ("the paper's string (N = 1, m = 0)", 1, 0), ("N = 16, m = 1", 16, 1), ("N = 16, m = 6", 16, 6), ("N = 50, m = 1", 50, 1),
-         ("N = 50, m = 6", 50, 6), ("\"auto\" for 1 % (N, m below)", "auto", None))
+         ("the paper's string (N = 1, m = 0)", 1, 0), ("N = 16, m = 1", 16, 1),
+         ("N = 16, m = 6", 16, 6), ("N = 50, m = 1", 50, 1), ("N = 50, m = 6", 50, 6),
+         ("\"auto\" for 1 % (N, m below)", "auto", None),
+         ("N = 50, m = 6, and the axial line (N = 50, m = 12)", 50, 6))
+#: The axial line of the last case: a free top, a pipe of 2.15 times the BHA's mass and
+#: stiffness 3.8 in the paper's units (Well B's mass ratio and wave travel time), the same
+#: damping, on 50 elements with its twelve modes (docs/string.md, "The axial string")
+AXIAL = (2.15, 3.8, 50, 12)
 
 
 def _systems():
@@ -52,9 +59,15 @@ def _systems():
             label = label.replace("N, m below", f"N = {n}, m = {m}")
         if n is None:
             out.append((label, None))
-        else:
-            chain = S.chain(paper if n == 1 else line, n)
-            out.append((label, S.StringSystem.of(S.craig_bampton(chain, m))))
+            continue
+        axial = None
+        if "axial" in label:
+            mass, stiffness, elements, modes = AXIAL
+            axial_line = S.Line("axial", (S.Piece(1.0, stiffness, mass),), 1.0, S.Top.free(),
+                                line.damping, 1.0)
+            axial = S.craig_bampton(S.chain(axial_line, elements), modes)
+        chain = S.chain(paper if n == 1 else line, n)
+        out.append((label, S.StringSystem.of(S.craig_bampton(chain, m), axial=axial)))
     return out
 
 
