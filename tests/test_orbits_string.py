@@ -138,9 +138,8 @@ def test_the_exit_angle_zeroes_the_kernels_holding_torque(damped):
 
     def margin(phi):
         y = np.concatenate([[0.0, -STRING_CASE.v0, phi, -STRING_CASE.omega0], np.zeros(4),
-                            trace.string[:m], pad, trace.string[m:], pad,
-                            np.zeros(2 + L.NSTATE_AXIAL)])
-        return string_system.stick_margin(p, tuple(y), excess)
+                            trace.string[:m], pad, trace.string[m:], pad, np.zeros(2)])
+        return string_system.stick_margin(p, tuple(y), excess, excess)
 
     state0, _ = trace.history(STRING_CASE, section.exit_angle(trace))
     reaction, _ = trace.history(STRING_CASE)            # the lumped string's exit angle
@@ -223,7 +222,8 @@ def test_the_orbit_of_a_string_turned_by_a_top_drive():
     y[8:8 + m], y[14:14 + m] = trace.string[:m], trace.string[m:]
     y[driven_string.TOP + 1:driven_string.TOP + 3] = trace.top
     excess = trace.depth_of_cut() - (STRING_CASE.W0 - STRING_CASE.lam)
-    assert abs(driven_string.stick_margin(p, np.zeros((2, 2)), 0.0, tuple(y), excess)) < 1e-12
+    assert abs(driven_string.stick_margin(p, np.zeros((2, 2)), 0.0, tuple(y), excess,
+                                          excess)) < 1e-12
 
 
 def test_the_string_branch_has_a_fold_that_bounds_the_attractor(damped):

@@ -47,7 +47,7 @@ def _energy_residual(run, system):
 def test_a_massless_line_is_the_papers_bit_to_the_last_bit():
     massless = S.craig_bampton(S.chain(_axial_line(S.StringDamping(), mass=0.0), 1), 0)
     system = S.StringSystem.of(PAPER, axial=massless)
-    assert system.axial.kernel_values() == S.axial.LUMPED_VALUES
+    assert system.axial.kernel_values() == (1.0, 0.0, 1.0, 0.0, 0.0) + (0.0,) * 24
     with_line = drillsim.simulate(FIG11, 100.0, dt=DT, string=system)
     without = drillsim.simulate(FIG11, 100.0, dt=DT, string=PAPER)
     for name in ("u", "du", "phi", "dphi", "wob", "torque"):
@@ -212,12 +212,13 @@ def test_the_lines_energy_balance_under_a_top_drive():
 
 def test_the_kernels_linear_line_is_the_reductions():
     system = _system(12, 4)
-    p = L.parameter_vector(FIG11, drillsim.Model.STRING, string=system.kernel_values())
-    start = L.AXIAL_STRING
+    p = L.parameter_vector(FIG11, drillsim.Model.STRING, string=system.kernel_values(),
+                           axial=system.axial.kernel_values())
+    start = L.AXIAL_STRING + L.AXIAL_INTEGRALS
     rows = ([0] + [start + j for j in range(4)] + [1]
             + [start + L.AXIAL_MODES + j for j in range(4)])
     M, K, D = system.axial.matrices()
     expected = np.block([[np.zeros((5, 5)), np.eye(5)],
                          [-np.linalg.solve(M, K), -np.linalg.solve(M, D)]])
-    np.testing.assert_allclose(kernel_matrix(p, rows, L.NSTATE_STRING), expected,
-                               rtol=1e-12, atol=1e-12)
+    size = L.state_length(drillsim.Model.STRING, axial=True)
+    np.testing.assert_allclose(kernel_matrix(p, rows, size), expected, rtol=1e-12, atol=1e-12)

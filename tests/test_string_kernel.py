@@ -39,9 +39,10 @@ def test_the_kernel_and_the_string_package_agree_on_the_slots():
     assert S.MAX_MODES == L.STRING_MODES
     assert len(system.kernel_values()) == len(L.STRING_SLOTS)
     assert len(L.StringParameters._fields) == L.NP_STRING
-    assert L.state_length(Model.STRING) == L.NSTATE_STRING == (8 + 2 * L.STRING_MODES + 2
-                                                               + L.NSTATE_AXIAL)
-    assert L.NSTATE_AXIAL == 2 * L.STRING_MODES + 3     # the axial line's block
+    assert L.state_length(Model.STRING) == L.NSTATE_STRING == 8 + 2 * L.STRING_MODES + 2
+    # with its axial line, the line's block: three integrals and its modes
+    assert L.state_length(Model.STRING, axial=True) == L.NSTATE_STRING + L.NSTATE_AXIAL
+    assert L.NSTATE_AXIAL == L.AXIAL_INTEGRALS + 2 * L.AXIAL_MODES
     p = L.parameter_vector(FIG11, Model.STRING, string=system.kernel_values())
     assert type(p) is L.StringParameters
     assert p[L.P_S_W2 + 2] == system.squared_frequencies[2] and p[L.P_S_W2 + 3] == 0.0
@@ -134,13 +135,14 @@ def test_a_stick_is_integrated_with_the_string_moving_and_ends_on_the_holding_to
     assert end.status == "stopped" and end.t_final > first
     integrator = end._integrator
     y = tuple(integrator.fs[L.F_U:L.F_U + L.NSTATE_STRING])
-    margin = string_system.stick_margin(integrator.p, y, integrator.fs[L.F_ND])
+    held = integrator.fs[L.F_ND]          # no axial line: the held bit's is n Delta
+    margin = string_system.stick_margin(integrator.p, y, held, held)
     assert abs(margin) < 1e-10
     inside = end.mode == int(Mode.TORSIONAL_STICK)
     ys = [tuple(v) for v in np.vstack([end.u, end.du, end.phi, end.dphi, np.zeros((4, len(end.t))),
                                        end.modal, end.modal_rates,
-                                       np.zeros((2 + L.NSTATE_AXIAL, len(end.t)))]).T[inside]]
-    margins = [string_system.stick_margin(integrator.p, y, integrator.fs[L.F_ND]) for y in ys]
+                                       np.zeros((2, len(end.t)))]).T[inside]]
+    margins = [string_system.stick_margin(integrator.p, y, held, held) for y in ys]
     assert len(margins) > 10 and min(margins) > 0.0
 
 

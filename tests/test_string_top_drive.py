@@ -190,7 +190,7 @@ def test_a_stick_is_integrated_with_the_top_and_the_string_moving():
     integrator = end._integrator
     y = tuple(integrator.fs[L.F_U:L.F_U + L.NSTATE_DRIVEN_STRING])
     margin = driven_string.stick_margin(integrator.p, integrator.tab, integrator.t, y,
-                                        integrator.fs[L.F_ND])
+                                        integrator.fs[L.F_ND], integrator.fs[L.F_ND])
     assert end.status == "stopped" and abs(margin) < 1e-10
 
 

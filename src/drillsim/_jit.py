@@ -134,7 +134,9 @@ def per_system(func):
     kernel.  numba drops the dead branches before it types the copy, so a kernel never
     compiles, nor runs, the other kernels' code, and each kernel has its own state length.
     For numba the copy is the implementation (an ``overload``) of a call of ``func`` with
-    that type of ``p``.
+    that type of ``p``.  The name ``AXIAL_LINE`` is settled the same way, to the class's
+    ``AXIAL_LINE`` (False if it has none): whether the kernel integrates a string's axial
+    line, whose parameters only its classes have.
 
     Called from an ordinary compiled function, the copy is a compiled call (which LLVM
     inlines where it pays).  Called from another :func:`per_system` function, it is
@@ -156,18 +158,19 @@ def per_system(func):
     copies, inlined = {}, {}
 
     def specialised(cls):
-        key = (cls.SYSTEMS, cls.MODEL_SLOT)
+        key = (cls.SYSTEMS, cls.MODEL_SLOT, _axial_line(cls))
         if key not in copies:
             scope = dict(func.__globals__)
             for name in _globals_read(func):
                 inner = getattr(scope.get(name), "inlined_copy", None)
                 if inner is not None:
                     scope[name] = inner(cls)
-            copies[key] = _settled_copy(func, scope, cls.SYSTEMS, cls.MODEL_SLOT)
+            copies[key] = _settled_copy(func, scope, cls.SYSTEMS, cls.MODEL_SLOT,
+                                        _axial_line(cls))
         return copies[key]
 
     def inlined_copy(cls):
-        key = (cls.SYSTEMS, cls.MODEL_SLOT)
+        key = (cls.SYSTEMS, cls.MODEL_SLOT, _axial_line(cls))
         if key not in inlined:
             inlined[key] = (_numba.njit(inline="always", **_OVERLOAD_OPTIONS)(specialised(cls))
                             if NUMBA_ENABLED else specialised(cls))
@@ -189,11 +192,18 @@ def per_system(func):
     return dispatch
 
 
-class _SettleModel(ast.NodeTransformer):
-    """``MODEL == CODE`` settled for a kernel of ``systems`` (see :func:`per_system`)."""
+def _axial_line(cls):
+    """Whether the kernel of ``cls`` integrates a string's axial line (``AXIAL_LINE``)."""
+    return bool(getattr(cls, "AXIAL_LINE", False))
 
-    def __init__(self, scope, systems, slot):
+
+class _SettleModel(ast.NodeTransformer):
+    """``MODEL == CODE`` settled for a kernel of ``systems``, and ``AXIAL_LINE`` for one
+    with or without a string's axial line (see :func:`per_system`)."""
+
+    def __init__(self, scope, systems, slot, axial_line):
         self.scope, self.systems, self.slot = scope, systems, slot
+        self.axial_line = axial_line
 
     def visit_Compare(self, node):
         if (isinstance(node.left, ast.Name) and node.left.id == "MODEL"
@@ -207,6 +217,8 @@ class _SettleModel(ast.NodeTransformer):
         return self.generic_visit(node)
 
     def visit_Name(self, node):
+        if node.id == "AXIAL_LINE":
+            return ast.copy_location(ast.Constant(self.axial_line), node)
         if node.id != "MODEL":
             return node
         return ast.copy_location(ast.Subscript(value=ast.Name("p", ast.Load()),
@@ -214,13 +226,14 @@ class _SettleModel(ast.NodeTransformer):
                                  node)
 
 
-def _settled_copy(func, scope, systems, slot):
-    """``func`` compiled again from its source with ``MODEL`` settled for ``systems``."""
+def _settled_copy(func, scope, systems, slot, axial_line):
+    """``func`` compiled again from its source with ``MODEL`` settled for ``systems`` and
+    ``AXIAL_LINE`` for ``axial_line``."""
     lines, first = inspect.getsourcelines(func)
     tree = ast.parse(textwrap.dedent("".join(lines)))
     ast.increment_lineno(tree, first - 1)
     tree.body[0].decorator_list = []
-    tree = ast.fix_missing_locations(_SettleModel(scope, systems, slot).visit(tree))
+    tree = ast.fix_missing_locations(_SettleModel(scope, systems, slot, axial_line).visit(tree))
     exec(compile(tree, inspect.getsourcefile(func), "exec"), scope)
     copy = scope[func.__name__]
     copy.__qualname__ = func.__qualname__
@@ -232,22 +245,27 @@ def _globals_read(func):
     return {ins.argval for ins in dis.get_instructions(func) if ins.opname == "LOAD_GLOBAL"}
 
 
-def unrolled(element, length):
+def unrolled(element, length, summed=False):
     """Compile the decorated elementwise tuple operation written out for each length.
 
     ``element`` is the expression of item ``i`` of the result (``{i}`` where the index
     goes, e.g. ``"y[{i}] + c * k[{i}]"``) in the decorated function's arguments, and
     ``length(*types)`` gives the result's length from numba's types of the arguments.
-    numba has no tuple comprehension; the decorated function is the Python version.
+    With ``summed`` the result is the items' sum ``0.0 + item_0 + item_1 + ...``, added
+    in that order (a sum over a tuple of any length, none included, which a loop that
+    indexes an empty tuple cannot be typed for).  numba has no tuple comprehension; the
+    decorated function is the Python version.
     """
     def decorate(func):
         if NUMBA_ENABLED:
             names = ", ".join(inspect.signature(func).parameters)
 
             def typer(*args):
-                items = "".join(element.format(i=i) + ", " for i in range(length(*args)))
+                items = [element.format(i=i) for i in range(length(*args))]
+                body = (" + ".join(["0.0"] + items) if summed
+                        else "(" + "".join(item + ", " for item in items) + ")")
                 scope = {}
-                exec(f"def written_out({names}):\n    return ({items})\n", scope)
+                exec(f"def written_out({names}):\n    return {body}\n", scope)
                 return scope["written_out"]
 
             typer.__signature__ = inspect.signature(func)

@@ -148,7 +148,8 @@ def _string_blocks(string, model):
     axial = _axial_of(string)
     if axial is not None:
         start = L.AXIAL_DRIVEN_STRING if model == Model.DRIVEN_STRING else L.AXIAL_STRING
-        blocks.append((start, L.AXIAL_MODES, 2 * string.modes + np.arange(axial.modes)))
+        blocks.append((start + L.AXIAL_INTEGRALS, L.AXIAL_MODES,
+                       2 * string.modes + np.arange(axial.modes)))
     return blocks
 
 
@@ -238,8 +239,11 @@ class Integrator:
             raise ValueError("string: the reduced string's values are given for, and only for, "
                              "Model.STRING and Model.DRIVEN_STRING")
         self.string = string
+        line = _axial_of(string)
+        axial = line is not None
         self.p = L.parameter_vector(params, model, x0, dx, cutoff, top_drive,
-                                    None if string is None else string.kernel_values())
+                                    None if string is None else string.kernel_values(),
+                                    None if line is None else line.kernel_values())
         if model == Model.REDUCED:
             self.H, self.hidx = _empty_history()
         else:
@@ -247,7 +251,7 @@ class Integrator:
             self.H, self.hidx = hb.new_buffer(anchors,
                                               capacity=anchors.shape[0] + 2 * B.RESERVE_ANCHORS)
             self.hidx[hb.CURSOR] = self.hidx[hb.COUNT] - 2
-        fs = np.zeros(L.F_U + L.state_length(model))    # the state last, of its own length
+        fs = np.zeros(L.F_U + L.state_length(model, axial))  # the state last, its own length
         fs[L.F_U:L.F_U + 4] = state
         top = L.top_states(model)
         if top is not None:
@@ -442,7 +446,8 @@ class Integrator:
         rows = INITIAL_RECORD_ROWS if record_every > 0 else 0
         if math.isfinite(t_end) and record_every > 0:
             rows = min(int((t_end - t_start) / (self.dt * record_every)) + 1, MAX_PRESIZED_ROWS)
-        rec = np.empty((L.record_rows(self.model), rows + 4 * B.RESERVE_SAMPLES))
+        rec = np.empty((L.record_rows(self.model, _axial_of(self.string) is not None),
+                        rows + 4 * B.RESERVE_SAMPLES))
         events = min(4 * B.RESERVE_EVENTS, int(iss[L.I_EV_MAX]))
         ev_t = np.empty(events)
         ev_k = np.empty(events, dtype=np.int64)

@@ -131,8 +131,8 @@ class SimulationResult:
         top = segment.samples.shape[0] == L.NR_TOP_DRIVE
         for row, name in enumerate(TOP_DRIVE_COLUMNS, start=L.R_TOP_SPEED):
             setattr(self, name, segment.samples[row] if top else None)
-        if segment.samples.shape[0] == L.record_rows(self.model) and self.model in (
-                Model.STRING, Model.DRIVEN_STRING):
+        if self.model in (Model.STRING, Model.DRIVEN_STRING) and segment.samples.shape[0] in (
+                L.record_rows(self.model), L.record_rows(self.model, axial=True)):
             self._string_rows(segment.samples)
         self._integrator = integrator
         self._dphi_range = None if integrator is None else integrator.dphi_range
@@ -149,9 +149,9 @@ class SimulationResult:
         """The string's recorded rows (``docs/string.md``): the surface torque, the modes'
         coordinates and rates (``modal``, ``modal_rates``, one row per mode, the unused
         ones zero), the contact's work on the string and its dissipation; the axial line's
-        likewise (``axial_modal``, ``axial_modal_rates``, ``axial_work``,
-        ``axial_dissipation``) and the work of the impulses that stop the bit
-        (``axial_impulses``), all zero without an axial line."""
+        likewise (``axial_work``, ``axial_dissipation``, ``axial_modal`` and
+        ``axial_modal_rates``, ``AXIAL_MODES`` rows each) and the work of the impulses that
+        stop the bit (``axial_impulses``), all None without an axial line."""
         modes = L.STRING_MODES
         if self.model == Model.DRIVEN_STRING:     # its top drive's rows, as the lumped one's
             for row, name in enumerate(TOP_DRIVE_COLUMNS, start=L.R_TOP_SPEED):
@@ -162,13 +162,16 @@ class SimulationResult:
         self.modal_rates = samples[L.R_MODAL + modes:L.R_MODAL + 2 * modes]
         self.string_work = samples[L.R_STRING_WORK]
         self.string_dissipation = samples[L.R_STRING_DISSIPATION]
-        # the axial line's block (zero without one: the paper's bit)
-        axial = L.AXIAL_MODES
-        self.axial_modal = samples[L.R_AXIAL_MODAL:L.R_AXIAL_MODAL + axial]
-        self.axial_modal_rates = samples[L.R_AXIAL_MODAL + axial:L.R_AXIAL_MODAL + 2 * axial]
-        self.axial_work = samples[L.R_AXIAL_WORK]
-        self.axial_dissipation = samples[L.R_AXIAL_DISSIPATION]
-        self.axial_impulses = samples[L.R_AXIAL_IMPULSES]
+        # the axial line's block (None without one)
+        axial = samples.shape[0] > L.NR_STRING
+        m = L.AXIAL_MODES
+        self.axial_modal = samples[L.R_AXIAL_MODAL:L.R_AXIAL_MODAL + m] if axial else None
+        self.axial_modal_rates = (samples[L.R_AXIAL_MODAL + m:L.R_AXIAL_MODAL + 2 * m]
+                                  if axial else None)
+        for row, name in ((L.R_AXIAL_WORK, "axial_work"),
+                          (L.R_AXIAL_DISSIPATION, "axial_dissipation"),
+                          (L.R_AXIAL_IMPULSES, "axial_impulses")):
+            setattr(self, name, samples[row] if axial else None)
 
     # -- what it is (drillsim.protocol.Run, read by export and plotting) -----------------
     @property

@@ -128,22 +128,13 @@ P_S_MASS, P_S_STIFFNESS, P_S_SCHUR, P_S_MUD, P_S_INTERNAL = range(NP, NP + 5)
 P_S_COUPLING = NP + 5
 P_S_W2 = P_S_COUPLING + STRING_MODES
 P_S_TOP = P_S_W2 + STRING_MODES
-# the axial line's slots, after the torsional string's: its bit's reduced mass and
-# stiffness, its Schur complement's inverse, its mud and steel, then its modes' couplings
-# and squared frequencies from P_A_COUPLING and P_A_W2 on, one per mode
-P_A_MASS, P_A_STIFFNESS, P_A_SCHUR, P_A_MUD, P_A_INTERNAL = range(
-    P_S_TOP + 1 + STRING_MODES, P_S_TOP + 6 + STRING_MODES)
-P_A_COUPLING = P_A_INTERNAL + 1
-P_A_W2 = P_A_COUPLING + AXIAL_MODES
 #: The length of the string's parameter tuple
-NP_STRING = P_A_W2 + AXIAL_MODES
+NP_STRING = P_S_TOP + 1 + STRING_MODES
 #: The string's slots (:mod:`drillsim.kernel.systems.string`), in order the bit's reduced
 #: inertia ``a`` and stiffness ``k_b`` (over ``I`` and ``C``), ``1 / (a - c.c)``, the mud's decay
 #: rate and the steel's retardation time (in the paper's time), the modes' inertial
 #: couplings to the bit ``c_j``, their squared frequencies ``w_j^2``, and the surface
-#: torque's coefficients on the bit's angle and on each mode (``docs/string.md``); then the
-#: axial line's (:mod:`drillsim.kernel.systems.axial_line`), the same five and two rows
-#: over the paper's ``M`` and time (no surface force: the top's hook load is ``W0``)
+#: torque's coefficients on the bit's angle and on each mode (``docs/string.md``)
 STRING_SLOTS = tuple(range(NP, NP_STRING))
 # the driven string's slots, after the string's (in its class's tuple only); the top's
 # couplings to the modes from P_D_COUPLING on, one per mode
@@ -161,6 +152,23 @@ NP_DRIVEN_STRING = P_D_HELD_INV + 1
 #: (``docs/string.md``, "A top drive on the string"); the top drive's own values are in
 #: :data:`TOP_DRIVE_SLOTS`, the string's in :data:`STRING_SLOTS`
 DRIVEN_STRING_SLOTS = tuple(range(NP_STRING, NP_DRIVEN_STRING))
+# the axial line's slots, after the driven string's (in the classes of the strings with
+# their axial line only, AXIAL_CLASSES): its bit's reduced mass and stiffness, its Schur
+# complement's inverse, its mud and steel, then its modes' couplings and squared
+# frequencies from P_A_COUPLING and P_A_W2 on, one per mode
+P_A_MASS, P_A_STIFFNESS, P_A_SCHUR, P_A_MUD, P_A_INTERNAL = range(NP_DRIVEN_STRING,
+                                                                  NP_DRIVEN_STRING + 5)
+P_A_COUPLING = P_A_INTERNAL + 1
+P_A_W2 = P_A_COUPLING + AXIAL_MODES
+#: The length of the parameter tuple of a string with its axial line
+NP_AXIAL = P_A_W2 + AXIAL_MODES
+#: The axial line's slots (:mod:`drillsim.kernel.systems.axial_line`): in order the bit's
+#: reduced mass ``a`` and stiffness ``k_b`` (over ``M`` and ``M / time^2``),
+#: ``1 / (a - c.c)``, the mud's decay rate and the steel's retardation time, the modes'
+#: couplings to the bit and their squared frequencies (``docs/string.md``, "The axial
+#: string"; a stiff-top string's class has the driven string's slots too, unused, so that
+#: these are at the same place in both)
+AXIAL_SLOTS = tuple(range(NP_DRIVEN_STRING, NP_AXIAL))
 
 # -- float scalars fs ----------------------------------------------------------------------
 F_T, F_GRID0, F_DT, F_TEND, F_THETA_STOP, F_TEXIT, F_ND, F_TBOUNCE, F_T_AXIAL_STICK, \
@@ -190,20 +198,22 @@ NSTATE_TOP_DRIVE = 12
 #: modes' coordinates and rates, ``STRING_MODES`` each from ``F_X0`` on, the contact's
 #: work on the string and the string's dissipation)
 NSTATE_TORSIONAL = NSTATE + 2 * STRING_MODES + 2
-#: The length of the axial line's block (:mod:`drillsim.kernel.systems.axial_line`): its
-#: modes' coordinates and rates, ``AXIAL_MODES`` each, the contact's work on it, its
-#: dissipation and the work of the impulses that stop the bit
-NSTATE_AXIAL = 2 * AXIAL_MODES + 3
-#: The length of the string's state: the torsional string's, then the axial line's block
-NSTATE_STRING = NSTATE_TORSIONAL + NSTATE_AXIAL
+#: The axial line's block (:mod:`drillsim.kernel.systems.axial_line`), in the state of a
+#: string with its axial line, after the rest: three integrals (the contact's work on the
+#: line, its dissipation, the work of the impulses that stop the bit), then the line's
+#: modes' coordinates and rates, ``AXIAL_MODES`` each; a string without the line has none
+AXIAL_INTEGRALS = 3
+NSTATE_AXIAL = AXIAL_INTEGRALS + 2 * AXIAL_MODES
+#: The length of the string's state (without an axial line)
+NSTATE_STRING = NSTATE_TORSIONAL
 #: The length of the driven string's state (the torsional string's, then the top drive's
 #: four, its angle and speed, the controller's integral and the motor's work, as
 #: :data:`NSTATE_TOP_DRIVE`'s, from :data:`F_TOP_DRIVEN` on, and the motor's work on the
-#: string about nominal drilling, ``int (T_m - T0) chi'``; then the axial line's block)
-NSTATE_DRIVEN_STRING = NSTATE_TORSIONAL + 5 + NSTATE_AXIAL
+#: string about nominal drilling, ``int (T_m - T0) chi'``), without an axial line
+NSTATE_DRIVEN_STRING = NSTATE_TORSIONAL + 5
 #: Where the driven string's top-drive states start in ``fs``
 F_TOP_DRIVEN = F_U + NSTATE_TORSIONAL
-#: Where the axial line's block starts in the state of the string and of the driven string
+#: Where the axial block starts in the state of the string and of the driven string
 AXIAL_STRING, AXIAL_DRIVEN_STRING = NSTATE_TORSIONAL, NSTATE_TORSIONAL + 5
 # -- the kernels' classes of p ------------------------------------------------------------
 #: The names of the parameter tuple's items, in order (the fields of its classes)
@@ -233,9 +243,7 @@ StringParameters = _kernel_parameters(
     "StringParameters", (STRING,), NSTATE_STRING,
     P_FIELDS + ("mass", "stiffness", "schur", "mud", "internal")
     + tuple(f"{name}{j}" for name in ("coupling", "w2") for j in range(STRING_MODES))
-    + tuple(f"top{j}" for j in range(STRING_MODES + 1))
-    + ("axial_mass", "axial_stiffness", "axial_schur", "axial_mud", "axial_internal")
-    + tuple(f"axial_{name}{j}" for name in ("coupling", "w2") for j in range(AXIAL_MODES)))
+    + tuple(f"top{j}" for j in range(STRING_MODES + 1)))
 #: The driven string's kernel, the string's tuple and its own slots
 #: (:data:`DRIVEN_STRING_SLOTS`), with the top drive's state
 DrivenStringParameters = _kernel_parameters(
@@ -243,11 +251,27 @@ DrivenStringParameters = _kernel_parameters(
     StringParameters._fields + ("top_mass", "top_bit")
     + tuple(f"top_coupling{j}" for j in range(STRING_MODES))
     + ("inv_top", "inv_cross", "inv_bit", "held_cross", "held_inv"))
+#: The two strings' kernels with their axial line: the tuples longer by its slots
+#: (:data:`AXIAL_SLOTS`), the state by its block (:data:`NSTATE_AXIAL`).  Kernels of their
+#: own (``AXIAL_LINE``, settled by ``drillsim._jit.per_system``), so that a string without
+#: the line pays nothing for it (a longer tuple alone costs 14 % on a run)
+_AXIAL_FIELDS = (DrivenStringParameters._fields
+                 + ("axial_mass", "axial_stiffness", "axial_schur", "axial_mud", "axial_internal")
+                 + tuple(f"axial_{name}{j}" for name in ("coupling", "w2")
+                         for j in range(AXIAL_MODES)))
+AxialStringParameters = _kernel_parameters(
+    "AxialStringParameters", (STRING,), NSTATE_STRING + NSTATE_AXIAL, _AXIAL_FIELDS)
+AxialDrivenStringParameters = _kernel_parameters(
+    "AxialDrivenStringParameters", (DRIVEN_STRING,), NSTATE_DRIVEN_STRING + NSTATE_AXIAL,
+    _AXIAL_FIELDS)
+AxialStringParameters.AXIAL_LINE = AxialDrivenStringParameters.AXIAL_LINE = True
 #: The parameter tuple's class of each system (indexed by its code), which sets the
 #: kernel it is compiled into and its state's length.  A new system joins a kernel of its
 #: state's length or has its own class (``docs/architecture.md``)
 PARAMETER_CLASSES = (PaperParameters, PaperParameters, PaperParameters, PaperParameters,
                      TopDriveParameters, StringParameters, DrivenStringParameters)
+#: The class of each string system with its axial line (:data:`PARAMETER_CLASSES`'s without)
+AXIAL_CLASSES = {STRING: AxialStringParameters, DRIVEN_STRING: AxialDrivenStringParameters}
 
 # -- integer scalars iss ------------------------------------------------------------------
 I_MODE, I_STATUS, I_K, I_RECORD_EVERY, I_STOP_MASK, I_NREC, I_NEV, I_EV_MAX, I_BUDGET, \
@@ -271,20 +295,17 @@ NR_TOP_DRIVE = 15
 R_MODAL = NR_TOP_DRIVE
 R_STRING_WORK = R_MODAL + 2 * STRING_MODES
 R_STRING_DISSIPATION = R_STRING_WORK + 1
-# the axial line's rows: its modes' coordinates and rates, its three integrals
-R_AXIAL_MODAL = R_STRING_DISSIPATION + 1
-R_AXIAL_WORK = R_AXIAL_MODAL + 2 * AXIAL_MODES
-R_AXIAL_DISSIPATION, R_AXIAL_IMPULSES = R_AXIAL_WORK + 1, R_AXIAL_WORK + 2
-#: The rows a string's record has (the top drive's, with the surface torque and the
-#: controller's NaN; the modes' coordinates and rates from ``R_MODAL`` on, ``STRING_MODES``
-#: each; the contact's work on the string and the string's dissipation; the axial line's
-#: block from ``R_AXIAL_MODAL`` on, as its state).  A driven string's record has these
-#: rows, its top drive's filled in, and one more (:data:`R_TOP_WORK`)
-NR_STRING = R_AXIAL_IMPULSES + 1
-#: The driven string's one row more (the motor's work on the string about nominal
-#: drilling, its energy balance's term, ``docs/string.md``)
-R_TOP_WORK = NR_STRING
-NR_DRIVEN_STRING = R_TOP_WORK + 1
+#: The motor's work on the string about nominal drilling (a driven string's energy
+#: balance's term, ``docs/string.md``; NaN under the stiff top)
+R_TOP_WORK = R_STRING_DISSIPATION + 1
+#: The rows a string's record has (the top drive's, with the surface torque and, for a
+#: driven string, its controller's; the modes' coordinates and rates from ``R_MODAL`` on,
+#: ``STRING_MODES`` each; the contact's work on the string and the string's dissipation;
+#: the motor's work), without an axial line; with one, its block's :data:`NSTATE_AXIAL`
+#: more (:func:`record_rows`), as its state
+NR_STRING = R_TOP_WORK + 1
+R_AXIAL_WORK, R_AXIAL_DISSIPATION, R_AXIAL_IMPULSES = range(NR_STRING, NR_STRING + 3)
+R_AXIAL_MODAL = NR_STRING + AXIAL_INTEGRALS
 
 #: more switches than this within one grid step is reported as chattering
 MAX_SWITCHES_PER_STEP = 64
@@ -293,19 +314,28 @@ MAX_SWITCHES_PER_STEP = 64
 MAX_GRADED_PER_STEP = 512
 
 
-def state_length(model):
-    """The length of the state of ``model`` (:data:`NSTATE` or :data:`NSTATE_TOP_DRIVE`)."""
-    return PARAMETER_CLASSES[MODEL_CODES[Model(model)]].NSTATE
+def parameter_class(model, axial=False):
+    """The parameter tuple's class of ``model`` (:data:`PARAMETER_CLASSES`; a string's with
+    its axial line, ``axial``, :data:`AXIAL_CLASSES`)."""
+    code = MODEL_CODES[Model(model)]
+    if axial:
+        if code not in AXIAL_CLASSES:
+            raise ValueError(f"axial: {Model(model).value} has no axial line")
+        return AXIAL_CLASSES[code]
+    return PARAMETER_CLASSES[code]
 
 
-def record_rows(model):
-    """The rows a record of ``model`` has (:data:`NR`, :data:`NR_TOP_DRIVE` or
-    :data:`NR_STRING`)."""
+def state_length(model, axial=False):
+    """The length of the state of ``model`` (``NSTATE`` of :func:`parameter_class`)."""
+    return parameter_class(model, axial).NSTATE
+
+
+def record_rows(model, axial=False):
+    """The rows a record of ``model`` has (:data:`NR`, :data:`NR_TOP_DRIVE` or, for the
+    strings, :data:`NR_STRING` and with an axial line :data:`NSTATE_AXIAL` more)."""
     model = Model(model)
-    if model is Model.DRIVEN_STRING:
-        return NR_DRIVEN_STRING
-    if model is Model.STRING:
-        return NR_STRING
+    if model in (Model.STRING, Model.DRIVEN_STRING):
+        return NR_STRING + (NSTATE_AXIAL if axial else 0)
     return NR_TOP_DRIVE if model is Model.TOP_DRIVE else NR
 
 
@@ -320,7 +350,7 @@ def top_states(model):
 
 
 def parameter_vector(params, model=Model.FULL, table_x0=0.0, table_dx=1.0, cutoff=np.inf,
-                     top_drive=None, string=None):
+                     top_drive=None, string=None, axial=None):
     """The kernel's parameters for a :class:`~drillsim.params.Params`, as a tuple of the
     system's class (:data:`PARAMETER_CLASSES`).
 
@@ -329,11 +359,14 @@ def parameter_vector(params, model=Model.FULL, table_x0=0.0, table_dx=1.0, cutof
     ``string`` the string's values in the order of :data:`STRING_SLOTS`
     (:meth:`drillsim.string.StringSystem.kernel_values`), followed for the driven string
     by its own in the order of :data:`DRIVEN_STRING_SLOTS`
-    (:meth:`drillsim.string.DrivenString.kernel_values`), or None.  A tuple of floats is
+    (:meth:`drillsim.string.DrivenString.kernel_values`), or None; ``axial`` the axial
+    line's values in the order of :data:`AXIAL_SLOTS`
+    (:meth:`drillsim.string.AxialString.kernel_values`), which choose the string's kernel
+    with its axial line (:func:`parameter_class`), or None.  A tuple of floats is
     passed to compiled functions by value; an array would cost a reference-count update
     at every call of the hot loop.
     """
-    cls = PARAMETER_CLASSES[MODEL_CODES[Model(model)]]
+    cls = parameter_class(model, axial is not None)
     p = np.zeros(len(cls._fields))
     p[P_N] = params.n
     p[P_PSI] = params.psi
@@ -355,6 +388,8 @@ def parameter_vector(params, model=Model.FULL, table_x0=0.0, table_dx=1.0, cutof
     for slot, value in zip(TOP_DRIVE_SLOTS, top_drive or ()):
         p[slot] = value
     for slot, value in zip(STRING_SLOTS + DRIVEN_STRING_SLOTS, string or ()):
+        p[slot] = value
+    for slot, value in zip(AXIAL_SLOTS, axial or ()):
         p[slot] = value
     return cls(*(float(v) for v in p))
 

@@ -8,7 +8,7 @@ the length it is called with (``drillsim._jit.unrolled``).
 
 from .._jit import njit_inline, unrolled
 
-__all__ = ["moved", "stepped", "window", "read_state", "write_state"]
+__all__ = ["moved", "stepped", "tail", "read_state", "write_state"]
 
 
 @unrolled("y[{i}] + c * k[{i}]", length=lambda y, c, k: len(y))
@@ -23,13 +23,13 @@ def stepped(y, h, acc):
     return tuple([a + h * b / 6.0 for a, b in zip(y, acc)])
 
 
-def window(start, length):
-    """A compiled ``y[start:start + length]`` of a state tuple, ``start`` and ``length``
-    fixed (numba slices a tuple by literal bounds only)."""
+def tail(start):
+    """A compiled ``y[start:]`` of a state tuple of any length, ``start`` fixed (numba
+    slices a tuple by literal bounds only)."""
     def part(y):
-        return tuple(y[start:start + length])
-    part.__name__ = part.__qualname__ = f"window_{start}_{length}"
-    return unrolled(f"y[{start} + {{i}}]", length=lambda y: length)(part)
+        return tuple(y[start:])
+    part.__name__ = part.__qualname__ = f"tail_{start}"
+    return unrolled(f"y[{start} + {{i}}]", length=lambda y: len(y) - start)(part)
 
 
 @unrolled("fs[start + {i}]", length=lambda fs, start, p: p.instance_class.NSTATE)

@@ -70,7 +70,7 @@ def exit_angle(params: Params, string: StringSystem, top_drive: TopDrive | None,
 
     def held(phi, nD):
         y[2] = phi
-        return driven_string.stick_margin(p, table, 0.0, tuple(y), nD)
+        return driven_string.stick_margin(p, table, 0.0, tuple(y), nD, nD)   # no axial line
 
     def angle(nD):
         a, b = 0.0, 1.0

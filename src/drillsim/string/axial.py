@@ -26,13 +26,7 @@ from .. import _validation as V
 from .reduction import Reduction
 from .scaled import MAX_AXIAL_MODES, RK4_RADIUS, scaled
 
-__all__ = ["AxialString", "LUMPED_VALUES"]
-
-#: The kernel's axial slots without an axial line (``drillsim.kernel.layout.STRING_SLOTS``,
-#: the last ``5 + 2 MAX_AXIAL_MODES``): ``a = 1``, ``k_b = 0``, ``1 / (a - c.c) = 1``, no damping, no mode:
-#: the paper's (2.10) on the bit's own mass.
-LUMPED_VALUES = (1.0, 0.0, 1.0, 0.0, 0.0) + (0.0,) * (2 * MAX_AXIAL_MODES)
-
+__all__ = ["AxialString"]
 
 @dataclasses.dataclass(frozen=True, eq=False)
 class AxialString:
@@ -120,8 +114,8 @@ class AxialString:
         return RK4_RADIUS / fastest if fastest > 0.0 else np.inf
 
     def kernel_values(self) -> tuple:
-        """The values of the kernel's axial slots (the last of
-        ``drillsim.kernel.layout.STRING_SLOTS``): ``a``, ``k_b``, ``1 / (a - c.c)``, ``k``,
+        """The values of the kernel's axial slots (``drillsim.kernel.layout.AXIAL_SLOTS``):
+        ``a``, ``k_b``, ``1 / (a - c.c)``, ``k``,
         ``t_v``, the couplings and the squared frequencies padded with zeros to
         :data:`~drillsim.string.scaled.MAX_AXIAL_MODES` modes."""
         pad = np.zeros(MAX_AXIAL_MODES - self.modes)

@@ -100,7 +100,8 @@ def _chain(system: StringSystem) -> dict:
         axial = {"elements": int(line.elements), "mass": line.mass_kind,
                  "mass_ratio": float(line.line.inertia_ratio), "modes": int(axial.modes),
                  "top": "free" if line.line.top.is_free else "clamped",
-                 "frequencies": [float(w) for w in np.sqrt(axial.squared_frequencies)]}
+                 "frequencies": [float(w) for w in np.sqrt(axial.squared_frequencies)],
+                 "kernel_values": list(axial.kernel_values())}
     return {"elements": int(chain.elements), "mass": chain.mass_kind,
             "inertia_ratio": float(chain.line.inertia_ratio), "modes": int(system.modes),
             "mud": float(system.mud), "internal": float(system.internal), "axial": axial}

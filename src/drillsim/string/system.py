@@ -26,7 +26,7 @@ import numpy as np
 import scipy.linalg
 
 from .. import _validation as V
-from .axial import LUMPED_VALUES, AxialString
+from .axial import AxialString
 from .build import axial_line, torsional_line
 from .chain import chain
 from .reduction import Reduction, craig_bampton
@@ -182,16 +182,14 @@ class StringSystem:
         """The values of the kernel's string slots, in the order of
         ``drillsim.kernel.layout.STRING_SLOTS``: ``a``, ``k_b``, ``1 / (a - c.c)``, ``k``,
         ``t_v``, the couplings, the squared frequencies and the surface torque's
-        coefficients, each padded with zeros to :data:`MAX_MODES` modes; then the axial
-        line's (:meth:`AxialString.kernel_values`; without one, the paper's bit,
-        ``drillsim.string.axial.LUMPED_VALUES``)."""
+        coefficients, each padded with zeros to :data:`MAX_MODES` modes (the axial line's
+        are its own, :meth:`AxialString.kernel_values`)."""
         pad = np.zeros(MAX_MODES - self.modes)
         schur = 1.0 / (self.mass - float(self.coupling @ self.coupling))
         values = ([self.mass, self.stiffness, schur, self.mud, self.internal]
                   + list(np.concatenate([self.coupling, pad]))
                   + list(np.concatenate([self.squared_frequencies, pad]))
-                  + list(np.concatenate([self.top, pad]))
-                  + list(LUMPED_VALUES if self.axial is None else self.axial.kernel_values()))
+                  + list(np.concatenate([self.top, pad])))
         return tuple(float(v) for v in values)
 
     def exit_angle(self, reaction: float, omega0: float, state: np.ndarray) -> float:

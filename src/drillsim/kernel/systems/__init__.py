@@ -41,28 +41,24 @@ import numpy as np
 
 from ... import history as hb
 from ..._jit import njit, per_system
-from ..layout import (AXIAL_MODES, DELAY, DRIVEN_STRING, FULL, NSTATE_AXIAL, P_OMEGA0, P_T0,
-                      P_TLIM, P_V0, P_WC, REDUCED, ROTATION, SLIP_DOWN, STRING, TOP_DRIVE)
-from ..state import moved, window
-from . import delay, drilling, driven_string, full, reduced, rotation, string, top_drive
+from ..layout import (AXIAL_STICK, DELAY, DRIVEN_STRING, FULL, P_OMEGA0, P_T0, P_TLIM, P_V0, P_WC,
+                      REDUCED, ROTATION, SLIP_DOWN, STRING, TOP_DRIVE, TORSIONAL_STICK)
+from ..state import moved
+from . import axial_line, delay, drilling, driven_string, full, reduced, rotation, string, top_drive
 
 __all__ = ["stage", "state_finite", "delayed_term", "delayed_lookup", "delay_key", "switch_key",
            "history_key",
            "keeps_history", "turns", "exact_stick", "rhs", "sample", "physical_events", "stick_entry",
            "stick_motion", "initial_side", "watched", "torsional_reaction", "stick_exit_time",
-           "stick_exit_mode", "axial_start_mode", "held_excess", "axial_stop", "theta_of"]
+           "stick_exit_mode", "axial_start_mode", "held_excess", "stuck_excess", "axial_stop",
+           "axial_motion", "theta_of"]
 
 theta_of = drilling.theta_of
-# the axial line's moving states (its modes' coordinates and rates) and its integrals, in
-# each string's state
-string_line = window(string.AXIAL, 2 * AXIAL_MODES)
-string_integrals = window(string.AXIAL + 2 * AXIAL_MODES, NSTATE_AXIAL - 2 * AXIAL_MODES)
-driven_line = window(driven_string.AXIAL, 2 * AXIAL_MODES)
-driven_integrals = window(driven_string.AXIAL + 2 * AXIAL_MODES, NSTATE_AXIAL - 2 * AXIAL_MODES)
 
 #: The system's code in a ``drillsim._jit.per_system`` function, settled in each kernel's
-#: copy of it (here it is no system's)
+#: copy of it (here it is no system's); and whether the kernel has a string's axial line
 MODEL = None
+AXIAL_LINE = False
 
 
 @per_system
@@ -138,14 +134,15 @@ def stage(p, y, c, k):
         return kept + moved(y[8:11], c, k[8:11]) + y[11:]
     if MODEL == STRING:
         # the modes' coordinates and rates (string.ETA to string.WORK), then its integrals,
-        # then the axial line's modes (string.AXIAL on) and its integrals
+        # then the axial line's block (string.AXIAL on, if it has one)
         return (kept + moved(y[8:20], c, k[8:20]) + y[20:22]
-                + moved(string_line(y), c, string_line(k)) + string_integrals(y))
+                + axial_line.staged(string.line_of(y), c, string.line_of(k)))
     if MODEL == DRIVEN_STRING:
         # the string's, then the top's angle, speed and integral, then the motor's works,
-        # then the axial line's block (driven_string.AXIAL on)
+        # then the axial line's block (driven_string.AXIAL on, if it has one)
         return (kept + moved(y[8:20], c, k[8:20]) + y[20:22] + moved(y[22:25], c, k[22:25])
-                + y[25:27] + moved(driven_line(y), c, driven_line(k)) + driven_integrals(y))
+                + y[25:27] + axial_line.staged(driven_string.line_of(y), c,
+                                               driven_string.line_of(k)))
     return kept
 
 
@@ -169,10 +166,21 @@ def held_excess(p, y, nD):
     stick's friction and bounds (2.15) read (:mod:`drillsim.kernel.contact`): ``n Delta``
     under the paper's constant hook load, shifted by the string's axial load on the bit
     where an axial line is resolved (:func:`.axial_line.held`)."""
-    if MODEL == STRING:
-        return string.held(p, y, nD)
-    if MODEL == DRIVEN_STRING:
-        return driven_string.held(p, y, nD)
+    if AXIAL_LINE:
+        if MODEL == STRING:
+            return string.held(p, y, nD)
+        if MODEL == DRIVEN_STRING:
+            return driven_string.held(p, y, nD)
+    return nD
+
+
+@per_system
+def stuck_excess(mode, p, y, nD):
+    """:func:`held_excess` in the stick modes, where the contact balances a held bit;
+    ``n Delta`` in slip, where no contact law reads it (so that a slipping bit's vector
+    field, events and record do not compute the string's load)."""
+    if mode == AXIAL_STICK or mode == TORSIONAL_STICK:
+        return held_excess(p, y, nD)
     return nD
 
 
@@ -180,11 +188,27 @@ def held_excess(p, y, nD):
 def axial_stop(p, y):
     """The state with the bit stopped axially, ``X' = 0``: ``u' = -v0``, and on a string
     the impulse's share in its axial line (:func:`.axial_line.stop`)."""
-    if MODEL == STRING:
-        return string.stop(p, y)
-    if MODEL == DRIVEN_STRING:
-        return driven_string.stop(p, y)
+    if AXIAL_LINE:
+        if MODEL == STRING:
+            return string.stop(p, y)
+        if MODEL == DRIVEN_STRING:
+            return driven_string.stop(p, y)
     return (y[0], -p[P_V0]) + y[2:]
+
+
+@per_system
+def axial_motion(mode, axial, p, y):
+    """``(u'', b')``: the bit's axial acceleration and its axial line's block's derivatives,
+    given the axial part ``axial`` (:func:`.drilling.axial`, whose ``u''`` is the contact's
+    force on the bit's mass): that ``u''`` and no block for the paper's bit, the line's
+    :func:`.axial_line.rates` on a string with one (``AXIAL_LINE``)."""
+    if AXIAL_LINE:
+        stuck = mode == AXIAL_STICK or mode == TORSIONAL_STICK
+        if MODEL == STRING:
+            return axial_line.rates(p, string.line_of(y), y[0], y[1], axial[1], stuck)
+        if MODEL == DRIVEN_STRING:
+            return axial_line.rates(p, driven_string.line_of(y), y[0], y[1], axial[1], stuck)
+    return axial[1], ()
 
 
 @per_system
@@ -199,15 +223,15 @@ def rhs(mode, p, tab, t, y, nD):
     if MODEL == REDUCED:
         return reduced.rhs(mode, p, tab, t, y[2], y[3])
     # the drilling systems share the axial equation and the contact: computed once
-    axial = drilling.axial(mode, p, y[1], nD, held_excess(p, y, nD))
+    axial = drilling.axial(mode, p, y[1], nD, stuck_excess(mode, p, y, nD))
     if MODEL == FULL:
         return full.rhs(axial, p, y[2], y[3], nD)
     if MODEL == TOP_DRIVE:
         return top_drive.rhs(mode, axial, p, tab, t, y, nD)
     if MODEL == STRING:
-        return string.rhs(mode, axial, p, y, nD)
+        return string.rhs(mode, axial, p, y, nD, axial_motion(mode, axial, p, y))
     if MODEL == DRIVEN_STRING:
-        return driven_string.rhs(mode, axial, p, tab, t, y, nD)
+        return driven_string.rhs(mode, axial, p, tab, t, y, nD, axial_motion(mode, axial, p, y))
     if MODEL == ROTATION:
         return rotation.rhs(axial, p, tab, t, nD)
     return delay.rhs(axial, p, nD)
@@ -218,7 +242,7 @@ def sample(p, tab, t, y, mode, nD, s):
     """The recorded quantities at ``(t, y)`` in ``mode``, as a tuple indexed by ``R_*``."""
     if MODEL == REDUCED:
         return reduced.sample(p, tab, t, y, mode)
-    bit = drilling.sample(p, t, y, mode, nD, s, held_excess(p, y, nD))
+    bit = drilling.sample(p, t, y, mode, nD, s, stuck_excess(mode, p, y, nD))
     if MODEL == TOP_DRIVE:
         return top_drive.sample(p, tab, t, y, bit)
     if MODEL == STRING:
@@ -237,14 +261,16 @@ def physical_events(mode, p, tab, t, y, nD, side):
         e_rotation, e_cutoff = reduced.events(mode, p, y[3], side)
         return inf, inf, e_rotation, inf, e_cutoff
     e_axial, e_upper, e_bounce = drilling.axial_events(mode, p, y[1], nD,
-                                                       held_excess(p, y, nD))
+                                                       stuck_excess(mode, p, y, nD))
     if MODEL == TOP_DRIVE:
         e_rotation, e_limit = top_drive.events(mode, p, tab, t, y, nD, side)
         return e_axial, e_upper, e_rotation, e_bounce, e_limit
     if MODEL == STRING:
-        return e_axial, e_upper, string.events(mode, p, y, nD), e_bounce, inf
+        return (e_axial, e_upper, string.events(mode, p, y, nD, stuck_excess(mode, p, y, nD)),
+                e_bounce, inf)
     if MODEL == DRIVEN_STRING:
-        e_rotation, e_limit = driven_string.events(mode, p, tab, t, y, nD, side)
+        e_rotation, e_limit = driven_string.events(mode, p, tab, t, y, nD, side,
+                                                   stuck_excess(mode, p, y, nD))
         return e_axial, e_upper, e_rotation, e_bounce, e_limit
     e_rotation = full.rotation_event(mode, p, y[3]) if MODEL == FULL else inf
     return e_axial, e_upper, e_rotation, e_bounce, inf
@@ -318,9 +344,10 @@ def stick_exit_time(p, tab, t, y, nD):
     if MODEL == TOP_DRIVE:
         return t if top_drive.stick_margin(p, y, nD) <= 0.0 else np.inf
     if MODEL == STRING:
-        return t if string.stick_margin(p, y, nD) <= 0.0 else np.inf
+        return t if string.stick_margin(p, y, nD, held_excess(p, y, nD)) <= 0.0 else np.inf
     if MODEL == DRIVEN_STRING:
-        return t if driven_string.stick_margin(p, tab, t, y, nD) <= 0.0 else np.inf
+        margin = driven_string.stick_margin(p, tab, t, y, nD, held_excess(p, y, nD))
+        return t if margin <= 0.0 else np.inf
     wait = (y[2] - torsional_reaction(p, tab, nD)) / p[P_OMEGA0]
     return t + (wait if wait > 0.0 else 0.0)
 

@@ -29,36 +29,65 @@ mass matrix) and does the work ``(a - c.c) Delta u' (u'_before + u'_after) / 2``
 ``q = (u, eta)`` obeys ``E(t) - E(0) = W + J - dissipation`` with the contact's work ``W``
 (the holding force's in a stick), the impulses' ``J`` and ``int q'^T D q'``.
 
-A system with an axial line keeps its block of :data:`~drillsim.kernel.layout.NSTATE_AXIAL`
-states (the modes' coordinates, their rates, ``W``, the dissipation, ``J``) and passes it
-here as a tuple ``b``; ``u`` and ``u'`` are the bit's ``y[0]`` and ``y[1]``.
+A string with its axial line (its own kernel class,
+:data:`~drillsim.kernel.layout.AXIAL_CLASSES`) keeps the line's block in its state and
+passes it here as a tuple ``b``: ``W``, the dissipation and ``J``, then the modes'
+coordinates and their rates, ``m = (len(b) - 3) / 2`` each
+(:data:`~drillsim.kernel.layout.NSTATE_AXIAL`).  A string without it passes an empty block
+(``m = 0``): the same functions are then the paper's (2.10) on the bit's own mass, and
+keep nothing.  ``u`` and ``u'`` are the bit's ``y[0]`` and ``y[1]``.
 """
 
 from ..._jit import njit_inline, unrolled
-from ..layout import (AXIAL_MODES, P_A_COUPLING, P_A_INTERNAL, P_A_MASS, P_A_MUD, P_A_SCHUR,
-                      P_A_STIFFNESS, P_A_W2, P_PSI, P_V0)
-from ..state import window
-from .modal import coupled, less
+from ..layout import (AXIAL_INTEGRALS, P_A_COUPLING, P_A_INTERNAL, P_A_MASS, P_A_MUD,
+                      P_A_SCHUR, P_A_STIFFNESS, P_A_W2, P_PSI, P_V0)
+from ..state import moved
+from .modal import less
 
-__all__ = ["coordinates", "rates_of", "modal_forces", "own_force", "load", "held", "rates",
-           "stop", "finite"]
+__all__ = ["coordinates", "rates_of", "coupled", "modal_forces", "own_force", "load", "held",
+           "integrals", "rates", "integrals_of", "staged", "stop", "kept_work", "finite"]
 
-#: The block's modes' coordinates and their rates (``AXIAL_MODES`` each)
-coordinates = window(0, AXIAL_MODES)
-rates_of = window(AXIAL_MODES, AXIAL_MODES)
-#: Where the block's integrals are: the contact's work, the dissipation, the impulses' work
-WORK, DISSIPATION, IMPULSES = 2 * AXIAL_MODES, 2 * AXIAL_MODES + 1, 2 * AXIAL_MODES + 2
+#: Where the block's modes start (after its three integrals: the contact's work, the
+#: dissipation, the impulses' work)
+MODES = AXIAL_INTEGRALS
+#: The block's number of modes, from its type's length (numba's or Python's; 0 for the
+#: empty block of a string without the line)
+_modes = lambda b, *rest: max(0, (len(b) - MODES) // 2)     # noqa: E731
+#: Its integrals' count: none in the empty block
+_integrals = lambda b, *rest: min(len(b), MODES)     # noqa: E731
+#: Where its rates start, as an expression of the block (its length is a constant)
+_RATE = f"({MODES} + (len(b) - {MODES}) // 2)"
 
 
-@unrolled(f"-p[{P_A_W2} + {{i}}] * (b[{{i}}] + p[{P_A_INTERNAL}] * b[{AXIAL_MODES} + {{i}}])"
-          f" - p[{P_A_MUD}] * (p[{P_A_COUPLING} + {{i}}] * du + b[{AXIAL_MODES} + {{i}}])",
-          length=lambda p, b, du: AXIAL_MODES)
+@unrolled(f"b[{MODES} + {{i}}]", length=_modes)
+def coordinates(b):
+    """The block's modes' coordinates ``eta``."""
+    return tuple(b[MODES:MODES + _modes(b)])
+
+
+@unrolled(f"b[{_RATE} + {{i}}]", length=_modes)
+def rates_of(b):
+    """The block's modes' rates ``eta'``."""
+    return tuple(b[MODES + _modes(b):])
+
+
+@unrolled(f"p[{P_A_COUPLING} + {{i}}] * values[{{i}}]", length=lambda p, values: len(values),
+          summed=True)
+def coupled(p, values):
+    """``c.values``: the modes' couplings to the bit times ``values`` (0 without a mode)."""
+    return sum((p[P_A_COUPLING + j] * v for j, v in enumerate(values)), 0.0)
+
+
+@unrolled(f"-p[{P_A_W2} + {{i}}] * (b[{MODES} + {{i}}] + p[{P_A_INTERNAL}] * b[{_RATE} + {{i}}])"
+          f" - p[{P_A_MUD}] * (p[{P_A_COUPLING} + {{i}}] * du + b[{_RATE} + {{i}}])",
+          length=lambda p, b, du: _modes(b))
 def modal_forces(p, b, du):
     """``r_j = -w_j^2 (eta_j + t_v eta_j') - k (c_j u' + eta_j')``: the rows ``r_e`` of
     every mode."""
-    m = AXIAL_MODES
-    return tuple([-p[P_A_W2 + j] * (b[j] + p[P_A_INTERNAL] * b[m + j])
-                  - p[P_A_MUD] * (p[P_A_COUPLING + j] * du + b[m + j]) for j in range(m)])
+    eta, rate = coordinates(b), rates_of(b)
+    return tuple([-p[P_A_W2 + j] * (e + p[P_A_INTERNAL] * r)
+                  - p[P_A_MUD] * (p[P_A_COUPLING + j] * du + r)
+                  for j, (e, r) in enumerate(zip(eta, rate))])
 
 
 @njit_inline
@@ -66,13 +95,13 @@ def own_force(p, b, u, du):
     """``r_s = -k_b (u + t_v u') - k (a u' + c.eta')``: the line's own force on the bit's
     coordinate (its stiffness and its damping)."""
     return (-(p[P_A_STIFFNESS] * (u + p[P_A_INTERNAL] * du))
-            - p[P_A_MUD] * (p[P_A_MASS] * du + coupled(p, rates_of(b), P_A_COUPLING)))
+            - p[P_A_MUD] * (p[P_A_MASS] * du + coupled(p, rates_of(b))))
 
 
 @njit_inline
 def load(p, b, u, du):
     """``c.r_e - r_s``: the force the contact must give the bit to hold it (``u'' = 0``)."""
-    return coupled(p, modal_forces(p, b, du), P_A_COUPLING) - own_force(p, b, u, du)
+    return coupled(p, modal_forces(p, b, du)) - own_force(p, b, u, du)
 
 
 @njit_inline
@@ -82,16 +111,34 @@ def held(p, b, u, du, nD):
     return nD + load(p, b, u, du) / p[P_PSI]
 
 
+@unrolled(f"(2.0 * p[{P_A_COUPLING} + {{i}}] * du + rates[{{i}}]) * rates[{{i}}]",
+          length=lambda p, rates, du: len(rates), summed=True)
+def modal_inertial(p, rates, du):
+    """``2 u' c.eta' + eta'.eta'``: the modes' share of ``q'^T M q'``."""
+    return sum(((2.0 * p[P_A_COUPLING + j] * du + r) * r for j, r in enumerate(rates)), 0.0)
+
+
+@unrolled(f"p[{P_A_W2} + {{i}}] * rates[{{i}}] * rates[{{i}}]",
+          length=lambda p, rates: len(rates), summed=True)
+def modal_elastic(p, rates):
+    """``sum w_j^2 eta_j'^2``: the modes' share of ``q'^T K q'``."""
+    return sum((p[P_A_W2 + j] * r * r for j, r in enumerate(rates)), 0.0)
+
+
 @njit_inline
 def dissipation(p, b, du):
     """``q'^T D q' = k q'^T M q' + t_v q'^T K q'``: the line's damping's power."""
-    inertial = p[P_A_MASS] * du * du
-    elastic = p[P_A_STIFFNESS] * du * du
-    for j in range(AXIAL_MODES):
-        rate = b[AXIAL_MODES + j]
-        inertial += 2.0 * p[P_A_COUPLING + j] * du * rate + rate * rate
-        elastic += p[P_A_W2 + j] * rate * rate
+    rates = rates_of(b)
+    inertial = p[P_A_MASS] * du * du + modal_inertial(p, rates, du)
+    elastic = p[P_A_STIFFNESS] * du * du + modal_elastic(p, rates)
     return p[P_A_MUD] * inertial + p[P_A_INTERNAL] * elastic
+
+
+@unrolled("(work, power, impulses)[{i}]", length=_integrals)
+def integrals(b, work, power, impulses):
+    """``(work, power, impulses)``: the integrals' rates or values of a block that has them
+    (none for the empty block)."""
+    return (work, power, impulses)[:_integrals(b)]
 
 
 @njit_inline
@@ -103,13 +150,14 @@ def rates(p, b, u, du, contact, stuck):
     ``u'' = 0``, the contact gives the holding force :func:`load`).
     """
     forces = modal_forces(p, b, du)
-    on_modes = coupled(p, forces, P_A_COUPLING)
+    on_modes = coupled(p, forces)
     own = own_force(p, b, u, du)
     power = dissipation(p, b, du)
     if stuck:
-        return 0.0, rates_of(b) + forces + (du * (on_modes - own), power, 0.0)
+        return 0.0, integrals(b, du * (on_modes - own), power, 0.0) + rates_of(b) + forces
     ddu = (contact + own - on_modes) * p[P_A_SCHUR]
-    return ddu, rates_of(b) + less(p, forces, P_A_COUPLING, ddu) + (du * contact, power, 0.0)
+    return ddu, (integrals(b, du * contact, power, 0.0) + rates_of(b)
+                 + less(p, forces, P_A_COUPLING, ddu))
 
 
 @njit_inline
@@ -117,15 +165,40 @@ def stop(p, b, du):
     """The block after the impulse that sets ``X' = 0`` (``u'`` from ``du`` to ``-v0``):
     the modes' rates less ``c Delta u'``, the impulse's work added (module docstring)."""
     jump = -p[P_V0] - du
-    work = jump * (du + 0.5 * jump) / p[P_A_SCHUR]
-    return (coordinates(b) + less(p, rates_of(b), P_A_COUPLING, jump)
-            + (b[WORK], b[DISSIPATION], b[IMPULSES] + work))
+    return (kept_work(b, jump * (du + 0.5 * jump) / p[P_A_SCHUR]) + coordinates(b)
+            + less(p, rates_of(b), P_A_COUPLING, jump))
+
+
+@unrolled("b[{i}]", length=_integrals)
+def integrals_of(b):
+    """The block's three integrals (none for the empty block)."""
+    return tuple(b[:_integrals(b)])
+
+
+@njit_inline
+def staged(b, c, kb):
+    """The block of an inner RK4 stage, ``b + c kb`` on the modes, its integrals kept (they
+    are outputs, :func:`drillsim.kernel.systems.stage`)."""
+    return integrals_of(b) + moved(coordinates(b) + rates_of(b), c,
+                                   coordinates(kb) + rates_of(kb))
+
+
+@unrolled("(b[0], b[1], b[2] + work)[{i}]", length=_integrals)
+def kept_work(b, work):
+    """The block's integrals with ``work`` added to the impulses' (none for the empty
+    block)."""
+    return (b[0], b[1], b[2] + work) if len(b) else ()
+
+
+@unrolled(f"(0.0 if abs(b[{MODES} + {{i}}]) < 1e300 else 1.0)",
+          length=lambda b: 2 * _modes(b), summed=True)
+def not_finite(b):
+    """How many of the line's modes' coordinates and rates are not finite (above
+    ``1e300``, or NaN)."""
+    return sum((0.0 if abs(v) < 1e300 else 1.0 for v in b[MODES:]), 0.0)
 
 
 @njit_inline
 def finite(b):
     """Whether the line's modes' coordinates and rates are finite (below ``1e300``)."""
-    for i in range(2 * AXIAL_MODES):
-        if not abs(b[i]) < 1e300:
-            return False
-    return True
+    return not_finite(b) == 0.0

@@ -51,9 +51,8 @@ from ..contact import friction_g
 from ..layout import (AXIAL_STICK, P_BETA, P_D_BIT, P_D_COUPLING, P_D_HELD_CROSS, P_D_HELD_INV,
                       P_D_INV_BIT, P_D_INV_CROSS, P_D_INV_TOP, P_D_MASS, P_LAM, P_OMEGA0,
                       P_S_COUPLING, P_S_INTERNAL, P_S_MUD, P_S_STIFFNESS, P_T0, P_V0,
-                      AXIAL_DRIVEN_STRING, NSTATE_AXIAL, NSTATE_TORSIONAL,
-                      TORSIONAL_STICK)
-from ..state import window
+                      AXIAL_DRIVEN_STRING, NSTATE_TORSIONAL, TORSIONAL_STICK)
+from ..state import tail
 from . import axial_line, string, top_drive
 from .modal import coupled, less
 
@@ -62,9 +61,9 @@ __all__ = ["TOP", "AXIAL", "rhs", "sample", "events", "held", "stop", "stick_mar
 
 #: Where the top drive's states start in the state
 TOP = NSTATE_TORSIONAL
-#: Where the axial line's block starts (:mod:`.axial_line`), and the block
+#: Where the axial block starts (:mod:`.axial_line`: the state's rest), and the block
 AXIAL = AXIAL_DRIVEN_STRING
-line_of = window(AXIAL, NSTATE_AXIAL)
+line_of = tail(AXIAL)
 assert TOP == 22 and AXIAL == 27     # the literal slices below
 
 
@@ -144,10 +143,11 @@ def modal_accelerations(p, r_e, ddchi, ddphi):
 
 
 @njit
-def rhs(mode, axial, p, tab, t, y, nD):
-    """The derivatives of the state (:data:`~drillsim.kernel.layout.NSTATE_DRIVEN_STRING`)
-    given the axial part ``axial = (u', u'', g, torque)`` (:func:`.drilling.axial`, its
-    ``u''`` the contact's force: the axial line's :func:`.axial_line.rates` moves the bit)."""
+def rhs(mode, axial, p, tab, t, y, nD, motion):
+    """The derivatives of the state (:data:`~drillsim.kernel.layout.NSTATE_DRIVEN_STRING`,
+    with the axial line's block after it) given the axial part ``axial = (u', u'', g,
+    torque)`` (:func:`.drilling.axial`) and the bit's axial motion ``(u'', block')``
+    (:func:`drillsim.kernel.systems.axial_motion`)."""
     torque_m, unsat, error, _ = motor(p, tab, t, y)
     omega0 = p[P_OMEGA0]
     dchi = y[TOP + 1]
@@ -155,9 +155,8 @@ def rhs(mode, axial, p, tab, t, y, nD):
     power = dissipation(p, y)
     dz = top_drive.integral_rate(p, torque_m, unsat, error)
     work_m = (torque_m * (omega0 + dchi), (torque_m - p[P_T0]) * dchi)
-    d0, contact, g, torque_b = axial
-    stuck = mode == AXIAL_STICK or mode == TORSIONAL_STICK
-    ddu, line = axial_line.rates(p, line_of(y), y[0], y[1], contact, stuck)
+    d0, _, g, torque_b = axial
+    ddu, line = motion
     r_t, r_0, r_e = forces(p, y, torque_m, nD, g)
     if mode == TORSIONAL_STICK:
         # (2.17)-(2.18): X and Theta frozen; the bit's row is the constraint phi'' = 0,
@@ -183,8 +182,8 @@ def sample(p, tab, t, y, bit_rows):
     :func:`.top_drive.sample` has them), the modes' and the string's integrals, and the
     motor's work on the string about nominal drilling."""
     torque_m, _, _, surface = motor(p, tab, t, y)
-    return (string.record(y, bit_rows, (p[P_OMEGA0] + y[TOP + 1], torque_m, surface, y[TOP + 2]),
-                          line_of(y)) + (y[TOP + 4],))
+    return string.record(y, bit_rows, (p[P_OMEGA0] + y[TOP + 1], torque_m, surface, y[TOP + 2]),
+                         y[TOP + 4], line_of(y))
 
 
 @njit_inline
@@ -200,22 +199,23 @@ def stop(p, y):
 
 
 @njit_inline
-def stick_margin(p, tab, t, y, nD):
+def stick_margin(p, tab, t, y, nD, held):
     """Positive while the bit stays stuck: the torque ``lambda`` that holds it with the
-    contact frozen at its reaction (module docstring)."""
-    g = friction_g(AXIAL_STICK, held(p, y, nD), p[P_LAM])
+    contact frozen at its reaction (module docstring; ``held`` as in
+    :func:`.string.stick_margin`)."""
+    g = friction_g(AXIAL_STICK, held, p[P_LAM])
     torque_m = motor(p, tab, t, y)[0]
     r_t, r_0, r_e = forces(p, y, torque_m, nD, g)
     return held_torque(p, r_t, r_0, r_e)[2]
 
 
 @njit
-def events(mode, p, tab, t, y, nD, side):
+def events(mode, p, tab, t, y, nD, side, held):
     """``(rotation, limit)`` event values: the bit speed reaching 0 (in a stick: the bit
     turning again, :func:`stick_margin`), and the controller's output reaching the torque
     limit (:func:`.top_drive.limit_event`)."""
     if mode == TORSIONAL_STICK:
-        e_rotation = stick_margin(p, tab, t, y, nD)
+        e_rotation = stick_margin(p, tab, t, y, nD, held)
     else:
         e_rotation = y[3] + p[P_OMEGA0]
     return e_rotation, top_drive.limit_event(p, motor(p, tab, t, y)[1], side)

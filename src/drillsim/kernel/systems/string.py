@@ -43,10 +43,10 @@ import numpy as np
 
 from ..._jit import njit, njit_inline
 from ..contact import friction_g
-from ..layout import (AXIAL_STICK, AXIAL_STRING, NSTATE_AXIAL, P_BETA, P_LAM, P_OMEGA0, P_S_COUPLING,
+from ..layout import (AXIAL_STICK, AXIAL_STRING, P_BETA, P_LAM, P_OMEGA0, P_S_COUPLING,
                       P_S_INTERNAL, P_S_MASS, P_S_MUD, P_S_SCHUR, P_S_STIFFNESS, P_S_TOP,
                       P_S_W2, P_T0, P_V0, STRING_MODES, TORSIONAL_STICK)
-from ..state import window
+from ..state import tail
 from . import axial_line
 from .modal import coupled, less
 
@@ -59,9 +59,9 @@ __all__ = ["ETA", "RATE", "WORK", "AXIAL", "modal_force", "modal_forces", "bit_r
 ETA = 8
 RATE = ETA + STRING_MODES
 WORK = RATE + STRING_MODES
-#: Where the axial line's block starts (:mod:`.axial_line`), and the block
+#: Where the axial block starts (:mod:`.axial_line`: the state's rest), and the block
 AXIAL = AXIAL_STRING
-line_of = window(AXIAL, NSTATE_AXIAL)
+line_of = tail(AXIAL)
 # the modal forces below are written out for six modes, and the slices of the state
 # (here and in the stage of ``drillsim.kernel.systems.stage``) by their literal bounds
 assert STRING_MODES == 6 and RATE == 14 and WORK == 20 and AXIAL == 22
@@ -125,18 +125,19 @@ def dissipation(p, y):
 
 
 @njit
-def rhs(mode, axial, p, y, nD):
-    """The derivatives of the state (:data:`~drillsim.kernel.layout.NSTATE_STRING`) given the
-    axial part ``axial = (u', u'', g, torque)`` (:func:`.drilling.axial`, its ``u''`` the
-    contact's force: the axial line's :func:`.axial_line.rates` moves the bit)."""
+def rhs(mode, axial, p, y, nD, motion):
+    """The derivatives of the state (:data:`~drillsim.kernel.layout.NSTATE_STRING`, with the
+    axial line's block after it) given the axial part ``axial = (u', u'', g, torque)``
+    (:func:`.drilling.axial`) and the bit's axial motion ``(u'', block')``
+    (:func:`drillsim.kernel.systems.axial_motion`: the paper's ``u''`` and no block, or the
+    axial line's :func:`.axial_line.rates`)."""
     forces = modal_forces(p, y)
     on_modes = coupled(p, forces)
     omega0 = p[P_OMEGA0]
     rates = y[14:20]     # y[RATE:WORK] (numba slices a tuple by literals only)
     power = dissipation(p, y)
-    d0, contact, g, torque_b = axial
-    stuck = mode == AXIAL_STICK or mode == TORSIONAL_STICK
-    ddu, line = axial_line.rates(p, line_of(y), y[0], y[1], contact, stuck)
+    d0, _, g, torque_b = axial
+    ddu, line = motion
     if mode == TORSIONAL_STICK:
         # (2.17)-(2.18): X and Theta frozen; the bit's row is the constraint phi'' = 0,
         # the contact's friction the held bit's (``g`` of :func:`held`)
@@ -169,13 +170,13 @@ def surface_torque(p, y):
 
 
 @njit_inline
-def record(y, bit_rows, top_rows, line):
+def record(y, bit_rows, top_rows, top_work, line):
     """The recorded quantities of a string: the bit's (``bit_rows``,
     :func:`.drilling.sample`), the top drive's four (``top_rows``: its speed, the motor
     torque, the surface torque, the controller's integral), the modes' coordinates and
-    rates, the contact's work on the string and its dissipation, and the axial line's
-    block ``line``."""
-    return bit_rows[:11] + top_rows + y[8:22] + line     # y[ETA:WORK + 2]
+    rates, the contact's work on the string and its dissipation, the motor's work on the
+    string ``top_work``, and the axial block ``line``."""
+    return bit_rows[:11] + top_rows + y[8:22] + (top_work,) + line     # y[ETA:WORK + 2]
 
 
 @njit
@@ -183,7 +184,7 @@ def sample(p, t, y, bit_rows):
     """The recorded quantities (:func:`record`), the stiff top's rows the surface torque
     and NaN."""
     nan = np.nan
-    return record(y, bit_rows, (nan, nan, surface_torque(p, y), nan), line_of(y))
+    return record(y, bit_rows, (nan, nan, surface_torque(p, y), nan), nan, line_of(y))
 
 
 @njit_inline
@@ -199,19 +200,20 @@ def stop(p, y):
 
 
 @njit_inline
-def stick_margin(p, y, nD):
+def stick_margin(p, y, nD, held):
     """Positive while the bit stays stuck: the torque ``lambda = c.r_e - r_0`` that holds
-    it, with the contact frozen at its reaction (module docstring)."""
-    g = friction_g(AXIAL_STICK, held(p, y, nD), p[P_LAM])
+    it, with the contact frozen at its reaction (module docstring; ``held``: the held bit's
+    depth of cut's excess, :func:`drillsim.kernel.systems.held_excess`)."""
+    g = friction_g(AXIAL_STICK, held, p[P_LAM])
     return coupled(p, modal_forces(p, y)) - bit_force(p, y, nD, g)
 
 
 @njit
-def events(mode, p, y, nD):
+def events(mode, p, y, nD, held):
     """The rotation slot's event value: the bit speed reaching 0 (in a stick: the bit
     turning again, :func:`stick_margin`)."""
     if mode == TORSIONAL_STICK:
-        return stick_margin(p, y, nD)
+        return stick_margin(p, y, nD, held)
     return y[3] + p[P_OMEGA0]
 
 
