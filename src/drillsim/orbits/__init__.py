@@ -35,7 +35,7 @@ from .curves import SpecialCurve, follow_point
 from .diagram import Diagram, bifurcation_diagram
 from .equilibrium import EquilibriumStability, axial_threshold, characteristic_roots
 from .equilibrium import stability as equilibrium_stability
-from .hysteresis import Hysteresis, SweepPoint, carry, follow_attractor, hysteresis
+from .hysteresis import Hysteresis, SweepPoint, carry, follow_attractor, hysteresis, restart
 from .measure import Attractor, attractor, cycle_statistics, speed_extrema
 from .profile import Profile, Trace
 from .section import NoReturn
@@ -46,6 +46,6 @@ __all__ = ["periodic_orbit", "PeriodicOrbit", "ShootingError", "NoReturn", "Prof
            "continue_orbit", "Branch", "SpecialPoint", "PARAMETERS", "SPECIAL_KINDS",
            "equilibrium_stability", "EquilibriumStability", "characteristic_roots",
            "axial_threshold", "hysteresis", "follow_attractor", "Hysteresis", "SweepPoint",
-           "carry", "attractor", "Attractor", "speed_extrema", "cycle_statistics",
+           "carry", "restart", "attractor", "Attractor", "speed_extrema", "cycle_statistics",
            "bifurcation_diagram", "Diagram", "attractors", "Atlas", "FoundAttractor", "Start",
            "starts", "double_period", "doubled_branch", "follow_point", "SpecialCurve"]

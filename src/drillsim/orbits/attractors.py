@@ -42,10 +42,13 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..control.top_drive import TopDrive
 from ..events import Status
 from ..model import simulate_fixed
 from ..params import Params
-from .hysteresis import check_sweep, hysteresis
+from ..string.reduction import Reduction
+from ..string.system import StringSystem
+from .hysteresis import check_sweep, hysteresis, run_system
 from .measure import Attractor, attractor
 
 if TYPE_CHECKING:
@@ -71,7 +74,8 @@ SEEDED_RANGE = (-0.95, 1.0)
 class Start:
     """One start of the family: a name and the rotary speed deviation ``phi'(0) / omega0``.
 
-    The rest of the state is nominal drilling (``u = u' = phi = 0``, the default history).
+    The rest of the state is nominal drilling (``u = u' = phi = 0``, the default history);
+    on a string its modes at rest, under a controlled drive the drive's nominal state.
     """
 
     name: str
@@ -197,7 +201,9 @@ def _measured(run, settle, measure):
 
 def attractors(params: Params, parameter: str, values: ArrayLike, *, seeds: int = 3,
                seed: int = 2009, sweeps: bool = True, settle: float = 300.0,
-               measure: float = 150.0, dt: float | None = None) -> Atlas:
+               measure: float = 150.0, dt: float | None = None,
+               string: StringSystem | Reduction | None = None,
+               top_drive: TopDrive | None = None) -> Atlas:
     """The attractors reached from a family of starts at every value of ``parameter``.
 
     Parameters
@@ -216,6 +222,12 @@ def attractors(params: Params, parameter: str, values: ArrayLike, *, seeds: int 
         Time run before measuring, and measured (recorded at every step).
     dt : float, optional
         Fixed step (default :func:`drillsim.default_dt` at each value).
+    string, top_drive : optional
+        The string resolved along its length and the drive at its top, as
+        :func:`drillsim.simulate` takes them (a drive with a speed schedule is refused).
+        The fixed starts kick the bit alone: the string's modes start at rest (the string
+        in the static shape between its top and the kicked bit) and a controlled drive
+        at its nominal state; the sweeps carry both (:func:`~drillsim.orbits.hysteresis`).
 
     Returns
     -------
@@ -223,13 +235,15 @@ def attractors(params: Params, parameter: str, values: ArrayLike, *, seeds: int 
     """
     values, settle, measure = check_sweep(params, parameter, values, settle, measure,
                                           least=2 if sweeps else 1)
+    system = run_system(params, values, parameter, dt, string, top_drive)
     family = starts(seeds, seed)
     values = np.sort(values)
     found = [[] for _ in values]
     names = []
     swept = None
     if sweeps:
-        swept = hysteresis(params, parameter, values, settle=settle, measure=measure, dt=dt)
+        swept = hysteresis(params, parameter, values, settle=settle, measure=measure, dt=dt,
+                           **system)
         names += ["up", "down"]
         for i in range(values.size):
             for name, point in (("up", swept.up[i]), ("down", swept.down[i])):
@@ -240,6 +254,6 @@ def attractors(params: Params, parameter: str, values: ArrayLike, *, seeds: int 
         here = params.replace(**{parameter: float(value)})
         for start in family:
             run = simulate_fixed(here, t_end=settle, dt=dt, dphi0=start.kick * here.omega0,
-                                 record_every=0)
+                                 record_every=0, **system)
             _add(found[i], attractor(_measured(run, settle, measure)), start.name, run)
     return Atlas(parameter=parameter, values=values, found=found, names=names, sweeps=swept)

@@ -14,6 +14,15 @@ and ``Theta'``, and the twist of the string.  The twist's torque is ``T0 - phi``
 beta lam``; ``u' = X' - v0`` and ``phi' = Theta' - omega0`` change with ``v0`` and
 ``omega0``, and the history is rewritten through ``X = v0 tau + u`` and
 ``Theta = omega0 tau + phi``.
+
+*On the resolved string* (``string=``, ``docs/string.md``; ``docs/orbits.md``, "Sweeps
+and starts on the resolved string") the string's modes are carried as they are, an
+opaque vector (:attr:`~drillsim.result.SimulationResult.final_string_state` passed back
+as ``string_state0``): they measure the string's motion about the static shape that
+carries its twist between the top and the bit, and that shape moves with ``phi`` and
+``T0`` as the bit's twist does.  A controlled top drive's ``(chi, chi', z)``
+(``docs/control.md``) keeps the top's speed ``omega0 + chi'`` and the controller's
+integral torque ``T0 + ki z``; the twist at the top is kept with ``chi`` itself.
 """
 
 from __future__ import annotations
@@ -23,11 +32,16 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from ..arguments import step_value
+from ..control.top_drive import TopDrive
 from ..events import Model, Status
 from .._display import Display, Quantity
-from ..model import simulate_fixed
+from ..model import _own_limit as own_limit, _string_system as string_system
+from ..model import default_dt, simulate_fixed
 from .. import _validation as V
 from ..params import Params
+from ..string.reduction import Reduction
+from ..string.system import StringSystem
 from .continuation import PARAMETERS
 from .measure import Attractor, attractor
 from .profile import monotone_angle
@@ -37,7 +51,12 @@ if TYPE_CHECKING:
     from numpy.typing import ArrayLike
     from ..result import SimulationResult
 
-__all__ = ["carry", "SweepPoint", "Hysteresis", "follow_attractor", "hysteresis"]
+__all__ = ["carry", "restart", "CARRIED", "run_system", "SweepPoint", "Hysteresis", "follow_attractor", "hysteresis"]
+
+
+#: The models whose runs :func:`carry` continues: the paper's bit, with a controlled top
+#: drive, on the resolved string, and on the string under a controlled top drive.
+CARRIED = (Model.FULL, Model.TOP_DRIVE, Model.STRING, Model.DRIVEN_STRING)
 
 
 def carry(result: SimulationResult, params: Params) -> tuple:
@@ -46,7 +65,7 @@ def carry(result: SimulationResult, params: Params) -> tuple:
     Parameters
     ----------
     result : SimulationResult
-        A full-model run (finished or stopped).
+        A run (finished or stopped) of one of the :data:`CARRIED` models.
     params : Params
         The new parameters.
 
@@ -55,10 +74,13 @@ def carry(result: SimulationResult, params: Params) -> tuple:
     state0 : tuple
     history : ndarray
         For ``simulate(params, state0=state0, history=history)``: the same profile, speeds
-        and twist, in the deviation variables of ``params``.
+        and twist, in the deviation variables of ``params``.  :func:`restart` adds the
+        top drive's state and the string's modes.
     """
-    if result.model != Model.FULL:
-        raise ValueError(f"carry needs a full-model run, got model = {result.model!r}")
+    if result.model not in CARRIED:
+        raise ValueError(f"carry needs a run of the full model, on a top drive or on a "
+                         f"string (model one of {', '.join(map(str, CARRIED))}), got "
+                         f"model = {result.model!r}")
     old = result.params
     rows = result.history_anchors().copy()
     tau = rows[:, 0]
@@ -69,6 +91,78 @@ def carry(result: SimulationResult, params: Params) -> tuple:
     rows[:, 4] = np.maximum(rows[:, 4] + dw, -params.omega0)
     rows[:, 3] = monotone_angle(tau, rows[:, 3], params.omega0)
     return tuple(float(v) for v in rows[-1, 1:5]), rows
+
+
+def restart(result: SimulationResult, params: Params, top_drive: TopDrive | None = None,
+            modes: bool = True) -> dict:
+    """The keyword arguments of :func:`drillsim.simulate` that continue ``result`` under
+    ``params``: :func:`carry`'s ``state0`` and ``history``, and what the run has besides.
+
+    Parameters
+    ----------
+    result : SimulationResult
+        A run of one of the :data:`CARRIED` models.
+    params : Params
+        The new parameters.
+    top_drive : TopDrive, optional
+        The controlled drive ``result`` ran with (its ``ki`` carries the integral).
+    modes : bool
+        On a string, carry its modes (``string_state0``, the result's
+        ``final_string_state`` as it is); ``False`` leaves them at rest.
+
+    Returns
+    -------
+    dict
+        ``state0``, ``history``; ``top_state0`` under a controlled drive: ``chi`` as it
+        is (the twist at the top), ``chi'`` shifted by the change of ``omega0`` (the top's
+        speed kept), ``z`` by ``-(change of T0) / ki`` (the integral's torque
+        ``T0 + ki z`` kept; as it is for ``ki = 0``); ``string_state0`` on a string.
+    """
+    state0, history = carry(result, params)
+    out = {"state0": state0, "history": history}
+    top = result.final_top_state
+    if top is not None:
+        chi, dchi, z = top
+        if top_drive is not None and top_drive.ki != 0.0:
+            z -= (params.T0 - result.params.T0) / top_drive.ki
+        out["top_state0"] = (chi, dchi + result.params.omega0 - params.omega0, z)
+    if modes and result.final_string_state is not None:
+        out["string_state0"] = result.final_string_state
+    return out
+
+
+def run_system(params: Params, values: np.ndarray, parameter: str, dt: float | None,
+               string: StringSystem | Reduction | None, top_drive: TopDrive | None) -> dict:
+    """The system of the sweeps' runs, checked before any work: ``{"string": ...,
+    "top_drive": ...}`` as :func:`drillsim.simulate` takes them (the entries that are not
+    None), each value's step within the system's own stability limit."""
+    if string is not None:
+        V.instance("string", string, (StringSystem, Reduction),
+                   "a drillsim.string.StringSystem, a Reduction or None (a top drive at its "
+                   "top as top_drive=)")
+    if top_drive is not None:
+        V.instance("top_drive", top_drive, TopDrive, "a drillsim.TopDrive or None")
+        if top_drive.omega_ref is not None:
+            raise ValueError("top_drive: the sweeps need a drive without a speed schedule "
+                             "(omega_ref): each value's run would restart the schedule, and "
+                             "its set-point would not be the swept omega0")
+    out = {name: value for name, value in (("string", string), ("top_drive", top_drive))
+           if value is not None}
+    own = own_limit(None if string is None else string_system(string, top_drive), top_drive)
+    for value in values:
+        here = params.replace(**{parameter: float(value)})
+        if here.drilling:
+            step_value(here, default_dt(here) if dt is None else dt, own_limit=own)
+    return out
+
+
+def _model(system: dict) -> Model:
+    """The model the runs of ``system`` (:func:`run_system`) integrate."""
+    drive = system.get("top_drive")
+    controlled = drive is not None and not drive.is_stiff
+    if "string" in system:
+        return Model.DRIVEN_STRING if controlled else Model.STRING
+    return Model.TOP_DRIVE if controlled else Model.FULL
 
 
 @dataclasses.dataclass
@@ -168,7 +262,8 @@ def check_sweep(params, parameter, values, settle, measure, least=2):
 
 def follow_attractor(params: Params, parameter: str, values: ArrayLike, *, settle: float = 300.0,
                      measure: float = 150.0, start: SimulationResult | None = None,
-                     dt: float | None = None) -> tuple:
+                     dt: float | None = None, string: StringSystem | Reduction | None = None,
+                     top_drive: TopDrive | None = None, modes: bool = True) -> tuple:
     """Sweep ``parameter`` through ``values`` in their order, carrying the state.
 
     Parameters
@@ -184,9 +279,18 @@ def follow_attractor(params: Params, parameter: str, values: ArrayLike, *, settl
         step, on which the attractor is measured.
     start : SimulationResult, optional
         Where the first value starts (carried); default the default start of
-        :func:`drillsim.simulate` at the first value.
+        :func:`drillsim.simulate` at the first value.  A run of the same system
+        (``string``, ``top_drive``).
     dt : float, optional
         Fixed step of the integrator (default: :func:`drillsim.default_dt` at each value).
+    string, top_drive : optional
+        The string resolved along its length and the drive at its top (or at the top of
+        the paper's lumped string), as :func:`drillsim.simulate` takes them; a drive
+        with a speed schedule (``omega_ref``) is refused.
+    modes : bool
+        On a string, carry its modes from value to value (:func:`restart`); ``False``
+        starts them at rest at every value (the bit's state and the drive's carried
+        alone), to measure what carrying them changes.
 
     Returns
     -------
@@ -197,18 +301,20 @@ def follow_attractor(params: Params, parameter: str, values: ArrayLike, *, settl
         The last measured run (None if it bounced or failed), to carry on from.
     """
     values, settle, measure = check_sweep(params, parameter, values, settle, measure)
+    system = run_system(params, values, parameter, dt, string, top_drive)
+    V.instance("modes", modes, bool, "True or False")
+    if start is not None and start.model != _model(system):
+        raise ValueError(f"start: a run of model = {start.model!r}, but the sweep runs "
+                         f"model = {_model(system)!r} (give the string= and top_drive= it "
+                         "ran with)")
     points = []
     previous = start
     for value in values:
         here = params.replace(**{parameter: float(value)})
         if not here.drilling:
             raise ValueError(f"{parameter} = {value:g} gives W0 <= lam: the bit does not drill")
-        if previous is None:
-            run = simulate_fixed(here, t_end=settle, dt=dt, record_every=0)
-        else:
-            state0, history = carry(previous, here)
-            run = simulate_fixed(here, t_end=settle, dt=dt, state0=state0, history=history,
-                                 record_every=0)
+        carried = {} if previous is None else restart(previous, here, top_drive, modes)
+        run = simulate_fixed(here, t_end=settle, dt=dt, record_every=0, **system, **carried)
         measured = run.continue_to(t_end=settle + measure, record_every=1) \
             if run.status == Status.FINISHED else run
         points.append(SweepPoint(float(value), attractor(measured), run))
@@ -217,17 +323,21 @@ def follow_attractor(params: Params, parameter: str, values: ArrayLike, *, settl
 
 
 def hysteresis(params: Params, parameter: str, values: ArrayLike, *, settle: float = 300.0,
-               measure: float = 150.0, dt: float | None = None) -> Hysteresis:
+               measure: float = 150.0, dt: float | None = None,
+               string: StringSystem | Reduction | None = None,
+               top_drive: TopDrive | None = None, modes: bool = True) -> Hysteresis:
     """Sweep ``parameter`` up through ``values`` and back down, carrying the state throughout.
 
     The upward sweep starts from the default start at the smallest value; the downward
-    one starts where the upward one ended.  Returns a :class:`Hysteresis`.
+    one starts where the upward one ended.  ``string``, ``top_drive`` and ``modes`` as
+    for :func:`follow_attractor`.  Returns a :class:`Hysteresis`.
     """
     values, settle, measure = check_sweep(params, parameter, values, settle, measure)
     values = np.sort(values)
+    system = dict(dt=dt, string=string, top_drive=top_drive, modes=modes)
     up, last = follow_attractor(params, parameter, values, settle=settle, measure=measure,
-                                dt=dt)
+                                **system)
     down, _ = follow_attractor(params, parameter, values[::-1], settle=settle, measure=measure,
-                               start=last, dt=dt)
+                               start=last, **system)
     down = down[::-1]
     return Hysteresis(parameter=parameter, values=values, up=up, down=down)
