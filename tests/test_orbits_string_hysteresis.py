@@ -47,8 +47,8 @@ def _same_sweeps(a, b, tol):
 
 # -- the paper's string: the lumped model's sweeps and starts ---------------------------------
 def test_the_paper_strings_sweeps_are_the_lumped_sweeps():
-    # Measured: the same regimes and cycles, the numbers within 2e-12 (the string integrates
-    # the stick that the lumped model solves in closed form)
+    # Measured: the same regimes and cycles, the numbers within 3.9e-13 (the string
+    # integrates the stick that the lumped model solves in closed form)
     values = [3.9, 4.0, 4.1]
     lumped = hysteresis(FIG11, "omega0", values, **SHORT)
     string = hysteresis(FIG11, "omega0", values, string=PAPER, **SHORT)
@@ -58,6 +58,7 @@ def test_the_paper_strings_sweeps_are_the_lumped_sweeps():
 
 
 def test_the_paper_strings_starts_are_the_lumped_starts():
+    # Measured: the same attractors from the same starts, the numbers within 2.8e-13
     lumped = attractors(FIG11, "omega0", [3.9, 4.0], seeds=1, **SHORT)
     string = attractors(FIG11, "omega0", [3.9, 4.0], seeds=1, string=PAPER, **SHORT)
     assert string.names == lumped.names == ["up", "down", "paper", "stopped", "seed1"]
@@ -71,13 +72,14 @@ def test_the_paper_strings_starts_are_the_lumped_starts():
 
 def test_the_paper_string_under_a_top_drive_sweeps_as_the_lumped_drive():
     # the drive's state carried on the lumped drive and on the string it turns (their
-    # kernels agree to round-off grown over a run, docs/string.md "The lumped limit")
+    # kernels agree to round-off grown over a run, docs/string.md "The lumped limit";
+    # measured: within 2.8e-13)
     values = [3.9, 4.0]
     lumped = hysteresis(FIG11, "omega0", values, top_drive=SLOW_PI, **SHORT)
     string = hysteresis(FIG11, "omega0", values, string=PAPER, top_drive=SLOW_PI, **SHORT)
     assert lumped.up[1].settled.model == drillsim.Model.TOP_DRIVE
     assert string.up[1].settled.model == drillsim.Model.DRIVEN_STRING
-    _same_sweeps(lumped, string, 1e-7)
+    _same_sweeps(lumped, string, 1e-9)
 
 
 @pytest.mark.slow
@@ -96,8 +98,9 @@ def test_the_paper_string_has_the_coexistence_at_one():
 # -- the modes carried ---------------------------------------------------------------------
 def test_a_sweep_that_stays_at_one_value_is_one_run():
     # Two visits of omega0 = 5: the second continues the first as a run in one go would,
-    # to the level of a restart from the anchors (tests/test_orbits_string.py); with the
-    # modes restarted at rest it is another trajectory
+    # to the level of a restart from the anchors (tests/test_orbits_string.py; measured
+    # 2.9e-9 in the bit's state, 1.3e-10 in the modes'); with the modes restarted at rest
+    # it is another trajectory (1.29 away)
     system = _damped_system()
     p = FIG11.replace(omega0=5.0)
     settle, measure = 200.0, 50.0
@@ -113,7 +116,7 @@ def test_a_sweep_that_stays_at_one_value_is_one_run():
     at_rest, _ = follow_attractor(FIG11, "omega0", [5.0, 5.0], settle=settle,
                                   measure=measure, string=system, modes=False)
     assert not np.any(at_rest[1].settled.modal[:, 0])
-    assert np.abs(np.subtract(at_rest[1].settled.final_state, whole.final_state)).max() > 1e-3
+    assert np.abs(np.subtract(at_rest[1].settled.final_state, whole.final_state)).max() > 0.1
 
 
 def test_the_carry_keeps_the_strings_torque_and_the_bits_speed():
