@@ -155,8 +155,10 @@ def test_the_carry_keeps_the_top_drives_speed_and_integral_torque():
 def test_carrying_the_modes_against_restarting_them_at_rest():
     # Measured (omega0 = 4, 4.5, 5, 5.5, 6; docs/orbits.md): the same regimes and cycles;
     # the extremes differ by at most 1.5e-4 (at 5.5 downward, an oscillation not yet
-    # settled; 1e-4 at 4, irregular), the periodic points' period by 2.7e-5: what is left
-    # after 300 time units of the kick that restarting the modes at rest gives the string
+    # settled; 1.0e-4 at 4, irregular), the periodic points' period by 3.5e-5 and their
+    # stick fraction by 7.5e-4 (a window of 150 is no whole number of periods, and the
+    # restart moves the phase): what is left after 300 time units of the kick that
+    # restarting the modes at rest gives the string
     system = _damped_system()
     values = np.arange(4.0, 6.01, 0.5)
     carried = hysteresis(FIG11, "omega0", values, string=system)
