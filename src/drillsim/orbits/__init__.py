@@ -16,7 +16,8 @@ objects behind what is seen:
   model about nominal drilling, its characteristic roots and where they cross
   (:mod:`~drillsim.orbits.equilibrium`);
 - :func:`hysteresis` -- upward and downward sweeps carrying the state from point to
-  point (:mod:`~drillsim.orbits.hysteresis`);
+  point (:mod:`~drillsim.orbits.hysteresis`), on the resolved string too (``string=``,
+  its modes carried);
 - :func:`attractors` -- the attractors reached from a family of starts at each value,
   classified, with the starts that reach each (:mod:`~drillsim.orbits.attractors`);
 - :func:`double_period`, :func:`doubled_branch` -- branch switching at a period

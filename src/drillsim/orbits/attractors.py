@@ -13,6 +13,10 @@ stick-slip).  :func:`attractors` runs, at every value, a family of starts
 * the nearly stopped bit, ``phi'(0) = -0.9 omega0``;
 * seeded perturbations of the rotary speed, ``phi'(0) = omega0 U(-0.95, 1)``.
 
+On the resolved string (``string=``) the fixed starts kick the bit alone, the string's
+modes at rest (the string in its static shape between the top and the kicked bit), a
+controlled top drive at its nominal state; the sweeps carry both.
+
 Each run is classified (:func:`kind`) as ``"equilibrium"`` (``Theta'`` varies by less
 than ``1e-3 omega0``), ``"oscillation"`` (it varies more, never reaching 0),
 ``"period-k"`` (stick-slip whose stick-exit spacing repeats every ``k <= 8`` exits to

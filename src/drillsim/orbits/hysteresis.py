@@ -51,7 +51,7 @@ if TYPE_CHECKING:
     from numpy.typing import ArrayLike
     from ..result import SimulationResult
 
-__all__ = ["carry", "restart", "CARRIED", "run_system", "SweepPoint", "Hysteresis", "follow_attractor", "hysteresis"]
+__all__ = ["carry", "restart", "CARRIED", "SweepPoint", "Hysteresis", "follow_attractor", "hysteresis"]
 
 
 #: The models whose runs :func:`carry` continues: the paper's bit, with a controlled top
@@ -135,11 +135,13 @@ def run_system(params: Params, values: np.ndarray, parameter: str, dt: float | N
                string: StringSystem | Reduction | None, top_drive: TopDrive | None) -> dict:
     """The system of the sweeps' runs, checked before any work: ``{"string": ...,
     "top_drive": ...}`` as :func:`drillsim.simulate` takes them (the entries that are not
-    None), each value's step within the system's own stability limit."""
+    None; a reduction made a :class:`~drillsim.string.system.StringSystem` once), each
+    value's step within the system's own stability limit."""
     if string is not None:
         V.instance("string", string, (StringSystem, Reduction),
                    "a drillsim.string.StringSystem, a Reduction or None (a top drive at its "
                    "top as top_drive=)")
+        string = string if isinstance(string, StringSystem) else StringSystem.of(string)
     if top_drive is not None:
         V.instance("top_drive", top_drive, TopDrive, "a drillsim.TopDrive or None")
         if top_drive.omega_ref is not None:
