@@ -125,7 +125,8 @@ def the_attractors(system, values):
     lumped = attractors(FIG11, "omega0", values, seeds=3)
     print("  the lumped model's kinds at the same values:")
     for value, here in zip(lumped.values, lumped.found):
-        print(f"  {value:4.1f}: {', '.join(f'{f.kind} from {chr(43).join(f.starts)}' for f in here)}")
+        text = ", ".join(f"{f.kind} from {'+'.join(f.starts)}" for f in here)
+        print(f"  {value:4.1f}: {text}")
     return atlas
 
 

@@ -51,7 +51,8 @@ if TYPE_CHECKING:
     from numpy.typing import ArrayLike
     from ..result import SimulationResult
 
-__all__ = ["carry", "restart", "CARRIED", "SweepPoint", "Hysteresis", "follow_attractor", "hysteresis"]
+__all__ = ["carry", "restart", "CARRIED", "SweepPoint", "Hysteresis", "follow_attractor",
+           "hysteresis"]
 
 
 #: The models whose runs :func:`carry` continues: the paper's bit, with a controlled top
@@ -118,6 +119,7 @@ def restart(result: SimulationResult, params: Params, top_drive: TopDrive | None
         speed kept), ``z`` by ``-(change of T0) / ki`` (the integral's torque
         ``T0 + ki z`` kept; as it is for ``ki = 0``); ``string_state0`` on a string.
     """
+    V.instance("modes", modes, bool, "True or False")
     state0, history = carry(result, params)
     out = {"state0": state0, "history": history}
     top = result.final_top_state
@@ -309,12 +311,13 @@ def follow_attractor(params: Params, parameter: str, values: ArrayLike, *, settl
         raise ValueError(f"start: a run of model = {start.model!r}, but the sweep runs "
                          f"model = {_model(system)!r} (give the string= and top_drive= it "
                          "ran with)")
+    for value in values:
+        if not params.replace(**{parameter: float(value)}).drilling:
+            raise ValueError(f"{parameter} = {value:g} gives W0 <= lam: the bit does not drill")
     points = []
     previous = start
     for value in values:
         here = params.replace(**{parameter: float(value)})
-        if not here.drilling:
-            raise ValueError(f"{parameter} = {value:g} gives W0 <= lam: the bit does not drill")
         carried = {} if previous is None else restart(previous, here, top_drive, modes)
         run = simulate_fixed(here, t_end=settle, dt=dt, record_every=0, **system, **carried)
         measured = run.continue_to(t_end=settle + measure, record_every=1) \
