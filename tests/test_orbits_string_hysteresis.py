@@ -105,7 +105,7 @@ def test_a_sweep_that_stays_at_one_value_is_one_run():
     p = FIG11.replace(omega0=5.0)
     settle, measure = 200.0, 50.0
     points, _ = follow_attractor(FIG11, "omega0", [5.0, 5.0], settle=settle,
-                                    measure=measure, string=system)
+                                 measure=measure, string=system)
     whole = simulate_fixed(p, 2 * settle + measure, string=system, record_every=0)
     first = points[0].settled.continue_to(settle + measure)
     second = points[1].settled
