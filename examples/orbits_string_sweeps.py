@@ -15,7 +15,8 @@ This script prints every number of that section:
 3. the attractors from seven starts on that string over ``omega0`` 0.5 to 6, and every
    value where two were found checked by runs ten times as long, with Newton's method
    on the stick-slip cycles;
-4. the sweeps on that string under a slow PI top drive.
+4. the sweeps on that string under a slow PI top drive;
+5. the refined extremes of the bit's speed on that string at two steps.
 
 Run::
 
@@ -29,7 +30,8 @@ import numpy as np
 import drillsim
 from drillsim import string as S
 from drillsim.model import simulate_fixed
-from drillsim.orbits import attractor, attractors, hysteresis, periodic_orbit, restart
+from drillsim.orbits import (attractor, attractors, hysteresis, periodic_orbit, restart,
+                             speed_extrema)
 from drillsim.orbits.attractors import kind
 
 FIG11 = drillsim.Params.preset("fig11")
@@ -170,6 +172,16 @@ def under_a_top_drive(system, values):
                   f"{kind(longer)} max {longer.dtheta_max:.6f} min {longer.dtheta_min:.6f}")
 
 
+def refined_extremes(system):
+    print("\n5. The largest bit speed over [40, 60] on the damped string at omega0 = 5, "
+          "refined between samples")
+    here = FIG11.replace(omega0=5.0)
+    for share in (1, 8):
+        dt = drillsim.default_dt(here) / share
+        run = drillsim.simulate(here, 60.0, dt=dt, string=system)
+        print(f"  dt = default_dt / {share}: {speed_extrema(run, 40.0)[0]:.7f}")
+
+
 def main():
     system = damped_string()
     start = time.perf_counter()
@@ -182,6 +194,7 @@ def main():
         if len(here) > 1:
             coexistence(system, float(value))
     under_a_top_drive(system, np.arange(4.0, 6.01, 0.5))
+    refined_extremes(system)
     print(f"\n({time.perf_counter() - start:.0f} s)")
 
 
