@@ -133,7 +133,7 @@ def the_attractors(system, values):
 
 
 def coexistence(system, value):
-    print(f"\n  omega0 = {value:g}: the seven starts' fixed five settled 3000 time units, "
+    print(f"\n  omega0 = {value:g}: the five fixed starts settled 3000 time units, "
           "measured over 300")
     here = FIG11.replace(omega0=value)
     atlas = attractors(FIG11, "omega0", [value], seeds=3, sweeps=False, settle=3000.0,
