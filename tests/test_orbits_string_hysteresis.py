@@ -132,6 +132,21 @@ def test_the_carry_keeps_the_strings_torque_and_the_bits_speed():
     assert abs(other.T0 - FIG11.T0) > 0.1
 
 
+def test_a_sweep_carries_a_run_that_ends_in_a_stick():
+    # the string's stick is integrated, so its anchors are many and their recomputed
+    # angle can drop by an ulp (docs/orbits.md, "What the kernel could add"): carry nudges
+    # it, and a sweep's value may end anywhere
+    system = _damped_system(8, 2)
+    run = simulate_fixed(FIG11, 300.0, string=system, record_every=0)
+    entry = run.events_of("torsional_stick")[-2]
+    exits = run.events_of("torsional_slip")
+    end = 0.5 * (entry + exits[exits > entry][0])
+    held = simulate_fixed(FIG11, end, string=system, record_every=0)
+    assert held.mode[-1] == drillsim.Mode.TORSIONAL_STICK
+    for other in (FIG11, FIG11.replace(omega0=4.5), FIG11.replace(W0=3.6)):
+        assert simulate_fixed(other, 5.0, string=system, **restart(held, other)).success
+
+
 def test_the_carry_keeps_the_top_drives_speed_and_integral_torque():
     # Under a controlled drive: omega0 moves, the top's and the bit's speeds and the
     # string's torque stay, and the motor's torque T0 + kp e + ki z moves by the set-point's
