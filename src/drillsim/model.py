@@ -340,12 +340,12 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
     cubic Hermite (:mod:`drillsim.tables`), accurate to ``O(dt^4)`` like the
     integrator.
     """
-    system = None if string is None else _string_system(string, top_drive)
-    own_limit = _own_limit(system, top_drive)
+    system = None if string is None else string_system(string, top_drive)
+    limit = own_limit(system, top_drive)
     args = RunArguments.validate(params, t_end, dt, record_every, revolutions, stop_on,
                                  record_events=record_events, progress=progress,
                                  time_limit=time_limit, max_events=max_events, default_dt=None,
-                                 own_limit=own_limit)
+                                 own_limit=limit)
     if rotation is not None and delay is not None:
         raise ValueError("give at most one of rotation= and delay=")
     if string is not None and (rotation is not None or delay is not None):
@@ -379,7 +379,7 @@ def simulate(params: Params, t_end: float | None = None, dt: float | None = None
     try:
         result = with_tolerance(params, args, tol, build, default_tol=accuracy.DEFAULT_TOL,
                                 first_step=accuracy.initial_step,
-                                step_limit=math.inf if own_limit is None else own_limit.value)
+                                step_limit=math.inf if limit is None else limit.value)
     except KeyboardInterrupt as exc:
         attach_partial_result(exc, params, Model.FULL)
         raise
@@ -449,7 +449,7 @@ def _schedule(top_drive, t_end, dt):
                          name="omega_ref")
 
 
-def _own_limit(system, top_drive):
+def own_limit(system, top_drive):
     """The :class:`~drillsim.arguments.StepLimit` of a string ``system`` or a controlled
     lumped ``top_drive`` on a fixed step (None for the paper's systems)."""
     if system is not None:
@@ -463,7 +463,7 @@ def _own_limit(system, top_drive):
     return None
 
 
-def _string_system(string, top_drive):
+def string_system(string, top_drive):
     """The kernel's string of ``string=``: its :class:`StringSystem`, with a controlled
     ``top_drive`` the :class:`DrivenString` of both."""
     if isinstance(string, DrivenString):

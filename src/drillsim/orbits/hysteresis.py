@@ -36,8 +36,7 @@ from ..arguments import step_value
 from ..control.top_drive import TopDrive
 from ..events import Model, Status
 from .._display import Display, Quantity
-from ..model import _own_limit as own_limit, _string_system as string_system
-from ..model import default_dt, simulate_fixed
+from ..model import default_dt, own_limit, simulate_fixed, string_system
 from .. import _validation as V
 from ..params import Params
 from ..string.reduction import Reduction
