@@ -16,7 +16,8 @@ objects behind what is seen:
   model about nominal drilling, its characteristic roots and where they cross
   (:mod:`~drillsim.orbits.equilibrium`);
 - :func:`hysteresis` -- upward and downward sweeps carrying the state from point to
-  point (:mod:`~drillsim.orbits.hysteresis`);
+  point (:mod:`~drillsim.orbits.hysteresis`), on the resolved string too (``string=``,
+  its modes carried);
 - :func:`attractors` -- the attractors reached from a family of starts at each value,
   classified, with the starts that reach each (:mod:`~drillsim.orbits.attractors`);
 - :func:`double_period`, :func:`doubled_branch` -- branch switching at a period
@@ -35,7 +36,7 @@ from .curves import SpecialCurve, follow_point
 from .diagram import Diagram, bifurcation_diagram
 from .equilibrium import EquilibriumStability, axial_threshold, characteristic_roots
 from .equilibrium import stability as equilibrium_stability
-from .hysteresis import Hysteresis, SweepPoint, carry, follow_attractor, hysteresis
+from .hysteresis import Hysteresis, SweepPoint, carry, follow_attractor, hysteresis, restart
 from .measure import Attractor, attractor, cycle_statistics, speed_extrema
 from .profile import Profile, Trace
 from .section import NoReturn
@@ -46,6 +47,6 @@ __all__ = ["periodic_orbit", "PeriodicOrbit", "ShootingError", "NoReturn", "Prof
            "continue_orbit", "Branch", "SpecialPoint", "PARAMETERS", "SPECIAL_KINDS",
            "equilibrium_stability", "EquilibriumStability", "characteristic_roots",
            "axial_threshold", "hysteresis", "follow_attractor", "Hysteresis", "SweepPoint",
-           "carry", "attractor", "Attractor", "speed_extrema", "cycle_statistics",
+           "carry", "restart", "attractor", "Attractor", "speed_extrema", "cycle_statistics",
            "bifurcation_diagram", "Diagram", "attractors", "Atlas", "FoundAttractor", "Start",
            "starts", "double_period", "doubled_branch", "follow_point", "SpecialCurve"]
