@@ -2,7 +2,7 @@
 
 Run from the repository root with the project's Python::
 
-    python benchmarks/bench_string.py              # about half a minute
+    python benchmarks/bench_string.py              # about two minutes
     python benchmarks/bench_string.py --no-write   # print the block, write nothing
 
 It measures the cost of a run of the string system against the paper's lumped run of the
@@ -14,13 +14,15 @@ The reduction's size is set by the modes kept, not by the chain's ``N``; ``"auto
 the smallest ``N`` whose first ``StringModel.modes`` frequencies (three) are within 1 % of
 the continuum's (:func:`drillsim.string.auto_elements`), with as many modes as its
 interior has (at most six), as :meth:`~drillsim.string.StringSystem.of_rig` resolves it.
-The last case resolves the axial line too (``AXIAL``).
+The last case resolves the axial line too (``AXIAL``), whose kernel's cold compile is
+measured first, in a fresh interpreter with an empty numba cache.
 """
 
 from __future__ import annotations
 
 import os
 import sys
+import tempfile
 import time
 import warnings
 
@@ -45,6 +47,22 @@ CASES = (("lumped (the paper's full model)", None, None),
 #: stiffness 3.8 in the paper's units (Well B's mass ratio and wave travel time), the same
 #: damping, on 50 elements with its twelve modes (docs/string.md, "The axial string")
 AXIAL = (2.15, 3.8, 50, 12)
+
+
+#: A fresh interpreter's first run on the string with its axial line: its kernel's cold
+#: compile (an empty numba cache) or its cached start
+SETUP = """
+import json, time
+t0 = time.perf_counter()
+import drillsim
+from drillsim import field, string
+rig = field.load_rig("well-b-pdc-8.5in")
+model = string.StringModel(elements=16, internal_damping=0.005, axial=True)
+system = string.StringSystem.of_rig(rig.replace(string_model=model))
+t1 = time.perf_counter()
+drillsim.simulate(rig.params(rpm=60, wob_kn=50), 1.0, dt=0.005, string=system)
+print(json.dumps({"import": t1 - t0, "first_run": time.perf_counter() - t1}))
+"""
 
 
 def _systems():
@@ -78,6 +96,9 @@ def _timed(system, **options):
 
 
 def body() -> str:
+    with tempfile.TemporaryDirectory() as cache:
+        cold, _ = R.run_python(SETUP, env={"NUMBA_CACHE_DIR": cache})
+        warm, _ = R.run_python(SETUP, env={"NUMBA_CACHE_DIR": cache})
     systems = _systems()
     dt = drillsim.default_dt(FIG11)
     for _, system in systems:                   # compile (or load) both kernels first
@@ -112,7 +133,11 @@ def body() -> str:
         "runs include their two companion runs (at 2 dt and 4 dt); an estimate above the "
         f"tolerance ({drillsim.accuracy.DEFAULT_TOL:g}) is a run that ended with a "
         "ToleranceWarning:", "",
-        "\n".join(rows)])
+        "\n".join(rows), "",
+        f"The string with its axial line is a kernel of its own (Well B's, 16 torsional and "
+        f"50 axial elements): cold compile **{cold['first_run']:.1f} s** (a fresh "
+        f"interpreter, an empty numba cache, import {cold['import']:.1f} s apart), cached "
+        f"start {warm['first_run']:.2f} s."])
 
 
 if __name__ == "__main__":

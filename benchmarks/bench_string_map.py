@@ -10,8 +10,10 @@ over its ``[operating]`` ranges, 30 x 30 points from the two default starts (180
 150 bit revolutions, the map step), on every usable core, for the paper's lumped string
 and for the string of ``examples/string_worked_case.py`` (16 lumped elements, six
 fixed-interface modes, the steel's damping 0.005 on the first mode) and of ``"auto"`` for
-1 % (its ``N`` and modes), each map once after a small warm-up map (the pool and the
-kernels started), and writes the section ``string-map`` of ``docs/performance.md``.
+1 % (its ``N`` and modes), and for the 16-element string with its axial line resolved
+too (``axial = true``: its own ``N``, 12 modes), each map once after a small warm-up map
+(the pool and the kernels started), and writes the section ``string-map`` of
+``docs/performance.md``.
 The issue's aim: the resolved map under 2 minutes on 2 cores.
 """
 
@@ -36,7 +38,9 @@ STRINGS = (("lumped (the paper's)", None),
            ("N = 16, 6 modes, steel 0.005",
             string.StringModel(elements=16, internal_damping=0.005)),
            ("\"auto\" for 1 %, steel 0.005",
-            string.StringModel(elements="auto", accuracy=0.01, internal_damping=0.005)))
+            string.StringModel(elements="auto", accuracy=0.01, internal_damping=0.005)),
+           ("N = 16, 6 modes, steel 0.005, and the axial line",
+            string.StringModel(elements=16, internal_damping=0.005, axial=True)))
 
 
 def body(info, args) -> str:
@@ -57,6 +61,9 @@ def body(info, args) -> str:
         system = None if model is None else string.StringSystem.of_rig(r)
         size = "1, -" if system is None else \
             f"{system.reduction.chain.elements}, {system.modes}"
+        if system is not None and system.axial is not None:
+            size += (f"; axially {system.axial.reduction.chain.elements}, "
+                     f"{system.axial.modes}")
         stick = [int((ds["regime"].values[..., k] == "stick_slip").sum())
                  for k in range(ds.sizes["start"])]
         best = "none" if rec.best is None else \
