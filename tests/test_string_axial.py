@@ -6,12 +6,15 @@ invariants of a held bit (``X' = 0``, the modes moving on), a run split in two, 
 linearised roots against a run's growth rate, and the input checks.
 """
 
+import json
+
 import numpy as np
 import pytest
 
 import drillsim
 from _kernel_linear import kernel_matrix
 from drillsim import field
+from drillsim.cli import main
 from drillsim import string as S
 from drillsim.events import Mode
 from drillsim.kernel import layout as L
@@ -222,3 +225,18 @@ def test_the_kernels_linear_line_is_the_reductions():
                          [-np.linalg.solve(M, K), -np.linalg.solve(M, D)]])
     size = L.state_length(drillsim.Model.STRING, axial=True)
     np.testing.assert_allclose(kernel_matrix(p, rows, size), expected, rtol=1e-12, atol=1e-12)
+
+
+def test_the_command_line_runs_and_names_a_rigs_axial_line(tmp_path, capsys):
+    path = tmp_path / "well-b-axial.toml"
+    path.write_text(field.bundled_rig_path("well-b-pdc-8.5in").read_text()
+                    + "\n[string]\nelements = 6\naxial = true\naxial_elements = 12\n")
+    args = ["simulate", "--rig", str(path), "--rpm", "60", "--wob", "50", "--duration", "3s",
+            "--dt", "0.005"]
+    assert main(args) == 0
+    assert "on its [string]: 6 elements, 5 modes kept; its axial line 12 elements, " \
+           "12 modes kept" in capsys.readouterr().out
+    assert main(args + ["--json"]) == 0
+    block = json.loads(capsys.readouterr().out)["string"]["axial"]
+    assert block["elements"] == 12 and block["modes"] == 12 and block["top"] == "free"
+    assert len(block["kernel_values"]) == 5 + 2 * L.AXIAL_MODES

@@ -404,8 +404,12 @@ def _simulate(args):
             wob, unit = to_display("force", point[1], args.units, "kN")
             print(f"  rig {rig.name!r} at {point[0]:g} rpm and {wob:.6g} {unit}")
             if string is not None:
+                line = string.axial
+                axially = ("" if line is None else
+                           f"; its axial line {line.reduction.chain.elements} elements, "
+                           f"{line.modes} modes kept")
                 print(f"  on its [string]: {string.reduction.chain.elements} elements, "
-                      f"{string.modes} modes kept (docs/string.md)")
+                      f"{string.modes} modes kept{axially} (docs/string.md)")
             if top_drive is not None:
                 print(f"  turned by its [top_drive]: {rig.top_drive.text()}")
         print(f"  dt = {result.dt:.6g}, {summary['steps']} steps, {summary['events']} mode "
