@@ -131,8 +131,8 @@ class SimulationResult:
         top = segment.samples.shape[0] == L.NR_TOP_DRIVE
         for row, name in enumerate(TOP_DRIVE_COLUMNS, start=L.R_TOP_SPEED):
             setattr(self, name, segment.samples[row] if top else None)
-        if segment.samples.shape[0] == L.record_rows(self.model) and self.model in (
-                Model.STRING, Model.DRIVEN_STRING):
+        if self.model in (Model.STRING, Model.DRIVEN_STRING) and segment.samples.shape[0] in (
+                L.record_rows(self.model), L.record_rows(self.model, axial=True)):
             self._string_rows(segment.samples)
         self._integrator = integrator
         self._dphi_range = None if integrator is None else integrator.dphi_range
@@ -148,7 +148,10 @@ class SimulationResult:
     def _string_rows(self, samples):
         """The string's recorded rows (``docs/string.md``): the surface torque, the modes'
         coordinates and rates (``modal``, ``modal_rates``, one row per mode, the unused
-        ones zero), the contact's work on the string and its dissipation."""
+        ones zero), the contact's work on the string and its dissipation; the axial line's
+        likewise (``axial_work``, ``axial_dissipation``, ``axial_modal`` and
+        ``axial_modal_rates``, ``AXIAL_MODES`` rows each) and the work of the impulses that
+        stop the bit (``axial_impulses``), all None without an axial line."""
         modes = L.STRING_MODES
         if self.model == Model.DRIVEN_STRING:     # its top drive's rows, as the lumped one's
             for row, name in enumerate(TOP_DRIVE_COLUMNS, start=L.R_TOP_SPEED):
@@ -159,6 +162,16 @@ class SimulationResult:
         self.modal_rates = samples[L.R_MODAL + modes:L.R_MODAL + 2 * modes]
         self.string_work = samples[L.R_STRING_WORK]
         self.string_dissipation = samples[L.R_STRING_DISSIPATION]
+        # the axial line's block (None without one)
+        axial = samples.shape[0] > L.NR_STRING
+        m = L.AXIAL_MODES
+        self.axial_modal = samples[L.R_AXIAL_MODAL:L.R_AXIAL_MODAL + m] if axial else None
+        self.axial_modal_rates = (samples[L.R_AXIAL_MODAL + m:L.R_AXIAL_MODAL + 2 * m]
+                                  if axial else None)
+        for row, name in ((L.R_AXIAL_WORK, "axial_work"),
+                          (L.R_AXIAL_DISSIPATION, "axial_dissipation"),
+                          (L.R_AXIAL_IMPULSES, "axial_impulses")):
+            setattr(self, name, samples[row] if axial else None)
 
     # -- what it is (drillsim.protocol.Run, read by export and plotting) -----------------
     @property
@@ -214,7 +227,8 @@ class SimulationResult:
     @property
     def final_string_state(self) -> tuple | None:
         """On a string, its kept modes' coordinates then their rates at :attr:`t_final`
-        (``2 m`` numbers: the ``string_state0`` of a run that continues this one);
+        (``2 m`` numbers, then its axial line's ``2 m_a``: the ``string_state0`` of a run
+        that continues this one);
         ``None`` for the other models."""
         if self.model not in (Model.STRING, Model.DRIVEN_STRING) or self._integrator is None:
             return None

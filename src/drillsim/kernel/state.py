@@ -8,7 +8,7 @@ the length it is called with (``drillsim._jit.unrolled``).
 
 from .._jit import njit_inline, unrolled
 
-__all__ = ["moved", "stepped", "read_state", "write_state"]
+__all__ = ["moved", "stepped", "tail", "read_state", "write_state"]
 
 
 @unrolled("y[{i}] + c * k[{i}]", length=lambda y, c, k: len(y))
@@ -21,6 +21,15 @@ def moved(y, c, k):
 def stepped(y, h, acc):
     """``y + h acc / 6``: the end of an RK4 step from the weighted sum ``acc`` of its stages."""
     return tuple([a + h * b / 6.0 for a, b in zip(y, acc)])
+
+
+def tail(start):
+    """A compiled ``y[start:]`` of a state tuple of any length, ``start`` fixed (numba
+    slices a tuple by literal bounds only)."""
+    def part(y):
+        return tuple(y[start:])
+    part.__name__ = part.__qualname__ = f"tail_{start}"
+    return unrolled(f"y[{start} + {{i}}]", length=lambda y: len(y) - start)(part)
 
 
 @unrolled("fs[start + {i}]", length=lambda fs, start, p: p.instance_class.NSTATE)
