@@ -32,10 +32,10 @@ import time
 import numpy as np
 
 import drillsim
-from drillsim import advise, field, string
+from drillsim import field, string
 from drillsim.string.linear import torsional_root
 from drillsim.sweeps import map_dt
-from string_worked_case import POINT, STRING, map_lines
+from string_worked_case import POINT, STRING, compare_maps
 
 #: The windows of ``HALF`` each over which a run is measured, after a transient of ``HALF``
 WINDOWS, HALF = 4, 1500.0
@@ -160,20 +160,11 @@ def convergence(rig) -> list:
 
 def maps(rig, resolution, workers) -> list:
     """The operating maps with the torsional string alone and with the axial line."""
-    out, both = [], {}
-    for name, axial in (("torsional resolved", False), ("torsional and axial resolved", True)):
-        model = string.StringModel(elements=STRING.elements, mass=STRING.mass,
-                                   internal_damping=STRING.internal_damping,
-                                   mud_damping=STRING.mud_damping, axial=axial)
-        r = rig.replace(string_model=model)
-        t0 = time.perf_counter()
-        ds = advise.operating_map(r, resolution=resolution, workers=workers, progress=False)
-        both[name] = ds["regime"].values
-        out += map_lines(name, r, ds, time.perf_counter() - t0) + [""]
-    a, b = both.values()
-    out.append(f"The two maps' regimes differ at {int((a != b).sum())} of {a.size} (point, "
-               "start) cells.")
-    return out
+    named = [(name, rig.replace(string_model=string.StringModel(
+        elements=STRING.elements, mass=STRING.mass, internal_damping=STRING.internal_damping,
+        mud_damping=STRING.mud_damping, axial=axial)))
+        for name, axial in (("torsional resolved", False), ("torsional and axial resolved", True))]
+    return compare_maps(named, resolution, workers)
 
 
 def main(argv=None):

@@ -191,21 +191,25 @@ def map_lines(name, rig, ds, seconds) -> list:
     return out
 
 
+def compare_maps(named, resolution, workers) -> list:
+    """The operating maps of each ``(name, rig)`` of ``named`` side by side (Markdown), and
+    how many (point, start) cells the first two disagree at."""
+    out, regimes = [], []
+    for name, r in named:
+        t0 = time.perf_counter()
+        ds = advise.operating_map(r, resolution=resolution, workers=workers, progress=False)
+        regimes.append(ds["regime"].values)
+        out += map_lines(name, r, ds, time.perf_counter() - t0) + [""]
+    first, second = regimes[:2]
+    out.append(f"The two maps' regimes differ at {int((first != second).sum())} of "
+               f"{first.size} (point, start) cells.")
+    return out
+
+
 def maps(rig, model, resolution, workers) -> list:
     """The lumped and the resolved operating maps side by side (Markdown)."""
-    resolved = rig.replace(string_model=model)
-    out = []
-    kwargs = dict(resolution=resolution, workers=workers, progress=False)
-    both = {}
-    for name, r in (("lumped", rig), ("resolved", resolved)):
-        t0 = time.perf_counter()
-        ds = advise.operating_map(r, **kwargs)
-        both[name] = ds
-        out += map_lines(name, r, ds, time.perf_counter() - t0) + [""]
-    lumped, res = (both[k]["regime"].values for k in ("lumped", "resolved"))
-    out.append(f"The two maps' regimes differ at {int((lumped != res).sum())} of {lumped.size} "
-               "(point, start) cells.")
-    return out
+    return compare_maps((("lumped", rig), ("resolved", rig.replace(string_model=model))),
+                        resolution, workers)
 
 
 def main(argv=None):

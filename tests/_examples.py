@@ -2,6 +2,7 @@
 
 import importlib.util
 import pathlib
+import sys
 
 EXAMPLES = pathlib.Path(__file__).resolve().parents[1] / "examples"
 
@@ -10,5 +11,9 @@ def load_example(name: str):
     """The module ``examples/<name>.py``, executed (its ``main`` not called)."""
     spec = importlib.util.spec_from_file_location(name, EXAMPLES / f"{name}.py")
     module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
+    sys.path.insert(0, str(EXAMPLES))       # an example may import another, as when run
+    try:
+        spec.loader.exec_module(module)
+    finally:
+        sys.path.remove(str(EXAMPLES))
     return module

@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 import drillsim
+from _examples import load_example
 from _kernel_linear import kernel_matrix
 from drillsim import field
 from drillsim.cli import main
@@ -240,3 +241,14 @@ def test_the_command_line_runs_and_names_a_rigs_axial_line(tmp_path, capsys):
     block = json.loads(capsys.readouterr().out)["string"]["axial"]
     assert block["elements"] == 12 and block["modes"] == 12 and block["top"] == "free"
     assert len(block["kernel_values"]) == 5 + 2 * L.AXIAL_MODES
+
+
+def test_the_worked_cases_strings_and_axial_modes():
+    case = load_example("string_axial_worked_case")
+    rig = field.load_rig("well-b-pdc-8.5in")
+    names, systems = zip(*case.strings(rig))
+    assert systems[0] is None and systems[1].axial is None
+    assert systems[2].axial.reduction.chain.elements == 50 and systems[2].axial.modes == 12
+    lines = case.axial_modes(rig, systems[2])
+    assert "moves 3.14780 times the BHA's mass" in lines[0]
+    assert "sqrt(n psi) = 21.65" in lines[2]

@@ -23,14 +23,13 @@ import math
 from typing import TYPE_CHECKING
 
 import numpy as np
-import scipy.linalg
 
 from .. import _validation as V
 from .axial import AxialString
 from .build import axial_line, torsional_line
 from .chain import chain
 from .reduction import Reduction, craig_bampton
-from .scaled import MAX_AXIAL_MODES, MAX_MODES, RK4_RADIUS, scaled
+from .scaled import MAX_AXIAL_MODES, MAX_MODES, RK4_RADIUS, ReducedLine, scaled
 
 if TYPE_CHECKING:
     from ..field.rig import Rig
@@ -39,46 +38,26 @@ __all__ = ["StringSystem", "MAX_MODES", "RK4_RADIUS"]
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
-class StringSystem:
+class StringSystem(ReducedLine):
     """A reduced torsional string in the paper's units (module docstring).
 
-    Build it with :meth:`of`.
+    Build it with :meth:`of`.  Its attributes are a
+    :class:`~drillsim.string.scaled.ReducedLine`'s (``mass`` the bit's reduced inertia
+    over ``I``, 1 without pipe inertia; ``stiffness`` over ``C``, 1: the static shape
+    carries the whole series compliance; ``mud`` and ``internal`` the mud's decay rate
+    ``k sqrt(I/C)`` and the steel's retardation time ``t_v / sqrt(I/C)``), and:
 
     Attributes
     ----------
-    reduction : Reduction
-    mass : float
-        ``a``: the bit's reduced inertia over ``I`` (1 without pipe inertia; with it, the
-        body and the pipe's inertia carried by the static shape).
-    stiffness : float
-        ``k_b``: the bit's reduced stiffness over ``C`` (1: the static shape carries the
-        whole series compliance).
-    coupling : numpy.ndarray
-        ``c``: each kept mode's inertial coupling to the bit.
-    squared_frequencies : numpy.ndarray
-        ``w_j^2``: the kept fixed-interface modes' squared frequencies in the paper's time.
-    mud, internal : float
-        The mud's decay rate ``k sqrt(I/C)`` and the steel's retardation time
-        ``t_v / sqrt(I/C)`` in the paper's time.
     top : numpy.ndarray
         ``s``: the top element's torque on ``q`` over ``C`` (the surface torque is
         ``T0 - s.(q + t_v q')``).
-    scale : numpy.ndarray
-        The reduction's coordinates from ``q``: ``(u_b, eta) = scale * q``.
     axial : AxialString or None
         The axial line above the bit (``docs/string.md``, "The axial string"); None: the
         paper's constant hook load on the bit's own mass, (2.10).
     """
 
-    reduction: Reduction
-    mass: float
-    stiffness: float
-    coupling: np.ndarray
-    squared_frequencies: np.ndarray
-    mud: float
-    internal: float
     top: np.ndarray
-    scale: np.ndarray
     axial: AxialString | None = None
 
     @classmethod
@@ -109,7 +88,7 @@ class StringSystem:
         damping = line.damping
         return cls(reduction, float(mass[0, 0]), float(rigidity[0, 0]), mass[0, 1:].copy(),
                    np.diag(rigidity)[1:].copy(), damping.mud * time, damping.internal / time,
-                   top, scale, axial)
+                   scale, top=top, axial=axial)
 
     @classmethod
     def of_rig(cls, rig: Rig, modes: int | None = None, axial: bool | None = None
@@ -141,55 +120,20 @@ class StringSystem:
         return cls.of(craig_bampton(full, modes),
                       axial=craig_bampton(line, min(MAX_AXIAL_MODES, len(line.mass) - 1)))
 
-    @property
-    def modes(self) -> int:
-        """How many fixed-interface modes are kept."""
-        return len(self.coupling)
-
-    def matrices(self) -> tuple:
-        """``(M, K, D)`` on ``q`` in the paper's units, as the kernel integrates them."""
-        m = self.modes
-        M = np.eye(m + 1)
-        M[0, 0] = self.mass
-        M[0, 1:] = M[1:, 0] = self.coupling
-        K = np.diag(np.concatenate([[self.stiffness], self.squared_frequencies]))
-        return M, K, self.mud * M + self.internal * K
-
-    def frequencies(self) -> np.ndarray:
-        """The undamped natural frequencies of the reduced string in the paper's time,
-        ascending (the bit's contact left out)."""
-        M, K, _ = self.matrices()
-        return np.sqrt(scipy.linalg.eigh(K, M, eigvals_only=True))
-
-    def eigenvalues(self) -> np.ndarray:
-        """The roots ``s`` of the damped reduced string (the contact left out)."""
-        M, K, D = self.matrices()
-        n = len(M)
-        A = np.zeros((2 * n, 2 * n))
-        A[:n, n:] = np.eye(n)
-        A[n:, :n] = -np.linalg.solve(M, K)
-        A[n:, n:] = -np.linalg.solve(M, D)
-        return np.linalg.eigvals(A)
-
     def step_limit(self) -> float:
-        """The largest RK4 step the string alone is stable at: :data:`RK4_RADIUS` over the
-        largest root's modulus (the kept modes' highest frequency bounds the step), the
-        axial line's too (:meth:`AxialString.step_limit`)."""
-        limit = RK4_RADIUS / float(np.abs(self.eigenvalues()).max())
+        """The largest RK4 step the string alone is stable at (:meth:`ReducedLine.step_limit`:
+        the kept modes' highest frequency bounds it), the axial line's too."""
+        limit = super().step_limit()
         return limit if self.axial is None else min(limit, self.axial.step_limit())
 
     def kernel_values(self) -> tuple:
         """The values of the kernel's string slots, in the order of
-        ``drillsim.kernel.layout.STRING_SLOTS``: ``a``, ``k_b``, ``1 / (a - c.c)``, ``k``,
-        ``t_v``, the couplings, the squared frequencies and the surface torque's
-        coefficients, each padded with zeros to :data:`MAX_MODES` modes (the axial line's
-        are its own, :meth:`AxialString.kernel_values`)."""
+        ``drillsim.kernel.layout.STRING_SLOTS``: the line's
+        (:meth:`~drillsim.string.scaled.ReducedLine.line_values`, padded to
+        :data:`MAX_MODES` modes) and the surface torque's coefficients, padded likewise
+        (the axial line's are its own, :meth:`AxialString.kernel_values`)."""
         pad = np.zeros(MAX_MODES - self.modes)
-        schur = 1.0 / (self.mass - float(self.coupling @ self.coupling))
-        values = ([self.mass, self.stiffness, schur, self.mud, self.internal]
-                  + list(np.concatenate([self.coupling, pad]))
-                  + list(np.concatenate([self.squared_frequencies, pad]))
-                  + list(np.concatenate([self.top, pad])))
+        values = self.line_values(MAX_MODES) + list(np.concatenate([self.top, pad]))
         return tuple(float(v) for v in values)
 
     def exit_angle(self, reaction: float, omega0: float, state: np.ndarray) -> float:
@@ -225,17 +169,3 @@ class StringSystem:
         held = (reaction - self.stiffness * self.internal * dphi - float(self.coupling @ forces)
                 - self.mud * (self.mass * dphi + float(self.coupling @ rates)))
         return held / self.stiffness
-
-    def energy(self, q: np.ndarray, rates: np.ndarray) -> np.ndarray:
-        """``q'^T M q' / 2 + q^T K q / 2``: the string's energy about nominal drilling, for
-        coordinates and rates of shape ``(modes + 1,)`` or ``(modes + 1, samples)``."""
-        M, K, _ = self.matrices()
-        q, rates = np.asarray(q, float), np.asarray(rates, float)
-        return 0.5 * (np.einsum("i...,ij,j...->...", rates, M, rates)
-                      + np.einsum("i...,ij,j...->...", q, K, q))
-
-    def along(self, q: np.ndarray) -> np.ndarray:
-        """The chain's nodes' deviations (angle or speed, top to bottom, the top's left out)
-        from ``q`` (or ``q'``), shape ``(modes + 1,)`` or ``(modes + 1, samples)``."""
-        return self.reduction.transform @ (self.scale.reshape(-1, *[1] * (np.ndim(q) - 1))
-                                           * np.asarray(q, float))
