@@ -15,15 +15,14 @@
 The damping ratios are those each mechanism gives the first torsional mode of the
 continuum with the top clamped (:mod:`drillsim.string.damping`: a Kelvin-Voigt
 retardation time ``t_v = 2 zeta_i / omega_1`` and a mud decay rate
-``k = 2 zeta_m omega_1``, the same for the axial motion).  With ``axial = true`` the axial line is resolved too
-(its top free under the hook load, its own ``N``: ``docs/string.md``, "The axial
-string"); by default the bit keeps the paper's constant hook load on its own mass.  The
-axial line's ``N`` is ``axial_elements``, or for ``"auto"`` the smallest ``N`` whose axial
-modes below ``AXIAL_REACH sqrt(n psi)`` (the bit's own axial frequency, a rig's constant)
-are all within ``accuracy`` of the continuum's: on Well B the first 8, ``N = 50``
-(``examples/string_axial_worked_case.py``: the runs' stick fraction converges from
-about ``N = 48`` on, and keeps changing up to that; ``elements`` sets the torsional
-string's ``N`` only).
+``k = 2 zeta_m omega_1``, the same for the axial motion).  With ``axial = true`` the
+axial line is resolved too (its top free under the hook load: ``docs/string.md``, "The
+axial string"); by default the bit keeps the paper's constant hook load on its own mass.
+The axial line's ``N`` is ``axial_elements``, or for ``"auto"`` the smallest ``N`` whose
+axial modes below ``AXIAL_REACH sqrt(n psi)`` (the bit's own axial frequency, a rig's
+constant) are all within ``accuracy`` of the continuum's: on Well B the first 8,
+``N = 50`` (``examples/string_axial_worked_case.py``: the runs' stick fraction keeps
+changing up to about ``N = 48``); ``elements`` sets the torsional string's ``N`` only.
 Without the table the rig is the paper's lumped string (one element, no pipe inertia, no
 damping of its own).
 """

@@ -65,7 +65,7 @@ class StringSystem(ReducedLine):
            ) -> "StringSystem":
         """The system of a Craig-Bampton reduction of a torsional line with its top clamped
         and at most :data:`MAX_MODES` modes kept, and optionally of the axial line's
-        (:class:`AxialString`, or the reduction it is made of)."""
+        (:class:`~drillsim.string.axial.AxialString`, or the reduction it is made of)."""
         V.instance("string", reduction, Reduction,
                    "a drillsim.string.Reduction (string.craig_bampton) or StringSystem")
         if axial is not None and not isinstance(axial, AxialString):
@@ -121,8 +121,9 @@ class StringSystem(ReducedLine):
                       axial=craig_bampton(line, min(MAX_AXIAL_MODES, len(line.mass) - 1)))
 
     def step_limit(self) -> float:
-        """The largest RK4 step the string alone is stable at (:meth:`ReducedLine.step_limit`:
-        the kept modes' highest frequency bounds it), the axial line's too."""
+        """The largest RK4 step the string alone is stable at
+        (:meth:`~drillsim.string.scaled.ReducedLine.step_limit`: the kept modes' highest
+        frequency bounds it), the axial line's too."""
         limit = super().step_limit()
         return limit if self.axial is None else min(limit, self.axial.step_limit())
 
@@ -131,7 +132,8 @@ class StringSystem(ReducedLine):
         ``drillsim.kernel.layout.STRING_SLOTS``: the line's
         (:meth:`~drillsim.string.scaled.ReducedLine.line_values`, padded to
         :data:`MAX_MODES` modes) and the surface torque's coefficients, padded likewise
-        (the axial line's are its own, :meth:`AxialString.kernel_values`)."""
+        (the axial line's are its own,
+        :meth:`~drillsim.string.axial.AxialString.kernel_values`)."""
         pad = np.zeros(MAX_MODES - self.modes)
         values = self.line_values(MAX_MODES) + list(np.concatenate([self.top, pad]))
         return tuple(float(v) for v in values)
