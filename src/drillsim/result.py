@@ -83,8 +83,11 @@ class SimulationResult:
         (``model == "string"``, ``docs/string.md``) ``surface_torque`` is the stiff top's
         torque on the string, and ``modal``, ``modal_rates`` (shape ``(6, m)``, the unused
         modes zero), ``string_work`` and ``string_dissipation`` its modes and energy
-        terms, ``string`` its :class:`~drillsim.string.system.StringSystem`.  With a
-        string and a controlled top drive (``model == "driven_string"``) it has both: the
+        terms, ``string`` its :class:`~drillsim.string.system.StringSystem`; with the
+        string's axial line too (``docs/string.md``, "The axial string") ``axial_modal``,
+        ``axial_modal_rates`` (shape ``(12, m)``), ``axial_work``, ``axial_dissipation``
+        and ``axial_impulses`` (the work of the impulses that stop the bit), each None
+        without it.  With a string and a controlled top drive (``model == "driven_string"``) it has both: the
         top drive's rows and the string's, ``surface_torque`` the top element's torque,
         ``top_work`` the motor's work on the string about nominal drilling
         (``int (T_m - T0) chi'``, a term of its energy balance) and ``string`` the
