@@ -28,9 +28,12 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .. import _validation as V
 from ..events import Model
 from .._display import Display, Quantity
 from ..params import Params
+from ..string.reduction import Reduction
+from ..string.system import StringSystem
 from .attractors import attractors
 from .continuation import PARAMETERS, Branch, continue_orbit
 from .equilibrium import axial_threshold, stability
@@ -162,7 +165,8 @@ def bifurcation_diagram(params: Params, values: ArrayLike, *, parameter: str = "
                         settle: float = 300.0, measure: float = 150.0, step: float | None = None,
                         max_points: int = 60, multipliers: int = 4,
                         reduced: bool = True, seeds: int = 3,
-                        max_cycles: int = MAX_DIAGRAM_CYCLES) -> Diagram:
+                        max_cycles: int = MAX_DIAGRAM_CYCLES,
+                        string: StringSystem | Reduction | None = None) -> Diagram:
     """The bifurcation diagram of the stick-slip cycle over ``values`` of ``parameter``.
 
     Parameters
@@ -191,6 +195,13 @@ def bifurcation_diagram(params: Params, values: ArrayLike, *, parameter: str = "
     max_cycles : int
         Follow the branches of orbits with at most this many stick exits per period
         (at most :data:`MAX_DIAGRAM_CYCLES`; the attractors are all kept).
+    string : drillsim.string.StringSystem or Reduction, optional
+        The bit on this string resolved along its length, the top stiff
+        (``docs/orbits.md``, "On the resolved string"): the attractors carry its modes,
+        the orbits and branches are the string's, and the equilibrium's roots those of
+        the bit on the reduced string (:func:`~drillsim.orbits.equilibrium.stability`).
+        The reduced model (5.7) lumps the string, so ``reduced`` must then be False.  A
+        string that resolves its axial line has no section map, and is refused.
 
     Returns
     -------
@@ -205,8 +216,20 @@ def bifurcation_diagram(params: Params, values: ArrayLike, *, parameter: str = "
             not 1 <= max_cycles <= MAX_DIAGRAM_CYCLES:
         raise ValueError(f"max_cycles must be an integer in [1, {MAX_DIAGRAM_CYCLES}], got "
                          f"{max_cycles!r}")
+    if string is not None:
+        if isinstance(string, Reduction):
+            string = StringSystem.of(string)
+        V.instance("string", string, StringSystem,
+                   "a drillsim.string.StringSystem, a drillsim.string.Reduction or None")
+        if string.axial is not None:
+            raise ValueError("string: it resolves its axial line, whose modes the section "
+                             "map does not carry (docs/string.md, \"The axial string\")")
+        if reduced:
+            raise ValueError("reduced: the reduced model (5.7) lumps the string; give "
+                             "reduced=False with string=")
     values = np.sort(np.asarray(values, dtype=float))
-    atlas = attractors(params, parameter, values, seeds=seeds, settle=settle, measure=measure)
+    atlas = attractors(params, parameter, values, seeds=seeds, settle=settle, measure=measure,
+                       string=string)
     sweeps = atlas.sweeps
     step = (values[1] - values[0]) / 5.0 if step is None else float(step)
     bounds = (values[0], values[-1])
@@ -221,7 +244,7 @@ def bifurcation_diagram(params: Params, values: ArrayLike, *, parameter: str = "
             here = params.replace(**{parameter: float(value)})
             try:
                 seed = periodic_orbit(here, guess=found.settled, multipliers=multipliers,
-                                      cycles=cycles)
+                                      cycles=cycles, string=string)
             except (NoReturn, ShootingError):
                 continue
             backward, forward = (continue_orbit(seed, parameter, step=sign * step,
@@ -235,13 +258,15 @@ def bifurcation_diagram(params: Params, values: ArrayLike, *, parameter: str = "
     axial_real = np.empty(values.size)
     torsional_real = np.empty(values.size)
     for i, value in enumerate(values):
-        verdict = stability(params.replace(**{parameter: float(value)}), count=4)
+        verdict = stability(params.replace(**{parameter: float(value)}), count=4,
+                            string=string)
         axial_real[i], torsional_real[i] = verdict.axial.real, verdict.torsional.real
     threshold = math.nan
     crossing = np.flatnonzero(np.diff(np.sign(axial_real)) != 0)
     if parameter == "omega0" and crossing.size:
         i = crossing[0]
-        threshold = axial_threshold(params, bracket=(values[i], values[i + 1]))
+        threshold = axial_threshold(params, bracket=(values[i], values[i + 1]),
+                                    string=string)
 
     reduced_max = np.full(values.size, np.nan)
     reduced_min = np.full(values.size, np.nan)

@@ -67,9 +67,12 @@ from .._display import Display, Quantity
 from .. import _validation as V
 from ..params import Params
 from ..spectral import generator_eigenvalues
+from ..string import linear as string_linear
 
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
+
+    from ..string.system import StringSystem
 
 __all__ = ["linearisation", "characteristic_function", "characteristic_roots",
            "torsional_root", "torsional_growth_estimate", "EquilibriumStability", "stability",
@@ -281,10 +284,22 @@ class EquilibriumStability(Display):
         return plot_roots(self.roots, f"{self.verdict}: abscissa {self.abscissa:.4g}", fig)
 
 
-def stability(params: Params, count: int = 8) -> EquilibriumStability:
-    """The stability of nominal drilling in the full model (2.10)-(2.12)."""
-    roots = characteristic_roots(params, count)
-    torsional = torsional_root(params)
+def stability(params: Params, count: int = 8,
+              string: StringSystem | None = None) -> EquilibriumStability:
+    """The stability of nominal drilling in the full model (2.10)-(2.12).
+
+    With ``string`` (a :class:`~drillsim.string.StringSystem`, the stiff top) the bit on
+    that reduced string: the roots of :func:`drillsim.string.linear.characteristic_roots`,
+    the torsional root its first torsional mode's
+    (:func:`drillsim.string.linear.torsional_root`), and ``axial`` the rightmost of the
+    others (the axial pair, or a higher mode of the string if that is further right).
+    """
+    if string is None:
+        roots = characteristic_roots(params, count)
+        torsional = torsional_root(params)
+    else:
+        roots = string_linear.characteristic_roots(params, string, count)
+        torsional = string_linear.torsional_root(params, string)
     axial = [r for r in roots if min(abs(r - torsional), abs(r - np.conj(torsional)))
              > _DUPLICATE_TOL * (1.0 + abs(r))]
     axial = axial[0] if axial else complex("nan")
@@ -302,7 +317,8 @@ def stability(params: Params, count: int = 8) -> EquilibriumStability:
                                 torsional=torsional, roots=roots, reason="; ".join(parts))
 
 
-def axial_threshold(params: Params, bracket: tuple[float, float] | None = None) -> float:
+def axial_threshold(params: Params, bracket: tuple[float, float] | None = None,
+                    string: StringSystem | None = None) -> float:
     """The rotary speed where the axial pair crosses the imaginary axis.
 
     Parameters
@@ -311,6 +327,8 @@ def axial_threshold(params: Params, bracket: tuple[float, float] | None = None) 
         All groups but ``omega0`` are used.
     bracket : (float, float), optional
         Speeds on either side of the crossing (default ``(0.5, 1.5) omega_s``).
+    string : StringSystem, optional
+        The bit on this reduced string (:func:`stability`).
 
     Returns
     -------
@@ -319,7 +337,7 @@ def axial_threshold(params: Params, bracket: tuple[float, float] | None = None) 
         method); compare with the fast subsystem's ``omega_s = 2 sqrt(2 psi / n)``.
     """
     def axial_part(omega):
-        return stability(params.replace(omega0=float(omega)), count=4).axial.real
+        return stability(params.replace(omega0=float(omega)), count=4, string=string).axial.real
 
     lo, hi = (0.5 * params.omega_s, 1.5 * params.omega_s) if bracket is None else bracket
     if axial_part(lo) * axial_part(hi) > 0.0:

@@ -41,10 +41,15 @@ from ..params import Params
 from .system import StringSystem
 
 __all__ = ["linearisation", "characteristic_matrix", "characteristic_function",
-           "torsional_root", "peak_growth_rate"]
+           "torsional_root", "characteristic_roots", "peak_growth_rate"]
 
 _SECANT_STEPS = 60
 _SECANT_TOL = 1e-13
+#: The collocation's nodes: the first try, and the most before :func:`characteristic_roots`
+#: gives up (its matrix has ``(nodes + 1) (2 m + 2 m_a + 4)`` rows)
+_FIRST_NODES, _MAX_NODES = 24, 384
+#: Roots closer than this (relative) to each other are one; closer to 0, the translation
+_SAME_TOL, _ZERO_TOL = 1e-7, 1e-9
 
 
 def _check(params, system):
@@ -146,6 +151,83 @@ def torsional_root(params: Params, system: StringSystem) -> complex:
         if abs(b - a) <= _SECANT_TOL * (1.0 + abs(b)):
             return complex(b)
     raise RuntimeError("the secant method from the first torsional frequency did not converge")
+
+
+def _secant(s, params, system):
+    """The root of ``det Z`` the secant method reaches from ``s``, or None."""
+    a, b = complex(s), complex(s) * (1.0 + 1e-7) + 1e-9
+    fa, fb = (characteristic_function(x, params, system) for x in (a, b))
+    for _ in range(_SECANT_STEPS):
+        if fb == fa:
+            break
+        c = b - fb * (b - a) / (fb - fa)
+        a, fa = b, fb
+        b, fb = c, characteristic_function(c, params, system)
+        if abs(b - a) <= _SECANT_TOL * (1.0 + abs(b)):
+            return b
+    return None
+
+
+def _refined(params, system, nodes, count):
+    """The ``count`` rightmost roots (0 left out) from the collocation on ``nodes``, each
+    refined by the secant method on ``det Z`` (kept only if it converged near its start)."""
+    from ..spectral import generator_eigenvalues
+    now, delayed, tau = linearisation(params, system)
+    eigenvalues = generator_eigenvalues(now, delayed, tau, nodes)
+    start = eigenvalues[eigenvalues.imag >= 0.0]
+    start = start[np.argsort(-start.real)][:2 * count + 4]
+    roots = []
+    for s in start:
+        root = _secant(s, params, system)
+        if root is None or abs(root - s) > 1e-3 * (1.0 + abs(s)):
+            continue
+        if abs(root) <= _ZERO_TOL * (1.0 + abs(s)):
+            continue                                          # the translation, s = 0
+        root = complex(root.real, abs(root.imag))
+        if abs(root.imag) <= _SAME_TOL * abs(root):
+            root = complex(root.real, 0.0)
+        if all(abs(root - r) > _SAME_TOL * (1.0 + abs(r)) for r in roots):
+            roots.append(root)
+    pairs = roots + [r.conjugate() for r in roots if r.imag > 0.0]
+    pairs.sort(key=lambda r: (-r.real, -r.imag))
+    return np.array(pairs[:count], dtype=complex)
+
+
+def characteristic_roots(params: Params, system: StringSystem, count: int = 8) -> np.ndarray:
+    """The rightmost roots of ``det Z`` other than ``s = 0``, by decreasing real part.
+
+    As :func:`drillsim.orbits.equilibrium.characteristic_roots` for the paper's string: the
+    Chebyshev collocation of the delay equation (:func:`linearisation`,
+    :mod:`drillsim.spectral`), each eigenvalue refined by the secant method on ``det Z``,
+    the nodes doubled until the ``count`` rightmost roots agree to 1e-9 between two
+    collocations.
+
+    Parameters
+    ----------
+    params : Params
+    system : StringSystem
+    count : int
+        How many roots (conjugates next to each other, the one with positive imaginary
+        part first).
+
+    Raises
+    ------
+    RuntimeError
+        If more than 384 nodes would be needed.
+    """
+    _check(params, system)
+    if isinstance(count, bool) or not isinstance(count, int) or count < 1:
+        raise ValueError(f"count must be a positive integer, got {count!r}")
+    nodes = _FIRST_NODES
+    previous = _refined(params, system, nodes, count)
+    while nodes < _MAX_NODES:
+        nodes *= 2
+        roots = _refined(params, system, nodes, count)
+        if (len(roots) == len(previous) == count
+                and np.all(np.abs(roots - previous) <= 1e-9 * (1.0 + np.abs(roots)))):
+            return roots
+        previous = roots
+    raise RuntimeError(f"characteristic_roots needs more than {_MAX_NODES} collocation nodes")
 
 
 def peak_growth_rate(t: np.ndarray, y: np.ndarray, after: float) -> float:
