@@ -43,6 +43,8 @@ from .._display import Display, Quantity
 from ..control.top_drive import TopDrive
 from ..control.tuning import TORQUE_FEEDBACK_MIN_STIFFNESS
 from .._validation import check_range
+from ..string.system import StringSystem
+from ..string.tuning import first_mode_tuning
 
 if TYPE_CHECKING:
     from .rig import Rig
@@ -163,20 +165,37 @@ class RigTopDrive(Display):
                    top_drive.kp * math.sqrt(C * I), top_drive.ki * C,
                    top_drive.kt / math.sqrt(C * I), top_drive.torque_limit * C / 1e3)
 
-    def tuned(self, rig: Rig, tuning: str = "soft_torque") -> "RigTopDrive":
+    def tuned(self, rig: Rig, tuning: str = "soft_torque", *,
+              string: StringSystem | None = None) -> "RigTopDrive":
         """A tuning of this drive on ``rig``, with its gains (and the same torque limit).
 
         ``tuning="soft_torque"``: the soft-torque PI for this drive's inertia;
         ``"torque_feedback"``: this drive's own speed loop (its ``K_p`` and ``K_i``) with
         the torque feedback of the tuning rule added (``docs/control.md``).
+
+        ``string``: the resolved string the drive turns (a
+        :class:`~drillsim.string.StringSystem`, e.g. ``StringSystem.of_rig(rig)``); the
+        soft-torque PI is then tuned on that string's own first mode
+        (:func:`drillsim.string.first_mode_tuning`, ``docs/string.md``, "A tuning for the
+        string's first mode") and comes back as a ``"pi"`` with its gains.  ``None``
+        (default): the lumped string's tuning.
         """
         if self.controller == "stiff":
             raise ValueError("the stiff drive has no inertia to tune a controller for; give "
                              "[top_drive] an inertia")
         if tuning not in ("soft_torque", "torque_feedback"):
             raise ValueError(f"tuning = {tuning!r}; valid: 'soft_torque', 'torque_feedback'")
+        if string is not None:
+            if not isinstance(string, StringSystem):
+                raise ValueError(f"string must be a drillsim.string.StringSystem or None, got "
+                                 f"{type(string).__name__}")
+            if tuning != "soft_torque":
+                raise ValueError(f"tuning = {tuning!r}: on a resolved string (string=) only "
+                                 "'soft_torque' is tuned (to the string's first mode)")
         j = self.inertia / rig.inertia
         limit = self.torque_limit_kn_m * 1e3 / rig.stiffness
+        if string is not None:
+            return RigTopDrive.of(first_mode_tuning(string, j, torque_limit=limit), rig)
         if tuning == "soft_torque":
             return RigTopDrive.of(TopDrive.soft_torque(j, torque_limit=limit), rig)
         if math.isnan(self.kp):

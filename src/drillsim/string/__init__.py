@@ -25,6 +25,9 @@
   string");
 - :mod:`~drillsim.string.driven`: :class:`DrivenString`, that string with a controlled
   top drive at its top (``drillsim.simulate(..., string=, top_drive=)``);
+- :mod:`~drillsim.string.tuning`: :func:`first_mode_tuning`, the PI of the top drive
+  that damps the resolved string's own first mode most (:func:`modal_rule`, the
+  soft-torque rule on that mode; :func:`first_mode_damping`, the objective);
 - :mod:`~drillsim.string.maps`: the string of a sweep or an operating map
   (``drillsim.sweep(..., string=)``, a rig's ``[string]`` table);
 - :mod:`~drillsim.string.profile` and :mod:`~drillsim.string.plot`: the speed and the
@@ -49,6 +52,7 @@ from .scaled import MAX_AXIAL_MODES
 from .system import MAX_MODES, StringSystem
 from .axial import AxialString
 from .driven import DrivenString
+from .tuning import ModalRule, first_mode_damping, first_mode_tuning, modal_rule
 
 __all__ = ["StringDamping", "Line", "Piece", "Top", "MOTIONS", "torsional_line", "axial_line",
            "uniform_line", "rig_top", "POISSON_RATIO", "Chain", "chain", "MASSES", "Modes",
@@ -56,4 +60,5 @@ __all__ = ["StringDamping", "Line", "Piece", "Top", "MOTIONS", "torsional_line",
            "continuum_modes", "continuum_shape", "frequency_function", "Convergence",
            "convergence", "auto_elements", "Reduction", "craig_bampton", "smallest_reduction",
            "StringModel", "StringSystem", "MAX_MODES", "MAX_AXIAL_MODES", "AxialString",
-           "DrivenString"]
+           "DrivenString", "ModalRule", "first_mode_damping", "first_mode_tuning",
+           "modal_rule"]
