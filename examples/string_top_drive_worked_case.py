@@ -7,7 +7,10 @@ soft-torque tuning of the drive's inertia, ``rig.top_drive.tuned(rig)``).  On We
 drive and its tuning as the lumped model gives them and runs them, unchanged, at the top
 of the resolved string (``STRING``, the worked case's: 16 lumped elements, the steel's
 damping at a ratio of 0.005 on the first mode, no mud damping), against the same drives
-on the lumped string.  It prints (Markdown):
+on the lumped string, and the same PI tuned on the resolved string's own first mode
+(``rig.top_drive.tuned(rig, string=system)``, :func:`drillsim.string.first_mode_tuning`;
+its rule, :func:`drillsim.string.modal_rule`, is printed beside it).  It prints
+(Markdown):
 
 - the linear string with each drive (the bit-rock contact left out): the damping ratio
   and the period of its first mode (the oscillating root of the longest period) and, on
@@ -21,12 +24,14 @@ on the lumped string.  It prints (Markdown):
   its mean), lumped against resolved;
 - the operating maps (``--resolution`` points over the rig's ``[operating]`` ranges, from
   the two starts, on ``--workers`` processes) with the stiff drive and with the tuning,
-  lumped and resolved: the share safe from every start and from each alone (severity at
-  most 0.5) and the recommendation (:func:`drillsim.advise.recommend`).
+  lumped and resolved, and with the first-mode tuning on the resolved string: the share
+  safe from every start and from each alone (severity at most 0.5), the share where the
+  bit bounces from a start, the worse start's severity over the safe points (its mean
+  and largest) and the recommendation (:func:`drillsim.advise.recommend`).
 
 Run::
 
-    python examples/string_top_drive_worked_case.py      # about a minute on 2 cores
+    python examples/string_top_drive_worked_case.py      # 2 to 4 minutes on 2 cores
 """
 
 import argparse
@@ -50,12 +55,18 @@ TAU = 900.0
 RECORD_EVERY = 4
 
 
-def drives(rig):
-    """The drives compared: the paper's stiff one, the rig's own PI and its soft-torque
-    tuning on the lumped model, in the model's groups."""
+#: The drive tuned on the resolved string's first mode, as the tables name it.
+RETUNED = "first-mode tuning (resolved)"
+
+
+def drives(rig, system):
+    """The drives compared: the paper's stiff one, the rig's own PI, its soft-torque
+    tuning on the lumped model and the PI tuned on ``system``'s first mode, in the
+    model's groups."""
     return {"stiff (the paper's)": None,
             "the rig's PI": rig.top_drive.model(rig),
-            "soft-torque tuning": rig.top_drive.tuned(rig).model(rig)}
+            "soft-torque tuning": rig.top_drive.tuned(rig).model(rig),
+            RETUNED: rig.top_drive.tuned(rig, string=system).model(rig)}
 
 
 def linear_rows(rig, system):
@@ -66,7 +77,7 @@ def linear_rows(rig, system):
             "| --- | --- | --- | --- |"]
     paper = string.StringSystem.of(string.craig_bampton(string.chain(string.Line(
         "torsional", (string.Piece(1.0, 1.0, 0.0),), 1.0), 1), 0))
-    for name, drive in drives(rig).items():
+    for name, drive in drives(rig, system).items():
         cells = []
         for base in (paper, system):
             roots = (base.eigenvalues() if drive is None
@@ -105,7 +116,7 @@ def run_rows(rig, system):
     for rpm, wob in POINTS:
         params = rig.params(rpm=rpm, wob_kn=wob)
         for start, kick in DEFAULT_STARTS.items():
-            for name, drive in drives(rig).items():
+            for name, drive in drives(rig, system).items():
                 cells = []
                 for base in (None, system):
                     fraction, swing, period = measure(params, base, drive, kick)
@@ -115,26 +126,35 @@ def run_rows(rig, system):
     return rows
 
 
-def map_rows(rig, resolved, resolution, workers):
-    """The operating maps with the stiff drive and the tuning, lumped and resolved."""
+def map_rows(rig, resolved, system, resolution, workers):
+    """The operating maps with the stiff drive and the tuning, lumped and resolved, and
+    with the first-mode tuning on the resolved string."""
     rows = ["| string | drive | safe from every start | " + " | ".join(
-        f"from '{s}' alone" for s in DEFAULT_STARTS) + " | recommended | map time (s) |",
-        "| --- | --- | --- | " + "--- | " * len(DEFAULT_STARTS) + "--- | --- |"]
-    for name, r in (("lumped", rig), ("resolved", resolved)):
-        for label, drive in (("stiff (the paper's)", None),
-                             ("soft-torque tuning", rig.top_drive.tuned(rig))):
-            t0 = time.perf_counter()
-            ds = advise.operating_map(r, top_drive=drive, resolution=resolution,
-                                      workers=workers, progress=False)
-            seconds = time.perf_counter() - t0
-            rec = advise.recommend(r, ds)
-            alone = [rec.safe_by_start[s].mean() for s in DEFAULT_STARTS]
-            best = ("none" if rec.best is None else
-                    f"{rec.best.rpm:.0f} RPM, {rec.best.wob_kn:.0f} kN, "
-                    f"{rec.best.rop_m_per_h:.1f} m/h")
-            rows.append(f"| {name} | {label} | {100 * rec.safe.mean():.0f} % | "
-                        + " | ".join(f"{100 * a:.0f} %" for a in alone)
-                        + f" | {best} | {seconds:.1f} |")
+        f"from '{s}' alone" for s in DEFAULT_STARTS) + " | bouncing from a start | worst "
+        "start's severity where safe: mean, max | recommended | map time (s) |",
+        "| --- | --- | --- | " + "--- | " * len(DEFAULT_STARTS) + "--- | --- | --- | --- |"]
+    lumped_tuning = rig.top_drive.tuned(rig)
+    cases = [("lumped", rig, "stiff (the paper's)", None),
+             ("lumped", rig, "soft-torque tuning", lumped_tuning),
+             ("resolved", resolved, "stiff (the paper's)", None),
+             ("resolved", resolved, "soft-torque tuning", lumped_tuning),
+             ("resolved", resolved, RETUNED, rig.top_drive.tuned(rig, string=system))]
+    for name, r, label, drive in cases:
+        t0 = time.perf_counter()
+        ds = advise.operating_map(r, top_drive=drive, resolution=resolution,
+                                  workers=workers, progress=False)
+        seconds = time.perf_counter() - t0
+        rec = advise.recommend(r, ds)
+        alone = [rec.safe_by_start[s].mean() for s in DEFAULT_STARTS]
+        best = ("none" if rec.best is None else
+                f"{rec.best.rpm:.0f} RPM, {rec.best.wob_kn:.0f} kN, "
+                f"{rec.best.rop_m_per_h:.1f} m/h")
+        bouncing = (ds["regime"] == "bouncing").any("start").values.mean()
+        worst = ds["severity"].max("start").values[np.asarray(rec.safe)]
+        rows.append(f"| {name} | {label} | {100 * rec.safe.mean():.1f} % | "
+                    + " | ".join(f"{100 * a:.1f} %" for a in alone)
+                    + f" | {100 * bouncing:.1f} % | {worst.mean():.3f}, {worst.max():.3f} | "
+                    f"{best} | {seconds:.1f} |")
     return rows
 
 
@@ -152,9 +172,15 @@ def main(argv=None):
     print(f"Well B: lumped torsional period {2 * math.pi * seconds:.3f} s, the resolved "
           f"string's first ({STRING.element_count(resolved)} elements, {system.modes} modes, "
           f"top held) {period:.3f} s ({100 * (period / (2 * math.pi * seconds) - 1):+.1f} %)")
-    for name, drive in drives(rig).items():
+    for name, drive in drives(rig, system).items():
         if drive is not None:
             print(f"- {name}: j = {drive.inertia:.4g}, kp = {drive.kp:.4g}, ki = {drive.ki:.4g}")
+    rule = string.modal_rule(system, rig.top_drive.inertia / rig.inertia)
+    print(f"- its rule (the soft-torque rule on the first mode): w_1 = {rule.frequency:.4g}, "
+          f"m_1 = {rule.modal_inertia:.4g}, j_e = {rule.top_inertia:.4g}, kp = {rule.kp:.4g}, "
+          f"ki = {rule.ki:.4g}, predicted damping ratio {rule.damping:.4f}")
+    print(f"- {RETUNED} in field units: {rig.top_drive.tuned(rig, string=system).text()}")
+    print(f"- soft-torque tuning in field units: {rig.top_drive.tuned(rig).text()}")
     print()
     print("\n".join(linear_rows(rig, system)))
     print()
@@ -163,7 +189,7 @@ def main(argv=None):
     print(f"Operating maps, {args.resolution[0]} x {args.resolution[1]} points, severity at "
           "most 0.5:")
     print()
-    print("\n".join(map_rows(rig, resolved, tuple(args.resolution), args.workers)))
+    print("\n".join(map_rows(rig, resolved, system, tuple(args.resolution), args.workers)))
 
 
 if __name__ == "__main__":
