@@ -8,13 +8,14 @@ drive and its tuning as the lumped model gives them and runs them, unchanged, at
 of the resolved string (``STRING``, the worked case's: 16 lumped elements, the steel's
 damping at a ratio of 0.005 on the first mode, no mud damping), against the same drives
 on the lumped string, and the same PI tuned on the resolved string's own first mode
-(``rig.top_drive.tuned(rig, string=system)``, :func:`drillsim.string.first_mode_tuning`;
-its rule, :func:`drillsim.string.modal_rule`, is printed beside it).  It prints
+(``rig.top_drive.tuned(rig, string=system)``, :func:`~drillsim.string.tuning.first_mode_tuning`;
+its rule, :func:`~drillsim.string.tuning.modal_rule`, is printed beside it).  It prints
 (Markdown):
 
 - the linear string with each drive (the bit-rock contact left out): the damping ratio
-  and the period of its first mode (the oscillating root of the longest period) and, on
-  the resolved string, of its least damped root;
+  and the period of its first mode (the oscillating root of the longest period), of the
+  less damped of the first mode and the top drive's own pair (the first-mode tuning's
+  objective) and, on the resolved string, of its least damped root;
 - at the stick-slip point (60 RPM, 50 kN) and at the map's fast corner (240 RPM, 120 kN),
   from the operating map's two starts (``near_equilibrium``: the bit turning at the set
   speed, ``nearly_stopped``: at 5 % of it), ``TAU`` of the paper's time (about 10 min of
@@ -70,24 +71,31 @@ def drives(rig, system):
 
 
 def linear_rows(rig, system):
-    """The least damping ratio of the linear string under each drive, and its period."""
+    """The linear string under each drive: the damping ratio and the period of its first
+    mode, of the least damped of the first mode and the top's own pair (the first-mode
+    tuning's objective, :func:`drillsim.string.first_mode_damping`) and, resolved, of its
+    least damped root."""
     seconds = rig.params(rpm=POINTS[0][0], wob_kn=POINTS[0][1]).scales.seconds(1.0)
-    rows = ["| drive | lumped: damping ratio, period (s) | resolved, its first mode: damping "
-            "ratio, period (s) | resolved, least damped: damping ratio, period (s) |",
-            "| --- | --- | --- | --- |"]
+    rows = ["| drive | lumped: first mode | lumped: first mode and the top's pair, least "
+            "damped | resolved: first mode | resolved: first mode and the top's pair, least "
+            "damped | resolved: least damped |", "| --- | --- | --- | --- | --- | --- |"]
     paper = string.StringSystem.of(string.craig_bampton(string.chain(string.Line(
         "torsional", (string.Piece(1.0, 1.0, 0.0),), 1.0), 1), 0))
     for name, drive in drives(rig, system).items():
         cells = []
         for base in (paper, system):
-            roots = (base.eigenvalues() if drive is None
-                     else string.DrivenString.of(base, drive).eigenvalues())
+            driven = None if drive is None else string.DrivenString.of(base, drive)
+            roots = base.eigenvalues() if driven is None else driven.eigenvalues()
             roots = roots[roots.imag > 1e-9]
+            ratios = -roots.real / np.abs(roots)
             first = roots[np.argmin(roots.imag)]          # the longest period
-            least = roots[np.argmin(-roots.real / np.abs(roots))]
-            for root in ((first,) if base is paper else (first, least)):
+            # the stiff top has no pair of its own: its first mode alone
+            pair = (first if driven is None else
+                    roots[np.argmin(np.abs(ratios - string.first_mode_damping(driven)))])
+            least = roots[np.argmin(ratios)]
+            for root in ((first, pair) if base is paper else (first, pair, least)):
                 cells.append(f"{round(-root.real / abs(root), 4) + 0.0:.4f}, "
-                             f"{2 * math.pi / root.imag * seconds:.3f}")
+                             f"{2 * math.pi / root.imag * seconds:.3f} s")
         rows.append(f"| {name} | " + " | ".join(cells) + " |")
     return rows
 
@@ -151,10 +159,10 @@ def map_rows(rig, resolved, system, resolution, workers):
                 f"{rec.best.rop_m_per_h:.1f} m/h")
         bouncing = (ds["regime"] == "bouncing").any("start").values.mean()
         worst = ds["severity"].max("start").values[np.asarray(rec.safe)]
+        severity = f"{worst.mean():.3f}, {worst.max():.3f}" if worst.size else "no safe point"
         rows.append(f"| {name} | {label} | {100 * rec.safe.mean():.1f} % | "
                     + " | ".join(f"{100 * a:.1f} %" for a in alone)
-                    + f" | {100 * bouncing:.1f} % | {worst.mean():.3f}, {worst.max():.3f} | "
-                    f"{best} | {seconds:.1f} |")
+                    + f" | {100 * bouncing:.1f} % | {severity} | {best} | {seconds:.1f} |")
     return rows
 
 

@@ -174,9 +174,9 @@ class RigTopDrive(Display):
         the torque feedback of the tuning rule added (``docs/control.md``).
 
         ``string``: the resolved string the drive turns (a
-        :class:`~drillsim.string.StringSystem`, e.g. ``StringSystem.of_rig(rig)``); the
+        :class:`~drillsim.string.system.StringSystem`, e.g. ``StringSystem.of_rig(rig)``); the
         soft-torque PI is then tuned on that string's own first mode
-        (:func:`drillsim.string.first_mode_tuning`, ``docs/string.md``, "A tuning for the
+        (:func:`~drillsim.string.tuning.first_mode_tuning`, ``docs/string.md``, "A tuning for the
         string's first mode") and comes back as a ``"pi"`` with its gains.  ``None``
         (default): the lumped string's tuning.
         """

@@ -6,7 +6,7 @@ that damps the paper's lumped string most: the two torsional pairs of its linear
 On a resolved string the same PI sees another string: a first mode of a lower frequency
 ``w_1`` that carries the pipe's inertia too.  This module tunes the same PI (``kp``,
 ``ki``; no torque feedback) on the string's own linear analysis,
-:meth:`DrivenString.eigenvalues <drillsim.string.DrivenString.eigenvalues>` (the bit
+:meth:`~drillsim.string.driven.DrivenString.eigenvalues` (the bit
 free, the contact left out, the controller inside its torque limit):
 
 - **the objective** (:func:`first_mode_damping`): the least damping ratio
@@ -144,7 +144,8 @@ def modal_rule(system: StringSystem, inertia: float) -> ModalRule:
     Raises
     ------
     ValueError
-        If ``system`` is not a :class:`StringSystem` or ``inertia`` is not positive.
+        If ``system`` is not a :class:`~drillsim.string.system.StringSystem` or
+        ``inertia`` is not positive.
     """
     j = _checked(system, inertia)
     M, K, _ = DrivenString.of(system, TopDrive.pi(j, 1.0, 1.0)).matrices()
@@ -187,7 +188,7 @@ def first_mode_tuning(system: StringSystem, inertia: float, *,
     inertia : float
         ``j = J / I > 0``.
     torque_limit, omega_ref
-        As for :meth:`drillsim.TopDrive.pi`.
+        As for :meth:`~drillsim.control.top_drive.TopDrive.pi`.
     start : (float, float), optional
         ``(kp, ki)`` to start the search from (default: the rule's), within
         :data:`GAIN_SPAN` of the rule's.
@@ -200,8 +201,8 @@ def first_mode_tuning(system: StringSystem, inertia: float, *,
     Raises
     ------
     ValueError
-        If ``system`` is not a :class:`StringSystem`, ``inertia`` is not positive, or
-        ``start`` is not two gains within the bounds.
+        If ``system`` is not a :class:`~drillsim.string.system.StringSystem`,
+        ``inertia`` is not positive, or ``start`` is not two gains within the bounds.
     RuntimeError
         If the search does not converge, or ends on a bound.
     """
