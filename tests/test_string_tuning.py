@@ -150,3 +150,24 @@ def test_bad_input_is_refused():
         rig.top_drive.tuned(rig, "torque_feedback", string=well_b_string())
     with pytest.raises(ValueError, match="stiff drive has no inertia"):
         field.RigTopDrive("stiff").tuned(rig, string=well_b_string())
+
+
+@pytest.mark.slow
+def test_on_well_b_the_retuned_drive_cures_the_stick_slip_at_60_rpm_50_kn():
+    # the worked case's stick-slip point from the nearly stopped bit: the stiff drive sticks,
+    # the retuned drive does not over the run's last third (docs/string.md's second table)
+    import drillsim
+    from drillsim.sweeps import map_dt
+    system = well_b_string()
+    params = WELL_B.params(rpm=60.0, wob_kn=50.0)
+    tau = 600.0
+
+    def late_sticks(drive):
+        run = drillsim.simulate(params, tau, dt=map_dt(params), record_every=4,
+                                dphi0=-0.95 * params.omega0, string=system, top_drive=drive)
+        assert run.status == "finished"
+        late = run.t >= 2.0 * tau / 3.0
+        return np.mean(run.mode[late] == int(drillsim.Mode.TORSIONAL_STICK))
+
+    assert late_sticks(None) > 0.01
+    assert late_sticks(well_b_tuned()) == 0.0
