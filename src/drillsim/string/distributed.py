@@ -1,0 +1,339 @@
+r"""The bit on the distributed string linearised with its delay: the roots and a Nyquist count.
+
+:mod:`drillsim.string.linear` linearises the bit on the *reduced* string; here the string
+is the wave equation itself (``docs/string.md``, "The model" and "Damping"): on each
+uniform piece of the torsional :class:`~drillsim.string.line.Line`, top clamped,
+
+.. math::
+
+    m\,u_{tt} = \bigl(R\,(u_x + t_v\,u_{xt})\bigr)_x - k\,m\,u_t .
+
+**The pipe's dynamic stiffness at the bit.** A motion ``e^{\sigma t}`` (``sigma`` in 1/s)
+of a piece solves ``R^* u_xx = m sigma (sigma + k) u`` with ``R^* = R (1 + t_v sigma)``,
+so ``u = A cosh(gamma x) + B sinh(gamma x)`` with the complex wavenumber
+
+.. math::
+
+    \gamma(\sigma) = \sigma \sqrt{\frac{(1 + k/\sigma)\, m}{R\,(1 + t_v \sigma)}} ,
+
+and the torque ``T = R^* u_x`` crosses a piece of length ``L`` by the transfer matrix
+``[[cosh gamma L, sinh(gamma L) / (R^* gamma)], [R^* gamma sinh gamma L, cosh gamma L]]``
+(``[[1, L / R^*], [0, 1]]`` for a massless piece).  The compliance ``Y = u / T`` then
+crosses it by
+
+.. math::
+
+    Y \mapsto \frac{Y + \tanh(\gamma L) / (R^* \gamma)}{1 + R^* \gamma \tanh(\gamma L)\, Y}
+    \qquad (Y \mapsto Y + L / R^* \text{ if } m = 0),
+
+from ``Y = 0`` at the clamped top (every entry is even in ``gamma``, so its branch does
+not matter, and ``tanh`` stays bounded where ``cosh`` and ``sinh`` overflow).  In the
+paper's units (``I`` the body, ``C = 1 / sum L_i / R_i`` the series stiffness, time
+``sqrt(I/C)``, ``s = sigma sqrt(I/C)``, as :class:`~drillsim.string.system.StringSystem`
+scales) the string's torque at the bit per unit angle of the bit is
+``S(s) = 1 / (C Y_bit)``: for one uniform piece ``S = (1 + t_v sigma)\, gamma L \coth
+\gamma L`` (``1 + t_v sigma`` without inertia: the paper's spring ``C``, with the
+steel's damper).  With the body the bit's dynamic stiffness is
+
+.. math::
+
+    H(s) = s^2 + k\sqrt{I/C}\, s + S(s),
+
+the bit's equation ``H(s) phi = F`` (``F`` the contact's torque, ``docs/string.md``, "The
+bit on the string").  For a reduction (:class:`~drillsim.string.reduction.Reduction`, or
+a :class:`~drillsim.string.system.StringSystem`) ``H`` is the Schur complement of
+``s^2 M + s D + K`` onto the bit's coordinate, the modes condensed out; keeping every
+interior mode is the chain itself.
+
+**The characteristic function.** The paper's axial equation ``u'' = -psi n Delta`` and
+the bit's ``H(s) phi = -n Delta`` with the depth of cut linearised through the angle
+condition (2.12) (:mod:`drillsim.orbits.equilibrium`) have the solution ``e^{s tau}``
+iff
+
+.. math::
+
+    \det Z(s) = 0, \qquad
+    Z(s) = \begin{pmatrix} s^2 + \psi n E & -\psi n \kappa E \\
+    n E & H(s) - n\kappa E \end{pmatrix}, \qquad
+    \det Z = s^2 H + n E\,(\psi H - \kappa s^2),
+
+``E = 1 - e^{-s tau_no}``, ``kappa = v0 / omega0``: :func:`drillsim.string.linear.characteristic_matrix`
+with the reduced string's block replaced by ``H``.  For the paper's string (``H = s^2 +
+1``) it is the lumped ``chi(s)``.  ``det Z(0) = 0`` always (the axial translation the
+model does not see, as for ``chi``); it is left out of every count.
+
+**The Nyquist count** (:func:`right_half_plane_roots`): ``det Z`` is analytic in the
+closed right half-plane when the string is damped (its poles are the zeros of ``Y``, the
+pipe's modes with the bit held, and ``R^* = 0`` at ``sigma = -1 / t_v``: all in the left
+half-plane), so by the argument principle the number of its roots with ``Re s > 0`` is
+the winding number of ``det Z`` along the D-contour: the arc ``|s| = radius`` through
+``Re s > 0``, the imaginary axis down, indented to the right of ``s = 0`` by a half circle
+of radius ``indent``.  The argument is sampled until no step turns it by more than
+:data:`MAX_TURN`.  On the arc ``det Z ~ s^4`` (``|S| = O(|s|^{3/2})`` with the steel's
+damping, ``O(|s|)`` without), so the roots in the right half-plane are bounded and a
+large enough radius holds them all (the default, :func:`default_radius`; the tests check
+that twice it counts the same).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy.optimize import newton
+
+from .. import _validation as V
+from ..params import Params
+from .continuum import continuum_modes
+from .line import Line
+from .reduction import Reduction
+from .system import StringSystem
+
+__all__ = ["pipe_stiffness", "bit_stiffness", "characteristic_matrix",
+           "characteristic_function", "torsional_root", "right_half_plane_roots",
+           "default_radius", "MAX_TURN"]
+
+#: The largest turn of ``det Z``'s argument between two samples of the contour.
+MAX_TURN = math.pi / 8
+_START_SAMPLES = 256
+_MAX_SAMPLES = 400_000
+_INDENT = 1e-6
+_SECANT_TOL = 1e-14
+_SECANT_STEPS = 100
+
+_STRING = ("a torsional drillsim.string.Line with its top clamped (the continuum), or a "
+           "Reduction or StringSystem of one")
+
+
+def _string(string):
+    """The line (the continuum) or the reduction ``string`` stands for, checked."""
+    if isinstance(string, StringSystem):
+        if string.axial is not None:
+            raise ValueError("string: it has an axial line; the distributed analysis keeps "
+                             "the paper's axial equation u'' = -psi n Delta (give the "
+                             "StringSystem without axial=)")
+        string = string.reduction
+    if isinstance(string, Reduction):
+        line = string.chain.line
+    elif isinstance(string, Line):
+        line = string
+    else:
+        raise ValueError(f"string must be {_STRING}, got {type(string).__name__}")
+    if line.motion != "torsional" or not line.top.is_clamped:
+        raise ValueError(f"string must be {_STRING}; got a {line.motion} line with its top "
+                         f"{'clamped' if line.top.is_clamped else 'not clamped'}")
+    return string, line
+
+
+def _units(line):
+    """``(C, sqrt(I/C))``: the series stiffness and the paper's time scale [s]."""
+    stiffness = 1.0 / line.flexibility
+    return stiffness, math.sqrt(line.body / stiffness)
+
+
+def _check_params(params):
+    V.instance("params", params, Params, "a drillsim.Params")
+    if not params.drilling:
+        raise ValueError(f"W0 = {params.W0:g} <= lam = {params.lam:g}: the bit does not drill, "
+                         "there is no nominal drilling to linearise about")
+
+
+def pipe_stiffness(line: Line, s) -> np.ndarray:
+    """``S(s)``: the torque of the continuum's pipe at the bit per unit angle of the bit,
+    over ``C``, at ``s`` in the paper's time (module docstring; the body left out).
+
+    Parameters
+    ----------
+    line : Line
+        Torsional, top clamped.
+    s : complex or array_like of complex
+    """
+    _, line = _string(line)
+    if not isinstance(line, Line):                                  # pragma: no cover
+        raise ValueError("line: the pipe's stiffness is the continuum's (a Line)")
+    stiffness, time = _units(line)
+    sigma = np.asarray(s, dtype=complex) / time
+    d = line.damping
+    Y = np.zeros_like(sigma)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        for piece in line.pieces:
+            rigidity = piece.rigidity * (1.0 + d.internal * sigma)
+            if piece.inertia == 0.0:
+                Y = Y + piece.length / rigidity
+                continue
+            g = np.sqrt(piece.inertia * sigma * (sigma + d.mud) / rigidity)
+            th = np.tanh(g * piece.length)
+            at_rest = g == 0.0
+            across = np.where(at_rest, piece.length / rigidity, th / (rigidity * g))
+            back = np.where(at_rest, 0.0, rigidity * g * th)
+            Y = (Y + across) / (1.0 + back * Y)
+        return 1.0 / (stiffness * Y)
+
+
+def _reduced_stiffness(reduction, s):
+    """``H(s)`` of a reduction: the Schur complement onto the bit (module docstring)."""
+    stiffness, time = _units(reduction.chain.line)
+    sigma = np.asarray(s, dtype=complex)[..., None, None] / time
+    A = sigma * sigma * reduction.mass + sigma * reduction.damping + reduction.stiffness
+    H = A[..., 0, 0]
+    if reduction.modes:
+        H = H - (A[..., :1, 1:] @ np.linalg.solve(A[..., 1:, 1:], A[..., 1:, :1]))[..., 0, 0]
+    return H / stiffness
+
+
+def bit_stiffness(string, s) -> np.ndarray:
+    """``H(s)``: the bit's dynamic stiffness on the string with its body, in the paper's
+    units (module docstring): ``s^2 + k sqrt(I/C) s + S(s)`` on the continuum, the Schur
+    complement of the reduced matrices on a reduction.
+
+    Parameters
+    ----------
+    string : Line, Reduction or StringSystem
+        The torsional string, top clamped (a StringSystem without an axial line).
+    s : complex or array_like of complex
+    """
+    string, line = _string(string)
+    s = np.asarray(s, dtype=complex)
+    if isinstance(string, Reduction):
+        return _reduced_stiffness(string, s)
+    _, time = _units(line)
+    return s * s + line.damping.mud * time * s + pipe_stiffness(line, s)
+
+
+def characteristic_matrix(s, params: Params, string) -> np.ndarray:
+    """``Z(s)`` of the module docstring, shape ``s.shape + (2, 2)``."""
+    _check_params(params)
+    H = bit_stiffness(string, s)
+    s = np.asarray(s, dtype=complex)
+    n, psi, kappa = params.n, params.psi, params.v0 / params.omega0
+    E = -np.expm1(-s * params.tau_n0)
+    Z = np.empty(s.shape + (2, 2), dtype=complex)
+    Z[..., 0, 0] = s * s + psi * n * E
+    Z[..., 0, 1] = -psi * n * kappa * E
+    Z[..., 1, 0] = n * E
+    Z[..., 1, 1] = H - n * kappa * E
+    return Z
+
+
+def characteristic_function(s, params: Params, string) -> np.ndarray:
+    """``det Z(s)``: zero at the roots of the bit on the string linearised with its delay
+    (module docstring); for the paper's string the lumped ``chi(s)``."""
+    return np.linalg.det(characteristic_matrix(s, params, string))
+
+
+def _first_frequency(string, line):
+    """The string's first undamped frequency in the paper's time (the bit free of the rock)."""
+    _, time = _units(line)
+    if isinstance(string, Reduction):
+        return float(string.frequencies()[0]) * time
+    if line.distributed_inertia == 0.0:
+        return 1.0                               # the paper's spring on the body
+    return float(continuum_modes(line, 1).rad_per_s[0]) * time
+
+
+def torsional_root(params: Params, string, start: complex | None = None) -> complex:
+    """A root of ``det Z`` by the secant method from ``start`` (default: ``i`` times the
+    string's first undamped frequency, so the first torsional mode's root).
+
+    Raises
+    ------
+    RuntimeError
+        If the secant method does not converge.
+    """
+    _check_params(params)
+    string, line = _string(string)
+    if start is None:
+        start = 1j * _first_frequency(string, line)
+    start = complex(start)
+
+    def f(s):
+        return complex(characteristic_function(s, params, string))
+
+    try:
+        root, info = newton(f, start, x1=start * (1.0 + 1e-3), tol=_SECANT_TOL * abs(start),
+                            maxiter=_SECANT_STEPS, full_output=True, disp=False)
+    except (RuntimeError, ZeroDivisionError, FloatingPointError) as error:  # pragma: no cover
+        raise RuntimeError(f"the secant method from s = {start} did not converge") from error
+    if not info.converged:
+        raise RuntimeError(f"the secant method from s = {start} did not converge")
+    return complex(root)
+
+
+def default_radius(params: Params) -> float:
+    """The D-contour's radius :func:`right_half_plane_roots` takes by default,
+    ``8 (sqrt(2 n (psi + kappa)) + 2)``: several times the axial roots' scale
+    ``sqrt(n psi)`` and the torsional ones' (order 1)."""
+    _check_params(params)
+    kappa = params.v0 / params.omega0
+    return 8.0 * (math.sqrt(2.0 * params.n * (params.psi + kappa)) + 2.0)
+
+
+def _contour(t, radius, indent):
+    """The D-contour, counterclockwise from ``-i radius``, at parameters ``t`` in [0, 4]:
+    the arc, the axis down to ``i indent``, the half circle through ``indent``, the axis
+    down to ``-i radius``."""
+    piece = np.minimum(np.floor(t), 3.0)
+    u = t - piece
+    ratio = indent / radius
+    return np.select(
+        [piece == 0, piece == 1, piece == 2],
+        [radius * np.exp(1j * np.pi * (u - 0.5)),
+         1j * radius * ratio ** u,
+         indent * np.exp(1j * np.pi * (0.5 - u))],
+        -1j * indent * ratio ** -u)
+
+
+def right_half_plane_roots(params: Params, string, radius: float | None = None,
+                           indent: float = _INDENT) -> int:
+    """The number of roots of ``det Z`` with ``Re s > 0`` (``s = 0`` left out), by the
+    argument principle along the D-contour (module docstring).
+
+    Parameters
+    ----------
+    params : Params
+    string : Line, Reduction or StringSystem
+        Damped if it has pipe inertia (or modes): the undamped pipe's poles lie on the
+        imaginary axis.
+    radius : float, optional
+        The D-contour's radius (default :func:`default_radius`), ``radius > 10 indent``.
+    indent : float
+        The radius of the half circle that leaves ``s = 0`` out, ``0 < indent <= 1e-2``.
+
+    Raises
+    ------
+    RuntimeError
+        If the argument cannot be resolved (a root on the contour).
+    """
+    _check_params(params)
+    string, line = _string(string)
+    has_modes = string.modes > 0 if isinstance(string, Reduction) else \
+        line.distributed_inertia > 0.0
+    if has_modes and line.damping.is_zero:
+        raise ValueError("string: the count needs a damped string (StringDamping with "
+                         "internal > 0 or mud > 0): undamped, the pipe's modes with the bit "
+                         "held are poles of det Z on the imaginary axis")
+    indent = V.real("indent", indent, gt=0.0, le=1e-2, valid="0 < indent <= 1e-2")
+    if radius is None:
+        radius = default_radius(params)
+    radius = V.real("radius", radius, gt=10.0 * indent, valid=f"radius > 10 indent = "
+                    f"{10.0 * indent:g}")
+    t = np.linspace(0.0, 4.0, 4 * _START_SAMPLES + 1)
+    f = characteristic_function(_contour(t, radius, indent), params, string)
+    while True:
+        if not np.all(np.isfinite(f)) or np.any(f == 0.0):
+            raise RuntimeError("det Z is zero or not finite on the D-contour: a root or a "
+                               "pole lies on it (move radius or indent)")
+        turn = np.angle(f[1:] / f[:-1])
+        coarse = np.abs(turn) > MAX_TURN
+        if not coarse.any():
+            break
+        if len(t) + coarse.sum() > _MAX_SAMPLES:
+            raise RuntimeError("the argument of det Z along the D-contour did not resolve in "
+                               f"{_MAX_SAMPLES} samples: a root lies on or very near it")
+        middle = 0.5 * (t[:-1] + t[1:])[coarse]
+        new = characteristic_function(_contour(middle, radius, indent), params, string)
+        t = np.concatenate([t, middle])
+        order = np.argsort(t, kind="stable")
+        t, f = t[order], np.concatenate([f, new])[order]
+    winding = turn.sum() / (2.0 * math.pi)
+    return int(round(winding))
