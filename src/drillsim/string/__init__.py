@@ -30,7 +30,10 @@
 - :mod:`~drillsim.string.profile` and :mod:`~drillsim.string.plot`: the speed and the
   torque along the string of a run, and their drawing with the surface torque;
 - :mod:`~drillsim.string.linear`: the bit on the string linearised about nominal
-  drilling with its delay, the characteristic roots.
+  drilling with its delay, the characteristic roots;
+- :mod:`~drillsim.string.distributed`: the same on the distributed string (the wave
+  equation's dynamic stiffness at the bit), its roots and a Nyquist count of the unstable
+  ones.
 
 The package does not import the kernel: it is the linear part, and gives the kernel's
 string its values as plain numbers.

@@ -77,7 +77,10 @@ that twice it counts the same).
 
 from __future__ import annotations
 
+import cmath
 import math
+import numbers
+from typing import Union
 
 import numpy as np
 from scipy.optimize import newton
@@ -101,6 +104,11 @@ _INDENT = 1e-6
 _SECANT_TOL = 1e-14
 _SECANT_STEPS = 100
 
+#: What a string argument may be: the continuum, or a reduction of it.
+StringLike = Union[Line, Reduction, StringSystem]
+#: A point or points of the complex plane.
+Points = Union[complex, np.ndarray]
+
 _STRING = ("a torsional drillsim.string.Line with its top clamped (the continuum), or a "
            "Reduction or StringSystem of one")
 
@@ -120,7 +128,7 @@ def _string(string):
     else:
         raise ValueError(f"string must be {_STRING}, got {type(string).__name__}")
     if line.motion != "torsional" or not line.top.is_clamped:
-        raise ValueError(f"string must be {_STRING}; got a {line.motion} line with its top "
+        raise ValueError(f"string must be {_STRING}; got the {line.motion} line, its top "
                          f"{'clamped' if line.top.is_clamped else 'not clamped'}")
     return string, line
 
@@ -138,7 +146,7 @@ def _check_params(params):
                          "there is no nominal drilling to linearise about")
 
 
-def pipe_stiffness(line: Line, s) -> np.ndarray:
+def pipe_stiffness(line: Line, s: Points) -> np.ndarray:
     """``S(s)``: the torque of the continuum's pipe at the bit per unit angle of the bit,
     over ``C``, at ``s`` in the paper's time (module docstring; the body left out).
 
@@ -148,9 +156,8 @@ def pipe_stiffness(line: Line, s) -> np.ndarray:
         Torsional, top clamped.
     s : complex or array_like of complex
     """
-    _, line = _string(line)
-    if not isinstance(line, Line):                                  # pragma: no cover
-        raise ValueError("line: the pipe's stiffness is the continuum's (a Line)")
+    V.instance("line", line, Line, "a drillsim.string.Line (the continuum)")
+    _string(line)
     stiffness, time = _units(line)
     sigma = np.asarray(s, dtype=complex) / time
     d = line.damping
@@ -181,7 +188,7 @@ def _reduced_stiffness(reduction, s):
     return H / stiffness
 
 
-def bit_stiffness(string, s) -> np.ndarray:
+def bit_stiffness(string: StringLike, s: Points) -> np.ndarray:
     """``H(s)``: the bit's dynamic stiffness on the string with its body, in the paper's
     units (module docstring): ``s^2 + k sqrt(I/C) s + S(s)`` on the continuum, the Schur
     complement of the reduced matrices on a reduction.
@@ -200,7 +207,7 @@ def bit_stiffness(string, s) -> np.ndarray:
     return s * s + line.damping.mud * time * s + pipe_stiffness(line, s)
 
 
-def characteristic_matrix(s, params: Params, string) -> np.ndarray:
+def characteristic_matrix(s: Points, params: Params, string: StringLike) -> np.ndarray:
     """``Z(s)`` of the module docstring, shape ``s.shape + (2, 2)``."""
     _check_params(params)
     H = bit_stiffness(string, s)
@@ -215,7 +222,7 @@ def characteristic_matrix(s, params: Params, string) -> np.ndarray:
     return Z
 
 
-def characteristic_function(s, params: Params, string) -> np.ndarray:
+def characteristic_function(s: Points, params: Params, string: StringLike) -> np.ndarray:
     """``det Z(s)``: zero at the roots of the bit on the string linearised with its delay
     (module docstring); for the paper's string the lumped ``chi(s)``."""
     return np.linalg.det(characteristic_matrix(s, params, string))
@@ -231,7 +238,8 @@ def _first_frequency(string, line):
     return float(continuum_modes(line, 1).rad_per_s[0]) * time
 
 
-def torsional_root(params: Params, string, start: complex | None = None) -> complex:
+def torsional_root(params: Params, string: StringLike, start: complex | None = None
+                   ) -> complex:
     """A root of ``det Z`` by the secant method from ``start`` (default: ``i`` times the
     string's first undamped frequency, so the first torsional mode's root).
 
@@ -244,16 +252,15 @@ def torsional_root(params: Params, string, start: complex | None = None) -> comp
     string, line = _string(string)
     if start is None:
         start = 1j * _first_frequency(string, line)
+    if not isinstance(start, numbers.Number) or start == 0 or not cmath.isfinite(start):
+        raise ValueError(f"start must be a finite nonzero complex number, got {start!r}")
     start = complex(start)
 
     def f(s):
         return complex(characteristic_function(s, params, string))
 
-    try:
-        root, info = newton(f, start, x1=start * (1.0 + 1e-3), tol=_SECANT_TOL * abs(start),
-                            maxiter=_SECANT_STEPS, full_output=True, disp=False)
-    except (RuntimeError, ZeroDivisionError, FloatingPointError) as error:  # pragma: no cover
-        raise RuntimeError(f"the secant method from s = {start} did not converge") from error
+    root, info = newton(f, start, x1=start * (1.0 + 1e-3), tol=_SECANT_TOL * abs(start),
+                        maxiter=_SECANT_STEPS, full_output=True, disp=False)
     if not info.converged:
         raise RuntimeError(f"the secant method from s = {start} did not converge")
     return complex(root)
@@ -283,7 +290,7 @@ def _contour(t, radius, indent):
         -1j * indent * ratio ** -u)
 
 
-def right_half_plane_roots(params: Params, string, radius: float | None = None,
+def right_half_plane_roots(params: Params, string: StringLike, radius: float | None = None,
                            indent: float = _INDENT) -> int:
     """The number of roots of ``det Z`` with ``Re s > 0`` (``s = 0`` left out), by the
     argument principle along the D-contour (module docstring).

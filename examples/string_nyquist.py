@@ -1,0 +1,141 @@
+"""The bit on the distributed string against the reduced one: roots, Nyquist counts, boundary.
+
+``drillsim.string.distributed`` linearises the bit on the wave equation itself (the
+continuum's dynamic stiffness at the bit in place of the reduced string's block of
+``drillsim.string.linear``).  On the case of ``examples/string_stability_boundary.py``
+(``n = 6``, ``psi = 20``, ``beta = 0.276``, ``lam = 2.3``, a uniform pipe of inertia 1.5
+with the steel's ratio 0.001 on its first mode) this script prints, for
+``docs/string.md`` ("The distributed string's linear analysis"):
+
+- the first torsional root at ``W0 = 10``, ``omega0 = 8`` of the continuum and of chains
+  of ``N`` = 4, 8, 16, 32 elements with every mode kept, their errors and the observed
+  order, and of the table's reduction (8 elements, two modes);
+- the argument principle's count of right half-plane roots against the Chebyshev
+  collocation's for the reduction at a few points, and the continuum's count;
+- the stability boundary in ``W0`` at ``omega0`` = 8, 10, 12 of the continuum against the
+  reduction's (the table's), with the counts on either side.
+
+Run::
+
+    python examples/string_nyquist.py          # about 10 s
+"""
+
+import math
+import pathlib
+import sys
+
+import numpy as np
+import scipy.optimize
+
+from drillsim import string
+from drillsim.spectral import generator_eigenvalues
+from drillsim.string import distributed, linear
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+import string_stability_boundary as reference  # noqa: E402  (the table's case)
+
+BASE = reference.BASE.replace(W0=10.0)
+ELEMENTS = (4, 8, 16, 32)
+#: Points ``(omega0, W0)`` where the counts are compared (below and above omega_s).
+POINTS = ((4.0, 10.0), (4.0, 30.0), (8.0, 9.0), (8.0, 12.0), (8.0, 40.0), (12.0, 80.0))
+#: The relative step in ``W0`` either side of a boundary at which it is counted.
+SIDE = 1e-3
+COLLOCATION_NODES = 60
+
+
+def reduced():
+    """The table's reduction: 8 elements, two modes (a StringSystem)."""
+    return reference.system()
+
+
+def continuum():
+    """The same pipe as the wave equation (the reduction's line)."""
+    return reduced().reduction.chain.line
+
+
+def full_chain(elements):
+    """The chain of ``elements`` elements with every interior mode kept (the chain itself)."""
+    chain = string.chain(continuum(), elements)
+    return string.craig_bampton(chain, len(chain.mass) - 1)
+
+
+def convergence(params=BASE):
+    """``(root of the continuum, [(N, root, |error|)], observed order, the table's root)``;
+    the order is the least-squares slope of ``-log |error|`` against ``log N``."""
+    exact = distributed.torsional_root(params, continuum())
+    rows = []
+    for n in ELEMENTS:
+        root = distributed.torsional_root(params, full_chain(n))
+        rows.append((n, root, abs(root - exact)))
+    order = -np.polyfit(np.log(ELEMENTS), np.log([e for *_, e in rows]), 1)[0]
+    return exact, rows, float(order), distributed.torsional_root(params, reduced())
+
+
+def collocation_count(params, system, nodes=COLLOCATION_NODES):
+    """The reduced string's roots with ``Re s > 0`` (``s = 0`` left out) among the
+    eigenvalues of the delay equation's Chebyshev collocation (``drillsim.spectral``)."""
+    e = generator_eigenvalues(*linear.linearisation(params, system), nodes)
+    return int(np.sum((e.real > 1e-9) & (np.abs(e) > 1e-6)))
+
+
+def counts():
+    """``[(omega0, W0, reduction's count, collocation's count, continuum's count)]``."""
+    system, line = reduced(), continuum()
+    out = []
+    for omega0, w in POINTS:
+        params = BASE.replace(omega0=omega0, W0=w)
+        out.append((omega0, w, distributed.right_half_plane_roots(params, system),
+                    collocation_count(params, system),
+                    distributed.right_half_plane_roots(params, line)))
+    return out
+
+
+def boundary(params, string_):
+    """``W0`` where the first torsional root of ``string_`` (a Line or a StringSystem)
+    crosses the imaginary axis, by Brent's method in the table's bracket."""
+    return scipy.optimize.brentq(
+        lambda w: distributed.torsional_root(params.replace(W0=w), string_).real,
+        *reference.BRACKET, xtol=1e-12)
+
+
+def boundaries():
+    """``[(omega0, continuum's W0, reduction's W0, the continuum's counts below and
+    above)]`` at the table's three speeds."""
+    system, line = reduced(), continuum()
+    out = []
+    for omega0 in reference.SPEEDS:
+        params = BASE.replace(omega0=omega0)
+        exact, approx = boundary(params, line), boundary(params, system)
+        sides = tuple(distributed.right_half_plane_roots(params.replace(W0=exact * (1 + f)),
+                                                         line) for f in (-SIDE, SIDE))
+        out.append((omega0, exact, approx, sides))
+    return out
+
+
+def main():
+    exact, rows, order, table = convergence()
+    print(f"the first torsional root at W0 = {BASE.W0:g}, omega0 = {BASE.omega0:g}: "
+          f"continuum {exact.real:.6e} {exact.imag:+.9f}i")
+    print("| N (every mode) | root | error |")
+    print("| --- | --- | --- |")
+    for n, root, error in rows:
+        print(f"| {n} | {root.real:.6e} {root.imag:+.9f}i | {error:.2e} |")
+    print(f"observed order {order:.3f}; the table's reduction (8 elements, 2 modes): "
+          f"{table.real:.6e} {table.imag:+.9f}i, error {abs(table - exact):.2e}")
+    print()
+    print("| omega0 | W0 | reduction, Nyquist | reduction, collocation | continuum, Nyquist |")
+    print("| --- | --- | --- | --- | --- |")
+    for omega0, w, nyquist, roots, line in counts():
+        print(f"| {omega0:g} | {w:g} | {nyquist} | {roots} | {line} |")
+    print()
+    print("| omega0 | W0 at the boundary, continuum | reduction (the table) | difference "
+          f"| continuum's count at W0 (1 -+ {SIDE:g}) |")
+    print("| --- | --- | --- | --- | --- |")
+    for omega0, exact, approx, sides in boundaries():
+        print(f"| {omega0:g} | {exact:.6f} | {approx:.6f} | {100 * (approx / exact - 1):+.3f} % "
+              f"| {sides[0]}, {sides[1]} |")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
