@@ -13,7 +13,8 @@ with the steel's ratio 0.001 on its first mode) this script prints, for
 - the argument principle's count of right half-plane roots against the Chebyshev
   collocation's for the reduction at a few points, and the continuum's count;
 - the stability boundary in ``W0`` at ``omega0`` = 8, 10, 12 of the continuum against the
-  reduction's (the table's), with the counts on either side.
+  reduction's (the table's), with the counts on either side, and at ``omega0 = 8`` that
+  of finer chains and reductions.
 
 Run::
 
@@ -112,6 +113,17 @@ def boundaries():
     return out
 
 
+def boundary_convergence(omega0=8.0):
+    """``[(label, W0)]``: the boundary at ``omega0`` of chains of 8, 16 and 32 elements
+    with every mode, and of the 32 elements' reductions to two and six modes."""
+    params = BASE.replace(omega0=omega0)
+    out = [(f"{n} elements, every mode", boundary(params, full_chain(n))) for n in (8, 16, 32)]
+    for modes in (2, 6):
+        reduction = string.craig_bampton(string.chain(continuum(), 32), modes)
+        out.append((f"32 elements, {modes} modes", boundary(params, reduction)))
+    return out
+
+
 def main():
     exact, rows, order, table = convergence()
     print(f"the first torsional root at W0 = {BASE.W0:g}, omega0 = {BASE.omega0:g}: "
@@ -134,6 +146,12 @@ def main():
     for omega0, exact, approx, sides in boundaries():
         print(f"| {omega0:g} | {exact:.6f} | {approx:.6f} | {100 * (approx / exact - 1):+.3f} % "
               f"| {sides[0]}, {sides[1]} |")
+    print()
+    exact = boundary(BASE, continuum())
+    print(f"| the string (omega0 = {BASE.omega0:g}) | W0 at the boundary | difference |")
+    print("| --- | --- | --- |")
+    for label, w in boundary_convergence(BASE.omega0):
+        print(f"| {label} | {w:.6f} | {100 * (w / exact - 1):+.3f} % |")
     return 0
 
 

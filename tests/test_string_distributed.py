@@ -153,3 +153,12 @@ def test_bad_strings_and_contours_are_refused():
         distributed.torsional_root(params, NYQUIST.continuum(), start=0.0)
     with pytest.raises(ValueError, match="params must be"):
         distributed.torsional_root({"W0": 10.0}, NYQUIST.continuum())
+
+
+def test_the_chains_boundaries_converge_to_the_continuum_s():
+    exact = NYQUIST.boundary(NYQUIST.BASE, NYQUIST.continuum())
+    found = dict(NYQUIST.boundary_convergence(NYQUIST.BASE.omega0))
+    errors = [found[f"{n} elements, every mode"] - exact for n in (8, 16, 32)]
+    assert all(e > 0 for e in errors)
+    assert all(3.5 < a / b < 4.5 for a, b in zip(errors, errors[1:]))     # order 2
+    assert abs(found["32 elements, 6 modes"] - exact) < abs(found["32 elements, 2 modes"] - exact)
