@@ -14,7 +14,10 @@ with the steel's ratio 0.001 on its first mode) this script prints, for
   collocation's for the reduction at a few points, and the continuum's count;
 - the stability boundary in ``W0`` at ``omega0`` = 8, 10, 12 of the continuum against the
   reduction's (the table's), with the counts on either side, and at ``omega0 = 8`` that
-  of finer chains and reductions.
+  of finer chains and reductions;
+- the same boundary with the axial line distributed too (a uniform axial pipe with Well
+  B's axial groups, the top free under the hook load) in place of the paper's axial
+  equation.
 
 Run::
 
@@ -91,12 +94,36 @@ def counts():
     return out
 
 
-def boundary(params, string_):
-    """``W0`` where the first torsional root of ``string_`` (a Line or a StringSystem)
-    crosses the imaginary axis, by Brent's method in the table's bracket."""
+def boundary(params, string_, axial=None, bracket=reference.BRACKET):
+    """``W0`` where the first torsional root of ``string_`` (a Line or a StringSystem; with
+    the axial line ``axial`` if given) crosses the imaginary axis, by Brent's method in
+    ``bracket`` (default: the table's)."""
     return scipy.optimize.brentq(
-        lambda w: distributed.torsional_root(params.replace(W0=w), string_).real,
-        *reference.BRACKET, xtol=1e-12)
+        lambda w: distributed.torsional_root(params.replace(W0=w), string_, axial=axial).real,
+        *bracket, xtol=1e-12)
+
+
+def axial_line():
+    """A uniform axial pipe with Well B's axial groups (``docs/string.md``, "The model"):
+    its mass 2.14780 times the body's, its travel time 0.7543 in the paper's time, the top
+    free under the hook load, the torsional pipe's damping (the same steel and mud)."""
+    ratio, travel = 2.14780, 0.7543
+    return string.Line("axial", (string.Piece(1.0, ratio / travel ** 2, ratio),), 1.0,
+                       string.Top.free(), continuum().damping, 1.0)
+
+
+def axial_boundaries():
+    """``[(omega0, W0, the counts below and above)]``: the boundary of the continuum with
+    its axial line distributed too (:func:`axial_line`), at the table's speeds."""
+    line, axial = continuum(), axial_line()
+    out = []
+    for omega0 in reference.SPEEDS:
+        params = BASE.replace(omega0=omega0)
+        w = boundary(params, line, axial, (BASE.lam + 0.05, reference.BRACKET[1]))
+        sides = tuple(distributed.right_half_plane_roots(params.replace(W0=w * (1 + f)), line,
+                                                         axial=axial) for f in (-SIDE, SIDE))
+        out.append((omega0, w, sides))
+    return out
 
 
 def boundaries():
@@ -152,6 +179,12 @@ def main():
     print("| --- | --- | --- |")
     for label, w in boundary_convergence(BASE.omega0):
         print(f"| {label} | {w:.6f} | {100 * (w / exact - 1):+.3f} % |")
+    print()
+    print("| omega0 | W0 at the boundary, with the axial line distributed | its count at W0 "
+          f"(1 -+ {SIDE:g}) |")
+    print("| --- | --- | --- |")
+    for omega0, w, sides in axial_boundaries():
+        print(f"| {omega0:g} | {w:.6f} | {sides[0]}, {sides[1]} |")
     return 0
 
 

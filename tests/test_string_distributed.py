@@ -130,19 +130,28 @@ def test_bad_strings_and_contours_are_refused():
     params = NYQUIST.BASE
     with pytest.raises(ValueError, match="string must be"):
         distributed.bit_stiffness(np.eye(2), 1j)
-    with pytest.raises(ValueError, match="the axial line, its top clamped"):
-        distributed.bit_stiffness(string.uniform_line(1.5, motion="axial",
-                                                      top=string.Top.clamped()), 1j)
-    with pytest.raises(ValueError, match="not clamped"):
+    axial = NYQUIST.axial_line()
+    with pytest.raises(ValueError, match="string must be a torsional .* the axial line, its "
+                                         "top free"):
+        distributed.characteristic_function(1j, params, axial)
+    with pytest.raises(ValueError, match="axial must be an axial .* the torsional line"):
+        distributed.characteristic_function(1j, params, NYQUIST.continuum(),
+                                            axial=NYQUIST.continuum())
+    with pytest.raises(ValueError, match="its top on a drive"):
         distributed.bit_stiffness(string.uniform_line(1.5, top=string.Top.drive(1.0, 1.0, 1.0)),
                                   1j)
-    axial = string.craig_bampton(string.chain(string.uniform_line(1.0, motion="axial",
-                                                                  top=string.Top.free()), 4), 3)
-    with pytest.raises(ValueError, match="axial line"):
+    with pytest.raises(ValueError, match="axial must be"):
+        distributed.characteristic_function(1j, params, NYQUIST.continuum(), axial=np.eye(2))
+    reduced = string.craig_bampton(string.chain(axial, 4), 3)
+    with pytest.raises(ValueError, match="not both"):
         distributed.characteristic_function(
-            1j, params, string.StringSystem.of(NYQUIST.reduced().reduction, axial=axial))
-    with pytest.raises(ValueError, match="damped"):
+            1j, params, string.StringSystem.of(NYQUIST.reduced().reduction, axial=reduced),
+            axial=axial)
+    with pytest.raises(ValueError, match="damped torsional"):
         distributed.right_half_plane_roots(params, string.uniform_line(1.5))
+    with pytest.raises(ValueError, match="damped axial"):
+        distributed.right_half_plane_roots(params, NYQUIST.continuum(), axial=axial.replace(
+            damping=string.StringDamping()))
     with pytest.raises(ValueError, match="radius"):
         distributed.right_half_plane_roots(params, NYQUIST.continuum(), radius=1e-6)
     with pytest.raises(ValueError, match="indent"):
@@ -162,3 +171,51 @@ def test_the_chains_boundaries_converge_to_the_continuum_s():
     assert all(e > 0 for e in errors)
     assert all(3.5 < a / b < 4.5 for a, b in zip(errors, errors[1:]))     # order 2
     assert abs(found["32 elements, 6 modes"] - exact) < abs(found["32 elements, 2 modes"] - exact)
+
+
+# -- the axial line distributed too ---------------------------------------------------------
+
+def axial_system(elements, modes):
+    """The table's reduction with the axial line reduced beside it."""
+    axial = string.craig_bampton(string.chain(NYQUIST.axial_line(), elements), modes)
+    return string.StringSystem.of(NYQUIST.reduced().reduction, axial=axial)
+
+
+def test_a_massless_free_axial_line_is_the_paper_s_axial_equation():
+    line = NYQUIST.continuum()
+    massless = string.Line("axial", (string.Piece(1.0, 2.0, 0.0),), 1.0, string.Top.free())
+    np.testing.assert_allclose(distributed.pipe_stiffness(massless, S), 0.0, atol=0.0)
+    np.testing.assert_allclose(distributed.characteristic_function(S, FAST, line, massless),
+                               distributed.characteristic_function(S, FAST, line), rtol=1e-12)
+
+
+def test_the_reduced_axial_line_gives_linear_s_roots_and_counts():
+    system = axial_system(6, 5)
+    for omega0, w in ((4.0, 10.0), (8.0, 9.0), (12.0, 40.0)):
+        params = NYQUIST.BASE.replace(omega0=omega0, W0=w)
+        root = distributed.torsional_root(params, system)
+        assert root == pytest.approx(linear.torsional_root(params, system), rel=1e-10)
+        count = distributed.right_half_plane_roots(params, system)
+        assert count == NYQUIST.collocation_count(params, system, 40)
+        assert count in (2, 4)
+
+
+def test_the_axial_chains_converge_to_the_axial_continuum_at_order_two():
+    params = NYQUIST.BASE.replace(omega0=8.0)
+    line, axial = NYQUIST.continuum(), NYQUIST.axial_line()
+    exact = distributed.torsional_root(params, line, axial=axial)
+    errors = []
+    for n in (8, 16, 32):
+        chain = string.chain(axial, n)
+        reduced = string.craig_bampton(chain, len(chain.mass) - 1)
+        errors.append(abs(distributed.torsional_root(params, line, axial=reduced) - exact))
+    assert all(3.8 < a / b < 4.2 for a, b in zip(errors, errors[1:]))
+    assert exact.real > 100 * distributed.torsional_root(params, line).real   # far less stable
+
+
+def test_the_axial_line_lowers_the_boundary_and_the_torsional_pair_crosses_first():
+    found = NYQUIST.axial_boundaries()
+    plain = {omega0: exact for omega0, exact, _, _ in NYQUIST.boundaries()}
+    for omega0, w, sides in found:
+        assert NYQUIST.BASE.lam < w < 0.5 * plain[omega0]
+        assert sides == (0, 2)

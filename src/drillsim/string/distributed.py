@@ -88,6 +88,7 @@ from scipy.optimize import newton
 from .. import _validation as V
 from ..params import Params
 from .continuum import continuum_modes
+from .axial import AxialString
 from .line import Line
 from .reduction import Reduction
 from .system import StringSystem
@@ -105,38 +106,58 @@ _SECANT_TOL = 1e-14
 _SECANT_STEPS = 100
 
 #: What a string argument may be: the continuum, or a reduction of it.
-StringLike = Union[Line, Reduction, StringSystem]
+StringLike = Union[Line, Reduction, StringSystem, AxialString]
 #: A point or points of the complex plane.
 Points = Union[complex, np.ndarray]
 
-_STRING = ("a torsional drillsim.string.Line with its top clamped (the continuum), or a "
-           "Reduction or StringSystem of one")
+_WHAT = {"torsional": "a torsional drillsim.string.Line with its top clamped (the "
+                      "continuum), or a Reduction or StringSystem of one",
+         "axial": "an axial drillsim.string.Line with its top free or clamped (the "
+                  "continuum), or a Reduction or AxialString of one"}
 
 
-def _string(string):
-    """The line (the continuum) or the reduction ``string`` stands for, checked."""
-    if isinstance(string, StringSystem):
-        if string.axial is not None:
-            raise ValueError("string: it has an axial line; the distributed analysis keeps "
-                             "the paper's axial equation u'' = -psi n Delta (give the "
-                             "StringSystem without axial=)")
-        string = string.reduction
-    if isinstance(string, Reduction):
-        line = string.chain.line
-    elif isinstance(string, Line):
-        line = string
+def _line_of(x, name, motion=None):
+    """``(x as a Line or a Reduction, its line)``, checked: a torsional line's top clamped,
+    an axial line's free or clamped; of ``motion`` if given."""
+    if isinstance(x, (StringSystem, AxialString)):
+        x = x.reduction
+    if isinstance(x, Reduction):
+        line = x.chain.line
+    elif isinstance(x, Line):
+        line = x
     else:
-        raise ValueError(f"string must be {_STRING}, got {type(string).__name__}")
-    if line.motion != "torsional" or not line.top.is_clamped:
-        raise ValueError(f"string must be {_STRING}; got the {line.motion} line, its top "
-                         f"{'clamped' if line.top.is_clamped else 'not clamped'}")
-    return string, line
+        what = _WHAT[motion] if motion else f"{_WHAT['torsional']}; or {_WHAT['axial']}"
+        raise ValueError(f"{name} must be {what}, got {type(x).__name__}")
+    top = line.top
+    ok = top.is_clamped or (line.motion == "axial" and top.is_free)
+    if (motion and line.motion != motion) or not ok:
+        state = "clamped" if top.is_clamped else "free" if top.is_free else "on a drive"
+        raise ValueError(f"{name} must be {_WHAT[motion or line.motion]}; got the "
+                         f"{line.motion} line, its top {state}")
+    return x, line
+
+
+def _strings(string, axial):
+    """The torsional string and the axial line (None: the paper's axial equation), each a
+    Line or a Reduction, checked; a StringSystem's own axial line unless ``axial`` is given."""
+    if isinstance(string, StringSystem) and string.axial is not None:
+        if axial is not None:
+            raise ValueError("axial: the StringSystem has its own axial line; give one of "
+                             "them, not both")
+        axial = string.axial
+    torsional, _ = _line_of(string, "string", "torsional")
+    return torsional, None if axial is None else _line_of(axial, "axial", "axial")[0]
 
 
 def _units(line):
-    """``(C, sqrt(I/C))``: the series stiffness and the paper's time scale [s]."""
-    stiffness = 1.0 / line.flexibility
-    return stiffness, math.sqrt(line.body / stiffness)
+    """``(I / time^2, time)``: the paper's unit of stiffness and its time [s]: torsionally
+    ``C`` and ``sqrt(I/C)`` from the line (as :class:`StringSystem`), axially ``M`` over the
+    line's ``time_scale`` squared (as :class:`AxialString`)."""
+    if line.motion == "torsional":
+        time = math.sqrt(line.body * line.flexibility)
+    else:
+        time = line.time_scale
+    return line.body / time ** 2, time
 
 
 def _check_params(params):
@@ -147,59 +168,64 @@ def _check_params(params):
 
 
 def pipe_stiffness(line: Line, s: Points) -> np.ndarray:
-    """``S(s)``: the torque of the continuum's pipe at the bit per unit angle of the bit,
-    over ``C``, at ``s`` in the paper's time (module docstring; the body left out).
+    """``S(s)``: the force (torque) of the continuum's pipe at the bit per unit motion of
+    the bit, in the paper's units, at ``s`` in the paper's time (module docstring; the body
+    left out).
 
     Parameters
     ----------
     line : Line
-        Torsional, top clamped.
+        Torsional with its top clamped, or axial with its top free or clamped.
     s : complex or array_like of complex
     """
     V.instance("line", line, Line, "a drillsim.string.Line (the continuum)")
-    _string(line)
-    stiffness, time = _units(line)
+    _line_of(line, "line")
+    unit, time = _units(line)
     sigma = np.asarray(s, dtype=complex) / time
-    d = line.damping
-    Y = np.zeros_like(sigma)
+    d, top = line.damping, line.top
+    u = np.full_like(sigma, 0.0 if top.is_clamped else 1.0)
+    T = np.full_like(sigma, 1.0 if top.is_clamped else 0.0)
     with np.errstate(invalid="ignore", divide="ignore"):
         for piece in line.pieces:
             rigidity = piece.rigidity * (1.0 + d.internal * sigma)
             if piece.inertia == 0.0:
-                Y = Y + piece.length / rigidity
+                u = u + piece.length * T / rigidity
                 continue
             g = np.sqrt(piece.inertia * sigma * (sigma + d.mud) / rigidity)
             th = np.tanh(g * piece.length)
             at_rest = g == 0.0
             across = np.where(at_rest, piece.length / rigidity, th / (rigidity * g))
             back = np.where(at_rest, 0.0, rigidity * g * th)
-            Y = (Y + across) / (1.0 + back * Y)
-        return 1.0 / (stiffness * Y)
+            u, T = u + across * T, back * u + T
+            size = np.abs(u) + np.abs(T)
+            u, T = u / size, T / size
+        return T / (unit * u)
 
 
 def _reduced_stiffness(reduction, s):
     """``H(s)`` of a reduction: the Schur complement onto the bit (module docstring)."""
-    stiffness, time = _units(reduction.chain.line)
+    unit, time = _units(reduction.chain.line)
     sigma = np.asarray(s, dtype=complex)[..., None, None] / time
     A = sigma * sigma * reduction.mass + sigma * reduction.damping + reduction.stiffness
     H = A[..., 0, 0]
     if reduction.modes:
         H = H - (A[..., :1, 1:] @ np.linalg.solve(A[..., 1:, 1:], A[..., 1:, :1]))[..., 0, 0]
-    return H / stiffness
+    return H / unit
 
 
 def bit_stiffness(string: StringLike, s: Points) -> np.ndarray:
-    """``H(s)``: the bit's dynamic stiffness on the string with its body, in the paper's
+    """``H(s)``: the bit's dynamic stiffness on one line with its body, in the paper's
     units (module docstring): ``s^2 + k sqrt(I/C) s + S(s)`` on the continuum, the Schur
     complement of the reduced matrices on a reduction.
 
     Parameters
     ----------
-    string : Line, Reduction or StringSystem
-        The torsional string, top clamped (a StringSystem without an axial line).
+    string : Line, Reduction, StringSystem or AxialString
+        The torsional string, top clamped (a StringSystem: its torsional string), or the
+        axial line, top free or clamped.
     s : complex or array_like of complex
     """
-    string, line = _string(string)
+    string, line = _line_of(string, "string")
     s = np.asarray(s, dtype=complex)
     if isinstance(string, Reduction):
         return _reduced_stiffness(string, s)
@@ -207,25 +233,42 @@ def bit_stiffness(string: StringLike, s: Points) -> np.ndarray:
     return s * s + line.damping.mud * time * s + pipe_stiffness(line, s)
 
 
-def characteristic_matrix(s: Points, params: Params, string: StringLike) -> np.ndarray:
-    """``Z(s)`` of the module docstring, shape ``s.shape + (2, 2)``."""
-    _check_params(params)
-    H = bit_stiffness(string, s)
-    s = np.asarray(s, dtype=complex)
+def _matrix(s, params, torsional, axial):
     n, psi, kappa = params.n, params.psi, params.v0 / params.omega0
+    s = np.asarray(s, dtype=complex)
     E = -np.expm1(-s * params.tau_n0)
     Z = np.empty(s.shape + (2, 2), dtype=complex)
-    Z[..., 0, 0] = s * s + psi * n * E
+    Z[..., 0, 0] = (s * s if axial is None else bit_stiffness(axial, s)) + psi * n * E
     Z[..., 0, 1] = -psi * n * kappa * E
     Z[..., 1, 0] = n * E
-    Z[..., 1, 1] = H - n * kappa * E
+    Z[..., 1, 1] = bit_stiffness(torsional, s) - n * kappa * E
     return Z
 
 
-def characteristic_function(s: Points, params: Params, string: StringLike) -> np.ndarray:
+def characteristic_matrix(s: Points, params: Params, string: StringLike,
+                          axial: StringLike | None = None) -> np.ndarray:
+    """``Z(s)`` of the module docstring, shape ``s.shape + (2, 2)``.
+
+    Parameters
+    ----------
+    s : complex or array_like of complex
+    params : Params
+    string : Line, Reduction or StringSystem
+        The torsional string, top clamped.
+    axial : Line, Reduction or AxialString, optional
+        The axial line, top free or clamped (default: a StringSystem's own, or none: the
+        paper's ``u'' = -psi n Delta``).
+    """
+    _check_params(params)
+    return _matrix(s, params, *_strings(string, axial))
+
+
+def characteristic_function(s: Points, params: Params, string: StringLike,
+                            axial: StringLike | None = None) -> np.ndarray:
     """``det Z(s)``: zero at the roots of the bit on the string linearised with its delay
-    (module docstring); for the paper's string the lumped ``chi(s)``."""
-    return np.linalg.det(characteristic_matrix(s, params, string))
+    (module docstring; arguments as :func:`characteristic_matrix`); for the paper's string
+    the lumped ``chi(s)``."""
+    return np.linalg.det(characteristic_matrix(s, params, string, axial))
 
 
 def _first_frequency(string, line):
@@ -238,10 +281,12 @@ def _first_frequency(string, line):
     return float(continuum_modes(line, 1).rad_per_s[0]) * time
 
 
-def torsional_root(params: Params, string: StringLike, start: complex | None = None
-                   ) -> complex:
-    """A root of ``det Z`` by the secant method from ``start`` (default: ``i`` times the
-    string's first undamped frequency, so the first torsional mode's root).
+def torsional_root(params: Params, string: StringLike, start: complex | None = None,
+                   axial: StringLike | None = None) -> complex:
+    """A root of ``det Z`` by the secant method on ``det Z / s`` (the translation's root
+    ``s = 0`` deflated) from ``start`` (default: ``i`` times the torsional string's first
+    undamped frequency, so the first torsional mode's root); ``string`` and ``axial`` as
+    :func:`characteristic_matrix`.
 
     Raises
     ------
@@ -249,15 +294,15 @@ def torsional_root(params: Params, string: StringLike, start: complex | None = N
         If the secant method does not converge.
     """
     _check_params(params)
-    string, line = _string(string)
+    torsional, axial = _strings(string, axial)
     if start is None:
-        start = 1j * _first_frequency(string, line)
+        start = 1j * _first_frequency(torsional, _line_of(torsional, "string")[1])
     if not isinstance(start, numbers.Number) or start == 0 or not cmath.isfinite(start):
         raise ValueError(f"start must be a finite nonzero complex number, got {start!r}")
     start = complex(start)
 
-    def f(s):
-        return complex(characteristic_function(s, params, string))
+    def f(s):                      # the translation's root s = 0 deflated
+        return complex(np.linalg.det(_matrix(s, params, torsional, axial))) / s
 
     root, info = newton(f, start, x1=start * (1.0 + 1e-3), tol=_SECANT_TOL * abs(start),
                         maxiter=_SECANT_STEPS, full_output=True, disp=False)
@@ -290,8 +335,18 @@ def _contour(t, radius, indent):
         -1j * indent * ratio ** -u)
 
 
+def _check_damped(x):
+    """Refuse a line with modes of its own (the bit held) and no damping."""
+    line = _line_of(x, "string")[1]
+    has_modes = x.modes > 0 if isinstance(x, Reduction) else line.distributed_inertia > 0.0
+    if has_modes and line.damping.is_zero:
+        raise ValueError(f"string: the count needs a damped {line.motion} line (StringDamping "
+                         "with internal > 0 or mud > 0): undamped, the pipe's modes with the "
+                         "bit held are poles of det Z on the imaginary axis")
+
+
 def right_half_plane_roots(params: Params, string: StringLike, radius: float | None = None,
-                           indent: float = _INDENT) -> int:
+                           indent: float = _INDENT, axial: StringLike | None = None) -> int:
     """The number of roots of ``det Z`` with ``Re s > 0`` (``s = 0`` left out), by the
     argument principle along the D-contour (module docstring).
 
@@ -299,12 +354,14 @@ def right_half_plane_roots(params: Params, string: StringLike, radius: float | N
     ----------
     params : Params
     string : Line, Reduction or StringSystem
-        Damped if it has pipe inertia (or modes): the undamped pipe's poles lie on the
-        imaginary axis.
+        The torsional string (as :func:`characteristic_matrix`), damped if it has pipe
+        inertia (or modes): the undamped pipe's poles lie on the imaginary axis.
     radius : float, optional
         The D-contour's radius (default :func:`default_radius`), ``radius > 10 indent``.
     indent : float
         The radius of the half circle that leaves ``s = 0`` out, ``0 < indent <= 1e-2``.
+    axial : Line, Reduction or AxialString, optional
+        The axial line (as :func:`characteristic_matrix`), damped likewise.
 
     Raises
     ------
@@ -312,20 +369,21 @@ def right_half_plane_roots(params: Params, string: StringLike, radius: float | N
         If the argument cannot be resolved (a root on the contour).
     """
     _check_params(params)
-    string, line = _string(string)
-    has_modes = string.modes > 0 if isinstance(string, Reduction) else \
-        line.distributed_inertia > 0.0
-    if has_modes and line.damping.is_zero:
-        raise ValueError("string: the count needs a damped string (StringDamping with "
-                         "internal > 0 or mud > 0): undamped, the pipe's modes with the bit "
-                         "held are poles of det Z on the imaginary axis")
+    torsional, axial = _strings(string, axial)
+    for line in (torsional, axial):
+        if line is not None:
+            _check_damped(line)
     indent = V.real("indent", indent, gt=0.0, le=1e-2, valid="0 < indent <= 1e-2")
     if radius is None:
         radius = default_radius(params)
     radius = V.real("radius", radius, gt=10.0 * indent, valid=f"radius > 10 indent = "
                     f"{10.0 * indent:g}")
+
+    def det(t):
+        return np.linalg.det(_matrix(_contour(t, radius, indent), params, torsional, axial))
+
     t = np.linspace(0.0, 4.0, 4 * _START_SAMPLES + 1)
-    f = characteristic_function(_contour(t, radius, indent), params, string)
+    f = det(t)
     while True:
         if not np.all(np.isfinite(f)) or np.any(f == 0.0):
             raise RuntimeError("det Z is zero or not finite on the D-contour: a root or a "
@@ -338,9 +396,7 @@ def right_half_plane_roots(params: Params, string: StringLike, radius: float | N
             raise RuntimeError("the argument of det Z along the D-contour did not resolve in "
                                f"{_MAX_SAMPLES} samples: a root lies on or very near it")
         middle = 0.5 * (t[:-1] + t[1:])[coarse]
-        new = characteristic_function(_contour(middle, radius, indent), params, string)
         t = np.concatenate([t, middle])
         order = np.argsort(t, kind="stable")
-        t, f = t[order], np.concatenate([f, new])[order]
-    winding = turn.sum() / (2.0 * math.pi)
-    return int(round(winding))
+        t, f = t[order], np.concatenate([f, det(middle)])[order]
+    return int(round(turn.sum() / (2.0 * math.pi)))
