@@ -152,15 +152,15 @@ def boundary_convergence(omega0=8.0):
 
 
 def main():
-    exact, rows, order, table = convergence()
+    first, rows, order, table = convergence()
     print(f"the first torsional root at W0 = {BASE.W0:g}, omega0 = {BASE.omega0:g}: "
-          f"continuum {exact.real:.6e} {exact.imag:+.9f}i")
+          f"continuum {first.real:.6e} {first.imag:+.9f}i")
     print("| N (every mode) | root | error |")
     print("| --- | --- | --- |")
     for n, root, error in rows:
         print(f"| {n} | {root.real:.6e} {root.imag:+.9f}i | {error:.2e} |")
     print(f"observed order {order:.3f}; the table's reduction (8 elements, 2 modes): "
-          f"{table.real:.6e} {table.imag:+.9f}i, error {abs(table - exact):.2e}")
+          f"{table.real:.6e} {table.imag:+.9f}i, error {abs(table - first):.2e}")
     print()
     print("| omega0 | W0 | reduction, Nyquist | reduction, collocation | continuum, Nyquist |")
     print("| --- | --- | --- | --- | --- |")
@@ -180,6 +180,10 @@ def main():
     for label, w in boundary_convergence(BASE.omega0):
         print(f"| {label} | {w:.6f} | {100 * (w / exact - 1):+.3f} % |")
     print()
+    root = distributed.torsional_root(BASE, continuum(), axial=axial_line())
+    print(f"with the axial line distributed the first torsional root at W0 = {BASE.W0:g}, "
+          f"omega0 = {BASE.omega0:g} is {root.real:.5f} {root.imag:+.4f}i, its growth rate "
+          f"{root.real / first.real:.0f} times the paper's axial equation's")
     print("| omega0 | W0 at the boundary, with the axial line distributed | its count at W0 "
           f"(1 -+ {SIDE:g}) |")
     print("| --- | --- | --- |")

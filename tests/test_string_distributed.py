@@ -189,6 +189,18 @@ def test_a_massless_free_axial_line_is_the_paper_s_axial_equation():
                                distributed.characteristic_function(S, FAST, line), rtol=1e-12)
 
 
+def test_a_free_uniform_axial_pipe_s_stiffness_is_its_closed_form():
+    piece = string.Piece(3.0, 5.0, 0.8)
+    d = string.StringDamping(0.01, 0.2)
+    line = string.Line("axial", (piece,), 2.0, string.Top.free(), d, 0.7)
+    expected = []
+    for s in S:
+        sigma = s / 0.7
+        gl = 3.0 * cmath.sqrt(0.8 * sigma * (sigma + 0.2) / (5.0 * (1.0 + 0.01 * sigma)))
+        expected.append(5.0 / 3.0 * (1.0 + 0.01 * sigma) * gl * cmath.tanh(gl) * 0.7 ** 2 / 2.0)
+    np.testing.assert_allclose(distributed.pipe_stiffness(line, S), expected, rtol=1e-12)
+
+
 def test_the_reduced_axial_line_gives_linear_s_roots_and_counts():
     system = axial_system(6, 5)
     for omega0, w in ((4.0, 10.0), (8.0, 9.0), (12.0, 40.0)):

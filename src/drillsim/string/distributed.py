@@ -2,7 +2,8 @@ r"""The bit on the distributed string linearised with its delay: the roots and a
 
 :mod:`drillsim.string.linear` linearises the bit on the *reduced* string; here the string
 is the wave equation itself (``docs/string.md``, "The model" and "Damping"): on each
-uniform piece of the torsional :class:`~drillsim.string.line.Line`, top clamped,
+uniform piece of a :class:`~drillsim.string.line.Line` (the torsional string, top
+clamped; optionally the axial line too, top free under the hook load or clamped)
 
 .. math::
 
@@ -16,63 +17,72 @@ so ``u = A cosh(gamma x) + B sinh(gamma x)`` with the complex wavenumber
 
     \gamma(\sigma) = \sigma \sqrt{\frac{(1 + k/\sigma)\, m}{R\,(1 + t_v \sigma)}} ,
 
-and the torque ``T = R^* u_x`` crosses a piece of length ``L`` by the transfer matrix
-``[[cosh gamma L, sinh(gamma L) / (R^* gamma)], [R^* gamma sinh gamma L, cosh gamma L]]``
-(``[[1, L / R^*], [0, 1]]`` for a massless piece).  The compliance ``Y = u / T`` then
-crosses it by
+and the state ``(u, T)``, ``T = R^* u_x``, crosses a piece of length ``L`` by the
+transfer matrix ``[[cosh gamma L, sinh(gamma L) / (R^* gamma)], [R^* gamma sinh gamma L,
+cosh gamma L]]`` (``[[1, L / R^*], [0, 1]]`` for a massless piece).  Only the ratio
+``T / u`` at the bit matters, so the state is carried across by that matrix over
+``cosh gamma L``,
 
 .. math::
 
-    Y \mapsto \frac{Y + \tanh(\gamma L) / (R^* \gamma)}{1 + R^* \gamma \tanh(\gamma L)\, Y}
-    \qquad (Y \mapsto Y + L / R^* \text{ if } m = 0),
+    (u, T) \mapsto \bigl(u + \tanh(\gamma L)\, T / (R^*\gamma),\;
+    R^*\gamma \tanh(\gamma L)\, u + T\bigr),
 
-from ``Y = 0`` at the clamped top (every entry is even in ``gamma``, so its branch does
-not matter, and ``tanh`` stays bounded where ``cosh`` and ``sinh`` overflow).  In the
-paper's units (``I`` the body, ``C = 1 / sum L_i / R_i`` the series stiffness, time
-``sqrt(I/C)``, ``s = sigma sqrt(I/C)``, as :class:`~drillsim.string.system.StringSystem`
-scales) the string's torque at the bit per unit angle of the bit is
-``S(s) = 1 / (C Y_bit)``: for one uniform piece ``S = (1 + t_v sigma)\, gamma L \coth
-\gamma L`` (``1 + t_v sigma`` without inertia: the paper's spring ``C``, with the
-steel's damper).  With the body the bit's dynamic stiffness is
+and normalised after each piece (every entry is even in ``gamma``, so its branch does
+not matter, and ``tanh`` stays bounded where ``cosh`` and ``sinh`` overflow), from
+``(0, 1)`` at a clamped top and ``(1, 0)`` at a free one.  In the paper's units (the body
+``I`` or ``M``, the time ``sqrt(I/C)``, ``s = sigma sqrt(I/C)``; torsionally the
+stiffness over ``C = 1 / sum L_i / R_i``, as :class:`~drillsim.string.system.StringSystem`
+scales, axially over ``M / (I/C)``, as :class:`~drillsim.string.axial.AxialString`) the
+pipe's torque (force) at the bit per unit angle (displacement) of the bit is ``S(s) = T /
+u`` over that unit: for one uniform piece with its top clamped ``S = (1 + t_v sigma)\,
+gamma L \coth \gamma L`` (``1 + t_v sigma`` without inertia: the paper's spring ``C``
+with the steel's damper), with its top free ``S = (R / L) (1 + t_v sigma)\, gamma L \tanh
+gamma L`` over ``M / (I/C)`` (0 without inertia: the paper's free bit).  With the body the
+bit's dynamic stiffness is
 
 .. math::
 
     H(s) = s^2 + k\sqrt{I/C}\, s + S(s),
 
 the bit's equation ``H(s) phi = F`` (``F`` the contact's torque, ``docs/string.md``, "The
-bit on the string").  For a reduction (:class:`~drillsim.string.reduction.Reduction`, or
-a :class:`~drillsim.string.system.StringSystem`) ``H`` is the Schur complement of
-``s^2 M + s D + K`` onto the bit's coordinate, the modes condensed out; keeping every
-interior mode is the chain itself.
+bit on the string"; ``H_a(s) u`` the axial one's).  For a reduction
+(:class:`~drillsim.string.reduction.Reduction`, a
+:class:`~drillsim.string.system.StringSystem` or an
+:class:`~drillsim.string.axial.AxialString`) ``H`` is the Schur complement of ``s^2 M +
+s D + K`` onto the bit's coordinate, the modes condensed out; keeping every interior
+mode is the chain itself.
 
-**The characteristic function.** The paper's axial equation ``u'' = -psi n Delta`` and
-the bit's ``H(s) phi = -n Delta`` with the depth of cut linearised through the angle
-condition (2.12) (:mod:`drillsim.orbits.equilibrium`) have the solution ``e^{s tau}``
-iff
+**The characteristic function.** The axial equation (the paper's ``u'' = -psi n Delta``,
+``H_a = s^2``, or the axial line's ``H_a(s) u = -psi n Delta``) and the bit's ``H(s) phi
+= -n Delta`` with the depth of cut linearised through the angle condition (2.12)
+(:mod:`drillsim.orbits.equilibrium`) have the solution ``e^{s tau}`` iff
 
 .. math::
 
     \det Z(s) = 0, \qquad
-    Z(s) = \begin{pmatrix} s^2 + \psi n E & -\psi n \kappa E \\
+    Z(s) = \begin{pmatrix} H_a(s) + \psi n E & -\psi n \kappa E \\
     n E & H(s) - n\kappa E \end{pmatrix}, \qquad
-    \det Z = s^2 H + n E\,(\psi H - \kappa s^2),
+    \det Z = H_a H + n E\,(\psi H - \kappa H_a),
 
-``E = 1 - e^{-s tau_no}``, ``kappa = v0 / omega0``: :func:`drillsim.string.linear.characteristic_matrix`
-with the reduced string's block replaced by ``H``.  For the paper's string (``H = s^2 +
-1``) it is the lumped ``chi(s)``.  ``det Z(0) = 0`` always (the axial translation the
-model does not see, as for ``chi``); it is left out of every count.
+``E = 1 - e^{-s tau_no}``, ``kappa = v0 / omega0``:
+:func:`drillsim.string.linear.characteristic_matrix` with the reduced blocks replaced by
+``H`` and ``H_a``.  For the paper's string (``H = s^2 + 1``, ``H_a = s^2``) it is the
+lumped ``chi(s)``.  ``det Z(0) = 0`` with the axial top free (the axial translation the
+model does not see, as for ``chi``); it is left out of every count, and deflated from the
+secant method of :func:`torsional_root`.
 
 **The Nyquist count** (:func:`right_half_plane_roots`): ``det Z`` is analytic in the
-closed right half-plane when the string is damped (its poles are the zeros of ``Y``, the
-pipe's modes with the bit held, and ``R^* = 0`` at ``sigma = -1 / t_v``: all in the left
-half-plane), so by the argument principle the number of its roots with ``Re s > 0`` is
-the winding number of ``det Z`` along the D-contour: the arc ``|s| = radius`` through
-``Re s > 0``, the imaginary axis down, indented to the right of ``s = 0`` by a half circle
-of radius ``indent``.  The argument is sampled until no step turns it by more than
-:data:`MAX_TURN`.  On the arc ``det Z ~ s^4`` (``|S| = O(|s|^{3/2})`` with the steel's
-damping, ``O(|s|)`` without), so the roots in the right half-plane are bounded and a
-large enough radius holds them all (the default, :func:`default_radius`; the tests check
-that twice it counts the same).
+closed right half-plane when the lines are damped (its poles are the zeros of ``u`` at
+the bit, the pipe's modes with the bit held, and ``R^* = 0`` at ``sigma = -1 / t_v``: all
+in the left half-plane), so by the argument principle the number of its roots with ``Re
+s > 0`` is the winding number of ``det Z`` along the D-contour: the arc ``|s| = radius``
+through ``Re s > 0``, the imaginary axis down, indented to the right of ``s = 0`` by a
+half circle of radius ``indent``.  The argument is sampled until no step turns it by more
+than :data:`MAX_TURN`.  On the arc ``det Z ~ s^4`` (``|S| = O(|s|^{3/2})`` with the
+steel's damping, ``O(|s|)`` without), so the roots in the right half-plane are bounded
+and a large enough radius holds them all (the default, :func:`default_radius`; the tests
+check that three times it counts the same).
 """
 
 from __future__ import annotations
