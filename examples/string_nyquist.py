@@ -24,7 +24,6 @@ Run::
     python examples/string_nyquist.py          # about 10 s
 """
 
-import math
 import pathlib
 import sys
 
@@ -36,7 +35,7 @@ from drillsim.spectral import generator_eigenvalues
 from drillsim.string import distributed, linear
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-import string_stability_boundary as reference  # noqa: E402  (the table's case)
+import string_stability_boundary as reference  # the table's case
 
 BASE = reference.BASE.replace(W0=10.0)
 ELEMENTS = (4, 8, 16, 32)

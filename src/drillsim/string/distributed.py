@@ -90,15 +90,14 @@ from __future__ import annotations
 import cmath
 import math
 import numbers
-from typing import Union
 
 import numpy as np
 from scipy.optimize import newton
 
 from .. import _validation as V
 from ..params import Params
-from .continuum import continuum_modes
 from .axial import AxialString
+from .continuum import continuum_modes
 from .line import Line
 from .reduction import Reduction
 from .system import StringSystem
@@ -116,9 +115,9 @@ _SECANT_TOL = 1e-14
 _SECANT_STEPS = 100
 
 #: What a string argument may be: the continuum, or a reduction of it.
-StringLike = Union[Line, Reduction, StringSystem, AxialString]
+StringLike = Line | Reduction | StringSystem | AxialString
 #: A point or points of the complex plane.
-Points = Union[complex, np.ndarray]
+Points = complex | np.ndarray
 
 _WHAT = {"torsional": "a torsional drillsim.string.Line with its top clamped (the "
                       "continuum), or a Reduction or StringSystem of one",
@@ -345,12 +344,12 @@ def _contour(t, radius, indent):
         -1j * indent * ratio ** -u)
 
 
-def _check_damped(x):
+def _check_damped(x, name):
     """Refuse a line with modes of its own (the bit held) and no damping."""
-    line = _line_of(x, "string")[1]
+    line = _line_of(x, name)[1]
     has_modes = x.modes > 0 if isinstance(x, Reduction) else line.distributed_inertia > 0.0
     if has_modes and line.damping.is_zero:
-        raise ValueError(f"string: the count needs a damped {line.motion} line (StringDamping "
+        raise ValueError(f"{name}: the count needs a damped {line.motion} line (StringDamping "
                          "with internal > 0 or mud > 0): undamped, the pipe's modes with the "
                          "bit held are poles of det Z on the imaginary axis")
 
@@ -380,9 +379,9 @@ def right_half_plane_roots(params: Params, string: StringLike, radius: float | N
     """
     _check_params(params)
     torsional, axial = _strings(string, axial)
-    for line in (torsional, axial):
+    for name, line in (("string", torsional), ("axial", axial)):
         if line is not None:
-            _check_damped(line)
+            _check_damped(line, name)
     indent = V.real("indent", indent, gt=0.0, le=1e-2, valid="0 < indent <= 1e-2")
     if radius is None:
         radius = default_radius(params)
@@ -409,4 +408,4 @@ def right_half_plane_roots(params: Params, string: StringLike, radius: float | N
         t = np.concatenate([t, middle])
         order = np.argsort(t, kind="stable")
         t, f = t[order], np.concatenate([f, det(middle)])[order]
-    return int(round(turn.sum() / (2.0 * math.pi)))
+    return round(turn.sum() / (2.0 * math.pi))
