@@ -19,9 +19,11 @@ with the steel's ratio 0.001 on its first mode) this script prints, for
   B's axial groups, the top free under the hook load) in place of the paper's axial
   equation.
 
-Run::
+With ``--run`` it also runs the nonlinear model once on the reduced string with its
+reduced axial line, against that linear root.  Run::
 
-    python examples/string_nyquist.py          # about 10 s
+    python examples/string_nyquist.py          # about 5 s
+    python examples/string_nyquist.py --run    # and a run: about 2 minutes (its compile)
 """
 
 import pathlib
@@ -30,6 +32,7 @@ import sys
 import numpy as np
 import scipy.optimize
 
+import drillsim
 from drillsim import string
 from drillsim.spectral import generator_eigenvalues
 from drillsim.string import distributed, linear
@@ -150,6 +153,23 @@ def boundary_convergence(omega0=8.0):
     return out
 
 
+def axial_run(t_end=700.0, after=200.0):
+    """``(the linear root, the run's growth rate)`` at ``W0 = 10``, ``omega0 = 8`` on the
+    table's reduction with the axial line reduced beside it (32 elements, 12 modes): the
+    full nonlinear run from a kick of ``1e-6 omega0``, the growth rate of the bit speed's
+    peaks after ``after`` (``drillsim.string.linear.peak_growth_rate``)."""
+    axial = string.craig_bampton(string.chain(axial_line(), 32), string.MAX_AXIAL_MODES)
+    system = string.StringSystem.of(reduced().reduction, axial=axial)
+    params = BASE.replace(omega0=8.0)
+    dt = min(drillsim.sweeps.map_dt(params), params.tau_n0 / 20.0, 0.5 * system.step_limit())
+    run = drillsim.simulate(params, t_end, dt=dt, dphi0=1e-6 * params.omega0, string=system,
+                            record_every=5)
+    if run.status != "finished":
+        raise RuntimeError(f"the run ended {run.status}")
+    return (distributed.torsional_root(params, system),
+            linear.peak_growth_rate(run.t, run.dphi, after))
+
+
 def main():
     first, rows, order, table = convergence()
     print(f"the first torsional root at W0 = {BASE.W0:g}, omega0 = {BASE.omega0:g}: "
@@ -188,6 +208,10 @@ def main():
     print("| --- | --- | --- |")
     for omega0, w, sides in axial_boundaries():
         print(f"| {omega0:g} | {w:.6f} | {sides[0]}, {sides[1]} |")
+    if "--run" in sys.argv[1:]:
+        root, growth = axial_run()
+        print(f"\nthe run with the reduced axial line: growth rate {growth:.7f}, its linear "
+              f"root's real part {root.real:.7f}")
     return 0
 
 
