@@ -231,3 +231,9 @@ def test_the_axial_line_lowers_the_boundary_and_the_torsional_pair_crosses_first
     for omega0, w, sides in found:
         assert NYQUIST.BASE.lam < w < 0.5 * plain[omega0]
         assert sides == (0, 2)
+    params = NYQUIST.BASE.replace(omega0=4.0, W0=30.0)
+    line, axial = NYQUIST.continuum(), NYQUIST.axial_line()
+    count = distributed.right_half_plane_roots(params, line, axial=axial)
+    assert count >= 2
+    assert distributed.right_half_plane_roots(
+        params, line, radius=3 * distributed.default_radius(params), axial=axial) == count
