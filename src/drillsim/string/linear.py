@@ -140,22 +140,16 @@ def torsional_root(params: Params, system: StringSystem) -> complex:
     """
     _check(params, system)
     first = float(system.frequencies()[0])
-    a, b = 1j * first, 1j * first * (1.0 + 1e-3)
-    fa, fb = (characteristic_function(x, params, system) for x in (a, b))
-    for _ in range(_SECANT_STEPS):
-        if fb == fa:
-            break
-        c = b - fb * (b - a) / (fb - fa)
-        a, fa = b, fb
-        b, fb = c, characteristic_function(c, params, system)
-        if abs(b - a) <= _SECANT_TOL * (1.0 + abs(b)):
-            return complex(b)
-    raise RuntimeError("the secant method from the first torsional frequency did not converge")
+    root = _secant(1j * first, 1j * first * (1.0 + 1e-3), params, system)
+    if root is None:
+        raise RuntimeError("the secant method from the first torsional frequency did not "
+                           "converge")
+    return complex(root)
 
 
-def _secant(s, params, system):
-    """The root of ``det Z`` the secant method reaches from ``s``, or None."""
-    a, b = complex(s), complex(s) * (1.0 + 1e-7) + 1e-9
+def _secant(a, b, params, system):
+    """The root of ``det Z`` the secant method reaches from ``a`` and ``b``, or None."""
+    a, b = complex(a), complex(b)
     fa, fb = (characteristic_function(x, params, system) for x in (a, b))
     for _ in range(_SECANT_STEPS):
         if fb == fa:
@@ -178,7 +172,7 @@ def _refined(params, system, nodes, count):
     start = start[np.argsort(-start.real)][:2 * count + 4]
     roots = []
     for s in start:
-        root = _secant(s, params, system)
+        root = _secant(s, s * (1.0 + 1e-7) + 1e-9, params, system)
         if root is None or abs(root - s) > 1e-3 * (1.0 + abs(s)):
             continue
         if abs(root) <= _ZERO_TOL * (1.0 + abs(s)):
