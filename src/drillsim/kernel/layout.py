@@ -118,8 +118,8 @@ NP = 22
 TOP_DRIVE_SLOTS = (P_J, P_KP, P_KI, P_KT, P_TLIM, P_SCHEDULE)
 #: The most fixed-interface modes the string system keeps (unused ones are zero)
 STRING_MODES = 6
-#: The most its axial line keeps: the modes that matter reach past the bit's own axial
-#: frequency ``sqrt(n psi)`` (``docs/string.md``, "The axial string")
+#: How many modes its axial line keeps at most (the modes that matter reach past the bit's
+#: own axial frequency ``sqrt(n psi)``, ``docs/string.md``, "The axial string")
 AXIAL_MODES = 12
 # the string's slots, after the others (in its class's tuple only); the couplings, the
 # squared frequencies and the surface torque's coefficients on the modes from P_S_COUPLING,
@@ -203,6 +203,7 @@ NSTATE_TORSIONAL = NSTATE + 2 * STRING_MODES + 2
 #: line, its dissipation, the work of the impulses that stop the bit), then the line's
 #: modes' coordinates and rates, ``AXIAL_MODES`` each; a string without the line has none
 AXIAL_INTEGRALS = 3
+#: The length of the axial line's block (its three integrals, its modes)
 NSTATE_AXIAL = AXIAL_INTEGRALS + 2 * AXIAL_MODES
 #: The length of the string's state (without an axial line)
 NSTATE_STRING = NSTATE_TORSIONAL

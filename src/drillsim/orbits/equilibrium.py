@@ -327,7 +327,7 @@ def axial_threshold(params: Params, bracket: tuple[float, float] | None = None,
         All groups but ``omega0`` are used.
     bracket : (float, float), optional
         Speeds on either side of the crossing (default ``(0.5, 1.5) omega_s``).
-    string : StringSystem, optional
+    string : drillsim.string.StringSystem, optional
         The bit on this reduced string (:func:`stability`).
 
     Returns

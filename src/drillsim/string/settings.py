@@ -50,7 +50,7 @@ __all__ = ["StringModel", "ACCURACY_RANGE", "AXIAL_REACH"]
 
 #: The accuracies ``"auto"`` accepts (relative error of the first mode's frequency).
 ACCURACY_RANGE = (1e-4, 0.1)
-#: The axial modes that matter to the runs: those below this many times the bit's own axial
+#: How far the axial modes that matter to the runs reach, in times the bit's own axial
 #: frequency ``sqrt(n psi)`` (on Well B the runs' values move by under 2 % from the
 #: 8th fixed-interface mode on, at 1.38 times it; ``docs/string.md``, "The axial string")
 AXIAL_REACH = 1.5

@@ -55,7 +55,7 @@ if TYPE_CHECKING:
 __all__ = ["ModalRule", "first_mode_damping", "modal_rule", "first_mode_tuning",
            "GAIN_SPAN", "GAIN_TOLERANCE", "DAMPING_TOLERANCE"]
 
-#: The search's bounds: each gain within this factor of the rule's, either way.
+#: The factor within which the search keeps each gain of the rule's, either way (its bounds).
 GAIN_SPAN = 100.0
 #: The search's tolerance on ``log kp`` and ``log ki``.
 GAIN_TOLERANCE = 1e-8
