@@ -50,8 +50,8 @@ __all__ = ["stage", "state_finite", "delayed_term", "delayed_lookup", "delay_key
            "history_key",
            "keeps_history", "turns", "exact_stick", "rhs", "sample", "physical_events", "stick_entry",
            "stick_motion", "initial_side", "watched", "torsional_reaction", "stick_exit_time",
-           "stick_exit_mode", "axial_start_mode", "held_excess", "stuck_excess", "axial_stop",
-           "axial_motion", "theta_of"]
+           "stick_exit_mode", "axial_start_mode", "held_excess", "line_forces", "stuck_excess",
+           "axial_stop", "axial_motion", "theta_of"]
 
 theta_of = drilling.theta_of
 
@@ -167,11 +167,20 @@ def held_excess(p, y, nD):
     under the paper's constant hook load, shifted by the string's axial load on the bit
     where an axial line is resolved (:func:`.axial_line.held`)."""
     if AXIAL_LINE:
-        if MODEL == STRING:
-            return string.held(p, y, nD)
-        if MODEL == DRIVEN_STRING:
-            return driven_string.held(p, y, nD)
+        return axial_line.held(p, line_forces(p, y), nD)
     return nD
+
+
+@per_system
+def line_forces(p, y):
+    """The axial line's forces on its modes and on the bit (:func:`.axial_line.forces`),
+    computed once per vector field; none without a line."""
+    if AXIAL_LINE:
+        if MODEL == STRING:
+            return string.line_forces(p, y)
+        if MODEL == DRIVEN_STRING:
+            return driven_string.line_forces(p, y)
+    return (), 0.0, 0.0
 
 
 @per_system
@@ -197,17 +206,18 @@ def axial_stop(p, y):
 
 
 @per_system
-def axial_motion(mode, axial, p, y):
+def axial_motion(mode, axial, p, y, line):
     """``(u'', b')``: the bit's axial acceleration and its axial line's block's derivatives,
     given the axial part ``axial`` (:func:`.drilling.axial`, whose ``u''`` is the contact's
-    force on the bit's mass): that ``u''`` and no block for the paper's bit, the line's
-    :func:`.axial_line.rates` on a string with one (``AXIAL_LINE``)."""
+    force on the bit's mass) and the line's forces ``line`` (:func:`line_forces`): that
+    ``u''`` and no block for the paper's bit, the line's :func:`.axial_line.rates` on a
+    string with one (``AXIAL_LINE``)."""
     if AXIAL_LINE:
         stuck = mode == AXIAL_STICK or mode == TORSIONAL_STICK
         if MODEL == STRING:
-            return axial_line.rates(p, string.line_of(y), y[0], y[1], axial[1], stuck)
+            return axial_line.rates(p, string.line_of(y), y[1], line, axial[1], stuck)
         if MODEL == DRIVEN_STRING:
-            return axial_line.rates(p, driven_string.line_of(y), y[0], y[1], axial[1], stuck)
+            return axial_line.rates(p, driven_string.line_of(y), y[1], line, axial[1], stuck)
     return axial[1], ()
 
 
@@ -222,16 +232,22 @@ def rhs(mode, p, tab, t, y, nD):
     """
     if MODEL == REDUCED:
         return reduced.rhs(mode, p, tab, t, y[2], y[3])
-    # the drilling systems share the axial equation and the contact: computed once
-    axial = drilling.axial(mode, p, y[1], nD, stuck_excess(mode, p, y, nD))
+    # the drilling systems share the axial equation and the contact: computed once, the
+    # axial line's forces too (the held bit's contact and the line's motion read them)
+    line = line_forces(p, y)
+    held = nD
+    if AXIAL_LINE and (mode == AXIAL_STICK or mode == TORSIONAL_STICK):
+        held = axial_line.held(p, line, nD)
+    axial = drilling.axial(mode, p, y[1], nD, held)
     if MODEL == FULL:
         return full.rhs(axial, p, y[2], y[3], nD)
     if MODEL == TOP_DRIVE:
         return top_drive.rhs(mode, axial, p, tab, t, y, nD)
     if MODEL == STRING:
-        return string.rhs(mode, axial, p, y, nD, axial_motion(mode, axial, p, y))
+        return string.rhs(mode, axial, p, y, nD, axial_motion(mode, axial, p, y, line))
     if MODEL == DRIVEN_STRING:
-        return driven_string.rhs(mode, axial, p, tab, t, y, nD, axial_motion(mode, axial, p, y))
+        return driven_string.rhs(mode, axial, p, tab, t, y, nD,
+                                 axial_motion(mode, axial, p, y, line))
     if MODEL == ROTATION:
         return rotation.rhs(axial, p, tab, t, nD)
     return delay.rhs(axial, p, nD)

@@ -18,7 +18,7 @@ the paper's (2.10), evaluated to the same bits.
 
 Everything the line changes at the bit is the force a **held** bit needs from the rock:
 with ``u'' = 0`` the modes move with ``eta'' = r_e`` and the contact must give
-``psi (lam g - n Delta) = c.r_e - r_s`` (:func:`load`, ``r_s`` the line's own force on the
+``psi (lam g - n Delta) = c.r_e - r_s`` (:func:`forces`, ``r_s`` the line's own force on the
 bit's coordinate), so the axial stick's friction and its bounds (2.15) read the depth of
 cut's excess shifted by the string's load, ``n Delta + load / psi`` (:func:`held`), where
 the paper's read ``n Delta``.  A torsional stick stops the bit axially as in (2.18):
@@ -44,7 +44,7 @@ from ..layout import (AXIAL_INTEGRALS, P_A_COUPLING, P_A_INTERNAL, P_A_MASS, P_A
 from ..state import moved
 from .modal import less
 
-__all__ = ["coordinates", "rates_of", "coupled", "modal_forces", "own_force", "load", "held",
+__all__ = ["coordinates", "rates_of", "coupled", "modal_forces", "own_force", "forces", "held",
            "integrals", "rates", "integrals_of", "staged", "stop", "kept_work", "finite"]
 
 #: Where the block's modes start (after its three integrals: the contact's work, the
@@ -99,16 +99,20 @@ def own_force(p, b, u, du):
 
 
 @njit_inline
-def load(p, b, u, du):
-    """``c.r_e - r_s``: the force the contact must give the bit to hold it (``u'' = 0``)."""
-    return coupled(p, modal_forces(p, b, du)) - own_force(p, b, u, du)
+def forces(p, b, u, du):
+    """``(r_e, c.r_e, r_s)``: the modes' rows, their coupled sum and the line's own force
+    on the bit, what :func:`held` and :func:`rates` read (computed once per vector field)."""
+    r_e = modal_forces(p, b, du)
+    return r_e, coupled(p, r_e), own_force(p, b, u, du)
 
 
 @njit_inline
-def held(p, b, u, du, nD):
-    """``n Delta + load / psi``: the depth of cut's excess an axially held bit's contact
-    balances (``n Delta`` itself without an axial line, as in (2.15))."""
-    return nD + load(p, b, u, du) / p[P_PSI]
+def held(p, line, nD):
+    """``n Delta + (c.r_e - r_s) / psi``: the depth of cut's excess an axially held bit's
+    contact balances, for the line's :func:`forces` ``line`` (``c.r_e - r_s`` is the force
+    the contact must give the bit to hold it, ``u'' = 0``; ``n Delta`` itself without an
+    axial line, as in (2.15))."""
+    return nD + (line[1] - line[2]) / p[P_PSI]
 
 
 @unrolled(f"(2.0 * p[{P_A_COUPLING} + {{i}}] * du + rates[{{i}}]) * rates[{{i}}]",
@@ -142,16 +146,15 @@ def integrals(b, work, power, impulses):
 
 
 @njit_inline
-def rates(p, b, u, du, contact, stuck):
+def rates(p, b, du, line, contact, stuck):
     """``(u'', b')``: the bit's axial acceleration and the block's derivatives.
 
-    ``contact`` is the contact's force ``psi (lam g - n Delta)`` on a moving bit
-    (:func:`.drilling.axial`); ``stuck`` holds the bit (axial or torsional stick:
-    ``u'' = 0``, the contact gives the holding force :func:`load`).
+    ``line`` is the line's :func:`forces`; ``contact`` the contact's force
+    ``psi (lam g - n Delta)`` on a moving bit (:func:`.drilling.axial`); ``stuck`` holds
+    the bit (axial or torsional stick: ``u'' = 0``, the contact gives the holding force
+    ``c.r_e - r_s``).
     """
-    forces = modal_forces(p, b, du)
-    on_modes = coupled(p, forces)
-    own = own_force(p, b, u, du)
+    forces, on_modes, own = line
     power = dissipation(p, b, du)
     if stuck:
         return 0.0, integrals(b, du * (on_modes - own), power, 0.0) + rates_of(b) + forces

@@ -56,7 +56,7 @@ from ..state import tail
 from . import axial_line, string, top_drive
 from .modal import coupled, less
 
-__all__ = ["TOP", "AXIAL", "rhs", "sample", "events", "held", "stop", "stick_margin",
+__all__ = ["TOP", "AXIAL", "rhs", "sample", "events", "line_forces", "stop", "stick_margin",
            "surface_torque", "motor", "finite"]
 
 #: Where the top drive's states start in the state
@@ -160,7 +160,7 @@ def rhs(mode, axial, p, tab, t, y, nD, motion):
     r_t, r_0, r_e = forces(p, y, torque_m, nD, g)
     if mode == TORSIONAL_STICK:
         # (2.17)-(2.18): X and Theta frozen; the bit's row is the constraint phi'' = 0,
-        # the contact's friction the held bit's (``g`` of :func:`held`)
+        # the contact's friction the held bit's (``g`` of systems.held_excess)
         ddchi, dd, holding = held_torque(p, r_t, r_0, r_e)
         total = -nD + p[P_BETA] * p[P_LAM] * g + holding
         return ((-p[P_V0], 0.0, -omega0, 0.0, omega0 * omega0, g, nD, 0.0) + rates + dd
@@ -187,9 +187,9 @@ def sample(p, tab, t, y, bit_rows):
 
 
 @njit_inline
-def held(p, y, nD):
-    """The depth of cut's excess the held bit's contact balances (:func:`.axial_line.held`)."""
-    return axial_line.held(p, line_of(y), y[0], y[1], nD)
+def line_forces(p, y):
+    """The axial line's forces (:func:`.axial_line.forces`) at the state ``y``."""
+    return axial_line.forces(p, line_of(y), y[0], y[1])
 
 
 @njit_inline

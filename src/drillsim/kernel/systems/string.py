@@ -52,7 +52,7 @@ from .modal import coupled, less
 
 __all__ = ["ETA", "RATE", "WORK", "AXIAL", "modal_force", "modal_forces", "bit_row",
            "bit_force", "twisted_dissipation", "dissipation", "rhs", "top_twist",
-           "surface_torque", "record", "sample", "events", "held", "stop", "stick_margin",
+           "surface_torque", "record", "sample", "events", "line_forces", "stop", "stick_margin",
            "modes_finite", "finite"]
 
 #: Where the modes' coordinates, their rates and the two integrals start in the state
@@ -140,7 +140,7 @@ def rhs(mode, axial, p, y, nD, motion):
     ddu, line = motion
     if mode == TORSIONAL_STICK:
         # (2.17)-(2.18): X and Theta frozen; the bit's row is the constraint phi'' = 0,
-        # the contact's friction the held bit's (``g`` of :func:`held`)
+        # the contact's friction the held bit's (``g`` of systems.held_excess)
         holding = on_modes - bit_force(p, y, nD, g)
         total = -nD + p[P_BETA] * p[P_LAM] * g + holding
         return ((-p[P_V0], 0.0, -omega0, 0.0, omega0 * omega0, g, nD, 0.0) + rates + forces
@@ -188,9 +188,9 @@ def sample(p, t, y, bit_rows):
 
 
 @njit_inline
-def held(p, y, nD):
-    """The depth of cut's excess the held bit's contact balances (:func:`.axial_line.held`)."""
-    return axial_line.held(p, line_of(y), y[0], y[1], nD)
+def line_forces(p, y):
+    """The axial line's forces (:func:`.axial_line.forces`) at the state ``y``."""
+    return axial_line.forces(p, line_of(y), y[0], y[1])
 
 
 @njit_inline
